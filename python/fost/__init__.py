@@ -1,0 +1,31 @@
+"""fost: time-domain motion of floating structures carrying sloshing internal liquid.
+
+A Rust core (``fost._core``) does the numerics; this package reads coefficient files, validates
+input, and wraps the core in typed classes. See ``docs/conventions.md`` for units, DOF order and
+the phase convention (WAMIT's ``exp(+i w t)``).
+"""
+
+from __future__ import annotations
+
+from ._core import __version__
+from .errors import FostError, InputError, NumericalError, ParseError, SingularSystemError
+from .hydro import DOF_NAMES, HydroData
+from .rao import rao
+
+# --- foundation (issue 2): readers, writers -------------------------------------------
+# --- kernels (issue 3) -----------------------------------------------------------------
+# --- simulator (issue 4) ---------------------------------------------------------------
+# --- sloshing (issue 5) ----------------------------------------------------------------
+# --- study and throughput (issues 6, 7) ------------------------------------------------
+
+__all__ = [
+    "DOF_NAMES",
+    "FostError",
+    "HydroData",
+    "InputError",
+    "NumericalError",
+    "ParseError",
+    "SingularSystemError",
+    "__version__",
+    "rao",
+]

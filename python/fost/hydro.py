@@ -1,0 +1,235 @@
+"""The frequency-domain data model: :class:`HydroData`.
+
+Conventions (see ``docs/conventions.md``)
+-----------------------------------------
+- Degrees of freedom are ordered surge, sway, heave, roll, pitch, yaw for each body, body after
+  body; SI units (kg, kg m, kg m^2; N s/m, ...), rotations in radians, headings in radians.
+- Harmonic time dependence is WAMIT's: the incident wave elevation at the origin is
+  ``eta(t) = Re[a exp(i w t)]`` and the excitation force is ``F(t) = Re[a X(w) exp(i w t)]``.
+  Readers of other codes convert (Capytaine uses ``exp(-i w t)``: X_fost = conj(X_capytaine)).
+- ``added_mass[k, i, j]`` is the force in DOF ``i`` due to an acceleration of DOF ``j``
+  (Capytaine's ``influenced_dof``, ``radiating_dof``) at ``omega[k]``.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from . import _validate as v
+from .errors import InputError
+
+__all__ = ["DOF_NAMES", "HydroData"]
+
+DOF_NAMES = ("Surge", "Sway", "Heave", "Roll", "Pitch", "Yaw")
+
+
+def _optional_matrix(value: ArrayLike | None, name: str, n: int) -> NDArray[np.float64] | None:
+    return None if value is None else v.real_array(value, name, (n, n))
+
+
+@dataclass(frozen=True, eq=False)
+class HydroData:
+    """Validated frequency-domain coefficients of one or several floating bodies, in SI units.
+
+    Parameters
+    ----------
+    omega
+        Wave frequencies (n_omega,) in rad/s, strictly increasing and > 0. Zero and infinite
+        frequency values go in ``added_mass_zero`` and ``added_mass_inf``.
+    added_mass
+        Radiation added mass A(w) (n_omega, n, n): kg, kg m, kg m^2.
+    damping
+        Radiation (potential) damping B(w) (n_omega, n, n): N s/m, N s, N m s.
+    excitation
+        Complex wave excitation X(w, beta) (n_omega, n_heading, n), force per unit wave
+        amplitude (N/m, N m/m), phase relative to the wave crest at the origin, WAMIT convention.
+    headings
+        Wave headings (n_heading,) in radians (0 = waves travelling along +x). Defaults to
+        ``[0.0]`` when ``excitation`` has one heading.
+    added_mass_inf, added_mass_zero
+        A(inf) and A(0) (n, n), where known.
+    hydrostatics
+        Hydrostatic restoring matrix C (n, n) about the reference points.
+    mass
+        Rigid-body mass matrix M (n, n), where the source gives it (symmetric, positive definite).
+    rho, g
+        Water density (kg/m^3) and gravitational acceleration (m/s^2).
+    depth
+        Water depth in m; ``math.inf`` for deep water.
+    drift
+        Mean wave drift force per unit amplitude squared (n_omega, n_heading, n), N/m^2, where
+        the source gives it.
+    body_names
+        One name per body (n // 6 of them).
+    reference_points
+        Point about which each body's rotations and moments are taken, (n_bodies, 3) in m.
+    dof_names
+        Names of the n degrees of freedom; by default ``"<body>__<Surge|Sway|...>"``. Must be
+        given when ``n`` is not a multiple of 6 (reduced, synthetic models).
+    attrs
+        Free-form provenance (source file, code and version); carried through NetCDF.
+
+    """
+
+    omega: NDArray[np.float64]
+    added_mass: NDArray[np.float64]
+    damping: NDArray[np.float64]
+    excitation: NDArray[np.complex128] | None = None
+    headings: NDArray[np.float64] | None = None
+    added_mass_inf: NDArray[np.float64] | None = None
+    added_mass_zero: NDArray[np.float64] | None = None
+    hydrostatics: NDArray[np.float64] | None = None
+    mass: NDArray[np.float64] | None = None
+    rho: float = 1025.0
+    g: float = 9.81
+    depth: float = math.inf
+    drift: NDArray[np.float64] | None = None
+    body_names: tuple[str, ...] = ()
+    reference_points: NDArray[np.float64] | None = None
+    dof_names: tuple[str, ...] = ()
+    attrs: dict[str, Any] = field(default_factory=dict)
+
+    def __init__(
+        self,
+        *,
+        omega: ArrayLike,
+        added_mass: ArrayLike,
+        damping: ArrayLike,
+        excitation: ArrayLike | None = None,
+        headings: ArrayLike | None = None,
+        added_mass_inf: ArrayLike | None = None,
+        added_mass_zero: ArrayLike | None = None,
+        hydrostatics: ArrayLike | None = None,
+        mass: ArrayLike | None = None,
+        rho: float = 1025.0,
+        g: float = 9.81,
+        depth: float = math.inf,
+        drift: ArrayLike | None = None,
+        body_names: Sequence[str] | None = None,
+        reference_points: ArrayLike | None = None,
+        dof_names: Sequence[str] | None = None,
+        attrs: dict[str, Any] | None = None,
+    ) -> None:
+        w = v.frequencies(omega, "omega")
+        if w[0] <= 0:
+            raise InputError(
+                "omega: must be > 0; pass zero-frequency values as added_mass_zero"
+            )
+        nw = w.size
+        a = v.real_array(added_mass, "added_mass", (nw, None, None))
+        n = a.shape[1]
+        if a.shape[2] != n:
+            raise InputError(f"added_mass: shape {a.shape}, expected ({nw}, n, n)")
+        b = v.real_array(damping, "damping", (nw, n, n))
+
+        if excitation is None:
+            x = None
+            h = None if headings is None else v.real_array(headings, "headings", (None,))
+        else:
+            x = v.complex_array(excitation, "excitation", (nw, None, n))
+            nh = x.shape[1]
+            h = np.zeros(1) if headings is None and nh == 1 else headings
+            if h is None:
+                raise InputError(f"headings: required when excitation has {nh} headings")
+            h = v.real_array(h, "headings", (nh,))
+        drift_a = None
+        if drift is not None:
+            nh_d = None if h is None else h.size
+            drift_a = v.real_array(drift, "drift", (nw, nh_d, n))
+
+        if n % 6 == 0:
+            nb = n // 6
+            names = tuple(body_names) if body_names is not None else tuple(
+                f"body{i}" for i in range(nb)
+            )
+            if len(names) != nb:
+                raise InputError(f"body_names: {len(names)} names for {nb} bodies")
+            default_dofs = tuple(f"{bn}__{d}" for bn in names for d in DOF_NAMES)
+        else:
+            nb = 1
+            names = tuple(body_names) if body_names is not None else ("body0",)
+            default_dofs = ()
+        dofs = tuple(dof_names) if dof_names is not None else default_dofs
+        if len(dofs) != n:
+            raise InputError(
+                f"dof_names: {len(dofs)} names for {n} degrees of freedom"
+                + ("" if n % 6 == 0 else " (required when n is not a multiple of 6)")
+            )
+        if len(set(dofs)) != n:
+            raise InputError("dof_names: names must be unique")
+        ref = (
+            np.zeros((len(names), 3))
+            if reference_points is None
+            else v.real_array(reference_points, "reference_points", (len(names), 3))
+        )
+        depth_f = float(depth)
+        if not (depth_f > 0):
+            raise InputError(f"depth: must be > 0 (math.inf for deep water), got {depth_f}")
+
+        set_ = object.__setattr__
+        set_(self, "omega", w)
+        set_(self, "added_mass", a)
+        set_(self, "damping", b)
+        set_(self, "excitation", x)
+        set_(self, "headings", h)
+        set_(self, "added_mass_inf", _optional_matrix(added_mass_inf, "added_mass_inf", n))
+        set_(self, "added_mass_zero", _optional_matrix(added_mass_zero, "added_mass_zero", n))
+        set_(self, "hydrostatics", _optional_matrix(hydrostatics, "hydrostatics", n))
+        set_(self, "mass", None if mass is None else v.mass_matrix(mass, "mass", n))
+        set_(self, "rho", v.positive(rho, "rho"))
+        set_(self, "g", v.positive(g, "g"))
+        set_(self, "depth", depth_f)
+        set_(self, "drift", drift_a)
+        set_(self, "body_names", names)
+        set_(self, "reference_points", ref)
+        set_(self, "dof_names", dofs)
+        set_(self, "attrs", dict(attrs or {}))
+        for arr in (w, a, b, x, h, drift_a, ref, self.added_mass_inf, self.added_mass_zero,
+                    self.hydrostatics, self.mass):
+            if arr is not None:
+                arr.flags.writeable = False
+
+    # ------------------------------------------------------------------ properties
+    @property
+    def n_dof(self) -> int:
+        """Number of degrees of freedom n (6 per body)."""
+        return int(self.added_mass.shape[1])
+
+    @property
+    def n_bodies(self) -> int:
+        """Number of bodies."""
+        return len(self.body_names)
+
+    @property
+    def n_omega(self) -> int:
+        """Number of frequencies."""
+        return int(self.omega.size)
+
+    def replace(self, **changes: Any) -> HydroData:
+        """Return a copy with some fields replaced (validated again)."""
+        kwargs = {
+            name: getattr(self, name)
+            for name in (
+                "omega", "added_mass", "damping", "excitation", "headings", "added_mass_inf",
+                "added_mass_zero", "hydrostatics", "mass", "rho", "g", "depth", "drift",
+                "body_names", "reference_points", "dof_names", "attrs",
+            )
+        }
+        kwargs.update(changes)
+        return HydroData(**kwargs)
+
+    def __repr__(self) -> str:
+        w = self.omega
+        return (
+            f"HydroData({self.n_bodies} bod{'y' if self.n_bodies == 1 else 'ies'}, "
+            f"{self.n_dof} DOF, {self.n_omega} frequencies {w[0]:.4g}..{w[-1]:.4g} rad/s, "
+            f"{0 if self.headings is None else self.headings.size} headings, "
+            f"A_inf {'yes' if self.added_mass_inf is not None else 'no'}, "
+            f"rho={self.rho:g}, g={self.g:g}, depth={self.depth:g})"
+        )

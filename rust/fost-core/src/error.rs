@@ -1,0 +1,34 @@
+//! Error values of the core. Each variant carries the data a user needs to find the fault;
+//! the pyo3 layer maps each variant to one Python exception class (one arm per variant).
+
+/// Everything that can go wrong in the numerical core.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum FostError {
+    /// An input array or parameter is malformed: wrong shape, not finite, not monotonic...
+    #[error("{field}: {reason}")]
+    InvalidInput { field: String, reason: String },
+    /// A linear system could not be solved (e.g. the RAO impedance at one frequency).
+    #[error("singular matrix in {context}")]
+    Singular { context: String },
+    /// A numerical method did not meet its own accuracy or stability requirement.
+    #[error("{method}: {reason}")]
+    Numerical { method: String, reason: String },
+    /// A long computation was cancelled by the caller (Ctrl-C from Python).
+    #[error("interrupted by the user")]
+    Interrupted,
+}
+
+/// Shorthand used across the crate.
+pub type Result<T> = std::result::Result<T, FostError>;
+
+impl FostError {
+    /// Build an [`FostError::InvalidInput`] naming the offending field.
+    pub fn input(field: impl Into<String>, reason: impl Into<String>) -> Self {
+        FostError::InvalidInput { field: field.into(), reason: reason.into() }
+    }
+
+    /// Build an [`FostError::Numerical`] naming the method that failed.
+    pub fn numerical(method: impl Into<String>, reason: impl Into<String>) -> Self {
+        FostError::Numerical { method: method.into(), reason: reason.into() }
+    }
+}

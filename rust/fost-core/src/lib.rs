@@ -1,0 +1,33 @@
+//! # fost-core
+//!
+//! The numerical core of fost: everything that costs time lives here, as plain functions on
+//! `ndarray` views, with no Python in sight (`cargo test` runs it without an interpreter).
+//!
+//! Conventions (shared with the Python layer, see `docs/conventions.md`):
+//! - degrees of freedom are ordered surge, sway, heave, roll, pitch, yaw per body, SI units,
+//!   rotations in radians;
+//! - harmonic quantities follow WAMIT: `eta(t) = Re[a e^{i w t}]`, `F(t) = Re[a X(w) e^{i w t}]`;
+//! - arrays indexed by frequency put the frequency first: `(n_omega, n, n)`.
+//!
+//! Errors are values ([`FostError`]); no function of this crate panics on bad input.
+
+pub mod error;
+pub mod validate;
+
+/// Frequency-domain response amplitude operators.
+pub mod rao;
+
+/// Radiation retardation kernels (issue 3).
+pub mod kernel;
+/// State-space realisation of the radiation force (issue 3).
+pub mod statespace;
+/// Wave spectra and excitation synthesis (issue 4).
+pub mod waves;
+/// Time-domain integration of the Cummins equation (issue 4).
+pub mod cummins;
+/// Internal-tank sloshing models (issue 5).
+pub mod slosh;
+/// Statistics of time series and extreme values (issues 4 and 7).
+pub mod stats;
+
+pub use error::{FostError, Result};

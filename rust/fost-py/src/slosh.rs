@@ -1,0 +1,7 @@
+//! Bindings of `fost_core::slosh` (under construction).
+
+use pyo3::prelude::*;
+
+pub fn register(_m: &Bound<'_, PyModule>) -> PyResult<()> {
+    Ok(())
+}
