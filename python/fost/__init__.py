@@ -12,11 +12,20 @@ from .errors import FostError, InputError, NumericalError, ParseError, SingularS
 from .hydro import DOF_NAMES, HydroData
 from .rao import rao
 
-# --- foundation (issue 2): readers, writers -------------------------------------------
+# --- foundation (issue 2): readers, writers ------------------------------------------
+# (end foundation)
+
 # --- kernels (issue 3) -----------------------------------------------------------------
+# (end kernels)
+
 # --- simulator (issue 4) ---------------------------------------------------------------
+# (end simulator)
+
 # --- sloshing (issue 5) ----------------------------------------------------------------
+# (end sloshing)
+
 # --- study and throughput (issues 6, 7) ------------------------------------------------
+# (end study)
 
 __all__ = [
     "DOF_NAMES",
@@ -28,4 +37,9 @@ __all__ = [
     "SingularSystemError",
     "__version__",
     "rao",
+    # foundation
+    # kernels
+    # simulator
+    # sloshing
+    # study
 ]
