@@ -1,0 +1,192 @@
+//! Moorings and connectors: geometrically exact linear springs (and dampers) between points.
+//!
+//! A mooring [`Spring`] joins a fairlead on a body to a fixed anchor; its tension is
+//! T = k (L - L0) with L the current fairlead-anchor distance, and L0 = L(x = 0) - T0 / k so
+//! that the line carries its pretension T0 at the reference position (thesis section 4.2: four
+//! springs of 1e5 N/m with 1000 N pretension). A [`Connector`] joins a point on one body to a
+//! point on another body (or to a fixed point) with T = k (L - L0) + c L'. Both act along the
+//! current line between the points, so they are exact for finite motions
+//! (the rotation of body points is exact, see [`super::geometry`]).
+
+use super::geometry::{add_point_force, point, V3};
+
+/// A linear mooring line from a fairlead on a body to an anchor.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Spring {
+    /// Index of the body (its DOFs are 6 body .. 6 body + 6).
+    pub body: usize,
+    /// Fairlead in body axes, relative to the body's reference point (m).
+    pub fairlead: V3,
+    /// Anchor in global axes (m).
+    pub anchor: V3,
+    /// Axial stiffness k (N/m).
+    pub stiffness: f64,
+    /// Unstretched length L0 (m).
+    pub rest_length: f64,
+    /// A slack line carries no compression (T = max(T, 0)).
+    pub tension_only: bool,
+}
+
+/// A linear spring and damper between a point on one body and a point on another (or fixed).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Connector {
+    /// First body and its point in body axes (m).
+    pub body_a: usize,
+    pub point_a: V3,
+    /// Second body and its point in body axes; `None`: `point_b` is a fixed point in global axes.
+    pub body_b: Option<usize>,
+    pub point_b: V3,
+    /// Axial stiffness (N/m), damping (N s/m) and unstretched length (m).
+    pub stiffness: f64,
+    pub damping: f64,
+    pub rest_length: f64,
+}
+
+fn dist(a: V3, b: V3) -> (f64, V3) {
+    let d = [b[0] - a[0], b[1] - a[1], b[2] - a[2]];
+    let l = (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt();
+    (l, d)
+}
+
+impl Spring {
+    /// Tension (N) and add the line's generalised force on its body to `g` (n entries).
+    pub fn apply(&self, origins: &[V3], x: &[f64], g: &mut [f64]) -> f64 {
+        let b = 6 * self.body;
+        let zero = [0.0; 6];
+        let (pos, arm, _) = point(origins[self.body], &x[b..b + 6], &zero, self.fairlead);
+        let (l, d) = dist(pos, self.anchor);
+        let mut t = self.stiffness * (l - self.rest_length);
+        if self.tension_only && t < 0.0 {
+            t = 0.0;
+        }
+        if l > 0.0 {
+            let f = [t * d[0] / l, t * d[1] / l, t * d[2] / l];
+            add_point_force(&mut g[b..b + 6], arm, f);
+        }
+        t
+    }
+
+    /// Distance fairlead-anchor with the body at its reference position.
+    pub fn initial_length(&self, origins: &[V3]) -> f64 {
+        let o = origins[self.body];
+        let p = [o[0] + self.fairlead[0], o[1] + self.fairlead[1], o[2] + self.fairlead[2]];
+        dist(p, self.anchor).0
+    }
+}
+
+impl Connector {
+    /// Tension (N) and add the connector's generalised forces on both bodies to `g`.
+    pub fn apply(&self, origins: &[V3], x: &[f64], v: &[f64], g: &mut [f64]) -> f64 {
+        let a = 6 * self.body_a;
+        let (pa, arm_a, va) = point(origins[self.body_a], &x[a..a + 6], &v[a..a + 6], self.point_a);
+        let (pb, arm_b, vb) = match self.body_b {
+            Some(bb) => point(origins[bb], &x[6 * bb..6 * bb + 6], &v[6 * bb..6 * bb + 6], self.point_b),
+            None => (self.point_b, [0.0; 3], [0.0; 3]),
+        };
+        let (l, d) = dist(pa, pb);
+        if l <= 0.0 {
+            return 0.0;
+        }
+        let e = [d[0] / l, d[1] / l, d[2] / l];
+        let rate = e[0] * (vb[0] - va[0]) + e[1] * (vb[1] - va[1]) + e[2] * (vb[2] - va[2]);
+        let t = self.stiffness * (l - self.rest_length) + self.damping * rate;
+        let f = [t * e[0], t * e[1], t * e[2]];
+        add_point_force(&mut g[a..a + 6], arm_a, f);
+        if let Some(bb) = self.body_b {
+            add_point_force(&mut g[6 * bb..6 * bb + 6], arm_b, [-f[0], -f[1], -f[2]]);
+        }
+        t
+    }
+
+    /// Distance between the two points with the bodies at their reference positions.
+    pub fn initial_length(&self, origins: &[V3]) -> f64 {
+        let z = [0.0; 6];
+        let (pa, _, _) = point(origins[self.body_a], &z, &z, self.point_a);
+        let pb = match self.body_b {
+            Some(bb) => point(origins[bb], &z, &z, self.point_b).0,
+            None => self.point_b,
+        };
+        dist(pa, pb).0
+    }
+}
+
+/// Linear stiffness -dF/dx (n x n, row-major) of a set of springs at x = 0, by central
+/// differences of the exact force (relative step 1e-6 of the line lengths); the frequency-domain
+/// RAO uses it so that it linearises the same model the time domain integrates.
+pub fn linear_stiffness(springs: &[Spring], origins: &[V3], n: usize) -> Vec<f64> {
+    let scale = springs.iter().map(|s| s.initial_length(origins)).fold(1.0_f64, f64::max);
+    let h = 1e-6 * scale;
+    let mut k = vec![0.0; n * n];
+    let mut x = vec![0.0; n];
+    let mut gp = vec![0.0; n];
+    let mut gm = vec![0.0; n];
+    for j in 0..n {
+        // Rotations are stepped by h / scale radians so the lever arms see the same displacement.
+        let hj = if j % 6 >= 3 { h / scale } else { h };
+        gp.iter_mut().for_each(|g| *g = 0.0);
+        gm.iter_mut().for_each(|g| *g = 0.0);
+        x[j] = hj;
+        for s in springs {
+            s.apply(origins, &x, &mut gp);
+        }
+        x[j] = -hj;
+        for s in springs {
+            s.apply(origins, &x, &mut gm);
+        }
+        x[j] = 0.0;
+        for i in 0..n {
+            k[i * n + j] = -(gp[i] - gm[i]) / (2.0 * hj);
+        }
+    }
+    k
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A horizontal line along x: axial stiffness k in surge, T0 / L in sway and heave.
+    #[test]
+    fn horizontal_line_stiffness_is_k_axially_and_t0_over_l_laterally() {
+        let (k, t0, l) = (1e5, 1000.0, 50.0);
+        let s = Spring {
+            body: 0,
+            fairlead: [0.0; 3],
+            anchor: [l, 0.0, 0.0],
+            stiffness: k,
+            rest_length: l - t0 / k,
+            tension_only: true,
+        };
+        let o = [[0.0; 3]];
+        let mut g = vec![0.0; 6];
+        let t = s.apply(&o, &[0.0; 6], &mut g);
+        assert!((t - t0).abs() < 1e-9 && (g[0] - t0).abs() < 1e-9);
+        let km = linear_stiffness(&[s], &o, 6);
+        assert!((km[0] - k).abs() < 1e-4 * k, "{}", km[0]);
+        assert!((km[7] - t0 / l).abs() < 1e-4 * t0 / l, "{}", km[7]);
+        assert!((km[14] - t0 / l).abs() < 1e-4 * t0 / l);
+    }
+
+    #[test]
+    fn connector_forces_are_equal_and_opposite() {
+        let c = Connector {
+            body_a: 0,
+            point_a: [0.0, 0.0, 1.0],
+            body_b: Some(1),
+            point_b: [0.0, 0.0, -1.0],
+            stiffness: 10.0,
+            damping: 2.0,
+            rest_length: 1.0,
+        };
+        let o = [[0.0; 3], [0.0, 0.0, 4.0]];
+        let mut x = vec![0.0; 12];
+        x[8] = 0.5;
+        let mut v = vec![0.0; 12];
+        v[2] = -0.1;
+        let mut g = vec![0.0; 12];
+        let t = c.apply(&o, &x, &v, &mut g);
+        // Length 2.5, stretch 1.5, rate +0.1 (points separate).
+        assert!((t - (15.0 + 0.2)).abs() < 1e-12);
+        assert!((g[2] - t).abs() < 1e-12 && (g[8] + t).abs() < 1e-12);
+    }
+}

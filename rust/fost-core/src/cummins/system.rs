@@ -1,0 +1,135 @@
+//! The prepared, immutable system of one run family (see the module docs of `cummins`).
+
+use super::geometry::V3;
+use super::load::Load;
+use super::memory::MemoryKernel;
+use super::mooring::{Connector, Spring};
+use super::statespace::StateSpaceRadiation;
+use crate::error::{FostError, Result};
+use nalgebra::DMatrix;
+use ndarray::Array2;
+use std::sync::Arc;
+
+/// How the radiation memory force is computed.
+#[derive(Debug)]
+pub enum Radiation {
+    /// No memory force (e.g. a body with only constant coefficients, or tests).
+    None,
+    /// Direct + partitioned-FFT convolution with the kernel prepared for the step.
+    Convolution(MemoryKernel),
+    /// The state-space realisation of the kernel.
+    StateSpace(StateSpaceRadiation),
+}
+
+/// Everything that defines a system; [`System::new`] validates it and prepares the run data.
+pub struct SystemSpec {
+    /// Number of hull DOFs n (6 per body); the coordinates beyond are extra ones (tanks).
+    pub n: usize,
+    /// Mass matrix (n + m, n + m): M + A_inf in the hull block plus extra-coordinate terms.
+    pub mass: Array2<f64>,
+    /// Linear damping matrix D1 (n + m, n + m).
+    pub damping: Array2<f64>,
+    /// Stiffness matrix C (n + m, n + m): hydrostatics, linear moorings, tank terms.
+    pub stiffness: Array2<f64>,
+    /// Quadratic damping D2 (n, n): F_i = -sum_j D2_ij |v_j| v_j.
+    pub quadratic_damping: Option<Array2<f64>>,
+    /// Radiation memory.
+    pub radiation: Radiation,
+    /// Reference point of each body in global axes (m).
+    pub origins: Vec<V3>,
+    /// Mooring springs.
+    pub springs: Vec<Spring>,
+    /// Connectors between bodies.
+    pub connectors: Vec<Connector>,
+    /// Constant force (n), e.g. a mean wind or current load (ramped at the start).
+    pub constant_force: Vec<f64>,
+    /// Extra loads (e.g. sloshing), see [`super::load`].
+    pub loads: Vec<Arc<dyn Load>>,
+    /// Time step (s).
+    pub dt: f64,
+}
+
+/// The prepared system: `Send + Sync`, shared by many runs.
+pub struct System {
+    pub(crate) spec: SystemSpec,
+    /// Inverse of the mass matrix, row-major (n + m)^2.
+    pub(crate) minv: Vec<f64>,
+    pub(crate) dense_d: Vec<f64>,
+    pub(crate) dense_c: Vec<f64>,
+}
+
+impl System {
+    /// Validate and prepare.
+    pub fn new(spec: SystemSpec) -> Result<Self> {
+        let nn = spec.mass.nrows();
+        let n = spec.n;
+        if n == 0 || n > nn {
+            return Err(FostError::input("n", format!("{n} hull DOFs for a system of {nn} coordinates")));
+        }
+        crate::validate::square("mass", spec.mass.view(), nn)?;
+        crate::validate::square("linear_damping", spec.damping.view(), nn)?;
+        crate::validate::square("stiffness", spec.stiffness.view(), nn)?;
+        crate::validate::symmetric("mass", spec.mass.view(), 1e-6)?;
+        if let Some(q) = &spec.quadratic_damping {
+            crate::validate::square("quadratic_damping", q.view(), n)?;
+        }
+        if !(spec.dt > 0.0 && spec.dt.is_finite()) {
+            return Err(FostError::input("dt", format!("must be > 0, got {}", spec.dt)));
+        }
+        if spec.constant_force.len() != n {
+            return Err(FostError::input("constant_force", format!("length {}, expected {n}", spec.constant_force.len())));
+        }
+        let nb = spec.origins.len();
+        if n != 6 * nb && !(spec.springs.is_empty() && spec.connectors.is_empty()) {
+            return Err(FostError::input("origins", format!("{nb} bodies for {n} hull DOFs; moorings need 6 per body")));
+        }
+        for (k, s) in spec.springs.iter().enumerate() {
+            if s.body >= nb || !(s.stiffness >= 0.0) || !(s.rest_length >= 0.0) {
+                return Err(FostError::input(format!("moorings[{k}]"), "bad body index, stiffness or rest length"));
+            }
+        }
+        for (k, c) in spec.connectors.iter().enumerate() {
+            if c.body_a >= nb || c.body_b.is_some_and(|b| b >= nb) || !(c.rest_length >= 0.0) {
+                return Err(FostError::input(format!("connectors[{k}]"), "bad body index or rest length"));
+            }
+        }
+        match &spec.radiation {
+            Radiation::None => {}
+            Radiation::Convolution(k) => {
+                if k.n() != n {
+                    return Err(FostError::input("kernel", format!("{} DOFs, body has {n}", k.n())));
+                }
+                if (k.dt() - spec.dt).abs() > 1e-12 * spec.dt {
+                    return Err(FostError::input("kernel", "prepared for another time step"));
+                }
+            }
+            Radiation::StateSpace(s) => {
+                if s.dims().0 != n {
+                    return Err(FostError::input("state_space", format!("{} DOFs, body has {n}", s.dims().0)));
+                }
+            }
+        }
+        let m = DMatrix::from_fn(nn, nn, |i, j| spec.mass[[i, j]]);
+        let inv = m
+            .cholesky()
+            .ok_or_else(|| FostError::input("mass", "not positive definite"))?
+            .inverse();
+        let minv = (0..nn * nn).map(|k| inv[(k / nn, k % nn)]).collect();
+        let dense_d = spec.damping.iter().copied().collect();
+        let dense_c = spec.stiffness.iter().copied().collect();
+        Ok(System { spec, minv, dense_d, dense_c })
+    }
+
+    /// Total number of coordinates n + m.
+    pub fn size(&self) -> usize {
+        self.spec.mass.nrows()
+    }
+    /// Number of hull DOFs n.
+    pub fn n(&self) -> usize {
+        self.spec.n
+    }
+    /// The specification.
+    pub fn spec(&self) -> &SystemSpec {
+        &self.spec
+    }
+}

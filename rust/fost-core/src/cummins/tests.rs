@@ -1,0 +1,137 @@
+//! Tests of the integrator against exact answers.
+
+use super::*;
+use crate::cummins::load::LoadContext;
+use ndarray::{array, Array1, Array2, Array3};
+use std::sync::Arc;
+
+/// K(t) = e^{-b t} (p cos c t + q sin c t) and its exact realisation: with the complex state
+/// w' = (-b + i c) w + v, mu = Re[(p - i q) w].
+const B: f64 = 0.4;
+const C: f64 = 1.3;
+const P: f64 = 30.0;
+const Q: f64 = 8.0;
+
+fn kernel(h: f64, len: f64) -> (Array1<f64>, Array3<f64>) {
+    let nt = (len / h).round() as usize + 1;
+    let t = Array1::from_iter((0..nt).map(|k| k as f64 * h));
+    let v = Array3::from_shape_fn((nt, 1, 1), |(k, _, _)| {
+        let s = t[k];
+        (-B * s).exp() * (P * (C * s).cos() + Q * (C * s).sin())
+    });
+    (t, v)
+}
+
+fn exact_ss() -> StateSpaceRadiation {
+    // z = (Re w, Im w): z1' = -b z1 - c z2 + v, z2' = c z1 - b z2; mu = p z1 + q z2.
+    StateSpaceRadiation::new(
+        array![[-B, -C], [C, -B]].view(),
+        array![[1.0], [0.0]].view(),
+        array![[P, Q]].view(),
+        array![[0.0]].view(),
+    )
+    .unwrap()
+}
+
+fn one_dof(radiation: Radiation, dt: f64, loads: Vec<Arc<dyn Load>>, k_matrix: f64) -> System {
+    System::new(SystemSpec {
+        n: 1,
+        mass: array![[100.0]],
+        damping: array![[2.0]],
+        stiffness: array![[k_matrix]],
+        quadratic_damping: None,
+        radiation,
+        origins: vec![],
+        springs: vec![],
+        connectors: vec![],
+        constant_force: vec![0.0],
+        loads,
+        dt,
+    })
+    .unwrap()
+}
+
+fn decay(sys: &System, steps: usize) -> Output {
+    let exc = Array2::zeros((2 * steps + 1, 1));
+    let forcing = Forcing { excitation: exc.view(), elevation: ndarray::ArrayView1::from(&[]), mean_force: &[] };
+    let spec = RunSpec { n_steps: steps, output_every: 1, y0: vec![0.5], v0: vec![0.1], ramp: 0.0 };
+    run(sys, &forcing, &spec, &|| false).unwrap()
+}
+
+/// Convolution (trapezoid memory) converges to the exact state-space solution at second order.
+#[test]
+fn convolution_decay_converges_to_exact_realisation() {
+    let reference = decay(&one_dof(Radiation::StateSpace(exact_ss()), 0.0125, vec![], 400.0), 3200);
+    let mut errs = Vec::new();
+    for (&dt, every) in [0.1_f64, 0.05].iter().zip([8usize, 4]) {
+        let (t, v) = kernel(dt / 4.0, 60.0);
+        let mk = MemoryKernel::new(t.view(), v.view(), dt, None, Some(16), 1e-12).unwrap();
+        let out = decay(&one_dof(Radiation::Convolution(mk), dt, vec![], 400.0), (40.0 / dt) as usize);
+        let mut e: f64 = 0.0;
+        for (r, &x) in out.y.column(0).iter().enumerate() {
+            e = e.max((x - reference.y[[r * every, 0]]).abs());
+        }
+        errs.push(e);
+    }
+    let order = (errs[0] / errs[1]).log2();
+    assert!(errs[1] < 1e-3 * 0.5, "{errs:?}");
+    assert!(order > 1.8, "{errs:?} order {order}");
+}
+
+/// A load implemented through the trait equals the same stiffness in the matrix, to round-off.
+#[test]
+fn load_trait_force_equals_matrix_term() {
+    struct Spring1(f64);
+    struct Run1(f64, usize);
+    impl Load for Spring1 {
+        fn name(&self) -> &str {
+            "spring"
+        }
+        fn start(&self, _ctx: &LoadContext) -> crate::Result<Box<dyn LoadRun + '_>> {
+            Ok(Box::new(Run1(self.0, 0)))
+        }
+    }
+    impl LoadRun for Run1 {
+        fn force(&mut self, stage: &Stage, f: &mut [f64]) {
+            f[0] -= self.0 * stage.y[0];
+        }
+        fn accepted(&mut self, step: &Accepted) {
+            assert_eq!(step.index, self.1);
+            self.1 += 1;
+        }
+    }
+    let a = decay(&one_dof(Radiation::StateSpace(exact_ss()), 0.05, vec![], 400.0), 400);
+    let b = decay(&one_dof(Radiation::StateSpace(exact_ss()), 0.05, vec![Arc::new(Spring1(150.0))], 250.0), 400);
+    let spring = &b.forces.iter().find(|(n, _)| n == "spring").unwrap().1;
+    for r in 0..a.time.len() {
+        assert!((a.y[[r, 0]] - b.y[[r, 0]]).abs() < 1e-12);
+        assert!((spring[[r, 0]] + 150.0 * b.y[[r, 0]]).abs() < 1e-9);
+    }
+}
+
+/// Undamped, kernel-free oscillator: RK4's solution is the exact one to O(h^4).
+#[test]
+fn harmonic_oscillator_is_fourth_order() {
+    let sys = System::new(SystemSpec {
+        n: 1,
+        mass: array![[2.0]],
+        damping: array![[0.0]],
+        stiffness: array![[8.0]],
+        quadratic_damping: None,
+        radiation: Radiation::None,
+        origins: vec![],
+        springs: vec![],
+        connectors: vec![],
+        constant_force: vec![0.0],
+        loads: vec![],
+        dt: 0.01,
+    })
+    .unwrap();
+    let out = decay(&sys, 1000);
+    // x = 0.5 cos 2t + 0.05 sin 2t.
+    for (r, &t) in out.time.iter().enumerate() {
+        let x = 0.5 * (2.0 * t).cos() + 0.05 * (2.0 * t).sin();
+        assert!((out.y[[r, 0]] - x).abs() < 5e-8, "{t}");
+        assert!((out.a[[r, 0]] + 4.0 * out.y[[r, 0]]).abs() < 1e-12);
+    }
+}
