@@ -19,6 +19,20 @@ from .rao import rao
 # (end kernels)
 
 # --- simulator (issue 4) ---------------------------------------------------------------
+from .body import Body, KernelLike, StateSpaceLike, TankLike
+from .mooring import ConstantForce, Connector, MooringLine, MooringStiffness
+from .postpro import DecayAnalysis, TimeDomainRAO, decay_test, rao_time_domain
+from .result import Result
+from .simulate import simulate
+from .waves import (
+    ElevationRecord,
+    Jonswap,
+    PiersonMoskowitz,
+    Realisation,
+    RegularWave,
+    WaveSpectrum,
+)
+
 # (end simulator)
 
 # --- sloshing (issue 5) ----------------------------------------------------------------
@@ -40,6 +54,26 @@ __all__ = [
     # foundation
     # kernels
     # simulator
+    "Body",
+    "ConstantForce",
+    "Connector",
+    "DecayAnalysis",
+    "ElevationRecord",
+    "Jonswap",
+    "KernelLike",
+    "MooringLine",
+    "MooringStiffness",
+    "PiersonMoskowitz",
+    "Realisation",
+    "RegularWave",
+    "Result",
+    "StateSpaceLike",
+    "TankLike",
+    "TimeDomainRAO",
+    "WaveSpectrum",
+    "decay_test",
+    "rao_time_domain",
+    "simulate",
     # sloshing
     # study
 ]

@@ -1,7 +1,190 @@
-//! Bindings of `fost_core::cummins` (under construction).
+//! Bindings of `fost_core::cummins`: a prepared system (`CumminsSystem`) and its `run`.
 
+use crate::convert::detached;
+use fost_core::cummins::{
+    mooring, run, Connector, Forcing, MemoryKernel, Output, Radiation, RunSpec, Spring, StateSpaceRadiation, System,
+    SystemSpec,
+};
+use fost_core::FostError;
+use numpy::{IntoPyArray, PyArray2, PyReadonlyArray1, PyReadonlyArray2, PyReadonlyArray3, ToPyArray};
 use pyo3::prelude::*;
+use pyo3::types::PyDict;
+use std::sync::Arc;
 
-pub fn register(_m: &Bound<'_, PyModule>) -> PyResult<()> {
-    Ok(())
+type SpringTuple = (usize, [f64; 3], [f64; 3], f64, f64, bool);
+type ConnectorTuple = (usize, [f64; 3], Option<usize>, [f64; 3], f64, f64, f64);
+
+fn springs(list: Vec<SpringTuple>) -> Vec<Spring> {
+    list.into_iter()
+        .map(|(body, fairlead, anchor, stiffness, rest_length, tension_only)| Spring {
+            body,
+            fairlead,
+            anchor,
+            stiffness,
+            rest_length,
+            tension_only,
+        })
+        .collect()
+}
+
+/// The prepared (immutable) system of the Cummins equation; `run` integrates one realisation.
+#[pyclass(frozen, module = "fost._core")]
+pub struct CumminsSystem {
+    inner: Arc<System>,
+}
+
+pub(crate) fn output_dict<'py>(py: Python<'py>, out: Output) -> PyResult<Bound<'py, PyDict>> {
+    let d = PyDict::new(py);
+    d.set_item("time", out.time.to_pyarray(py))?;
+    d.set_item("y", out.y.into_pyarray(py))?;
+    d.set_item("v", out.v.into_pyarray(py))?;
+    d.set_item("a", out.a.into_pyarray(py))?;
+    let f = PyDict::new(py);
+    for (name, arr) in out.forces {
+        f.set_item(name, arr.into_pyarray(py))?;
+    }
+    d.set_item("forces", f)?;
+    d.set_item("tensions", out.tensions.into_pyarray(py))?;
+    d.set_item("connector_tensions", out.connector_tensions.into_pyarray(py))?;
+    d.set_item("elevation", out.elevation.to_pyarray(py))?;
+    Ok(d)
+}
+
+#[pymethods]
+impl CumminsSystem {
+    /// Prepare a system (see `fost_core::cummins::SystemSpec`).
+    #[new]
+    #[pyo3(signature = (*, n, mass, damping, stiffness, dt, quadratic_damping=None, origins=None,
+        springs=vec![], connectors=vec![], constant_force=None, kernel_t=None, kernel_values=None,
+        kernel_length=None, block=None, pair_rtol=1e-8, ss_a=None, ss_b=None, ss_c=None, ss_d=None))]
+    fn new(
+        n: usize,
+        mass: PyReadonlyArray2<'_, f64>,
+        damping: PyReadonlyArray2<'_, f64>,
+        stiffness: PyReadonlyArray2<'_, f64>,
+        dt: f64,
+        quadratic_damping: Option<PyReadonlyArray2<'_, f64>>,
+        origins: Option<PyReadonlyArray2<'_, f64>>,
+        springs: Vec<SpringTuple>,
+        connectors: Vec<ConnectorTuple>,
+        constant_force: Option<PyReadonlyArray1<'_, f64>>,
+        kernel_t: Option<PyReadonlyArray1<'_, f64>>,
+        kernel_values: Option<PyReadonlyArray3<'_, f64>>,
+        kernel_length: Option<f64>,
+        block: Option<usize>,
+        pair_rtol: f64,
+        ss_a: Option<PyReadonlyArray2<'_, f64>>,
+        ss_b: Option<PyReadonlyArray2<'_, f64>>,
+        ss_c: Option<PyReadonlyArray2<'_, f64>>,
+        ss_d: Option<PyReadonlyArray2<'_, f64>>,
+        py: Python<'_>,
+    ) -> PyResult<Self> {
+        let radiation = match (kernel_t, kernel_values, ss_a, ss_b, ss_c, ss_d) {
+            (Some(t), Some(v), None, None, None, None) => {
+                let (t, v) = (t.as_array(), v.as_array());
+                Radiation::Convolution(
+                    detached(py, |_| MemoryKernel::new(t, v, dt, kernel_length, block, pair_rtol))?,
+                )
+            }
+            (None, None, Some(a), Some(b), Some(c), Some(d)) => Radiation::StateSpace(
+                StateSpaceRadiation::new(a.as_array(), b.as_array(), c.as_array(), d.as_array())
+                    .map_err(crate::error::to_pyerr)?,
+            ),
+            (None, None, None, None, None, None) => Radiation::None,
+            _ => {
+                return Err(crate::error::to_pyerr(FostError::input(
+                    "radiation",
+                    "give kernel_t and kernel_values, or ss_a..ss_d, or neither",
+                )))
+            }
+        };
+        let origins = origins
+            .map(|o| o.as_array().rows().into_iter().map(|r| [r[0], r[1], r[2]]).collect())
+            .unwrap_or_default();
+        let spec = SystemSpec {
+            n,
+            mass: mass.as_array().to_owned(),
+            damping: damping.as_array().to_owned(),
+            stiffness: stiffness.as_array().to_owned(),
+            quadratic_damping: quadratic_damping.map(|q| q.as_array().to_owned()),
+            radiation,
+            origins,
+            springs: self::springs(springs),
+            connectors: connectors
+                .into_iter()
+                .map(|(body_a, point_a, body_b, point_b, stiffness, damping, rest_length)| Connector {
+                    body_a,
+                    point_a,
+                    body_b,
+                    point_b,
+                    stiffness,
+                    damping,
+                    rest_length,
+                })
+                .collect(),
+            constant_force: constant_force.map(|c| c.as_array().to_vec()).unwrap_or_else(|| vec![0.0; n]),
+            loads: vec![],
+            dt,
+        };
+        let inner = System::new(spec).map_err(crate::error::to_pyerr)?;
+        Ok(CumminsSystem { inner: Arc::new(inner) })
+    }
+
+    /// Integrate one realisation; returns a dict of arrays (time, y, v, a, forces, tensions,
+    /// connector_tensions, elevation).
+    #[pyo3(signature = (excitation, elevation, mean_force, *, n_steps, output_every, y0, v0, ramp))]
+    fn run<'py>(
+        &self,
+        py: Python<'py>,
+        excitation: PyReadonlyArray2<'py, f64>,
+        elevation: PyReadonlyArray1<'py, f64>,
+        mean_force: PyReadonlyArray1<'py, f64>,
+        n_steps: usize,
+        output_every: usize,
+        y0: Vec<f64>,
+        v0: Vec<f64>,
+        ramp: f64,
+    ) -> PyResult<Bound<'py, PyDict>> {
+        let mean = mean_force.as_array().to_vec();
+        let forcing = Forcing { excitation: excitation.as_array(), elevation: elevation.as_array(), mean_force: &mean };
+        let spec = RunSpec { n_steps, output_every, y0, v0, ramp };
+        let sys = self.inner.clone();
+        let out = detached(py, |cancel| run(&sys, &forcing, &spec, cancel))?;
+        output_dict(py, out)
+    }
+
+    /// The non-zero DOF pairs of the convolution, its number of lags and partition size.
+    fn memory_info(&self) -> Option<(Vec<(usize, usize)>, usize, usize)> {
+        match &self.inner.spec().radiation {
+            Radiation::Convolution(k) => {
+                let (l, b) = k.lags_and_block();
+                Some((k.pairs().to_vec(), l, b))
+            }
+            _ => None,
+        }
+    }
+}
+
+/// Linear stiffness (n, n) of mooring springs at the reference position (central differences of
+/// the exact force).
+#[pyfunction]
+#[pyo3(signature = (springs, origins, n))]
+fn mooring_stiffness<'py>(
+    py: Python<'py>,
+    springs: Vec<SpringTuple>,
+    origins: PyReadonlyArray2<'py, f64>,
+    n: usize,
+) -> PyResult<Bound<'py, PyArray2<f64>>> {
+    let o: Vec<[f64; 3]> = origins.as_array().rows().into_iter().map(|r| [r[0], r[1], r[2]]).collect();
+    let s = self::springs(springs);
+    if s.iter().any(|x| x.body >= o.len()) || n < 6 * o.len() {
+        return Err(crate::error::to_pyerr(FostError::input("moorings", "body index out of range")));
+    }
+    let k = mooring::linear_stiffness(&s, &o, n);
+    Ok(ndarray::Array2::from_shape_vec((n, n), k).expect("n x n").into_pyarray(py))
+}
+
+pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add_class::<CumminsSystem>()?;
+    m.add_function(wrap_pyfunction!(mooring_stiffness, m)?)
 }

@@ -1,7 +1,67 @@
-//! Bindings of `fost_core::waves` (under construction).
+//! Bindings of `fost_core::waves`.
 
+use crate::convert::detached;
+use fost_core::waves;
+use num_complex::Complex64;
+use numpy::{IntoPyArray, PyArray1, PyArray2, PyReadonlyArray1, PyReadonlyArray2};
 use pyo3::prelude::*;
 
-pub fn register(_m: &Bound<'_, PyModule>) -> PyResult<()> {
-    Ok(())
+fn err(e: fost_core::FostError) -> PyErr {
+    crate::error::to_pyerr(e)
+}
+
+/// JONSWAP spectrum S(w) (m^2 s/rad), DNV-RP-C205 eq. 3.5.5.2.
+#[pyfunction]
+#[pyo3(signature = (omega, hs, tp, gamma=3.3, sigma_a=0.07, sigma_b=0.09))]
+fn jonswap<'py>(py: Python<'py>, omega: PyReadonlyArray1<'py, f64>, hs: f64, tp: f64, gamma: f64, sigma_a: f64, sigma_b: f64) -> PyResult<Bound<'py, PyArray1<f64>>> {
+    Ok(waves::jonswap(omega.as_array(), hs, tp, gamma, sigma_a, sigma_b).map_err(err)?.into_pyarray(py))
+}
+
+/// Pierson-Moskowitz spectrum S(w) (m^2 s/rad), DNV-RP-C205 eq. 3.5.5.1.
+#[pyfunction]
+fn pierson_moskowitz<'py>(py: Python<'py>, omega: PyReadonlyArray1<'py, f64>, hs: f64, tp: f64) -> PyResult<Bound<'py, PyArray1<f64>>> {
+    Ok(waves::pierson_moskowitz(omega.as_array(), hs, tp).map_err(err)?.into_pyarray(py))
+}
+
+/// Complex amplitudes sqrt(2 S dw) e^{i phi}, phases from ChaCha20 seeded with `seed`.
+#[pyfunction]
+fn random_components<'py>(py: Python<'py>, spectrum: PyReadonlyArray1<'py, f64>, dw: f64, seed: u64) -> PyResult<Bound<'py, PyArray1<Complex64>>> {
+    Ok(waves::random_components(spectrum.as_array(), dw, seed).map_err(err)?.into_pyarray(py))
+}
+
+/// Transfer functions (n_w, n) interpolated to `w` (linear in Re/Im; held below, zero above).
+#[pyfunction]
+fn interpolate_transfer<'py>(py: Python<'py>, omega: PyReadonlyArray1<'py, f64>, x: PyReadonlyArray2<'py, Complex64>, w: PyReadonlyArray1<'py, f64>) -> PyResult<Bound<'py, PyArray2<Complex64>>> {
+    Ok(waves::interpolate_transfer(omega.as_array(), x.as_array(), w.as_array()).map_err(err)?.into_pyarray(py))
+}
+
+/// Re sum_k c_k T(w_k) e^{i w_k t_j} on the FFT grid w_k = (k0 + k) 2 pi / (n_fft h).
+#[pyfunction]
+fn synthesize_grid<'py>(py: Python<'py>, c: PyReadonlyArray1<'py, Complex64>, k0: usize, transfer: PyReadonlyArray2<'py, Complex64>, n_fft: usize, n_samples: usize) -> PyResult<Bound<'py, PyArray2<f64>>> {
+    let (c, t) = (c.as_array(), transfer.as_array());
+    Ok(detached(py, |_| waves::synthesize_grid(c, k0, t, n_fft, n_samples))?.into_pyarray(py))
+}
+
+/// Re sum_k c_k T(w_k) e^{i w_k t_j} at t_j = j h by direct summation.
+#[pyfunction]
+fn synthesize_direct<'py>(py: Python<'py>, omega: PyReadonlyArray1<'py, f64>, c: PyReadonlyArray1<'py, Complex64>, transfer: PyReadonlyArray2<'py, Complex64>, h: f64, n_samples: usize) -> PyResult<Bound<'py, PyArray2<f64>>> {
+    let (o, c, t) = (omega.as_array(), c.as_array(), transfer.as_array());
+    Ok(detached(py, |_| waves::synthesize_direct(o, c, t, h, n_samples))?.into_pyarray(py))
+}
+
+/// A record filtered by transfer functions given on the FFT grid (n_fft/2 + 1, n_ch).
+#[pyfunction]
+fn filter_record<'py>(py: Python<'py>, record: PyReadonlyArray1<'py, f64>, transfer: PyReadonlyArray2<'py, Complex64>, n_fft: usize, n_samples: usize) -> PyResult<Bound<'py, PyArray2<f64>>> {
+    let (r, t) = (record.as_array(), transfer.as_array());
+    Ok(detached(py, |_| waves::filter_record(r, t, n_fft, n_samples))?.into_pyarray(py))
+}
+
+pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add_function(wrap_pyfunction!(jonswap, m)?)?;
+    m.add_function(wrap_pyfunction!(pierson_moskowitz, m)?)?;
+    m.add_function(wrap_pyfunction!(random_components, m)?)?;
+    m.add_function(wrap_pyfunction!(interpolate_transfer, m)?)?;
+    m.add_function(wrap_pyfunction!(synthesize_grid, m)?)?;
+    m.add_function(wrap_pyfunction!(synthesize_direct, m)?)?;
+    m.add_function(wrap_pyfunction!(filter_record, m)?)
 }

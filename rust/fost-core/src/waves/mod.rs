@@ -1,1 +1,16 @@
-//! (module under construction; see lib.rs)
+//! Wave spectra, reproducible random phases, and FFT synthesis of the wave elevation and the
+//! excitation force (issue 4).
+//!
+//! A sea state is a sum of components eta(t) = Re sum_k c_k e^{i w_k t}, c_k = a_k e^{i phi_k},
+//! a_k = sqrt(2 S(w_k) dw) (e.g. Faltinsen 1990, eq. 2.63 and sec. 2.4). On the grid
+//! w_k = k dw with dw = 2 pi / (N h), the sum at t_j = j h is one inverse real FFT of length N, and
+//! the series repeats only after N h >= the simulated duration. The excitation force of DOF i is
+//! the same sum with c_k X_i(w_k) (WAMIT convention F = Re[a X e^{i w t}]).
+
+pub mod phases;
+pub mod spectrum;
+pub mod synthesis;
+
+pub use phases::random_components;
+pub use spectrum::{jonswap, pierson_moskowitz};
+pub use synthesis::{filter_record, interpolate_transfer, synthesize_direct, synthesize_grid};

@@ -1,0 +1,503 @@
+"""Floating bodies for the time and frequency domains: :class:`Body` and the tank protocol.
+
+A :class:`Body` gathers one or several hulls (from multi-body BEM data, with their
+hydrodynamic coupling), their mass, hydrostatics, viscous damping, moorings, connectors and
+internal tanks. It gives the frequency-domain RAO (:meth:`Body.rao`) and prepares the Rust
+time-domain system (:meth:`Body.prepare`, used by :func:`fost.simulate`).
+
+Augmented coordinates (extension point for tanks)
+-------------------------------------------------
+The time-domain system integrates ``y = [x (n hull DOFs), q (m extra coordinates)]`` with constant
+mass, linear damping and stiffness matrices of size n + m; radiation, excitation, moorings,
+connectors and quadratic damping act on ``x`` only. A tank (any object following
+:class:`TankLike`) contributes ``tank.modal_system(reference_point=..., g=...) -> (M, D, K)``, each
+(6 + m_t, 6 + m_t): the top-left 6x6 blocks add to its body's, the rest appends m_t coordinates.
+In the frequency domain the tank's complete liquid load enters as
+``-w^2 a_tank(w) x + C_tank x`` (``tank.added_mass(omega, ...)``, ``tank.restoring(...)``).
+"""
+
+from __future__ import annotations
+
+import warnings
+from collections.abc import Sequence
+from dataclasses import dataclass
+from typing import Any, Protocol, runtime_checkable
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from . import _core
+from . import _validate as v
+from .errors import InputError
+from .hydro import HydroData
+from .mooring import Connector, MooringItem, MooringLine, split_moorings
+
+__all__ = ["Body", "KernelLike", "StateSpaceLike", "TankLike"]
+
+
+@runtime_checkable
+class TankLike(Protocol):
+    """What :class:`Body` needs from an internal tank (implemented by the sloshing models).
+
+    All matrices are about the body's reference point, DOFs surge..yaw, SI units.
+    """
+
+    @property
+    def mass(self) -> float:
+        """Liquid mass (kg)."""
+        ...
+
+    def modal_system(
+        self, *, reference_point: NDArray[np.float64], g: float
+    ) -> tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64]]:
+        """Mass, damping, stiffness (6 + m, 6 + m) of the liquid: hull block + m modes."""
+        ...
+
+    def added_mass(
+        self, omega: NDArray[np.float64], *, reference_point: NDArray[np.float64], g: float
+    ) -> NDArray[np.float64]:
+        """Frequency-dependent liquid load as an added mass (n_omega, 6, 6) in kg, kg m, kg m^2."""
+        ...
+
+    def restoring(self, *, reference_point: NDArray[np.float64], g: float) -> NDArray[np.float64]:
+        """Restoring (6, 6) of the liquid load in the frequency domain."""
+        ...
+
+    def frozen(self) -> TankLike:
+        """The same liquid as a rigid mass (m = 0 extra coordinates)."""
+        ...
+
+
+class KernelLike(Protocol):
+    """A retardation kernel: ``t`` (n_t,) uniform from 0 (s), ``values`` (n_t, n, n) (N/m)."""
+
+    t: NDArray[np.float64]
+    values: NDArray[np.float64]
+
+
+class StateSpaceLike(Protocol):
+    """A radiation realisation z' = a z + b v, mu = c z + d v."""
+
+    a: NDArray[np.float64]
+    b: NDArray[np.float64]
+    c: NDArray[np.float64]
+    d: NDArray[np.float64]
+
+
+@dataclass(frozen=True)
+class _Prepared:
+    system: Any
+    n: int
+    m: int
+    coordinate_names: tuple[str, ...]
+
+
+def _interp_rows(w: NDArray[np.float64], omega: NDArray[np.float64],
+                 arr: NDArray[Any]) -> NDArray[Any]:
+    """Linear interpolation of arr (n_w, ...) from omega to w along the first axis."""
+    flat = arr.reshape(arr.shape[0], -1)
+    j = np.clip(np.searchsorted(omega, w), 1, omega.size - 1)
+    f = ((w - omega[j - 1]) / (omega[j] - omega[j - 1]))[:, None]
+    out = flat[j - 1] * (1 - f) + flat[j] * f
+    return out.reshape((w.size,) + arr.shape[1:])
+
+
+class Body:
+    """One floating body, or several with their hydrodynamic coupling.
+
+    Parameters
+    ----------
+    hydro
+        Frequency-domain coefficients (n DOFs, 6 per body).
+    mass
+        Rigid-body mass matrix (n, n); defaults to ``hydro.mass``.
+    hydrostatics
+        Hydrostatic restoring C (n, n); defaults to ``hydro.hydrostatics``.
+    linear_damping
+        Additional linear (viscous) damping D1 (n, n) in N s/m, N m s.
+    quadratic_damping
+        D2 as a vector (n,) or matrix (n, n): F_i = -sum_j D2_ij |x'_j| x'_j (N s^2/m^2 ...).
+    damping_ratio
+        Viscous damping as a fraction of critical per DOF (n,) (or a scalar for all),
+        added to D1 as ``zeta_i C_r,i`` with ``C_r = 2 (m + A(w_n)) w_n`` (thesis eq. 4.12),
+        ``w_n^2 = C_ii / (m_ii + A_ii(w_n))`` with the moorings' linear stiffness included.
+        A DOF without stiffness must have ratio 0.
+    moorings
+        :class:`~fost.MooringLine`, :class:`~fost.MooringStiffness`, :class:`~fost.ConstantForce`.
+    connectors
+        :class:`~fost.Connector` items between bodies.
+    tanks
+        Internal tanks (:class:`TankLike`), each on body 0 or given as ``(tank, body_index)``.
+    stiffness
+        Additional linear stiffness (n, n), e.g. a global mooring matrix.
+    kernel
+        Retardation kernel (:class:`KernelLike`); computed with ``fost.retardation`` when needed
+        and not given.
+    state_space
+        Radiation realisation (:class:`StateSpaceLike`); fitted with ``fost.fit_state_space``
+        when needed and not given.
+    added_mass_inf
+        A(inf) (n, n); defaults to ``hydro.added_mass_inf``.
+
+    """
+
+    def __init__(
+        self,
+        hydro: HydroData,
+        mass: ArrayLike | None = None,
+        *,
+        hydrostatics: ArrayLike | None = None,
+        linear_damping: ArrayLike | None = None,
+        quadratic_damping: ArrayLike | None = None,
+        damping_ratio: ArrayLike | float | None = None,
+        moorings: Sequence[MooringItem] = (),
+        connectors: Sequence[Connector] = (),
+        tanks: Sequence[TankLike | tuple[TankLike, int]] = (),
+        stiffness: ArrayLike | None = None,
+        kernel: KernelLike | None = None,
+        state_space: StateSpaceLike | None = None,
+        added_mass_inf: ArrayLike | None = None,
+    ) -> None:
+        if not isinstance(hydro, HydroData):
+            raise InputError(f"hydro: expected a fost.HydroData, got {type(hydro).__name__}")
+        self.hydro = hydro
+        n = hydro.n_dof
+        self.n = n
+        m = hydro.mass if mass is None else mass
+        if m is None:
+            raise InputError("mass: not given and the HydroData carries none")
+        self.mass = v.mass_matrix(m, "mass", n)
+        c = hydro.hydrostatics if hydrostatics is None else hydrostatics
+        if c is None:
+            raise InputError("hydrostatics: not given and the HydroData carries none")
+        self.hydrostatics = v.real_array(c, "hydrostatics", (n, n))
+        self.extra_stiffness = (np.zeros((n, n)) if stiffness is None
+                                else v.real_array(stiffness, "stiffness", (n, n)))
+        ainf = hydro.added_mass_inf if added_mass_inf is None else added_mass_inf
+        self.added_mass_inf = None if ainf is None else v.real_array(
+            ainf, "added_mass_inf", (n, n))
+        self.user_linear_damping = (np.zeros((n, n)) if linear_damping is None
+                                    else v.real_array(linear_damping, "linear_damping", (n, n)))
+        if quadratic_damping is None:
+            self.quadratic_damping = None
+        else:
+            q = v.real_array(quadratic_damping, "quadratic_damping")
+            if q.shape == (n,):
+                q = np.diag(q)
+            elif q.shape != (n, n):
+                raise InputError(f"quadratic_damping: shape {q.shape}, expected ({n},) or ({n}, {n})")
+            self.quadratic_damping = q
+        if n % 6 == 0:
+            self.reference_points = np.asarray(hydro.reference_points, dtype=float)
+        else:
+            self.reference_points = np.zeros((0, 3))
+        lines, mats, forces = split_moorings(moorings)
+        if (lines or mats or forces or connectors or tanks) and n % 6 != 0:
+            raise InputError("moorings/connectors/tanks need 6 DOFs per body")
+        self.mooring_lines: tuple[MooringLine, ...] = tuple(lines)
+        self._line_tuples = [ln.core_tuple(self.reference_points) for ln in lines]
+        self.connectors: tuple[Connector, ...] = tuple(connectors)
+        for k, cn in enumerate(self.connectors):
+            if not isinstance(cn, Connector):
+                raise InputError(f"connectors[{k}]: expected fost.Connector")
+        self._conn_tuples = [cn.core_tuple(self.reference_points) for cn in self.connectors]
+        self.mooring_matrix = np.zeros((n, n))
+        self.constant_force = np.zeros(n)
+        for item in mats:
+            b = self._body_slice(item.body, "moorings")
+            self.mooring_matrix[b, b] += item.matrix
+        for item in forces:
+            b = self._body_slice(item.body, "moorings")
+            self.constant_force[b] += item.force
+        self.tanks: tuple[tuple[TankLike, int], ...] = tuple(
+            (t, 0) if isinstance(t, TankLike) else (t[0], int(t[1])) for t in tanks
+        )
+        for k, (t, b) in enumerate(self.tanks):
+            if not isinstance(t, TankLike):
+                raise InputError(f"tanks[{k}]: {type(t).__name__} does not follow fost.TankLike")
+            self._body_slice(b, "tanks")
+        self._kernel = kernel
+        self._state_space = state_space
+        self._prepared: dict[tuple, _Prepared] = {}
+        self.linear_damping = self.user_linear_damping + self._ratio_damping(damping_ratio)
+
+    # ------------------------------------------------------------------ helpers
+    def _body_slice(self, body: int, field: str) -> slice:
+        if not 0 <= body < self.hydro.n_bodies:
+            raise InputError(f"{field}: body index {body} out of range")
+        return slice(6 * body, 6 * body + 6)
+
+    @property
+    def line_stiffness(self) -> NDArray[np.float64]:
+        """Linear stiffness (n, n) of the mooring lines at the reference position."""
+        if not self._line_tuples:
+            return np.zeros((self.n, self.n))
+        return _core.mooring_stiffness(self._line_tuples, self.reference_points, self.n)
+
+    @property
+    def total_stiffness(self) -> NDArray[np.float64]:
+        """Hydrostatics + extra stiffness + mooring matrices + linearised lines (n, n)."""
+        return (self.hydrostatics + self.extra_stiffness + self.mooring_matrix
+                + self.line_stiffness)
+
+    def _tank_restoring(self) -> NDArray[np.float64]:
+        c = np.zeros((self.n, self.n))
+        for tank, b in self.tanks:
+            s = self._body_slice(b, "tanks")
+            c[s, s] += tank.restoring(reference_point=self.reference_points[b], g=self.hydro.g)
+        return c
+
+    def _tank_added_mass(self, w: NDArray[np.float64]) -> NDArray[np.float64]:
+        a = np.zeros((w.size, self.n, self.n))
+        for tank, b in self.tanks:
+            s = self._body_slice(b, "tanks")
+            a[:, s, s] += tank.added_mass(w, reference_point=self.reference_points[b],
+                                          g=self.hydro.g)
+        return a
+
+    def _ratio_damping(self, ratio: ArrayLike | float | None) -> NDArray[np.float64]:
+        n = self.n
+        if ratio is None:
+            return np.zeros((n, n))
+        z = np.broadcast_to(np.asarray(ratio, dtype=float), (n,)).copy()
+        v.real_array(z, "damping_ratio", (n,))
+        if (z < 0).any():
+            raise InputError("damping_ratio: must be >= 0")
+        hd = self.hydro
+        c = np.diag(self.total_stiffness + self._tank_restoring())
+        out = np.zeros((n, n))
+        for i in np.flatnonzero(z):
+            if c[i] <= 0:
+                raise InputError(
+                    f"damping_ratio: DOF {hd.dof_names[i]} has no restoring stiffness, so no "
+                    "natural frequency; give its damping as linear_damping"
+                )
+            wn = np.sqrt(c[i] / (self.mass[i, i] + hd.added_mass[0, i, i]))
+            for _ in range(100):
+                wc = float(np.clip(wn, hd.omega[0], hd.omega[-1]))
+                a = float(np.interp(wc, hd.omega, hd.added_mass[:, i, i]))
+                a += float(self._tank_added_mass(np.array([wc]))[0, i, i])
+                new = np.sqrt(c[i] / (self.mass[i, i] + a))
+                if abs(new - wn) < 1e-12 * new:
+                    break
+                wn = new
+            # Thesis eq. 4.12: critical damping C_r = 2 (m + A) w_n.
+            out[i, i] = z[i] * 2.0 * (self.mass[i, i] + a) * wn
+        return out
+
+    # ------------------------------------------------------------------ frequency domain
+    def rao(self, omega: ArrayLike | None = None, heading: float = 0.0) -> NDArray[np.complex128]:
+        """Frequency-domain RAO (n_omega, n) with moorings, linear damping and tanks.
+
+        Solves ``[-w^2 (M + A(w) + a_tank(w)) + i w (B(w) + D1) + C + K_moor + C_tank] x = X``
+        (thesis eq. 2.40; Faltinsen 1990 eq. 2.88), with ``K_moor`` the exact linearisation of
+        the mooring lines at the reference position plus any mooring matrices, and ``D1`` the
+        linear damping including ``damping_ratio``. Quadratic damping is not included.
+
+        Parameters
+        ----------
+        omega
+            Frequencies in rad/s (within the data's range); the data's own by default.
+        heading
+            Wave heading in radians (interpolated between the data's headings).
+
+        Returns
+        -------
+        numpy.ndarray
+            Complex motion per unit wave amplitude (m/m, rad/m), ``x(t) = Re[RAO a e^{iwt}]``.
+
+        """
+        hd = self.hydro
+        if hd.excitation is None:
+            raise InputError("excitation: the HydroData has no excitation force; RAOs need one")
+        if omega is None:
+            w = hd.omega
+            a, b = hd.added_mass, hd.damping
+        else:
+            w = v.frequencies(np.atleast_1d(omega), "omega")
+            if w[0] < hd.omega[0] or w[-1] > hd.omega[-1]:
+                raise InputError(
+                    f"omega: {w[0]:.4g}..{w[-1]:.4g} rad/s leaves the data's range "
+                    f"{hd.omega[0]:.4g}..{hd.omega[-1]:.4g} rad/s"
+                )
+            a, b = _interp_rows(w, hd.omega, hd.added_mass), _interp_rows(w, hd.omega, hd.damping)
+        x = self.excitation_at(w, heading)
+        a = a + self._tank_added_mass(w)
+        c = self.total_stiffness + self._tank_restoring()
+        return _core.rao(np.ascontiguousarray(w), self.mass, np.ascontiguousarray(a),
+                         np.ascontiguousarray(b), self.linear_damping, np.ascontiguousarray(c),
+                         np.ascontiguousarray(x))
+
+    def excitation_table(self, heading: float) -> NDArray[np.complex128]:
+        """Excitation X(w) (n_w, n) at ``heading`` (rad), linear between the data's headings."""
+        hd = self.hydro
+        if hd.excitation is None or hd.headings is None:
+            raise InputError("excitation: the HydroData has no excitation force")
+        return _heading_interp(hd.headings, hd.excitation, heading, "excitation")
+
+    def drift_table(self, heading: float) -> NDArray[np.float64] | None:
+        """Mean drift force per amplitude squared (n_w, n) at ``heading``, or None."""
+        hd = self.hydro
+        if hd.drift is None or hd.headings is None:
+            return None
+        return _heading_interp(hd.headings, hd.drift, heading, "drift").real
+
+    def excitation_at(self, w: NDArray[np.float64], heading: float) -> NDArray[np.complex128]:
+        """Excitation (n_w', n) interpolated to frequencies ``w`` (zero above the data)."""
+        x = self.excitation_table(heading)
+        return _core.interpolate_transfer(self.hydro.omega, np.ascontiguousarray(x),
+                                          np.ascontiguousarray(w, dtype=float))
+
+    # ------------------------------------------------------------------ time domain
+    @property
+    def kernel(self) -> KernelLike:
+        """The retardation kernel (computed on first use with ``fost.retardation``)."""
+        if self._kernel is None:
+            import fost
+
+            if not hasattr(fost, "retardation"):
+                raise InputError("kernel: pass kernel= (fost.retardation is not available)")
+            t = np.arange(0.0, 60.0 + 1e-9, 0.05)
+            self._kernel = fost.retardation(self.hydro, t)
+        return self._kernel
+
+    @property
+    def state_space(self) -> StateSpaceLike:
+        """The radiation realisation (fitted on first use with ``fost.fit_state_space``)."""
+        if self._state_space is None:
+            import fost
+
+            if not hasattr(fost, "fit_state_space"):
+                raise InputError("state_space: pass state_space= (fost.fit_state_space missing)")
+            self._state_space = fost.fit_state_space(self.kernel)
+        return self._state_space
+
+    def mass_with_added_inf(self) -> NDArray[np.float64]:
+        """M + A_inf (n, n)."""
+        if self.added_mass_inf is None:
+            raise InputError("added_mass_inf: not given and the HydroData carries none")
+        return self.mass + self.added_mass_inf
+
+    def augmented_matrices(self, tank_model: str = "modal") -> tuple[NDArray[np.float64], ...]:
+        """Mass, linear damping and stiffness of ``y = [x, q]`` (n + m each) for the run.
+
+        ``tank_model="modal"`` appends each tank's modal coordinates; ``"frozen"`` uses each
+        tank's rigid equivalent (``tank.frozen()``, m = 0).
+        """
+        if tank_model not in ("modal", "frozen"):
+            raise InputError(f"tank_model: expected 'modal' or 'frozen', got {tank_model!r}")
+        n = self.n
+        blocks = []
+        for tank, b in self.tanks:
+            t = tank.frozen() if tank_model == "frozen" else tank
+            mt, dt_, kt = (np.asarray(a, dtype=float) for a in t.modal_system(
+                reference_point=self.reference_points[b], g=self.hydro.g))
+            blocks.append((b, mt, dt_, kt))
+        m_extra = sum(mt.shape[0] - 6 for _, mt, _, _ in blocks)
+        size = n + m_extra
+        mm, dd, kk = (np.zeros((size, size)) for _ in range(3))
+        mm[:n, :n] = self.mass_with_added_inf()
+        dd[:n, :n] = self.linear_damping
+        kk[:n, :n] = self.hydrostatics + self.extra_stiffness + self.mooring_matrix
+        off = n
+        for b, mt, dt_, kt in blocks:
+            mq = mt.shape[0] - 6
+            for name, mat in (("mass", mt), ("damping", dt_), ("stiffness", kt)):
+                if mat.shape != (6 + mq, 6 + mq):
+                    raise InputError(f"tanks: modal_system {name} has shape {mat.shape}")
+            idx = np.r_[6 * b:6 * b + 6, off:off + mq]
+            for big, mat in ((mm, mt), (dd, dt_), (kk, kt)):
+                big[np.ix_(idx, idx)] += mat
+            off += mq
+        return mm, dd, kk
+
+    def natural_periods(self, tank_model: str = "modal") -> NDArray[np.float64]:
+        """Undamped natural periods (s) of the linearised system with A_inf, ascending."""
+        import scipy.linalg
+
+        mm, _, kk = self.augmented_matrices(tank_model)
+        n = self.n
+        kk = kk.copy()
+        kk[:n, :n] += self.line_stiffness
+        ev = scipy.linalg.eigh(0.5 * (kk + kk.T), mm, eigvals_only=True)
+        ev = ev[ev > 1e-12 * max(1.0, float(np.abs(ev).max()))]
+        return np.sort(2 * np.pi / np.sqrt(ev))
+
+    def prepare(
+        self,
+        dt: float,
+        *,
+        radiation: str = "convolution",
+        kernel_length: float | None = None,
+        tank_model: str = "modal",
+        block: int | None = None,
+    ) -> _Prepared:
+        """Prepare (and cache) the Rust system for time step ``dt``: prepare once, run many."""
+        dt = v.positive(dt, "dt")
+        key = (dt, radiation, kernel_length, tank_model, block)
+        if key in self._prepared:
+            return self._prepared[key]
+        periods = self.natural_periods(tank_model)
+        if periods.size and dt > periods[0] / 10:
+            warnings.warn(
+                f"dt = {dt} s is coarse for the shortest natural period {periods[0]:.4g} s "
+                "(fewer than 10 steps per period: RK4 phase error above 0.1 % per radian)",
+                stacklevel=3,
+            )
+        mm, dd, kk = self.augmented_matrices(tank_model)
+        kwargs: dict[str, Any] = {}
+        if radiation == "convolution":
+            k = self.kernel
+            kwargs.update(kernel_t=np.ascontiguousarray(k.t, dtype=float),
+                          kernel_values=np.ascontiguousarray(k.values, dtype=float),
+                          kernel_length=kernel_length, block=block)
+        elif radiation == "state_space":
+            s = self.state_space
+            kwargs.update(ss_a=np.ascontiguousarray(s.a, dtype=float),
+                          ss_b=np.ascontiguousarray(s.b, dtype=float),
+                          ss_c=np.ascontiguousarray(s.c, dtype=float),
+                          ss_d=np.ascontiguousarray(s.d, dtype=float))
+        elif radiation != "none":
+            raise InputError(
+                f"radiation: expected 'convolution', 'state_space' or 'none', got {radiation!r}")
+        system = _core.CumminsSystem(
+            n=self.n, mass=mm, damping=dd, stiffness=kk, dt=dt,
+            quadratic_damping=self.quadratic_damping,
+            origins=np.ascontiguousarray(self.reference_points) if len(self.reference_points)
+            else None,
+            springs=self._line_tuples, connectors=self._conn_tuples,
+            constant_force=self.constant_force, **kwargs,
+        )
+        names = tuple(self.hydro.dof_names) + tuple(
+            f"tank_q{k}" for k in range(mm.shape[0] - self.n))
+        prep = _Prepared(system, self.n, mm.shape[0] - self.n, names)
+        self._prepared[key] = prep
+        return prep
+
+    def __repr__(self) -> str:
+        return (f"Body({self.hydro.n_bodies} bod{'y' if self.hydro.n_bodies == 1 else 'ies'}, "
+                f"{self.n} DOF, {len(self.mooring_lines)} lines, {len(self.connectors)} "
+                f"connectors, {len(self.tanks)} tanks)")
+
+
+def _heading_interp(headings: NDArray[np.float64], table: NDArray[Any], heading: float,
+                    field: str) -> NDArray[np.complex128]:
+    """Linear interpolation of table (n_w, n_h, n) in heading (periodic over 2 pi)."""
+    h = np.asarray(headings, dtype=float)
+    d = np.angle(np.exp(1j * (h - heading)))
+    k = int(np.argmin(np.abs(d)))
+    if abs(d[k]) < 1e-9 or h.size == 1:
+        if abs(d[k]) > 1e-6:
+            raise InputError(f"heading: {heading} rad is not covered by the {field} data "
+                             f"(headings {np.round(h, 6).tolist()} rad)")
+        return np.asarray(table[:, k, :], dtype=complex)
+    order = np.argsort(h)
+    hs = h[order]
+    x = (heading - hs[0]) % (2 * np.pi) + hs[0]
+    j = int(np.searchsorted(hs, x))
+    if j == 0 or j == hs.size:
+        raise InputError(f"heading: {heading} rad lies outside the {field} data's headings "
+                         f"{np.round(hs, 6).tolist()} rad")
+    f = (x - hs[j - 1]) / (hs[j] - hs[j - 1])
+    return np.asarray(table[:, order[j - 1], :] * (1 - f) + table[:, order[j], :] * f,
+                      dtype=complex)

@@ -1,0 +1,191 @@
+"""The output of a time-domain run: :class:`Result`."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from os import PathLike
+from typing import Any
+
+import numpy as np
+from numpy.typing import NDArray
+
+from . import _core
+from .errors import InputError
+
+__all__ = ["Result"]
+
+
+@dataclass(frozen=True, eq=False)
+class Result:
+    """Time series of one simulation, SI units, rotations in radians.
+
+    Attributes
+    ----------
+    time
+        Output times (n_t,) in s.
+    motion, velocity, acceleration
+        Hull DOFs (n_t, n): m, rad; m/s, rad/s; m/s^2, rad/s^2.
+    coordinates
+        All coordinates y = [x, q] (n_t, n + m), including extra (tank) coordinates.
+    forces
+        Force components by name, each (n_t, n + m) in N, N m: ``excitation``, ``drift``,
+        ``constant``, ``radiation`` (the memory force -mu; the A_inf part is in the mass),
+        ``linear_damping``, ``quadratic_damping``, ``restoring``, ``mooring``, ``connector``
+        and any extra loads.
+    line_tensions
+        Mooring line tensions (n_t, n_lines) in N.
+    connector_tensions
+        Connector tensions (n_t, n_connectors) in N.
+    wave_elevation
+        Wave elevation at the origin (n_t,) in m.
+    dof_names
+        Names of the n + m coordinates.
+    dt
+        Integration step (s).
+
+    """
+
+    time: NDArray[np.float64]
+    motion: NDArray[np.float64]
+    velocity: NDArray[np.float64]
+    acceleration: NDArray[np.float64]
+    coordinates: NDArray[np.float64]
+    coordinate_velocities: NDArray[np.float64]
+    forces: dict[str, NDArray[np.float64]]
+    line_tensions: NDArray[np.float64]
+    connector_tensions: NDArray[np.float64]
+    wave_elevation: NDArray[np.float64]
+    dof_names: tuple[str, ...]
+    dt: float
+    attrs: dict[str, Any] = field(default_factory=dict)
+
+    @property
+    def n_dof(self) -> int:
+        """Number of hull DOFs n."""
+        return int(self.motion.shape[1])
+
+    @property
+    def output_dt(self) -> float:
+        """Spacing of the output times (s)."""
+        return float(self.time[1] - self.time[0]) if self.time.size > 1 else self.dt
+
+    def _window(self, start: float | None) -> slice:
+        if start is None:
+            return slice(None)
+        return slice(int(np.searchsorted(self.time, start - 1e-9)), None)
+
+    def statistics(self, *, start: float | None = None, degrees: bool = False) -> Any:
+        """Max, min, mean, standard deviation and zero up-crossing period per DOF.
+
+        As the thesis's Tables 4.5/4.6. Computed in Rust (one pass, Welford's variance).
+
+        Parameters
+        ----------
+        start
+            Discard the output before this time (s), e.g. the start-up transient.
+        degrees
+            Give rotations in degrees (for printing); radians otherwise.
+
+        Returns
+        -------
+        xarray.Dataset
+            Variables ``max``, ``min``, ``mean``, ``std`` (m or rad/deg) and ``tz`` (s), indexed
+            by ``dof``; line tensions (N) indexed by ``line``.
+
+        """
+        import xarray as xr
+
+        w = self._window(start)
+        x = np.ascontiguousarray(self.motion[w])
+        s = _core.summary(x, self.output_dt)
+        n = self.n_dof
+        if degrees:
+            rot = np.array([i % 6 >= 3 for i in range(n)]) if n % 6 == 0 else np.zeros(n, bool)
+            s[rot, :4] = np.rad2deg(s[rot, :4])
+        data = {name: ("dof", s[:, k]) for k, name in enumerate(("max", "min", "mean", "std",
+                                                                 "tz"))}
+        ds = xr.Dataset(data, coords={"dof": list(self.dof_names[:n])})
+        if self.line_tensions.shape[1]:
+            t = _core.summary(np.ascontiguousarray(self.line_tensions[w]), self.output_dt)
+            for k, name in enumerate(("max", "min", "mean", "std")):
+                ds[f"tension_{name}"] = ("line", t[:, k])
+        ds.attrs["rotation_unit"] = "deg" if degrees else "rad"
+        return ds
+
+    def response_spectrum(self, *, start: float | None = None,
+                          segment: float | None = None) -> tuple[NDArray[np.float64],
+                                                                 NDArray[np.float64]]:
+        """One-sided response spectra of the motions by Welch's method (computed in Rust).
+
+        Parameters
+        ----------
+        start
+            Discard the output before this time (s).
+        segment
+            Segment length (s); a quarter of the record (at least 8 samples) by default.
+
+        Returns
+        -------
+        omega, spectrum
+            Frequencies (rad/s) and S_x(w) (n_w, n) in m^2 s/rad, rad^2 s/rad.
+
+        """
+        w = self._window(start)
+        x = np.ascontiguousarray(self.motion[w])
+        nps = (x.shape[0] // 4 if segment is None else int(round(segment / self.output_dt)))
+        nps = max(8, min(nps, x.shape[0]))
+        return _core.welch(x, self.output_dt, nps)
+
+    def to_xarray(self) -> Any:
+        """All series as an :class:`xarray.Dataset` (coordinates time, dof, line, connector)."""
+        import xarray as xr
+
+        n = self.n_dof
+        coords = {
+            "time": self.time,
+            "dof": list(self.dof_names[:n]),
+            "coordinate": list(self.dof_names),
+            "line": np.arange(self.line_tensions.shape[1]),
+            "connector": np.arange(self.connector_tensions.shape[1]),
+        }
+        data = {
+            "motion": (("time", "dof"), self.motion),
+            "velocity": (("time", "dof"), self.velocity),
+            "acceleration": (("time", "dof"), self.acceleration),
+            "coordinates": (("time", "coordinate"), self.coordinates),
+            "coordinate_velocities": (("time", "coordinate"), self.coordinate_velocities),
+            "line_tension": (("time", "line"), self.line_tensions),
+            "connector_tension": (("time", "connector"), self.connector_tensions),
+            "wave_elevation": (("time",), self.wave_elevation),
+        }
+        for name, arr in self.forces.items():
+            data[f"force_{name}"] = (("time", "coordinate"), arr)
+        attrs = {"dt": self.dt, **{k: v for k, v in self.attrs.items()
+                                   if isinstance(v, str | int | float)}}
+        return xr.Dataset(data, coords=coords, attrs=attrs)
+
+    def to_netcdf(self, path: str | PathLike[str]) -> None:
+        """Write :meth:`to_xarray` to a NetCDF-4 file (h5netcdf engine)."""
+        self.to_xarray().to_netcdf(path, engine="h5netcdf")
+
+    @classmethod
+    def from_netcdf(cls, path: str | PathLike[str]) -> Result:
+        """Read a result written by :meth:`to_netcdf`."""
+        import xarray as xr
+
+        with xr.open_dataset(path, engine="h5netcdf") as ds:
+            ds = ds.load()
+        names = tuple(str(c) for c in ds["coordinate"].values)
+        forces = {k[len("force_"):]: ds[k].values for k in ds.data_vars if k.startswith("force_")}
+        if "dt" not in ds.attrs:
+            raise InputError(f"{path}: not a fost result (no dt attribute)")
+        return cls(
+            time=ds["time"].values, motion=ds["motion"].values, velocity=ds["velocity"].values,
+            acceleration=ds["acceleration"].values, coordinates=ds["coordinates"].values,
+            coordinate_velocities=ds["coordinate_velocities"].values, forces=forces,
+            line_tensions=ds["line_tension"].values,
+            connector_tensions=ds["connector_tension"].values,
+            wave_elevation=ds["wave_elevation"].values, dof_names=names,
+            dt=float(ds.attrs["dt"]),
+            attrs={k: v for k, v in ds.attrs.items() if k != "dt"},
+        )

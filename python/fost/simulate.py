@@ -1,0 +1,133 @@
+"""Time-domain simulation of the Cummins equation: :func:`simulate`.
+
+(M + A_inf) x'' + int_0^t K(t - s) x'(s) ds + D1 x' + D2 |x'| x' + C x
+    = F_exc(t) + F_moor(x) + F_conn(x, x') + F_const  (Cummins 1962; thesis eq. 2.44)
+
+integrated in Rust by classical RK4 at a fixed step, the memory integral evaluated consistently
+at every stage (or the state-space realisation integrated in the same step); see
+``fost_core::cummins``. The GIL is released during the run and Ctrl-C stops it cleanly
+(:class:`KeyboardInterrupt`).
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+from numpy.typing import ArrayLike
+
+from . import _validate as v
+from .body import Body
+from .errors import InputError
+from .result import Result
+from .waves import Wave
+
+__all__ = ["simulate"]
+
+
+def _initial(value: ArrayLike | None, name: str, size: int, n: int) -> list[float]:
+    if value is None:
+        return [0.0] * size
+    a = v.real_array(value, name)
+    if a.shape == (n,):
+        a = np.concatenate([a, np.zeros(size - n)])
+    if a.shape != (size,):
+        raise InputError(f"{name}: shape {a.shape}, expected ({n},) or ({size},)")
+    return a.tolist()
+
+
+def simulate(
+    body: Body,
+    wave: Wave | None,
+    duration: float,
+    dt: float,
+    *,
+    radiation: str = "convolution",
+    output_dt: float | None = None,
+    x0: ArrayLike | None = None,
+    v0: ArrayLike | None = None,
+    ramp: float | None = None,
+    kernel_length: float | None = None,
+    tank_model: str = "modal",
+) -> Result:
+    """Simulate a body in waves (or in calm water, ``wave=None``).
+
+    Parameters
+    ----------
+    body
+        The body (or bodies), with moorings, connectors, tanks.
+    wave
+        :class:`~fost.RegularWave`, :class:`~fost.Jonswap`, :class:`~fost.PiersonMoskowitz`,
+        :class:`~fost.WaveSpectrum`, :class:`~fost.ElevationRecord`, or None.
+    duration
+        Simulated time (s).
+    dt
+        Fixed RK4 step (s). A warning is issued when dt exceeds a tenth of the shortest
+        natural period of the linearised system.
+    radiation
+        ``"convolution"`` (exact memory integral, kernel resampled to the step),
+        ``"state_space"`` (fitted realisation) or ``"none"``.
+    output_dt
+        Output spacing (s), a multiple of dt; every step by default.
+    x0, v0
+        Initial displacement and velocity (n,) or (n + m,) (m, rad; m/s, rad/s).
+    ramp
+        Duration (s) of the start-up ramp (1 - cos(pi t / T_r)) / 2 on the wave, drift and
+        constant forces; by default 20 s for irregular waves, two periods for regular waves and
+        none in calm water. Pass 0 for no ramp.
+    kernel_length
+        Truncate the retardation kernel to this length (s); its full length by default.
+    tank_model
+        ``"modal"`` (tank modes as coordinates) or ``"frozen"`` (rigid liquid).
+
+    Returns
+    -------
+    Result
+
+    """
+    duration = v.positive(duration, "duration")
+    dt = v.positive(dt, "dt")
+    n_steps = int(round(duration / dt))
+    if abs(n_steps * dt - duration) > 1e-6 * dt:
+        raise InputError(f"duration: {duration} s is not a multiple of dt = {dt} s")
+    every = 1 if output_dt is None else int(round(v.positive(output_dt, "output_dt") / dt))
+    if every < 1 or abs(every * dt - (output_dt or dt)) > 1e-6 * dt:
+        raise InputError(f"output_dt: {output_dt} s is not a multiple of dt = {dt} s")
+    prep = body.prepare(dt, radiation=radiation, kernel_length=kernel_length,
+                        tank_model=tank_model)
+    size = prep.n + prep.m
+    y0 = _initial(x0, "x0", size, prep.n)
+    vel0 = _initial(v0, "v0", size, prep.n)
+    n_samples = 2 * n_steps + 1
+    h = dt / 2
+    if wave is None:
+        exc = np.zeros((n_samples, prep.n))
+        eta = np.zeros(n_samples)
+        mean = np.zeros(prep.n)
+        default_ramp = 0.0
+    else:
+        real = wave.realise(body, n_samples=n_samples, h=h)
+        exc, eta, mean = real.force, real.elevation, real.mean_force
+        default_ramp = 2.0 * wave.period if hasattr(wave, "period") else 20.0
+    if not exc.shape[1]:
+        raise InputError("wave: no excitation channels")
+    r = default_ramp if ramp is None else float(ramp)
+    if body.constant_force.any() and ramp is None:
+        r = max(r, 20.0)
+    out = prep.system.run(np.ascontiguousarray(exc), np.ascontiguousarray(eta),
+                          np.ascontiguousarray(mean), n_steps=n_steps, output_every=every,
+                          y0=y0, v0=vel0, ramp=r)
+    return _result(out, prep, dt, {"radiation": radiation, "tank_model": tank_model,
+                                    "wave": repr(wave), "ramp": r})
+
+
+def _result(out: dict[str, Any], prep: Any, dt: float, attrs: dict[str, Any]) -> Result:
+    n = prep.n
+    y, vel, acc = out["y"], out["v"], out["a"]
+    return Result(
+        time=out["time"], motion=y[:, :n], velocity=vel[:, :n], acceleration=acc[:, :n],
+        coordinates=y, coordinate_velocities=vel, forces=dict(out["forces"]),
+        line_tensions=out["tensions"], connector_tensions=out["connector_tensions"],
+        wave_elevation=out["elevation"] if out["elevation"].size else np.zeros(y.shape[0]),
+        dof_names=prep.coordinate_names, dt=dt, attrs=attrs,
+    )

@@ -1,0 +1,312 @@
+"""Waves: regular waves, JONSWAP / Pierson-Moskowitz / user spectra, and elevation records.
+
+Each wave realises, for a body, the wave elevation at the origin and the excitation force on the
+half-step grid ``t_j = j h`` (h = dt / 2) that the RK4 integrator needs, plus the mean drift
+force where the data give drift coefficients. Irregular seas are synthesised by one inverse FFT
+per channel on the frequency grid ``w_k = k dw``, ``dw = 2 pi / (N h)`` with ``N h`` at least the
+simulated duration, so the realisation does not repeat within the run (the random phases come
+from ChaCha20 seeded with ``seed``, identical on every platform).
+"""
+
+from __future__ import annotations
+
+import math
+import warnings
+from dataclasses import dataclass
+from typing import TYPE_CHECKING
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from . import _core
+from . import _validate as v
+from .errors import InputError
+
+if TYPE_CHECKING:
+    from .body import Body
+
+__all__ = [
+    "ElevationRecord",
+    "Jonswap",
+    "PiersonMoskowitz",
+    "Realisation",
+    "RegularWave",
+    "WaveSpectrum",
+]
+
+
+@dataclass(frozen=True, eq=False)
+class Realisation:
+    """One wave realisation on the half-step grid: elevation (n_s,), force (n_s, n), mean (n,)."""
+
+    h: float
+    elevation: NDArray[np.float64]
+    force: NDArray[np.float64]
+    mean_force: NDArray[np.float64]
+
+
+def _fast_size(n: int) -> int:
+    """Smallest 2^a 3^b 5^c >= n (fast FFT lengths)."""
+    best = 1 << max(0, (n - 1).bit_length())
+    p5 = 1
+    while p5 < 2 * n:
+        p3 = p5
+        while p3 < 2 * n:
+            p2 = p3
+            while p2 < n:
+                p2 *= 2
+            best = min(best, p2)
+            p3 *= 3
+        p5 *= 5
+    return best
+
+
+def _energy_check(w: NDArray[np.float64], s: NDArray[np.float64], body: Body) -> None:
+    """Warn when more than 1 % of the wave variance lies outside the excitation data."""
+    total = float(s.sum())
+    if total <= 0:
+        return
+    om = body.hydro.omega
+    out = float(s[(w < om[0]) | (w > om[-1])].sum())
+    if out > 0.01 * total:
+        warnings.warn(
+            f"{100 * out / total:.1f} % of the wave variance lies outside the excitation data "
+            f"({om[0]:.3g}..{om[-1]:.3g} rad/s): held below, zero above",
+            stacklevel=4,
+        )
+
+
+@dataclass(frozen=True)
+class RegularWave:
+    """A regular (Airy) wave ``eta(t) = a cos(w t + phase)`` at the origin.
+
+    Parameters
+    ----------
+    amplitude
+        Wave amplitude a (m).
+    period
+        Wave period T (s), w = 2 pi / T.
+    heading
+        Direction of travel (rad), 0 along +x.
+    phase
+        Phase (rad) of the elevation at the origin.
+
+    """
+
+    amplitude: float
+    period: float
+    heading: float = 0.0
+    phase: float = 0.0
+
+    def __post_init__(self) -> None:
+        v.positive(self.period, "period")
+        if not np.isfinite(self.amplitude) or self.amplitude < 0:
+            raise InputError(f"amplitude: must be finite and >= 0, got {self.amplitude}")
+
+    @property
+    def omega(self) -> float:
+        """Angular frequency (rad/s)."""
+        return 2 * np.pi / self.period
+
+    def realise(self, body: Body, *, n_samples: int, h: float) -> Realisation:
+        """Elevation and excitation ``Re[a e^{i phase} X(w) e^{i w t}]`` by direct summation."""
+        w = np.array([self.omega])
+        om = body.hydro.omega
+        if not om[0] <= w[0] <= om[-1]:
+            raise InputError(f"period: w = {w[0]:.4g} rad/s outside the data's "
+                             f"{om[0]:.4g}..{om[-1]:.4g} rad/s")
+        c = np.array([self.amplitude * np.exp(1j * self.phase)])
+        x = body.excitation_at(w, self.heading)
+        tr = np.concatenate([np.ones((1, 1), complex), x], axis=1)
+        out = _core.synthesize_direct(w, c, np.ascontiguousarray(tr), h, n_samples)
+        drift = body.drift_table(self.heading)
+        mean = (np.zeros(body.n) if drift is None
+                else self.amplitude**2 * np.array([np.interp(w[0], om, d) for d in drift.T]))
+        return Realisation(h, out[:, 0].copy(), np.ascontiguousarray(out[:, 1:]), mean)
+
+
+@dataclass(frozen=True)
+class _Spectral:
+    heading: float = 0.0
+    seed: int = 0
+    omega_max: float | None = None
+
+    def density(self, omega: NDArray[np.float64]) -> NDArray[np.float64]:
+        raise NotImplementedError
+
+    def _peak(self) -> float:
+        raise NotImplementedError
+
+    def realise(self, body: Body, *, n_samples: int, h: float) -> Realisation:
+        """Synthesise elevation and excitation by inverse FFT (module docs)."""
+        n_fft = _fast_size(max(n_samples, 16))
+        dw = 2 * np.pi / (n_fft * h)
+        wmax = self.omega_max if self.omega_max is not None else 6.0 * self._peak()
+        kmax = min(int(wmax / dw), n_fft // 2 - 1)
+        k = np.arange(1, kmax + 1)
+        w = k * dw
+        s = np.ascontiguousarray(self.density(w), dtype=float)
+        _energy_check(w, s, body)
+        c = _core.random_components(s, dw, int(self.seed))
+        x = body.excitation_at(w, self.heading)
+        tr = np.concatenate([np.ones((w.size, 1), complex), x], axis=1)
+        out = _core.synthesize_grid(c, 1, np.ascontiguousarray(tr), n_fft, n_samples)
+        drift = body.drift_table(self.heading)
+        if drift is None:
+            mean = np.zeros(body.n)
+        else:
+            # Mean drift in irregular seas: sum_k a_k^2 D(w_k) = 2 int S D dw (Faltinsen 1990,
+            # eq. 5.43).
+            om = body.hydro.omega
+            inside = (w >= om[0]) & (w <= om[-1])
+            a2 = np.abs(c) ** 2 * inside
+            mean = np.array([np.sum(a2 * np.interp(w, om, d)) for d in drift.T])
+        return Realisation(h, out[:, 0].copy(), np.ascontiguousarray(out[:, 1:]), mean)
+
+
+@dataclass(frozen=True)
+class Jonswap(_Spectral):
+    """JONSWAP sea state (DNV-RP-C205, 2010, sec. 3.5.5, with A_gamma = 1 - 0.287 ln gamma).
+
+    Parameters
+    ----------
+    hs
+        Significant wave height (m).
+    tp
+        Peak period (s).
+    gamma
+        Peak enhancement factor (1 gives Pierson-Moskowitz).
+    heading
+        Direction of travel (rad).
+    seed
+        Seed of the random phases (ChaCha20): the same seed gives the same sea everywhere.
+    sigma_a, sigma_b
+        Spectral width parameters below and above the peak.
+    omega_max
+        Highest component frequency (rad/s); 6 w_p by default.
+
+    """
+
+    hs: float = 1.0
+    tp: float = 10.0
+    gamma: float = 3.3
+    sigma_a: float = 0.07
+    sigma_b: float = 0.09
+
+    def __init__(self, hs: float, tp: float, gamma: float = 3.3, heading: float = 0.0,
+                 seed: int = 0, *, sigma_a: float = 0.07, sigma_b: float = 0.09,
+                 omega_max: float | None = None) -> None:
+        set_ = object.__setattr__
+        for name, val in (("hs", hs), ("tp", tp), ("gamma", gamma), ("heading", heading),
+                          ("sigma_a", sigma_a), ("sigma_b", sigma_b)):
+            set_(self, name, float(val))
+        set_(self, "seed", int(seed))
+        set_(self, "omega_max", omega_max)
+        self.density(np.array([1.0]))
+
+    def _peak(self) -> float:
+        return 2 * np.pi / self.tp
+
+    def density(self, omega: NDArray[np.float64]) -> NDArray[np.float64]:
+        """S(w) in m^2 s/rad."""
+        return _core.jonswap(np.ascontiguousarray(omega, dtype=float), self.hs, self.tp,
+                             self.gamma, self.sigma_a, self.sigma_b)
+
+
+@dataclass(frozen=True)
+class PiersonMoskowitz(_Spectral):
+    """Pierson-Moskowitz sea state (DNV-RP-C205, 2010, eq. 3.5.5.1); see :class:`Jonswap`."""
+
+    hs: float = 1.0
+    tp: float = 10.0
+
+    def __init__(self, hs: float, tp: float, heading: float = 0.0, seed: int = 0, *,
+                 omega_max: float | None = None) -> None:
+        set_ = object.__setattr__
+        set_(self, "hs", float(hs))
+        set_(self, "tp", float(tp))
+        set_(self, "heading", float(heading))
+        set_(self, "seed", int(seed))
+        set_(self, "omega_max", omega_max)
+        self.density(np.array([1.0]))
+
+    def _peak(self) -> float:
+        return 2 * np.pi / self.tp
+
+    def density(self, omega: NDArray[np.float64]) -> NDArray[np.float64]:
+        """S(w) in m^2 s/rad."""
+        return _core.pierson_moskowitz(np.ascontiguousarray(omega, dtype=float), self.hs,
+                                       self.tp)
+
+
+@dataclass(frozen=True, eq=False)
+class WaveSpectrum(_Spectral):
+    """A user spectrum S(w) (m^2 s/rad) given on a frequency grid, linear in between, 0 outside."""
+
+    omega: NDArray[np.float64] | None = None
+    values: NDArray[np.float64] | None = None
+
+    def __init__(self, omega: ArrayLike, density: ArrayLike, heading: float = 0.0,
+                 seed: int = 0) -> None:
+        w = v.frequencies(omega, "omega")
+        s = v.real_array(density, "density", (w.size,))
+        if (s < 0).any():
+            raise InputError("density: negative spectral density")
+        set_ = object.__setattr__
+        set_(self, "omega", w)
+        set_(self, "values", s)
+        set_(self, "heading", float(heading))
+        set_(self, "seed", int(seed))
+        set_(self, "omega_max", float(w[-1]))
+
+    def _peak(self) -> float:
+        assert self.omega is not None and self.values is not None
+        return float(self.omega[np.argmax(self.values)])
+
+    def density(self, omega: NDArray[np.float64]) -> NDArray[np.float64]:
+        """S(w) in m^2 s/rad."""
+        assert self.omega is not None and self.values is not None
+        return np.interp(omega, self.omega, self.values, left=0.0, right=0.0)
+
+
+@dataclass(frozen=True, eq=False)
+class ElevationRecord:
+    """A measured or prescribed wave elevation record at the origin.
+
+    The record (uniform in time) is interpolated linearly to the half-step grid and filtered by
+    the excitation transfer function with one FFT, zero-padded by ``pad`` seconds so that the
+    non-causal impulse response of X does not wrap around.
+    """
+
+    time: NDArray[np.float64]
+    elevation: NDArray[np.float64]
+    heading: float = 0.0
+    pad: float = 200.0
+
+    def __init__(self, time: ArrayLike, elevation: ArrayLike, heading: float = 0.0, *,
+                 pad: float = 200.0) -> None:
+        t = v.real_array(time, "time", (None,))
+        e = v.real_array(elevation, "elevation", (t.size,))
+        if t.size < 2 or (np.diff(t) <= 0).any():
+            raise InputError("time: must be strictly increasing with at least two samples")
+        set_ = object.__setattr__
+        set_(self, "time", t)
+        set_(self, "elevation", e)
+        set_(self, "heading", float(heading))
+        set_(self, "pad", v.positive(pad, "pad"))
+
+    def realise(self, body: Body, *, n_samples: int, h: float) -> Realisation:
+        """Elevation interpolated to the grid and the excitation filtered from it."""
+        tg = np.arange(n_samples) * h
+        if tg[-1] > self.time[-1] + 1e-9 or self.time[0] > 1e-9:
+            raise InputError(f"time: the record covers {self.time[0]:.4g}..{self.time[-1]:.4g} s, "
+                             f"the run needs 0..{tg[-1]:.4g} s")
+        eta = np.interp(tg, self.time, self.elevation)
+        n_fft = _fast_size(n_samples + 2 * math.ceil(self.pad / h))
+        w = np.arange(n_fft // 2 + 1) * 2 * np.pi / (n_fft * h)
+        x = body.excitation_at(w, self.heading)
+        force = _core.filter_record(eta, np.ascontiguousarray(x), n_fft, n_samples)
+        return Realisation(h, eta, np.ascontiguousarray(force), np.zeros(body.n))
+
+
+Wave = RegularWave | Jonswap | PiersonMoskowitz | WaveSpectrum | ElevationRecord
