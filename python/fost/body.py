@@ -56,7 +56,11 @@ class TankLike(Protocol):
     def added_mass(
         self, omega: NDArray[np.float64], *, reference_point: NDArray[np.float64], g: float
     ) -> NDArray[np.float64]:
-        """Frequency-dependent liquid load as an added mass (n_omega, 6, 6) in kg, kg m, kg m^2."""
+        """Liquid load as an added mass (n_omega, 6, 6) in kg, kg m, kg m^2.
+
+        Complex where the tank's modes are damped: the load is ``w^2 a(w) x``, so the imaginary
+        part acts as a damping ``-w Im a(w)``.
+        """
         ...
 
     def restoring(self, *, reference_point: NDArray[np.float64], g: float) -> NDArray[np.float64]:
@@ -235,10 +239,17 @@ class Body:
         return _core.mooring_stiffness(self._line_tuples, self.reference_points, self.n)
 
     @property
+    def connector_linearisation(self) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+        """Linear stiffness and damping (n, n) of the connectors at the reference position."""
+        if not self._conn_tuples:
+            return np.zeros((self.n, self.n)), np.zeros((self.n, self.n))
+        return _core.connector_linearisation(self._conn_tuples, self.reference_points, self.n)
+
+    @property
     def total_stiffness(self) -> NDArray[np.float64]:
-        """Hydrostatics + extra stiffness + mooring matrices + linearised lines (n, n)."""
+        """Hydrostatics + extra stiffness + mooring matrices + linearised lines and connectors."""
         return (self.hydrostatics + self.extra_stiffness + self.mooring_matrix
-                + self.line_stiffness)
+                + self.line_stiffness + self.connector_linearisation[0])
 
     def _tank_restoring(self) -> NDArray[np.float64]:
         c = np.zeros((self.n, self.n))
@@ -247,8 +258,8 @@ class Body:
             c[s, s] += tank.restoring(reference_point=self.reference_points[b], g=self.hydro.g)
         return c
 
-    def _tank_added_mass(self, w: NDArray[np.float64]) -> NDArray[np.float64]:
-        a = np.zeros((w.size, self.n, self.n))
+    def _tank_added_mass(self, w: NDArray[np.float64]) -> NDArray[np.complex128]:
+        a = np.zeros((w.size, self.n, self.n), complex)
         for tank, b in self.tanks:
             s = self._body_slice(b, "tanks")
             a[:, s, s] += tank.added_mass(w, reference_point=self.reference_points[b],
@@ -276,7 +287,7 @@ class Body:
             for _ in range(100):
                 wc = float(np.clip(wn, hd.omega[0], hd.omega[-1]))
                 a = float(np.interp(wc, hd.omega, hd.added_mass[:, i, i]))
-                a += float(self._tank_added_mass(np.array([wc]))[0, i, i])
+                a += float(self._tank_added_mass(np.array([wc]))[0, i, i].real)
                 new = np.sqrt(c[i] / (self.mass[i, i] + a))
                 if abs(new - wn) < 1e-12 * new:
                     break
@@ -297,7 +308,8 @@ class Body:
         Parameters
         ----------
         omega
-            Frequencies in rad/s (within the data's range); the data's own by default.
+            Frequencies in rad/s (within the data's range, any order); the data's own by
+            default.
         heading
             Wave heading in radians (interpolated between the data's headings).
 
@@ -310,6 +322,13 @@ class Body:
         hd = self.hydro
         if hd.excitation is None:
             raise InputError("excitation: the HydroData has no excitation force; RAOs need one")
+        if omega is not None:
+            w_in = v.real_array(np.atleast_1d(omega), "omega", (None,))
+            order = np.argsort(w_in)
+            if np.unique(w_in).size == w_in.size and (np.diff(w_in) < 0).any():
+                out = np.empty((w_in.size, self.n), complex)
+                out[order] = self.rao(w_in[order], heading)
+                return out
         if omega is None:
             w = hd.omega
             a, b = hd.added_mass, hd.damping
@@ -322,10 +341,14 @@ class Body:
                 )
             a, b = _interp_rows(w, hd.omega, hd.added_mass), _interp_rows(w, hd.omega, hd.damping)
         x = self.excitation_at(w, heading)
-        a = a + self._tank_added_mass(w)
+        at = self._tank_added_mass(w)
+        # A complex tank added mass: w^2 (a_r + i a_i) x = w^2 a_r x - i w (-w a_i) x.
+        a = a + at.real
+        b = b - w[:, None, None] * at.imag
         c = self.total_stiffness + self._tank_restoring()
+        d = self.linear_damping + self.connector_linearisation[1]
         return _core.rao(np.ascontiguousarray(w), self.mass, np.ascontiguousarray(a),
-                         np.ascontiguousarray(b), self.linear_damping, np.ascontiguousarray(c),
+                         np.ascontiguousarray(b), d, np.ascontiguousarray(c),
                          np.ascontiguousarray(x))
 
     def excitation_table(self, heading: float) -> NDArray[np.complex128]:
@@ -418,7 +441,7 @@ class Body:
         mm, _, kk = self.augmented_matrices(tank_model)
         n = self.n
         kk = kk.copy()
-        kk[:n, :n] += self.line_stiffness
+        kk[:n, :n] += self.line_stiffness + self.connector_linearisation[0]
         ev = scipy.linalg.eigh(0.5 * (kk + kk.T), mm, eigvals_only=True)
         ev = ev[ev > 1e-12 * max(1.0, float(np.abs(ev).max()))]
         return np.sort(2 * np.pi / np.sqrt(ev))

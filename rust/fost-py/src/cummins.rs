@@ -27,6 +27,20 @@ fn springs(list: Vec<SpringTuple>) -> Vec<Spring> {
         .collect()
 }
 
+fn connectors(list: Vec<ConnectorTuple>) -> Vec<Connector> {
+    list.into_iter()
+        .map(|(body_a, point_a, body_b, point_b, stiffness, damping, rest_length)| Connector {
+            body_a,
+            point_a,
+            body_b,
+            point_b,
+            stiffness,
+            damping,
+            rest_length,
+        })
+        .collect()
+}
+
 /// The prepared (immutable) system of the Cummins equation; `run` integrates one realisation.
 #[pyclass(frozen, module = "fost._core")]
 pub struct CumminsSystem {
@@ -110,18 +124,7 @@ impl CumminsSystem {
             radiation,
             origins,
             springs: self::springs(springs),
-            connectors: connectors
-                .into_iter()
-                .map(|(body_a, point_a, body_b, point_b, stiffness, damping, rest_length)| Connector {
-                    body_a,
-                    point_a,
-                    body_b,
-                    point_b,
-                    stiffness,
-                    damping,
-                    rest_length,
-                })
-                .collect(),
+            connectors: self::connectors(connectors),
             constant_force: constant_force.map(|c| c.as_array().to_vec()).unwrap_or_else(|| vec![0.0; n]),
             loads: vec![],
             dt,
@@ -184,7 +187,28 @@ fn mooring_stiffness<'py>(
     Ok(ndarray::Array2::from_shape_vec((n, n), k).expect("n x n").into_pyarray(py))
 }
 
+/// Linear stiffness and damping (n, n) of connectors at the reference position.
+#[pyfunction]
+#[pyo3(signature = (connectors, origins, n))]
+fn connector_linearisation<'py>(
+    py: Python<'py>,
+    connectors: Vec<ConnectorTuple>,
+    origins: PyReadonlyArray2<'py, f64>,
+    n: usize,
+) -> PyResult<(Bound<'py, PyArray2<f64>>, Bound<'py, PyArray2<f64>>)> {
+    let o: Vec<[f64; 3]> = origins.as_array().rows().into_iter().map(|r| [r[0], r[1], r[2]]).collect();
+    let c = self::connectors(connectors);
+    if c.iter().any(|x| x.body_a >= o.len() || x.body_b.is_some_and(|b| b >= o.len())) || n < 6 * o.len() {
+        return Err(crate::error::to_pyerr(FostError::input("connectors", "body index out of range")));
+    }
+    let (k, d) = mooring::connector_linearisation(&c, &o, n);
+    let k = ndarray::Array2::from_shape_vec((n, n), k).expect("n x n").into_pyarray(py);
+    let d = ndarray::Array2::from_shape_vec((n, n), d).expect("n x n").into_pyarray(py);
+    Ok((k, d))
+}
+
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<CumminsSystem>()?;
+    m.add_function(wrap_pyfunction!(connector_linearisation, m)?)?;
     m.add_function(wrap_pyfunction!(mooring_stiffness, m)?)
 }

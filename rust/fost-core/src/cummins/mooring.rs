@@ -141,6 +141,37 @@ pub fn linear_stiffness(springs: &[Spring], origins: &[V3], n: usize) -> Vec<f64
     k
 }
 
+/// Linear stiffness K = -dF/dx and damping D = -dF/dv (n x n, row-major) of a set of
+/// connectors at x = v = 0, by central differences of the exact force (as [`linear_stiffness`]).
+pub fn connector_linearisation(connectors: &[Connector], origins: &[V3], n: usize) -> (Vec<f64>, Vec<f64>) {
+    let scale = connectors.iter().map(|c| c.initial_length(origins)).fold(1.0_f64, f64::max);
+    let h = 1e-6 * scale;
+    let (mut k, mut d) = (vec![0.0; n * n], vec![0.0; n * n]);
+    let mut x = vec![0.0; n];
+    let mut v = vec![0.0; n];
+    let (mut gp, mut gm) = (vec![0.0; n], vec![0.0; n]);
+    for (target, by_velocity) in [(&mut k, false), (&mut d, true)] {
+        for j in 0..n {
+            let hj = if j % 6 >= 3 { h / scale } else { h };
+            let mut eval = |sign: f64, g: &mut Vec<f64>| {
+                g.iter_mut().for_each(|e| *e = 0.0);
+                if by_velocity { v[j] = sign * hj } else { x[j] = sign * hj }
+                for c in connectors {
+                    c.apply(origins, &x, &v, g);
+                }
+                x[j] = 0.0;
+                v[j] = 0.0;
+            };
+            eval(1.0, &mut gp);
+            eval(-1.0, &mut gm);
+            for i in 0..n {
+                target[i * n + j] = -(gp[i] - gm[i]) / (2.0 * hj);
+            }
+        }
+    }
+    (k, d)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -188,5 +219,10 @@ mod tests {
         // Length 2.5, stretch 1.5, rate +0.1 (points separate).
         assert!((t - (15.0 + 0.2)).abs() < 1e-12);
         assert!((g[2] - t).abs() < 1e-12 && (g[8] + t).abs() < 1e-12);
+        // Along the line (vertical): K = k and D = c on heave, coupling the two bodies.
+        let c0 = Connector { rest_length: c.initial_length(&o), ..c };
+        let (k, d) = connector_linearisation(&[c0], &o, 12);
+        assert!((k[2 * 12 + 2] - 10.0).abs() < 1e-6 && (k[2 * 12 + 8] + 10.0).abs() < 1e-6);
+        assert!((d[2 * 12 + 2] - 2.0).abs() < 1e-6 && (d[8 * 12 + 2] + 2.0).abs() < 1e-6);
     }
 }
