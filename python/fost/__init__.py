@@ -16,6 +16,8 @@ from .rao import rao
 # (end foundation)
 
 # --- kernels (issue 3) -----------------------------------------------------------------
+# isort: split
+from .kernel import Kernel, retardation
 # (end kernels)
 
 # --- simulator (issue 4) ---------------------------------------------------------------
@@ -39,6 +41,8 @@ __all__ = [
     "rao",
     # foundation
     # kernels
+    "Kernel",
+    "retardation",
     # simulator
     # sloshing
     # study

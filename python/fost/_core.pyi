@@ -20,6 +20,31 @@ def rao(
 # (end)
 
 # --- kernel ----------------------------------------------------------------------------------
+def retardation(
+    omega: NDArray[np.float64],
+    damping: NDArray[np.float64],
+    t: NDArray[np.float64],
+    *,
+    added_mass: NDArray[np.float64] | None = None,
+    added_mass_inf: NDArray[np.float64] | None = None,
+    added_mass_zero: NDArray[np.float64] | None = None,
+    method: str = "damping",
+    interpolation: str = "cubic",
+    quadrature: str = "filon",
+    domega: float | None = None,
+    n_resample: int | None = None,
+    tail: bool = True,
+    low_frequency: bool = True,
+    tail_points: int = 5,
+    zero_tol: float = 1e-8,
+    resample_over_omega: bool = False,
+) -> tuple[
+    NDArray[np.float64],
+    NDArray[np.float64],
+    NDArray[np.float64],
+    NDArray[np.float64],
+    NDArray[np.float64],
+]: ...
 
 # (end)
 

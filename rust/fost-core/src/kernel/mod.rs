@@ -1,1 +1,10 @@
-//! (module under construction; see lib.rs)
+//! Radiation retardation kernels (issue 3): quadrature, tails, the kernels themselves, their
+//! Kramers-Kronig inversion, the infinite-frequency added mass and internal-liquid kernels.
+//! One operation per file.
+
+pub mod quadrature;
+pub mod retardation;
+pub mod special;
+pub mod tails;
+
+pub use retardation::{retardation, Kernel, Method, Quadrature, Resample, Settings};
