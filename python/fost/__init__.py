@@ -18,6 +18,7 @@ from .rao import rao
 # --- kernels (issue 3) -----------------------------------------------------------------
 # isort: split
 from .kernel import Kernel, retardation
+
 # (end kernels)
 
 # --- simulator (issue 4) ---------------------------------------------------------------
