@@ -33,36 +33,82 @@ pub const NC: usize = 4;
 /// Phi_0..Phi_3 of `theta` (see the module docs).
 #[inline]
 pub fn phi(theta: f64) -> [Complex64; NC] {
-    if theta.abs() < 1.0 {
+    if theta.abs() < SERIES_BELOW {
         phi_series(theta)
     } else {
-        phi_recurrence(theta)
+        phi_recurrence(Complex64::new(theta.cos(), theta.sin()), theta)
     }
 }
 
-/// sum_k (i theta)^k / k! / (m + k + 1); 1/20! < 5e-19 so 20 terms reach full precision.
+/// Below this |theta| Phi_m is summed from its series; above, the recurrence loses at most
+/// 3!/theta^4 eps < 1e-13 (relative) in Phi_3.
+const SERIES_BELOW: f64 = 0.5;
+
+/// Number of Taylor terms of the series (k = 0..SERIES_TERMS-1): for |theta| < 0.5 the first
+/// omitted term is 0.5^16/16! < 1e-18.
+const SERIES_TERMS: usize = 16;
+
+/// Taylor coefficients 1 / (k! (m + k + 1)) of Phi_m, k < SERIES_TERMS.
+const fn series_coefficients() -> [[f64; SERIES_TERMS]; NC] {
+    let mut c = [[0.0; SERIES_TERMS]; NC];
+    let mut m = 0;
+    while m < NC {
+        let mut fact = 1.0;
+        let mut k = 0;
+        while k < SERIES_TERMS {
+            if k > 0 {
+                fact *= k as f64;
+            }
+            c[m][k] = 1.0 / (fact * (m + k + 1) as f64);
+            k += 1;
+        }
+        m += 1;
+    }
+    c
+}
+const SERIES: [[f64; SERIES_TERMS]; NC] = series_coefficients();
+
+/// Phi_m(theta) = sum_k (i theta)^k / (k! (m + k + 1)), real and imaginary parts by Horner's
+/// rule in theta^2 (even k: real, odd k: imaginary, signs (-1)^{floor(k/2)}).
+#[inline]
 fn phi_series(theta: f64) -> [Complex64; NC] {
+    let x2 = -theta * theta;
     let mut out = [Complex64::new(0.0, 0.0); NC];
-    let mut term = Complex64::new(1.0, 0.0);
-    for k in 0..20 {
-        for (m, o) in out.iter_mut().enumerate() {
-            *o += term / (m + k + 1) as f64;
+    for (m, o) in out.iter_mut().enumerate() {
+        let c = &SERIES[m];
+        let (mut re, mut im) = (0.0, 0.0);
+        let mut k = SERIES_TERMS;
+        while k >= 2 {
+            k -= 2;
+            re = re * x2 + c[k];
+            im = im * x2 + c[k + 1];
         }
-        term *= Complex64::new(0.0, theta) / (k + 1) as f64;
-        if term.norm() < 1e-18 {
-            break;
-        }
+        *o = Complex64::new(re, im * theta);
     }
     out
 }
 
-fn phi_recurrence(theta: f64) -> [Complex64; NC] {
+/// Exact recurrence from e = e^{i theta}.
+#[inline]
+fn phi_recurrence(e: Complex64, theta: f64) -> [Complex64; NC] {
     let mut out = [Complex64::new(0.0, 0.0); NC];
-    let e = Complex64::new(theta.cos(), theta.sin());
     let inv = Complex64::new(0.0, -1.0 / theta); // 1/(i theta)
     out[0] = (e - 1.0) * inv;
     for m in 1..NC {
         out[m] = (e - m as f64 * out[m - 1]) * inv;
+    }
+    out
+}
+
+/// Matrix product g . c with the rows of g split over the rayon pool.
+pub fn par_dot(g: &Array2<f64>, c: &Array2<f64>) -> Array2<f64> {
+    let (nr, nc) = (g.nrows(), c.ncols());
+    let mut out = Array2::<f64>::zeros((nr, nc));
+    let chunk = nr.div_ceil(rayon::current_num_threads().max(1) * 2).max(16);
+    let rows: Vec<(usize, usize)> = (0..nr).step_by(chunk).map(|r| (r, (r + chunk).min(nr))).collect();
+    let parts: Vec<Array2<f64>> = rows.par_iter().map(|&(a, b)| g.slice(s![a..b, ..]).dot(c)).collect();
+    for (&(a, b), p) in rows.iter().zip(parts) {
+        out.slice_mut(s![a..b, ..]).assign(&p);
     }
     out
 }
@@ -77,10 +123,18 @@ pub fn moments(nodes: &[f64], s: ArrayView1<f64>, want_sin: bool) -> (Array2<f64
     let sv: Vec<f64> = s.to_vec();
     let fill = |si: f64, rc: &mut [f64], rs: Option<&mut [f64]>| {
         let mut rs = rs;
+        // e^{i s x_k} once per node; e^{i h s} = e^{i s x_{k+1}} conj(e^{i s x_k})
+        let mut e_next = Complex64::new((nodes[0] * si).cos(), (nodes[0] * si).sin());
         for k in 0..nseg {
-            let (a, h) = (nodes[k], nodes[k + 1] - nodes[k]);
-            let ph = phi(h * si);
-            let e = Complex64::new((a * si).cos(), (a * si).sin());
+            let e = e_next;
+            e_next = Complex64::new((nodes[k + 1] * si).cos(), (nodes[k + 1] * si).sin());
+            let h = nodes[k + 1] - nodes[k];
+            let theta = h * si;
+            let ph = if theta.abs() < SERIES_BELOW {
+                phi_series(theta)
+            } else {
+                phi_recurrence(e_next * e.conj(), theta)
+            };
             let mut hp = h;
             for m in 0..NC {
                 let g = e * ph[m] * hp;
@@ -345,10 +399,10 @@ mod tests {
 
     #[test]
     fn phi_series_and_recurrence_agree_at_the_switch() {
-        for th in [0.7, 1.0, 1.5] {
-            let (a, b) = (phi_series(th), phi_recurrence(th));
+        for th in [0.5, 0.7, 1.0] {
+            let (a, b) = (phi_series(th), phi_recurrence(Complex64::new(th.cos(), th.sin()), th));
             for m in 0..NC {
-                assert!((a[m] - b[m]).norm() < 2e-15, "theta={th} m={m}: {} vs {}", a[m], b[m]);
+                assert!((a[m] - b[m]).norm() < 1e-14, "theta={th} m={m}: {} vs {}", a[m], b[m]);
             }
         }
     }

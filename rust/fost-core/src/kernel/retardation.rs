@@ -249,7 +249,7 @@ fn transform(
             let calt = coef(other)?;
             let g = pick(quadrature::moments(&nodes, t, sine));
             let gsub = pick(quadrature::moments(&nodes, tsub.view(), sine));
-            (g.dot(&c), gsub.dot(&c), gsub.dot(&calt))
+            (quadrature::par_dot(&g, &c), gsub.dot(&c), gsub.dot(&calt))
         }
         Quadrature::Trapezoid => {
             let mut d = data.clone();
@@ -267,7 +267,7 @@ fn transform(
             };
             let cub = quadrature::coefficients(&nodes, d.view(), Interpolation::Cubic)?;
             let gsub = pick(quadrature::moments(&nodes, tsub.view(), sine));
-            (gm(t).dot(&d), gm(tsub.view()).dot(&d), gsub.dot(&cub))
+            (quadrature::par_dot(&gm(t), &d), gm(tsub.view()).dot(&d), gsub.dot(&cub))
         }
     };
     let mut error = Array1::<f64>::zeros(ncol);
