@@ -115,8 +115,8 @@ class DampedCosines:
 
 
 def coarse_grid() -> np.ndarray:
-    """A coarse non-uniform BEM-like grid ending at 3 rad/s (41 frequencies)."""
-    w = [0.05, 0.1, 0.15]
+    """A coarse non-uniform BEM-like grid from 0.02 to 3 rad/s (42 frequencies)."""
+    w = [0.02, 0.05, 0.1, 0.15]
     x = 0.15
     while x < 3.0 - 1e-9:
         x += 0.05 if x < 1.0 else 0.08 if x < 2.0 else 0.12

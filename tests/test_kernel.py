@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from kernel_helpers import closed_form_hydro, load_bemio
+from kernel_helpers import closed_form_hydro, load_bemio, load_wamit_1
 
 import fost
 
@@ -77,3 +77,74 @@ def test_bemio_irf_reproduced_and_default_difference_is_the_tail(shared_data, fo
     assert np.abs(default.values - no_tail.values).max(axis=0)[on] == pytest.approx(
         default.tail[on], rel=1e-12
     )
+
+
+def test_closed_form_kramers_kronig_rebuild_within_half_percent():
+    hd, kc = closed_form_hydro()
+    # long enough for the low-frequency rebuild: (1/w) int_0^T K sin(w t) dt at w_0 = 0.05
+    t = np.linspace(0.0, 300.0, 6001)
+    kern = fost.retardation(hd, t)
+    chk = kern.check(hd)
+    assert chk.damping_error[0, 0] < 5e-3 and chk.added_mass_error[0, 0] < 5e-3, chk.worst()
+    assert chk.damping_error[1, 1] < 5e-3 and chk.added_mass_error[1, 1] < 5e-3
+    assert chk.warnings == []
+    # against the exact coefficients, on a finer grid than the data's
+    w = np.linspace(0.05, 3.0, 300)
+    a, b = fost.kramers_kronig(kern, w, hd.added_mass_inf)
+    assert np.abs(b[:, 0, 0] - kc.b(w)).max() < 5e-3 * np.abs(kc.b(w)).max()
+    ex = kc.a_minus_inf(w)
+    assert np.abs(a[:, 0, 0] - 5.0 - ex).max() < 5e-3 * np.abs(ex).max()
+
+
+def test_closed_form_added_mass_inf_within_one_percent_when_withheld():
+    hd, _ = closed_form_hydro(ainf=5.0)
+    ainf, spread = fost.estimate_added_mass_inf(hd.replace(added_mass_inf=None))
+    assert ainf[0, 0] == pytest.approx(5.0, rel=1e-2)
+    assert ainf[1, 1] == pytest.approx(10.0, rel=1e-2)
+    assert spread[0, 0] < 0.05
+    # the added-mass form then uses the estimate
+    kern = fost.retardation(hd.replace(added_mass_inf=None), T60, method="added_mass")
+    assert kern.added_mass_inf[0, 0] == pytest.approx(ainf[0, 0])
+
+
+def test_check_flags_negative_damping_and_spikes():
+    hd, _ = closed_form_hydro()
+    b = hd.damping.copy()
+    b[3, 0, 0] = -0.2
+    b[20, 1, 1] += 1.5
+    bad = hd.replace(damping=b)
+    chk = fost.retardation(bad, T60).check(bad)
+    text = "\n".join(chk.warnings)
+    assert "negative" in text and "damping[a, a]" in text
+    assert f"damping[b, b] has 1 spike(s) at {hd.omega[20]:.4g} rad/s" in text
+
+
+@pytest.mark.parametrize("path", ["wecsim/rm3_wamit/rm3.1", "wecsim/sphere_wamit/sphere.1"])
+def test_wamit_added_mass_inf_recovered_within_two_percent(shared_data, path):
+    """A_inf within 2 % of WAMIT's wherever WAMIT's own data obey the Kramers-Kronig sum rule.
+
+    The zero-frequency sum rule A(0) - A_inf = (2/pi) int_0^inf B(w)/w^2 dw (Ogilvie's relation
+    at w -> 0) needs no kernel: evaluated with WAMIT's A(w_0), its A_inf and a trapezoid over
+    its damping data (no tail; a positive tail can only add), it tells where the data disagree
+    with WAMIT's infinite-frequency solution (RM3's surge of both bodies and the spar's pitch, by
+    3-14 %, see the README). There the estimate may be off by that inconsistency, no more.
+    """
+    hd = load_wamit_1(shared_data / path)
+    ainf, spread = fost.estimate_added_mass_inf(hd)
+    ref = hd.added_mass_inf
+    w = hd.omega
+    checked = 0
+    for i in range(hd.n_dof):
+        a_ii = hd.added_mass[:, i, i]
+        if abs(ref[i, i]) < 1e-3 * np.abs(a_ii).max():
+            continue  # no added mass in this DOF (yaw of an axisymmetric body)
+        err = abs(ainf[i, i] - ref[i, i]) / abs(ref[i, i])
+        sum_rule = np.trapezoid(hd.damping[:, i, i] / w**2, w) * 2 / np.pi
+        inconsistency = abs(a_ii[0] - ref[i, i] - sum_rule) / abs(ref[i, i])
+        if inconsistency < 1e-2:
+            assert err < 2e-2, (i, err)
+            checked += 1
+        else:
+            assert err < 2e-2 or err < inconsistency + 5e-3, (i, err, inconsistency)
+        assert spread[i, i] < 1e-2 * abs(ref[i, i])
+    assert checked >= 4

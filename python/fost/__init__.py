@@ -17,7 +17,13 @@ from .rao import rao
 
 # --- kernels (issue 3) -----------------------------------------------------------------
 # isort: split
-from .kernel import Kernel, retardation
+from .kernel import (
+    Kernel,
+    KernelCheck,
+    estimate_added_mass_inf,
+    kramers_kronig,
+    retardation,
+)
 
 # (end kernels)
 
@@ -43,6 +49,9 @@ __all__ = [
     # foundation
     # kernels
     "Kernel",
+    "KernelCheck",
+    "estimate_added_mass_inf",
+    "kramers_kronig",
     "retardation",
     # simulator
     # sloshing

@@ -46,6 +46,25 @@ def retardation(
     NDArray[np.float64],
 ]: ...
 
+def kramers_kronig(
+    t: NDArray[np.float64],
+    kernel: NDArray[np.float64],
+    omega: NDArray[np.float64],
+    added_mass_inf: NDArray[np.float64],
+) -> tuple[NDArray[np.float64], NDArray[np.float64]]: ...
+def estimate_added_mass_inf(
+    omega: NDArray[np.float64],
+    damping: NDArray[np.float64],
+    added_mass: NDArray[np.float64],
+    *,
+    duration: float | None = None,
+    interpolation: str = "cubic",
+    tail: bool = True,
+    low_frequency: bool = True,
+    tail_points: int = 5,
+    zero_tol: float = 1e-8,
+) -> tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64]]: ...
+
 # (end)
 
 # --- waves -----------------------------------------------------------------------------------

@@ -23,7 +23,13 @@ from . import _validate as v
 from .errors import InputError
 from .hydro import HydroData
 
-__all__ = ["Kernel", "retardation"]
+__all__ = [
+    "Kernel",
+    "KernelCheck",
+    "estimate_added_mass_inf",
+    "kramers_kronig",
+    "retardation",
+]
 
 Method = Literal["damping", "added_mass", "combined"]
 
@@ -103,11 +109,107 @@ class Kernel:
         with np.errstate(invalid="ignore", divide="ignore"):
             return np.where(peak > 0, self.error / np.where(peak > 0, peak, 1.0), 0.0)
 
+    def check(self, hd: HydroData, *, spike_threshold: float = 0.1) -> KernelCheck:
+        """Compare A and B rebuilt from K (Kramers-Kronig) with the data, and flag non-causal data.
+
+        Parameters
+        ----------
+        hd
+            The coefficients the kernel was computed from (or others to compare with).
+        spike_threshold
+            A frequency is an irregular-frequency spike when B (or A) there differs from both
+            neighbours, in the same sense, by more than this fraction of max|B|
+            (max|A - A_inf|).
+
+        Returns
+        -------
+        KernelCheck
+            Per pair (n, n): ``damping_error`` = max_w |B_rebuilt - B| / max_w |B| and
+            ``added_mass_error`` = max_w |A_rebuilt - A| / max_w |A - A_inf| (the thesis's
+            Figs. 4.4 and 4.8 as numbers), the rebuilt arrays, and ``warnings``.
+
+        """
+        ainf = self.added_mass_inf
+        if ainf is None:
+            ainf = hd.added_mass_inf
+        if ainf is None:
+            ainf, _ = estimate_added_mass_inf(hd)
+        a, b = kramers_kronig(self, hd.omega, ainf)
+        n = self.n_dof
+        excess = hd.added_mass - ainf[None]
+        with np.errstate(invalid="ignore", divide="ignore"):
+            bscale = np.abs(hd.damping).max(axis=0)
+            ascale = np.abs(excess).max(axis=0)
+            berr = np.where(bscale > 0, np.abs(b - hd.damping).max(axis=0) / bscale, 0.0)
+            aerr = np.where(ascale > 0, np.abs(a - hd.added_mass).max(axis=0) / ascale, 0.0)
+        warnings: list[str] = []
+        names = self.dof_names or tuple(str(k) for k in range(n))
+        wmax = float(hd.omega[-1])
+        for i in range(n):
+            bii = hd.damping[:, i, i]
+            scale = float(np.abs(bii).max())
+            # skip DOFs without damping to speak of (B/w negligible against the added mass)
+            if scale < 1e-6 * wmax * float(np.abs(hd.added_mass[:, i, i]).max()):
+                continue
+            neg = bii < -1e-6 * scale
+            if neg.any():
+                k = int(np.argmin(bii))
+                warnings.append(
+                    f"damping[{names[i]}, {names[i]}] is negative at {int(neg.sum())} frequencies "
+                    f"(min {bii[k]:.4g} at {hd.omega[k]:.4g} rad/s): not causal/passive"
+                )
+        diag_b = np.sqrt(np.abs(np.outer(np.diag(bscale), np.diag(bscale))))
+        for i, j in self.pairs():
+            if bscale[i, j] < 1e-3 * diag_b[i, j]:
+                continue  # numerical noise of a pair that symmetry makes zero
+            for label, y, sc in (
+                ("damping", hd.damping[:, i, j], bscale[i, j]),
+                ("added_mass", hd.added_mass[:, i, j], ascale[i, j]),
+            ):
+                ks = _spikes(hd.omega, y, spike_threshold * sc)
+                if ks:
+                    at = ", ".join(f"{hd.omega[k]:.4g}" for k in ks[:8])
+                    more = f" and {len(ks) - 8} more" if len(ks) > 8 else ""
+                    warnings.append(
+                        f"{label}[{names[i]}, {names[j]}] has {len(ks)} spike(s) at {at}{more} "
+                        "rad/s (irregular frequencies?)"
+                    )
+        return KernelCheck(
+            omega=hd.omega, added_mass=a, damping=b, added_mass_error=aerr, damping_error=berr,
+            warnings=warnings,
+        )
+
     def __repr__(self) -> str:
         return (
             f"Kernel({self.n_dof} DOF, {len(self.pairs())} active pairs, {self.t.size} samples "
             f"{self.t[0]:g}..{self.t[-1]:g} s, method={self.settings.get('method')!r})"
         )
+
+
+@dataclass(frozen=True, eq=False)
+class KernelCheck:
+    """Result of :meth:`Kernel.check`: Kramers-Kronig consistency of a kernel with its data."""
+
+    omega: NDArray[np.float64]
+    added_mass: NDArray[np.float64]
+    damping: NDArray[np.float64]
+    added_mass_error: NDArray[np.float64]
+    damping_error: NDArray[np.float64]
+    warnings: list[str]
+
+    def worst(self) -> tuple[float, float]:
+        """Return the largest relative errors (added mass, damping) over all pairs."""
+        return float(self.added_mass_error.max()), float(self.damping_error.max())
+
+
+def _spikes(omega: NDArray[np.float64], y: NDArray[np.float64], height: float) -> list[int]:
+    """Return the indices where y jumps by more than ``height`` from both neighbours alike."""
+    if y.size < 3 or height <= 0:
+        return []
+    left = y[1:-1] - y[:-2]
+    right = y[1:-1] - y[2:]
+    spike = (left * right > 0) & (np.abs(left) > height) & (np.abs(right) > height)
+    return [int(k) + 1 for k in np.flatnonzero(spike)]
 
 
 def _times(t: ArrayLike) -> NDArray[np.float64]:
@@ -209,7 +311,7 @@ def retardation(
     elif hd.added_mass_inf is not None:
         ainf = hd.added_mass_inf
     if opts["method"] != "damping" and ainf is None:
-        raise InputError(f"added_mass_inf: required by method={opts['method']!r}")
+        ainf, _ = estimate_added_mass_inf(hd)
     values, tail_c, err, expo, act = _core.retardation(
         hd.omega,
         hd.damping,
@@ -232,3 +334,64 @@ def retardation(
         dof_names=hd.dof_names,
         attrs=dict(hd.attrs),
     )
+
+
+def kramers_kronig(
+    kernel: Kernel, omega: ArrayLike, added_mass_inf: ArrayLike
+) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+    """Rebuild A(w) and B(w) from a kernel (seed thesis eqs. 2.49, 2.50; Ogilvie 1964).
+
+    A(w) = A_inf - (1/w) int_0^T K(t) sin(w t) dt and B(w) = int_0^T K(t) cos(w t) dt, by
+    Filon quadrature exact for the cubic-spline interpolant of K on its own samples (T: the
+    last sample; K must have decayed there). At w = 0, A(0) = A_inf - int t K dt.
+
+    Parameters
+    ----------
+    kernel
+        A :class:`Kernel`.
+    omega
+        Frequencies (n_w,) in rad/s, >= 0 and increasing.
+    added_mass_inf
+        A_inf (n, n).
+
+    Returns
+    -------
+    (A, B)
+        Arrays (n_w, n, n) in the units of the data.
+
+    """
+    w = v.frequencies(omega, "omega")
+    n = kernel.n_dof
+    ai = v.real_array(added_mass_inf, "added_mass_inf", (n, n))
+    return _core.kramers_kronig(kernel.t, kernel.values, w, ai)
+
+
+def estimate_added_mass_inf(
+    hd: HydroData, *, duration: float | None = None, tail: bool = True
+) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+    """Estimate A_inf from the damping by Ogilvie's relation, robustly over frequencies.
+
+    A_inf = A(w) + (1/w) int_0^inf K(t) sin(w t) dt holds at every w (Ogilvie 1964; seed
+    thesis eq. 2.49), with K from the damping form (:func:`retardation` defaults, tail
+    included). Each data frequency gives one estimate; the result is their median and the
+    spread 1.4826 times their median absolute deviation.
+
+    Parameters
+    ----------
+    hd
+        Coefficients (``added_mass`` and ``damping``); ``hd.added_mass_inf`` is not used.
+    duration
+        Length of the kernel used, s (default 2 pi / smallest frequency step, in [60, 600]).
+    tail
+        Include the high-frequency tail of the damping in K.
+
+    Returns
+    -------
+    (A_inf, spread)
+        Arrays (n, n) in kg, kg m, kg m^2.
+
+    """
+    ainf, spread, _ = _core.estimate_added_mass_inf(
+        hd.omega, hd.damping, hd.added_mass, duration=duration, tail=tail
+    )
+    return ainf, spread

@@ -89,7 +89,46 @@ fn retardation<'py>(
     ))
 }
 
+/// (A (n_w, n, n), B (n_w, n, n)) rebuilt from K by the Kramers-Kronig relations.
+#[pyfunction]
+fn kramers_kronig<'py>(
+    py: Python<'py>,
+    t: PyReadonlyArray1<'py, f64>,
+    kernel: PyReadonlyArray3<'py, f64>,
+    omega: PyReadonlyArray1<'py, f64>,
+    added_mass_inf: PyReadonlyArray2<'py, f64>,
+) -> PyResult<(Arr3<'py>, Arr3<'py>)> {
+    let (t, k, o, ai) = (t.as_array(), kernel.as_array(), omega.as_array(), added_mass_inf.as_array());
+    let (a, b) = detached(py, |_| kernel::kramers_kronig(t, k, o, ai))?;
+    Ok((a.into_pyarray(py), b.into_pyarray(py)))
+}
+
+/// (A_inf (n, n), spread (n, n), per-frequency estimates (n_w, n, n)) by Ogilvie's relation.
+#[pyfunction]
+#[pyo3(signature = (omega, damping, added_mass, *, duration=None, interpolation="cubic", tail=true,
+    low_frequency=true, tail_points=5, zero_tol=1e-8))]
+fn estimate_added_mass_inf<'py>(
+    py: Python<'py>,
+    omega: PyReadonlyArray1<'py, f64>,
+    damping: PyReadonlyArray3<'py, f64>,
+    added_mass: PyReadonlyArray3<'py, f64>,
+    duration: Option<f64>,
+    interpolation: &str,
+    tail: bool,
+    low_frequency: bool,
+    tail_points: usize,
+    zero_tol: f64,
+) -> PyResult<(Arr2<'py>, Arr2<'py>, Arr3<'py>)> {
+    let st = settings("damping", interpolation, "filon", None, None, tail, low_frequency, tail_points, zero_tol, false)
+        .map_err(crate::error::to_pyerr)?;
+    let (o, b, a) = (omega.as_array(), damping.as_array(), added_mass.as_array());
+    let (ai, sp, per) = detached(py, |_| kernel::estimate_added_mass_inf(o, b, a, &st, duration))?;
+    Ok((ai.into_pyarray(py), sp.into_pyarray(py), per.into_pyarray(py)))
+}
+
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(retardation, m)?)?;
+    m.add_function(wrap_pyfunction!(kramers_kronig, m)?)?;
+    m.add_function(wrap_pyfunction!(estimate_added_mass_inf, m)?)?;
     Ok(())
 }

@@ -8,3 +8,8 @@ pub mod special;
 pub mod tails;
 
 pub use retardation::{retardation, Kernel, Method, Quadrature, Resample, Settings};
+pub mod ainf;
+pub mod kramers_kronig;
+
+pub use ainf::estimate_added_mass_inf;
+pub use kramers_kronig::kramers_kronig;
