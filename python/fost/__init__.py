@@ -16,6 +16,15 @@ from .rao import rao
 # (end foundation)
 
 # --- kernels (issue 3) -----------------------------------------------------------------
+# isort: split
+from .kernel import (
+    Kernel,
+    KernelCheck,
+    estimate_added_mass_inf,
+    kramers_kronig,
+    retardation,
+)
+
 # (end kernels)
 
 # --- simulator (issue 4) ---------------------------------------------------------------
@@ -53,6 +62,11 @@ __all__ = [
     "rao",
     # foundation
     # kernels
+    "Kernel",
+    "KernelCheck",
+    "estimate_added_mass_inf",
+    "kramers_kronig",
+    "retardation",
     # simulator
     "Body",
     "ConstantForce",
