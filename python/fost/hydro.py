@@ -13,12 +13,16 @@ Conventions (see ``docs/conventions.md``)
 
 from __future__ import annotations
 
+import json
 import math
 from collections.abc import Sequence
 from dataclasses import dataclass, field
+from os import PathLike
+from pathlib import Path
 from typing import Any
 
 import numpy as np
+import xarray as xr
 from numpy.typing import ArrayLike, NDArray
 
 from . import _validate as v
@@ -223,6 +227,149 @@ class HydroData:
         }
         kwargs.update(changes)
         return HydroData(**kwargs)
+
+    # ------------------------------------------------------------------ xarray / NetCDF
+    def to_xarray(self) -> xr.Dataset:
+        """Return an :class:`xarray.Dataset` with Capytaine's dimension and variable names.
+
+        Dims ``omega``, ``influenced_dof``, ``radiating_dof``, ``wave_direction`` (and ``body``,
+        ``xyz``); variables ``added_mass``, ``radiation_damping``, ``excitation_force``
+        (complex, fost's ``exp(+i w t)`` convention, recorded in the attribute
+        ``phase_convention``), ``hydrostatic_stiffness``, ``inertia_matrix``,
+        ``added_mass_inf``, ``added_mass_zero``, ``mean_drift_force``, ``reference_point``;
+        scalar coordinates ``rho``, ``g``, ``water_depth``. :meth:`from_xarray` inverts it.
+        """
+        from .io.capytaine import FOST_CONVENTION
+
+        io_, rd = "influenced_dof", "radiating_dof"
+        coords: dict[str, Any] = {
+            "omega": self.omega, io_: list(self.dof_names), rd: list(self.dof_names),
+            "body": list(self.body_names), "xyz": ["x", "y", "z"],
+            "rho": self.rho, "g": self.g, "water_depth": self.depth,
+        }
+        data: dict[str, Any] = {
+            "added_mass": (("omega", io_, rd), self.added_mass),
+            "radiation_damping": (("omega", io_, rd), self.damping),
+            "reference_point": (("body", "xyz"), self.reference_points),
+        }
+        if self.excitation is not None:
+            coords["wave_direction"] = self.headings
+            data["excitation_force"] = (("omega", "wave_direction", io_), self.excitation)
+        elif self.headings is not None:
+            coords["wave_direction"] = self.headings
+        if self.drift is not None:
+            data["mean_drift_force"] = (("omega", "wave_direction", io_), self.drift)
+        for name, value in (("hydrostatic_stiffness", self.hydrostatics),
+                            ("inertia_matrix", self.mass),
+                            ("added_mass_inf", self.added_mass_inf),
+                            ("added_mass_zero", self.added_mass_zero)):
+            if value is not None:
+                data[name] = ((io_, rd), value)
+        attrs = dict(self.attrs)
+        attrs["phase_convention"] = FOST_CONVENTION
+        return xr.Dataset(data, coords=coords, attrs=attrs)
+
+    @classmethod
+    def from_xarray(cls, ds: xr.Dataset) -> HydroData:
+        """Build from a dataset of :meth:`to_xarray` or of Capytaine (see
+        :func:`fost.read_capytaine`, which conjugates Capytaine's ``exp(-i w t)`` phases)."""
+        from .io.capytaine import read_capytaine
+
+        return read_capytaine(ds)
+
+    def to_netcdf(self, path: str | PathLike[str]) -> Path:
+        """Write :meth:`to_xarray` to a NetCDF4 file, complex values split on a ``complex``
+        dimension (``re``, ``im``) as Capytaine writes them. Returns the path."""
+        ds = self.to_xarray()
+        for name in list(ds.data_vars):
+            if np.iscomplexobj(ds[name].values):
+                var = ds[name]
+                ds[name] = xr.concat([var.real, var.imag], dim="complex").assign_coords(
+                    complex=["re", "im"])
+        ds.attrs = {k: (v if isinstance(v, (str, int, float)) else json.dumps(v, default=str))
+                    for k, v in ds.attrs.items()}
+        p = Path(path)
+        ds.to_netcdf(p, engine="h5netcdf")
+        return p
+
+    @classmethod
+    def from_netcdf(cls, path: str | PathLike[str]) -> HydroData:
+        """Read a NetCDF file written by :meth:`to_netcdf` (or by Capytaine)."""
+        from .io.capytaine import read_capytaine
+
+        return read_capytaine(path)
+
+    # ------------------------------------------------------------------ selection
+    def sel_dofs(self, dofs: Sequence[str | int]) -> HydroData:
+        """Keep only the given degrees of freedom (names from ``dof_names`` or indices).
+
+        The rows and columns of the other DOFs are dropped, not condensed: the result is the
+        coefficient sub-matrices, as for a body restrained in the dropped DOFs.
+        """
+        idx: list[int] = []
+        for d in dofs:
+            if isinstance(d, (int, np.integer)):
+                if not -self.n_dof <= int(d) < self.n_dof:
+                    raise InputError(f"dofs: index {d} out of range for {self.n_dof} DOFs")
+                idx.append(int(d) % self.n_dof)
+            elif d in self.dof_names:
+                idx.append(self.dof_names.index(d))
+            else:
+                raise InputError(f"dofs: {d!r} is not one of {list(self.dof_names)}")
+        if len(set(idx)) != len(idx):
+            raise InputError("dofs: repeated degree of freedom")
+        ix = np.array(idx)
+        sub = np.ix_(ix, ix)
+
+        def m(a: NDArray[np.float64] | None) -> NDArray[np.float64] | None:
+            return None if a is None else a[sub]
+
+        keep_bodies = sorted({i // 6 for i in idx}) if self.n_dof % 6 == 0 else [0]
+        full = len(idx) % 6 == 0 and all(
+            sorted(i % 6 for i in idx if i // 6 == b) == list(range(6)) for b in keep_bodies
+        ) and len(idx) == 6 * len(keep_bodies)
+        assert self.reference_points is not None
+        return HydroData(
+            omega=self.omega, added_mass=self.added_mass[:, ix][:, :, ix],
+            damping=self.damping[:, ix][:, :, ix],
+            excitation=None if self.excitation is None else self.excitation[:, :, ix],
+            headings=self.headings, added_mass_inf=m(self.added_mass_inf),
+            added_mass_zero=m(self.added_mass_zero), hydrostatics=m(self.hydrostatics),
+            mass=m(self.mass), rho=self.rho, g=self.g, depth=self.depth,
+            drift=None if self.drift is None else self.drift[:, :, ix],
+            body_names=[self.body_names[b] for b in keep_bodies] if full else [
+                "+".join(self.body_names[b] for b in keep_bodies)],
+            reference_points=self.reference_points[keep_bodies] if full else
+            self.reference_points[keep_bodies[:1]],
+            dof_names=[self.dof_names[i] for i in idx], attrs=self.attrs,
+        )
+
+    def interp(self, omega: ArrayLike) -> HydroData:
+        """Linearly interpolate every frequency-dependent array to ``omega`` (rad/s).
+
+        ``omega`` must lie inside the data's range (no extrapolation: A(w) of finite-depth
+        data may grow without bound as w -> 0, and nothing here assumes a finite A(0)).
+        Complex excitation is interpolated in its real and imaginary parts.
+        """
+        w = v.frequencies(omega, "omega")
+        lo, hi = self.omega[0], self.omega[-1]
+        if w[0] < lo or w[-1] > hi:
+            raise InputError(f"omega: {w[0]:.6g}..{w[-1]:.6g} rad/s leaves the data's range "
+                             f"{lo:.6g}..{hi:.6g} rad/s (no extrapolation)")
+
+        def f(a: np.ndarray | None) -> np.ndarray | None:
+            if a is None:
+                return None
+            flat = a.reshape(a.shape[0], -1)
+            if np.iscomplexobj(flat):
+                out = np.stack([np.interp(w, self.omega, c.real)
+                                + 1j * np.interp(w, self.omega, c.imag) for c in flat.T], -1)
+            else:
+                out = np.stack([np.interp(w, self.omega, c) for c in flat.T], -1)
+            return out.reshape((w.size,) + a.shape[1:])
+
+        return self.replace(omega=w, added_mass=f(self.added_mass), damping=f(self.damping),
+                            excitation=f(self.excitation), drift=f(self.drift))
 
     def __repr__(self) -> str:
         w = self.omega

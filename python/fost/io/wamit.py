@@ -664,7 +664,7 @@ def write_wamit(hd: HydroData, prefix: PathArg, *, ulen: float = 1.0) -> Path:
             abar = mat / ascale
             rows += [f"{_fmt(label)}{i + 1:6d}{j + 1:6d}{_fmt(abar[i, j])}"
                      for i in range(n) for j in range(n)]
-    order = np.argsort(-2 * np.pi / hd.omega)[::-1]  # WAMIT order: descending period
+    order = range(hd.n_omega)  # descending period, as WAMIT lists a PER list in input order
     for m in order:
         w = hd.omega[m]
         per = 2 * np.pi / w

@@ -1,0 +1,236 @@
+"""Capytaine results (xarray datasets or NetCDF files, Capytaine 1.x, 2.x and 3.x).
+
+Capytaine's time dependence is ``exp(-i w t)`` (Capytaine documentation, "Conventions"), the
+opposite of WAMIT's and fost's ``exp(+i w t)``: a physical force ``Re[X_c e^{-iwt}]`` equals
+``Re[conj(X_c) e^{+iwt}]``, so the complex excitation is conjugated on reading. The radiation
+coefficients are real and need no change; ``added_mass[i, j]`` is the force on
+``influenced_dof`` i due to ``radiating_dof`` j in both codes. The sign is verified against
+WAMIT for the same bodies in ``tests/test_io_capytaine.py``.
+
+Datasets written by :meth:`fost.HydroData.to_xarray` carry the attribute
+``phase_convention = "exp(+i omega t)"`` and are not conjugated.
+"""
+
+from __future__ import annotations
+
+import math
+from os import PathLike
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import xarray as xr
+
+from ..errors import InputError, ParseError
+from ..hydro import DOF_NAMES, HydroData
+
+__all__ = ["FOST_CONVENTION", "open_dataset", "read_capytaine"]
+
+FOST_CONVENTION = "exp(+i omega t)"
+_FREQ_DIMS = ("omega", "freq", "period", "wavenumber", "wavelength")
+
+
+def open_dataset(path: str | PathLike[str]) -> xr.Dataset:
+    """Open a NetCDF file (NetCDF3 or NetCDF4/HDF5) into memory, complex parts merged."""
+    p = Path(path)
+    if not p.is_file():
+        raise ParseError("no such file", file=p)
+    with p.open("rb") as fh:
+        magic = fh.read(8)
+    if magic[:3] == b"CDF":
+        engine = "scipy"
+    elif magic == b"\x89HDF\r\n\x1a\n":
+        engine = "h5netcdf"
+    else:
+        raise ParseError("not a NetCDF file (neither NetCDF3 'CDF' nor HDF5 signature)",
+                         file=p, line=1)
+    try:
+        with xr.open_dataset(p, engine=engine) as ds:
+            return merge_complex(ds.load())
+    except (OSError, ValueError, KeyError) as exc:
+        raise ParseError(f"cannot read NetCDF ({exc})", file=p) from None
+
+
+def merge_complex(ds: xr.Dataset) -> xr.Dataset:
+    """Turn variables split on a ``complex`` dimension (``re``, ``im``) into complex ones."""
+    if "complex" not in ds.dims:
+        return ds
+    out = ds.copy()
+    labels = [str(c) for c in ds["complex"].values]
+    if sorted(labels) != ["im", "re"]:
+        raise ParseError(f"'complex' dimension has labels {labels}, expected ['re', 'im']",
+                         field="complex")
+    for name, var in ds.data_vars.items():
+        if "complex" in var.dims:
+            out[name] = var.sel(complex="re") + 1j * var.sel(complex="im")
+    return out.drop_dims("complex") if "complex" in out.dims else out
+
+
+def _scalar(ds: xr.Dataset, name: str, default: float | None) -> float | None:
+    if name in ds.variables:
+        return float(np.asarray(ds[name].values).reshape(-1)[0])
+    if name in ds.attrs:
+        return float(ds.attrs[name])
+    return default
+
+
+def _dof_layout(dofs: list[str], body_hint: list[str]) -> tuple[list[int], list[str] | None,
+                                                                  list[str] | None]:
+    """Permutation to fost's order (surge..yaw per body), body names, dof names to keep."""
+    split = [d.rsplit("__", 1) if "__" in d else ["", d] for d in dofs]
+    bodies: list[str] = []
+    for b, _ in split:
+        if b not in bodies:
+            bodies.append(b)
+    rigid = all(s in DOF_NAMES for _, s in split) and len(dofs) == 6 * len(bodies)
+    if not rigid:
+        return list(range(len(dofs))), None, None
+    perm = sorted(range(len(dofs)),
+                  key=lambda k: (bodies.index(split[k][0]), DOF_NAMES.index(split[k][1])))
+    if bodies == [""]:
+        names = body_hint if len(body_hint) == 1 else ["body0"]
+    else:
+        names = bodies
+    return perm, names, [dofs[k] for k in perm]
+
+
+def _hydrostatic_S(var: xr.DataArray, n: int) -> np.ndarray:
+    """Capytaine 1.x ``hydrostatic_S`` (S33 S34 S35 S44 S45 S55 per body) as an (n, n) matrix."""
+    labels = [str(s) for s in var["hydrostatic_S"].values]
+    vals = np.asarray(var.values).reshape(-1, len(labels))
+    c = np.zeros((n, n))
+    for b in range(min(vals.shape[0], n // 6)):
+        for lab, val in zip(labels, vals[b], strict=True):
+            i, j = int(lab[1]) - 1 + 6 * b, int(lab[2]) - 1 + 6 * b
+            c[i, j] = c[j, i] = val
+    return c
+
+
+def read_capytaine(dataset_or_path: xr.Dataset | str | PathLike[str]) -> HydroData:
+    """Read a Capytaine result (dataset or NetCDF path) into dimensional SI :class:`HydroData`.
+
+    Parameters
+    ----------
+    dataset_or_path
+        An :class:`xarray.Dataset` from ``capytaine.assemble_dataset`` (or a fost
+        :meth:`~fost.HydroData.to_xarray` dataset), or the path of its NetCDF file
+        (complex values split on a ``complex`` dimension as Capytaine writes them).
+
+    Returns
+    -------
+    HydroData
+        ``excitation_force`` (else diffraction + Froude-Krylov) conjugated to fost's
+        ``exp(+i w t)``; rows at omega = 0 and omega = inf go to ``added_mass_zero`` and
+        ``added_mass_inf``; ``hydrostatic_stiffness`` and ``inertia_matrix`` where present.
+        DOFs are reordered to surge..yaw per body when they are the rigid-body DOFs.
+
+    """
+    src = "dataset"
+    if isinstance(dataset_or_path, xr.Dataset):
+        ds = merge_complex(dataset_or_path)
+    else:
+        src = str(dataset_or_path)
+        ds = open_dataset(dataset_or_path)
+    try:
+        return _from_dataset(ds, src)
+    except InputError as exc:
+        if isinstance(exc, ParseError):
+            raise
+        raise ParseError(str(exc), file=None if src == "dataset" else src) from None
+
+
+def _from_dataset(ds: xr.Dataset, src: str) -> HydroData:
+    file = None if src == "dataset" else src
+    for need in ("added_mass", "radiation_damping"):
+        if need not in ds.data_vars:
+            raise ParseError(f"no '{need}' variable: not a Capytaine/fost dataset", file=file,
+                             field=need)
+    fdim = next((d for d in _FREQ_DIMS if d in ds["added_mass"].dims), None)
+    if fdim is None:
+        raise ParseError(f"added_mass has dims {ds['added_mass'].dims}, none of {_FREQ_DIMS}",
+                         file=file, field="added_mass")
+    if fdim != "omega":
+        if "omega" not in ds.coords:
+            raise ParseError(f"frequency dimension {fdim!r} without an 'omega' coordinate",
+                             file=file, field="omega")
+        ds = ds.swap_dims({fdim: "omega"})
+    ds = ds.sortby("omega")
+    fost_layout = ds.attrs.get("phase_convention") == FOST_CONVENTION
+    dofs = [str(d) for d in ds["influenced_dof"].values]
+    rdofs = [str(d) for d in ds["radiating_dof"].values]
+    if dofs != rdofs:
+        raise ParseError(f"radiating_dof {rdofs} and influenced_dof {dofs} differ", file=file,
+                         field="radiating_dof")
+    hint = [str(b) for b in np.atleast_1d(ds["body_name"].values)] if "body_name" in ds else []
+    perm, body_names, dof_names = _dof_layout(dofs, hint)
+    if body_names is None:
+        dof_names = dofs
+        body_names = hint[:1] if len(hint) == 1 else None
+    if fost_layout and "body" in ds.coords:
+        body_names = [str(b) for b in ds["body"].values]
+
+    def mat(name: str) -> np.ndarray:
+        a = ds[name].transpose(..., "influenced_dof", "radiating_dof").values
+        return np.asarray(a)[..., perm, :][..., perm]
+
+    w = np.asarray(ds["omega"].values, dtype=float)
+    a_all, b_all = mat("added_mass"), mat("radiation_damping")
+    if np.iscomplexobj(a_all) or np.iscomplexobj(b_all):
+        raise ParseError("added_mass / radiation_damping are complex", file=file,
+                         field="added_mass")
+    regular = (w > 0) & np.isfinite(w)
+    a_zero = a_all[w == 0][0] if (w == 0).any() else None
+    a_inf = a_all[np.isinf(w)][0] if np.isinf(w).any() else None
+    if "added_mass_inf" in ds.data_vars:
+        a_inf = mat("added_mass_inf")
+    if "added_mass_zero" in ds.data_vars:
+        a_zero = mat("added_mass_zero")
+
+    x = None
+    headings = None
+    exc_name = next((v for v in ("excitation_force",) if v in ds.data_vars), None)
+    if exc_name is not None:
+        xv = ds[exc_name]
+    elif "diffraction_force" in ds.data_vars and "Froude_Krylov_force" in ds.data_vars:
+        xv = ds["diffraction_force"] + ds["Froude_Krylov_force"]
+    else:
+        xv = None
+    if xv is not None:
+        xv = xv.transpose("omega", "wave_direction", "influenced_dof")
+        x = np.asarray(xv.values)[regular][..., perm]
+        if not fost_layout:
+            x = np.conj(x)  # Capytaine exp(-iwt) -> fost exp(+iwt)
+        headings = np.asarray(ds["wave_direction"].values, dtype=float)
+
+    n = len(dofs)
+    c = None
+    if "hydrostatic_stiffness" in ds.data_vars:
+        hv = ds["hydrostatic_stiffness"]
+        if "hydrostatic_S" in hv.dims:
+            c = _hydrostatic_S(hv, n)[perm][:, perm]
+        elif {"influenced_dof", "radiating_dof"} <= set(hv.dims):
+            c = mat("hydrostatic_stiffness")
+    m = mat("inertia_matrix") if "inertia_matrix" in ds.data_vars else None
+    drift = None
+    if "mean_drift_force" in ds.data_vars:
+        drift = np.asarray(ds["mean_drift_force"].transpose(
+            "omega", "wave_direction", "influenced_dof").values)[regular][..., perm]
+    ref = None
+    if fost_layout and "reference_point" in ds.data_vars:
+        ref = np.asarray(ds["reference_point"].values)
+    rho = _scalar(ds, "rho", 1000.0)
+    g = _scalar(ds, "g", 9.81)
+    depth = _scalar(ds, "water_depth", math.inf)
+    if depth is None or depth == 0:  # Nemoh/Capytaine 1.x: 0 means infinite depth
+        depth = math.inf
+    attrs: dict[str, Any] = {} if not fost_layout else {
+        k: v for k, v in ds.attrs.items() if k != "phase_convention"}
+    if not fost_layout:
+        attrs.update(source=src, code="Capytaine",
+                     version=str(ds.attrs.get("capytaine_version", "")))
+    return HydroData(
+        omega=w[regular], added_mass=a_all[regular], damping=b_all[regular], excitation=x,
+        headings=headings, added_mass_inf=a_inf, added_mass_zero=a_zero, hydrostatics=c,
+        mass=m, rho=rho or 1000.0, g=g or 9.81, depth=depth, drift=drift,
+        body_names=body_names, dof_names=dof_names, reference_points=ref, attrs=attrs,
+    )
