@@ -1,0 +1,371 @@
+"""ANSYS AQWA-LINE output: the ``.LIS`` listing and the ``.AH1`` hydrodynamic database.
+
+Both are dimensional SI (kg, N s/m, N/m per metre of wave amplitude) with rotations in degrees
+for the RAO tables; the coefficients are about the structure's centre of gravity
+("WITH RESPECT TO STRUCTURE COG"), and so are :attr:`HydroData.reference_points` here.
+Headings are the direction the waves travel towards, measured from +x, as in WAMIT.
+
+AQWA prints phases as lags: a printed (amplitude ``a``, phase ``p`` deg) means
+``a cos(w t - p)``, i.e. ``X = a e^{-i p}`` in fost's ``Re[X e^{i w t}]`` convention (AQWA
+Theory Manual, section 2.1 "Wave theory": phase lag relative to the wave crest at the origin).
+This reading is verified in ``tests/test_io_aqwa.py``: RAOs that :func:`fost.rao` computes from
+the listing's own mass, stiffness, added mass, damping and forces match the RAOs it printed.
+
+Only single-structure runs are read (multi-structure listings carry coupling blocks that this
+reader does not parse; they raise :class:`~fost.ParseError`).
+"""
+
+from __future__ import annotations
+
+import math
+import re
+from os import PathLike
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from ..errors import InputError, ParseError
+from ..hydro import HydroData
+from ._text import numbers, read_lines
+from .wamit import PrintedRAO
+
+__all__ = ["read_aqwa", "read_aqwa_rao"]
+
+_ROWS = ("X", "Y", "Z", "RX", "RY", "RZ")
+_STRUCT = re.compile(r"S T R U C T U R E\s+(\d+)")
+
+
+def _phasor(amp: np.ndarray, phase_deg: np.ndarray) -> np.ndarray:
+    """AQWA (amplitude, phase lag in degrees) -> fost complex amplitude a e^{-i p}."""
+    return amp * np.exp(-1j * np.deg2rad(phase_deg))
+
+
+def _global(lines: list[str], path: Path, key: str, fld: str) -> float:
+    for ln, text in enumerate(lines, 1):
+        if key in text and "=" in text:
+            return numbers(text.split("=")[-1], path, ln, fld)[0]
+    raise ParseError(f"no '{key}' line", file=path, field=fld)
+
+
+def _nearest(table: np.ndarray, w: float, path: Path, line: int, fld: str) -> int:
+    k = int(np.argmin(np.abs(table - w)))
+    if abs(table[k] - w) > 1e-3 * max(w, 1e-3) + 6e-3:
+        raise ParseError(f"frequency {w:g} rad/s is not in the listing's frequency table",
+                         file=path, line=line, field=fld)
+    return k
+
+
+def _read_lis(path: Path) -> dict[str, Any]:
+    lines = read_lines(path)
+    if not any("A Q W A" in s or "AQWA" in s for s in lines[:200]):
+        raise ParseError("not an AQWA listing (no AQWA banner in the first 200 lines)",
+                         file=path, line=1, field="header")
+    rho = _global(lines, path, "DENSITY  OF  WATER", "rho")
+    g = _global(lines, path, "ACCELERATION  DUE  TO GRAVITY", "g")
+    depth = _global(lines, path, "WATER  DEPTH", "depth")
+    structures = {int(m.group(1)) for s in lines if (m := _STRUCT.search(s))}
+    if len(structures) > 1:
+        raise ParseError(f"{len(structures)} structures: only single-structure listings are "
+                         "read", file=path, field="structure")
+    freq: list[float] = []
+    mode: str | None = None
+    sections: list[dict[str, Any]] = []  # per-frequency A and B
+    extra: dict[float, dict[str, Any]] = {}  # LHFR option: A, B at 0.001 and 100 rad/s
+    current: dict[str, Any] | None = None
+    mats: dict[str, list[list[float]]] = {}
+    mass = None
+    inertia: list[list[float]] = []
+    cog: list[float] | None = None
+    stiffness: list[list[float]] | None = None
+    tables: dict[str, dict[tuple[float, float], tuple[np.ndarray, int]]] = {"X": {}, "R": {}}
+    heading: float | None = None
+    last_w: float | None = None
+    for ln, text in enumerate(lines, 1):
+        s = text.strip()
+        if not s or s == "1":  # blank or Fortran page-feed carriage control
+            continue
+        if "W A V E   F R E Q U E N C I E S" in s:
+            mode = "freq"
+            continue
+        if "M A S S   A N D   I N E R T I A" in s:
+            mode = "mass"
+            continue
+        if s == "STIFFNESS MATRIX":
+            mode, stiffness = "C", []
+            continue
+        if s.startswith("WAVE PERIOD =") and "WAVE FREQUENCY" in s:
+            current = {"line": ln, "w": numbers(s.split("=")[-1], path, ln, "omega")[0]}
+            sections.append(current)
+            mode = None
+            continue
+        if s.startswith("WAVE FREQUENCY =") and "(RAD/S)" in s:  # LHFR: 0.001 and 100 rad/s
+            w_x = numbers(s.split("=")[1].split("(")[0], path, ln, "omega")[0]
+            current = {"line": ln, "w": w_x}
+            extra[w_x] = current
+            mode = None
+            continue
+        if s in ("ADDED  MASS", "ADDED MASS") and current is not None:
+            mode = "A"
+            current["A"] = mats["A"] = []
+            continue
+        if s == "DAMPING" and current is not None:
+            mode = "B"
+            current["B"] = mats["B"] = []
+            continue
+        if "VARIATION WITH WAVE PERIOD/FREQUENCY" in s:
+            mode = ("X" if s.startswith("FROUDE KRYLOV + DIFFRACTION") else
+                    "R" if s.startswith("R.A.O.S-VARIATION") else None)
+            heading = None
+            continue
+        if "VARIATION WITH" in s or s.startswith("* * * *"):
+            if mode not in ("X", "R") or "H Y D R O D Y N A M I C" not in s:
+                mode = None if mode not in ("X", "R") else mode
+            if "VARIATION WITH" in s:
+                mode = None
+            continue
+        tok = s.split()
+        if mode == "freq":
+            # rows "[structure] index rad/s hertz period wavenumber length size d/l k*d"
+            if "DIRECTIONS" in s:
+                mode = None
+            elif tok[0].isdigit() and len(tok) >= 9:
+                v = numbers(" ".join(tok[:4]), path, ln, "omega")
+                freq.append(v[2] if len(tok) >= 10 and tok[1].isdigit() else v[1])
+            continue
+        if mode == "mass":
+            if s.startswith("T O T A L"):
+                mass = numbers(s.replace("T O T A L", ""), path, ln, "mass")[1]
+            elif s.startswith("CENTRE OF GRAVITY"):
+                cog = numbers(s.split("GRAVITY")[1], path, ln, "mass")
+            elif s.startswith("INERTIA MATRIX"):
+                inertia = [numbers(s.split("MATRIX")[1], path, ln, "mass")]
+            elif inertia and len(inertia) < 3:
+                inertia.append(numbers(s, path, ln, "mass"))
+                if len(inertia) == 3:
+                    mode = None
+            continue
+        if mode in ("A", "B", "C") and tok[0] in _ROWS and len(tok) > 1 and tok[1] not in _ROWS:
+            row = numbers(" ".join(tok[1:]), path, ln,
+                          {"A": "added_mass", "B": "damping", "C": "hydrostatics"}[mode])
+            if len(row) != 6:
+                raise ParseError(f"expected 6 values in row {tok[0]}, found {len(row)}",
+                                 file=path, line=ln, field=mode)
+            target = stiffness if mode == "C" else mats[mode]
+            assert target is not None
+            target.append(row)
+            if len(target) == 6:
+                mode = None
+            continue
+        if mode in ("X", "R") and re.match(r"^[-+]?\d", tok[0]):
+            fld = "excitation" if mode == "X" else "rao"
+            v = numbers(s, path, ln, fld)
+            if len(v) == 15:
+                heading = v[2]
+                vals = v[3:]
+            elif len(v) == 14 and heading is not None:
+                vals = v[2:]
+            else:
+                raise ParseError(f"expected 14 or 15 numbers, found {len(v)}", file=path,
+                                 line=ln, field=fld)
+            last_w = v[1]
+            arr = np.array(vals).reshape(6, 2)
+            tables[mode][(heading, v[1])] = (_phasor(arr[:, 0], arr[:, 1]), ln)
+            continue
+    del last_w
+    if not freq:
+        raise ParseError("no WAVE FREQUENCIES table (truncated listing?)", file=path,
+                         line=len(lines), field="omega")
+    if not sections or "B" not in sections[-1] or len(sections[-1]["B"]) != 6:
+        raise ParseError("added-mass/damping tables incomplete (truncated listing?)",
+                         file=path, line=len(lines), field="damping")
+    table = np.array(freq)
+    nw = table.size
+    a = np.full((nw, 6, 6), np.nan)
+    b = np.full((nw, 6, 6), np.nan)
+    for sec in sections:
+        if len(sec.get("A", [])) != 6 or len(sec.get("B", [])) != 6:
+            raise ParseError("added mass or damping table with fewer than 6 rows", file=path,
+                             line=sec["line"], field="added_mass")
+        k = _nearest(table, sec["w"], path, sec["line"], "omega")
+        a[k], b[k] = sec["A"], sec["B"]
+    missing = np.isnan(a[:, 0, 0])
+    if missing.any():
+        raise ParseError(f"no added-mass table at {table[missing][0]:g} rad/s", file=path,
+                         field="added_mass")
+    out: dict[str, Any] = {"omega": table, "added_mass": a, "damping": b, "rho": rho, "g": g,
+                           "depth": depth, "lines": lines}
+    for key, name in (("X", "excitation"), ("R", "rao")):
+        t = tables[key]
+        if not t:
+            out[name] = None
+            continue
+        heads = sorted({h for h, _ in t})
+        x = np.full((nw, len(heads), 6), np.nan + 0j)
+        for (h, w), (val, ln) in t.items():
+            x[_nearest(table, w, path, ln, name), heads.index(h)] = val
+        if np.isnan(x.real).any():
+            k, hh, _ = np.argwhere(np.isnan(x.real))[0]
+            raise ParseError(f"no {name} at {table[k]:g} rad/s, heading {heads[hh]:g} deg",
+                             file=path, field=name)
+        out[name] = x
+        out["headings"] = np.deg2rad(heads)
+    if mass is not None and len(inertia) == 3:
+        m = np.zeros((6, 6))
+        m[:3, :3] = np.eye(3) * mass
+        m[3:, 3:] = inertia
+        out["mass"] = m
+    if stiffness is not None and len(stiffness) == 6:
+        out["hydrostatics"] = np.array(stiffness)
+    out["cog"] = cog
+    hf = extra.get(100.0)
+    if hf is not None and len(hf.get("A", [])) == 6:
+        out["added_mass_hf"] = np.array(hf["A"])
+    return out
+
+
+def _read_ah1(path: Path) -> dict[str, Any]:
+    lines = read_lines(path)
+    body = [(ln, s) for ln, s in enumerate(lines, 1) if s.strip() and not s.startswith("*")]
+    if not body:
+        raise ParseError("empty AH1 file", file=path, line=len(lines), field="header")
+    ln0, first = body[0]
+    head = numbers(first, path, ln0, "header")
+    if len(head) < 3 or head[0] != int(head[0]):
+        raise ParseError("not an AQWA .AH1 file (bad first record)", file=path, line=ln0,
+                         field="header")
+    nstruct, nh, nw = int(head[0]), int(head[1]), int(head[2])
+    if nstruct != 1:
+        raise ParseError(f"{nstruct} structures: only single-structure files are read",
+                         file=path, line=ln0, field="structure")
+    # headings, then frequencies, as a stream of numbers until the first keyword
+    stream: list[float] = head[3:]
+    k = 1
+    while k < len(body) and not body[k][1].strip()[0].isalpha():
+        stream += numbers(body[k][1], path, body[k][0], "omega")
+        k += 1
+    if len(stream) != nh + nw:
+        raise ParseError(f"expected {nh} headings and {nw} frequencies, found {len(stream)} "
+                         "numbers", file=path, line=ln0, field="omega")
+    headings = np.deg2rad(stream[:nh])
+    omega = np.array(stream[nh:])
+    blocks: dict[str, list[tuple[int, list[float]]]] = {}
+    key = None
+    for ln, s in body[k:]:
+        t = s.strip()
+        if t[0].isalpha():
+            key = t.split()[0]
+            blocks[key] = []
+            continue
+        if key is not None:
+            blocks[key].append((ln, numbers(t, path, ln, key.lower())))
+    for need in ("GENERAL", "ADDEDMASS", "DAMPING"):
+        if need not in blocks:
+            raise ParseError(f"no {need} record (truncated file?)", file=path,
+                             line=len(lines), field=need.lower())
+    gen = blocks["GENERAL"][0][1]
+    depth, rho, g = gen[1], gen[2], gen[3]
+
+    def matrices(name: str, nint: int, count: int) -> np.ndarray:
+        rows = blocks.get(name, [])
+        if len(rows) != 6 * count:
+            ln = rows[-1][0] if rows else len(lines)
+            raise ParseError(f"{name}: expected {6 * count} rows, found {len(rows)} "
+                             "(truncated file?)", file=path, line=ln, field=name.lower())
+        out = np.zeros((count, 6, 6))
+        for c in range(count):
+            for r in range(6):
+                ln, v = rows[6 * c + r]
+                vals = v[nint:] if r == 0 else v
+                if len(vals) != 6:
+                    raise ParseError(f"{name}: expected 6 values, found {len(vals)}",
+                                     file=path, line=ln, field=name.lower())
+                out[c, r] = vals
+        return out
+
+    out: dict[str, Any] = {
+        "omega": omega, "headings": headings, "rho": rho, "g": g, "depth": depth,
+        "added_mass": matrices("ADDEDMASS", 3, nw), "damping": matrices("DAMPING", 3, nw),
+    }
+    if "MASS" in blocks:
+        out["mass"] = matrices("MASS", 1, 1)[0]
+    if "HYDSTIFFNESS" in blocks:
+        out["hydrostatics"] = matrices("HYDSTIFFNESS", 1, 1)[0]
+    if "ADDEDMASS_HF" in blocks:
+        out["added_mass_hf"] = matrices("ADDEDMASS_HF", 2, 1)[0]
+    rows = blocks.get("FORCERAO", [])
+    if rows:
+        if len(rows) != 2 * nh * nw:
+            raise ParseError(f"FORCERAO: expected {2 * nh * nw} rows, found {len(rows)}",
+                             file=path, line=rows[-1][0], field="excitation")
+        x = np.zeros((nw, nh, 6), complex)
+        for r in range(0, len(rows), 2):
+            (ln, v), (_, p) = rows[r], rows[r + 1]
+            if len(v) != 9 or len(p) != 6:
+                raise ParseError("FORCERAO: expected 'struct heading freq' + 6 amplitudes and "
+                                 "6 phases", file=path, line=ln, field="excitation")
+            x[int(v[2]) - 1, int(v[1]) - 1] = _phasor(np.array(v[3:]), np.array(p))
+        out["excitation"] = x
+    cog_rows = blocks.get("COG", [])
+    out["cog"] = cog_rows[0][1][1:4] if cog_rows else None
+    return out
+
+
+def _load(path: str | PathLike[str]) -> tuple[Path, dict[str, Any]]:
+    p = Path(path)
+    if not p.is_file():
+        raise ParseError("no such file", file=p)
+    if p.suffix.upper() == ".AH1":
+        return p, _read_ah1(p)
+    return p, _read_lis(p)
+
+
+def read_aqwa(path: str | PathLike[str]) -> HydroData:
+    """Read an AQWA-LINE ``.LIS`` listing or ``.AH1`` database into :class:`~fost.HydroData`.
+
+    Parameters
+    ----------
+    path
+        ``*.LIS`` (read: water depth, density, gravity, the structure's mass and inertia, the
+        free-floating stiffness matrix, the per-frequency 6x6 added mass and damping, the
+        "FROUDE KRYLOV + DIFFRACTION" forces) or ``*.AH1`` (the same from its records; the
+        ``ADDEDMASS_HF`` record, computed at 100 rad/s when the LHFR option is on, is taken as
+        ``added_mass_inf``).
+
+    Returns
+    -------
+    HydroData
+        Dimensional SI, about the centre of gravity, fost's phase convention.
+
+    """
+    p, d = _load(path)
+    attrs = {"source": str(p), "code": "AQWA"}
+    a_inf = d.get("added_mass_hf")
+    if a_inf is not None:
+        attrs["added_mass_inf_source"] = "AQWA ADDEDMASS_HF (100 rad/s)"
+    ref = None if d.get("cog") is None else np.array([d["cog"]], dtype=float)
+    depth = d["depth"] if d["depth"] > 0 else math.inf
+    try:
+        return HydroData(
+            omega=d["omega"], added_mass=d["added_mass"], damping=d["damping"],
+            excitation=d.get("excitation"),
+            headings=d.get("headings") if d.get("excitation") is not None else None,
+            added_mass_inf=a_inf, hydrostatics=d.get("hydrostatics"), mass=d.get("mass"),
+            rho=d["rho"], g=d["g"], depth=depth, reference_points=ref, attrs=attrs,
+        )
+    except InputError as exc:
+        if isinstance(exc, ParseError):
+            raise
+        raise ParseError(str(exc), file=p) from None
+
+
+def read_aqwa_rao(path: str | PathLike[str]) -> PrintedRAO:
+    """The RAOs an AQWA listing printed ("R.A.O.S-VARIATION WITH WAVE PERIOD/FREQUENCY"),
+    rotations converted from deg/m to rad/m."""
+    p, d = _load(path)
+    if d.get("rao") is None:
+        raise ParseError("no R.A.O.S-VARIATION WITH WAVE PERIOD/FREQUENCY table", file=p,
+                         field="rao")
+    r = d["rao"].copy()
+    r[..., 3:] = np.deg2rad(1.0) * r[..., 3:]
+    return PrintedRAO(omega=d["omega"], headings=d["headings"], rao=r, source=str(p))
