@@ -13,6 +13,19 @@ from .hydro import DOF_NAMES, HydroData
 from .rao import rao
 
 # --- foundation (issue 2): readers, writers ------------------------------------------
+# isort: split
+from .io import (
+    PrintedRAO,
+    load,
+    read_any,
+    read_aqwa,
+    read_aqwa_rao,
+    read_capytaine,
+    read_wamit,
+    read_wamit_rao,
+    write_wamit,
+)
+
 # (end foundation)
 
 # --- kernels (issue 3) -----------------------------------------------------------------
@@ -38,6 +51,15 @@ __all__ = [
     "__version__",
     "rao",
     # foundation
+    "PrintedRAO",
+    "load",
+    "read_any",
+    "read_aqwa",
+    "read_aqwa_rao",
+    "read_capytaine",
+    "read_wamit",
+    "read_wamit_rao",
+    "write_wamit",
     # kernels
     # simulator
     # sloshing

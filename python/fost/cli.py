@@ -6,7 +6,10 @@ import argparse
 import sys
 from collections.abc import Sequence
 
+import numpy as np
+
 from . import __version__
+from .hydro import HydroData
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -23,12 +26,54 @@ def main(argv: Sequence[str] | None = None) -> int:
     """Entry point of the ``fost`` console script."""
     args = build_parser().parse_args(argv)
     if args.command == "info":
+        from .errors import ParseError
         from .io import read_any
 
-        hd = read_any(args.path)
-        print(hd)
+        try:
+            hd = read_any(args.path)
+        except ParseError as exc:
+            print(f"fost info: {exc}", file=sys.stderr)
+            return 1
+        print(describe(hd))
         return 0
     return 2
+
+
+def describe(hd: HydroData) -> str:
+    """Return the human-readable summary that ``fost info`` prints."""
+    w = hd.omega
+    lines = [
+        f"source       {hd.attrs.get('source', '-')} ({hd.attrs.get('code', '?')} "
+        f"{hd.attrs.get('version', '')})".rstrip(),
+        f"bodies       {hd.n_bodies}: " + ", ".join(
+            f"{name} at ({', '.join(f'{c:g}' for c in ref)}) m"
+            for name, ref in zip(hd.body_names, np.asarray(hd.reference_points), strict=False)),
+        f"DOFs         {hd.n_dof}: {', '.join(hd.dof_names)}",
+        f"frequencies  {hd.n_omega}: {w[0]:.6g} .. {w[-1]:.6g} rad/s "
+        f"(periods {2 * np.pi / w[-1]:.4g} .. {2 * np.pi / w[0]:.4g} s)",
+    ]
+    if hd.headings is None:
+        lines.append("headings     none (no excitation)")
+    else:
+        deg = np.rad2deg(hd.headings)
+        shown = ", ".join(f"{d:g}" for d in deg) if deg.size <= 8 else (
+            f"{deg[0]:g} .. {deg[-1]:g}")
+        lines.append(f"headings     {deg.size}: {shown} deg"
+                     + ("" if hd.excitation is not None else " (no excitation)"))
+    lines.append("A(inf)       " + ("yes" if hd.added_mass_inf is not None else "no")
+                 + (f" ({hd.attrs['added_mass_inf_source']})"
+                    if "added_mass_inf_source" in hd.attrs else ""))
+    lines.append("A(0)         " + ("yes" if hd.added_mass_zero is not None else "no"))
+    if hd.hydrostatics is None:
+        lines.append("hydrostatics no")
+    else:
+        diag = ", ".join(f"{c:.4g}" for c in np.diag(hd.hydrostatics)[:6])
+        lines.append(f"hydrostatics yes (diagonal of first body: {diag})")
+    lines.append("mass         " + ("yes" if hd.mass is not None else "no"))
+    lines.append(f"rho, g, depth {hd.rho:g} kg/m^3, {hd.g:g} m/s^2, "
+                 + ("infinite" if not np.isfinite(hd.depth) else f"{hd.depth:g} m")
+                 + (f" (rho: {hd.attrs['rho_source']})" if "rho_source" in hd.attrs else ""))
+    return "\n".join(lines)
 
 
 if __name__ == "__main__":

@@ -271,15 +271,20 @@ class HydroData:
 
     @classmethod
     def from_xarray(cls, ds: xr.Dataset) -> HydroData:
-        """Build from a dataset of :meth:`to_xarray` or of Capytaine (see
-        :func:`fost.read_capytaine`, which conjugates Capytaine's ``exp(-i w t)`` phases)."""
+        """Build from a dataset of :meth:`to_xarray` or of Capytaine.
+
+        See :func:`fost.read_capytaine`, which conjugates Capytaine's ``exp(-i w t)`` phases.
+        """
         from .io.capytaine import read_capytaine
 
         return read_capytaine(ds)
 
     def to_netcdf(self, path: str | PathLike[str]) -> Path:
-        """Write :meth:`to_xarray` to a NetCDF4 file, complex values split on a ``complex``
-        dimension (``re``, ``im``) as Capytaine writes them. Returns the path."""
+        """Write :meth:`to_xarray` to a NetCDF4 file; return the path.
+
+        Complex values are split on a ``complex`` dimension (``re``, ``im``) as Capytaine
+        writes them.
+        """
         ds = self.to_xarray()
         for name in list(ds.data_vars):
             if np.iscomplexobj(ds[name].values):

@@ -1,7 +1,26 @@
-"""Readers and writers of frequency-domain coefficient files (WAMIT/HydroD, Capytaine, AQWA)."""
+"""Readers and writers of frequency-domain coefficient files (WAMIT/HydroD, Capytaine, AQWA).
+
+Every reader returns a validated :class:`fost.HydroData` in SI units and fost's phase
+convention ``Re[X e^{i w t}]``; see ``docs/conventions.md``.
+"""
 
 from __future__ import annotations
 
+from .aqwa import read_aqwa, read_aqwa_rao
+from .capytaine import read_capytaine
+from .dispatch import read_any
 from .wamit import PrintedRAO, read_wamit, read_wamit_rao, write_wamit
 
-__all__ = ["PrintedRAO", "read_wamit", "read_wamit_rao", "write_wamit"]
+load = read_any
+
+__all__ = [
+    "PrintedRAO",
+    "load",
+    "read_any",
+    "read_aqwa",
+    "read_aqwa_rao",
+    "read_capytaine",
+    "read_wamit",
+    "read_wamit_rao",
+    "write_wamit",
+]

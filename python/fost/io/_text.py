@@ -53,7 +53,7 @@ def numbers(text: str, file: str | PathLike[str], line: int, field: str) -> list
 
 
 def is_number(token: str) -> bool:
-    """True for a token that parses as a (possibly non-finite) float."""
+    """Return True for a token that parses as a (possibly non-finite) float."""
     try:
         float(token.replace("D", "E"))
     except ValueError:

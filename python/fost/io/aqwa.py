@@ -360,8 +360,10 @@ def read_aqwa(path: str | PathLike[str]) -> HydroData:
 
 
 def read_aqwa_rao(path: str | PathLike[str]) -> PrintedRAO:
-    """The RAOs an AQWA listing printed ("R.A.O.S-VARIATION WITH WAVE PERIOD/FREQUENCY"),
-    rotations converted from deg/m to rad/m."""
+    """Read the RAOs an AQWA listing printed (rotations converted from deg/m to rad/m).
+
+    The table read is "R.A.O.S-VARIATION WITH WAVE PERIOD/FREQUENCY", about the COG.
+    """
     p, d = _load(path)
     if d.get("rao") is None:
         raise ParseError("no R.A.O.S-VARIATION WITH WAVE PERIOD/FREQUENCY table", file=p,

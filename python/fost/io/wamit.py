@@ -38,7 +38,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from ..errors import InputError, ParseError
-from ..hydro import DOF_NAMES, HydroData
+from ..hydro import HydroData
 from ._text import is_number, numbers, read_lines
 
 __all__ = ["PrintedRAO", "read_wamit", "read_wamit_rao", "write_wamit"]
@@ -275,7 +275,7 @@ class _Out:
 
 
 def is_wamit_out(lines: list[str]) -> bool:
-    """True when the text looks like a WAMIT ``.out`` listing."""
+    """Return True when the text looks like a WAMIT ``.out`` listing."""
     head = "\n".join(lines[:40]).upper()
     return "WAMIT" in head and any("Gravity:" in s for s in lines[:2000])
 
@@ -296,8 +296,8 @@ def _read_out(path: Path) -> _Out:
         s = text.strip()
         if not s:
             continue
-        if "WAMIT  Version" in text or "WAMIT Version" in text:
-            o.version = s
+        if not o.version and (m := re.search(r"WAMIT\s+Version\s+(\S+)", text)):
+            o.version = m.group(1)
         if s.startswith("Gravity:"):
             m = re.search(r"Gravity:\s*(" + _FLOAT + ")", s)
             m2 = re.search(r"Length scale:\s*(" + _FLOAT + ")", s)
@@ -644,14 +644,16 @@ def _fmt(v: float) -> str:
 
 
 def write_wamit(hd: HydroData, prefix: PathArg, *, ulen: float = 1.0) -> Path:
-    """Write ``<prefix>.1``, ``.3`` (when ``hd`` has excitation) and ``.hst`` (when it has
-    hydrostatics) in WAMIT's numeric format (periods, IPEROUT = 1, NUMHDR = 1 header).
+    """Write ``<prefix>.1``, ``.3`` and ``.hst`` in WAMIT's numeric format; return the prefix.
+
+    ``.3`` is written when ``hd`` has excitation, ``.hst`` when it has hydrostatics; periods in
+    the first column (IPEROUT = 1) and one NUMHDR header line.
 
     Values are nondimensionalised as the WAMIT manual defines (see module docstring) with
     ``hd.rho``, ``hd.g`` and ``ulen``, printed as ``E14.6`` like WAMIT itself, so that
     ``read_wamit(prefix, rho=hd.rho, g=hd.g, ulen=ulen, depth=hd.depth)`` reproduces ``hd`` to
     7 significant digits. WAMIT-reading tools (OpenFAST HydroDyn, BEMIO, BEMRosetta, Capytaine)
-    read these files. Returns the prefix.
+    read these files.
     """
     p = Path(prefix)
     n = hd.n_dof
@@ -693,5 +695,3 @@ def write_wamit(hd: HydroData, prefix: PathArg, *, ulen: float = 1.0) -> Path:
         Path(str(p) + ".hst").write_text("\n".join(rows) + "\n")
     return p
 
-
-DOF_LABELS = DOF_NAMES

@@ -1,0 +1,56 @@
+"""Pick the reader for a coefficient file from its content and extension."""
+
+from __future__ import annotations
+
+from os import PathLike
+from pathlib import Path
+
+from ..errors import ParseError
+from ..hydro import HydroData
+from .aqwa import read_aqwa
+from .capytaine import read_capytaine
+from .wamit import NUMERIC_SUFFIXES, read_wamit
+
+__all__ = ["KNOWN", "read_any"]
+
+KNOWN = ("WAMIT/HydroD .out .1 .2 .3 .4 .hst .mmx (or their common prefix), "
+         "Capytaine or fost NetCDF .nc, AQWA .LIS .AH1")
+
+
+def _kind(p: Path) -> str | None:
+    with p.open("rb") as fh:
+        head = fh.read(65536)
+    if head[:3] == b"CDF" or head[:8] == b"\x89HDF\r\n\x1a\n":
+        return "netcdf"
+    text = head.decode("latin-1").upper()
+    suffix = p.suffix.upper()
+    if suffix in (".LIS", ".AH1") or "AQWA" in text[:20000]:
+        return "aqwa"
+    if "WAMIT" in text[:4000] or p.suffix.lower() in NUMERIC_SUFFIXES or suffix == ".OUT":
+        return "wamit"
+    return None
+
+
+def read_any(path: str | PathLike[str]) -> HydroData:
+    """Read any coefficient file fost knows (see ``KNOWN``), choosing the reader by content.
+
+    NetCDF files (by signature) go to :func:`~fost.read_capytaine` (which also reads fost's own
+    :meth:`~fost.HydroData.to_netcdf` files), AQWA listings/databases to
+    :func:`~fost.read_aqwa`, WAMIT files or prefixes to :func:`~fost.read_wamit`.
+    Anything else raises :class:`~fost.ParseError` naming the file.
+    """
+    p = Path(path)
+    if not p.exists():
+        if any(Path(str(p) + s).is_file() for s in (".out", *NUMERIC_SUFFIXES)):
+            return read_wamit(p)
+        raise ParseError("no such file (nor a WAMIT prefix)", file=p)
+    if p.is_dir():
+        raise ParseError(f"is a directory; give one file ({KNOWN})", file=p)
+    kind = _kind(p)
+    if kind == "netcdf":
+        return read_capytaine(p)
+    if kind == "aqwa":
+        return read_aqwa(p)
+    if kind == "wamit":
+        return read_wamit(p)
+    raise ParseError(f"unrecognised coefficient file; fost reads {KNOWN}", file=p, line=1)
