@@ -7,6 +7,8 @@ import re
 from os import PathLike
 from pathlib import Path
 
+import numpy as np
+
 from ..errors import ParseError
 
 # A Fortran real: 1.0, -0.1E+01, 1.2D-03, .5; used only to split numbers printed without a
@@ -59,3 +61,30 @@ def is_number(token: str) -> bool:
     except ValueError:
         return False
     return True
+
+
+def check_mass(m: np.ndarray, lines: dict[tuple[int, int], int], file: str | PathLike[str],
+               rtol: float = 1e-6) -> None:
+    """Check a mass matrix read from a file: symmetric and positive definite.
+
+    ``lines[(i, j)]`` is the 1-based file line of entry (i, j) (0-based indices), so that the
+    error names the line that breaks the property.
+    """
+    n = m.shape[0]
+    scale = max(float(np.abs(m).max()), np.finfo(float).tiny)
+    for i in range(n):
+        for j in range(i + 1, n):
+            if abs(m[i, j] - m[j, i]) > rtol * scale:
+                raise ParseError(
+                    f"mass matrix not symmetric: [{i},{j}] = {m[i, j]:.6g} but [{j},{i}] = "
+                    f"{m[j, i]:.6g}", file=file, line=lines.get((j, i)), field="mass")
+    for i in range(n):
+        if m[i, i] <= 0:
+            raise ParseError(f"mass matrix not positive: diagonal [{i},{i}] = {m[i, i]:.6g}",
+                             file=file, line=lines.get((i, i)), field="mass")
+    try:
+        np.linalg.cholesky(m)
+    except np.linalg.LinAlgError:
+        ev = float(np.linalg.eigvalsh(m).min())
+        raise ParseError(f"mass matrix not positive definite (smallest eigenvalue {ev:.6g})",
+                         file=file, line=lines.get((0, 0)), field="mass") from None

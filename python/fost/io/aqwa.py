@@ -27,7 +27,7 @@ import numpy as np
 
 from ..errors import InputError, ParseError
 from ..hydro import HydroData
-from ._text import numbers, read_lines
+from ._text import check_mass, numbers, read_lines
 from .wamit import PrintedRAO
 
 __all__ = ["read_aqwa", "read_aqwa_rao"]
@@ -75,7 +75,9 @@ def _read_lis(path: Path) -> dict[str, Any]:
     current: dict[str, Any] | None = None
     mats: dict[str, list[list[float]]] = {}
     mass = None
+    mass_line = 0
     inertia: list[list[float]] = []
+    inertia_lines: list[int] = []
     cog: list[float] | None = None
     stiffness: list[list[float]] | None = None
     tables: dict[str, dict[tuple[float, float], tuple[np.ndarray, int]]] = {"X": {}, "R": {}}
@@ -136,12 +138,15 @@ def _read_lis(path: Path) -> dict[str, Any]:
         if mode == "mass":
             if s.startswith("T O T A L"):
                 mass = numbers(s.replace("T O T A L", ""), path, ln, "mass")[1]
+                mass_line = ln
             elif s.startswith("CENTRE OF GRAVITY"):
                 cog = numbers(s.split("GRAVITY")[1], path, ln, "mass")
             elif s.startswith("INERTIA MATRIX"):
                 inertia = [numbers(s.split("MATRIX")[1], path, ln, "mass")]
+                inertia_lines = [ln]
             elif inertia and len(inertia) < 3:
                 inertia.append(numbers(s, path, ln, "mass"))
+                inertia_lines.append(ln)
                 if len(inertia) == 3:
                     mode = None
             continue
@@ -214,6 +219,9 @@ def _read_lis(path: Path) -> dict[str, Any]:
         m = np.zeros((6, 6))
         m[:3, :3] = np.eye(3) * mass
         m[3:, 3:] = inertia
+        where = {(i, j): mass_line for i in range(3) for j in range(3)}
+        where.update({(3 + i, 3 + j): inertia_lines[i] for i in range(3) for j in range(3)})
+        check_mass(m, where, path)
         out["mass"] = m
     if stiffness is not None and len(stiffness) == 6:
         out["hydrostatics"] = np.array(stiffness)
@@ -266,6 +274,10 @@ def _read_ah1(path: Path) -> dict[str, Any]:
     gen = blocks["GENERAL"][0][1]
     depth, rho, g = gen[1], gen[2], gen[3]
 
+    def row_lines(name: str) -> dict[tuple[int, int], int]:
+        rows = blocks.get(name, [])
+        return {(r, c): rows[r][0] for r in range(min(6, len(rows))) for c in range(6)}
+
     def matrices(name: str, nint: int, count: int) -> np.ndarray:
         rows = blocks.get(name, [])
         if len(rows) != 6 * count:
@@ -289,6 +301,7 @@ def _read_ah1(path: Path) -> dict[str, Any]:
     }
     if "MASS" in blocks:
         out["mass"] = matrices("MASS", 1, 1)[0]
+        check_mass(out["mass"], row_lines("MASS"), path)
     if "HYDSTIFFNESS" in blocks:
         out["hydrostatics"] = matrices("HYDSTIFFNESS", 1, 1)[0]
     if "ADDEDMASS_HF" in blocks:

@@ -39,7 +39,7 @@ from numpy.typing import NDArray
 
 from ..errors import InputError, ParseError
 from ..hydro import HydroData
-from ._text import is_number, numbers, read_lines
+from ._text import check_mass, is_number, numbers, read_lines
 
 __all__ = ["PrintedRAO", "read_wamit", "read_wamit_rao", "write_wamit"]
 
@@ -231,7 +231,7 @@ def _read_hst(path: Path) -> tuple[dict[tuple[int, int], float], int]:
     return out, n
 
 
-def _read_mmx(path: Path) -> tuple[dict[tuple[int, int], float], int]:
+def _read_mmx(path: Path) -> tuple[dict[tuple[int, int], float], dict[tuple[int, int], int]]:
     """Mass matrix of a ``.mmx`` file: rows ``I J mass damping stiffness`` after the header.
 
     The mass is nondimensionalised like the added mass (``rho L^k``), as WAMIT writes it.
@@ -239,7 +239,7 @@ def _read_mmx(path: Path) -> tuple[dict[tuple[int, int], float], int]:
     fld = "mass"
     lines = read_lines(path)
     out: dict[tuple[int, int], float] = {}
-    n = 0
+    where: dict[tuple[int, int], int] = {}
     for ln, text in enumerate(lines, 1):
         tok = text.split()
         if len(tok) != 5 or not (tok[0].isdigit() and tok[1].isdigit()):
@@ -247,10 +247,10 @@ def _read_mmx(path: Path) -> tuple[dict[tuple[int, int], float], int]:
         v = numbers(text, path, ln, fld)
         i, j = int(v[0]), int(v[1])
         out[(i, j)] = v[2]
-        n = max(n, i, j)
+        where[(i - 1, j - 1)] = ln
     if not out:
         raise ParseError("no 'I J mass damping stiffness' rows found", file=path, field=fld)
-    return out, n
+    return out, where
 
 
 # --------------------------------------------------------------------------------- .out
@@ -589,9 +589,10 @@ def read_wamit(
         hydrostatics = _matrix(o.hst, n, out_path, "hydrostatics") * rho_v * g_v * ulen_v**cm
     mass = None
     if have[".mmx"]:
-        mm, _ = _read_mmx(files[".mmx"])
+        mm, where = _read_mmx(files[".mmx"])
         km = np.array([[3 + _nrot(i + 1) + _nrot(j + 1) for j in range(n)] for i in range(n)])
         mass = _matrix(mm, n, files[".mmx"], "mass") * rho_v * ulen_v**km
+        check_mass(mass, where, files[".mmx"])
 
     ref = None
     if o is not None and o.bodies and len(o.bodies) * 6 == n:
