@@ -157,7 +157,7 @@ def _check_pairs(blocks: list[tuple[float, int, set[Any]]], path: Path, fld: str
     for key, line, s in blocks:
         missing = sorted(union - s)
         if missing:
-            raise ParseError(f"missing {what} {missing[0]} at period/frequency {key:g} "
+            raise ParseError(f"missing {what} {missing[0]} at {key:g} (first column) "
                              f"(listed at other frequencies; truncated file?)",
                              file=path, line=line, field=fld)
     return union
@@ -183,8 +183,8 @@ def _read_1(path: Path, iperout: int, g: float, depth: float) -> dict[str, Any]:
             entries[(i, j)] = (v[3], v[4] if len(v) == 5 else 0.0)
             n = max(n, i, j)
         data.append((w, line0, entries))
-    _check_pairs([(w, ln, set(e)) for w, ln, e in data if 0 < w < math.inf], path, fld,
-                 "DOF pair")
+    _check_pairs([(key, ln, set(e)) for (key, *_), (w, ln, e) in zip(groups, data, strict=True)
+                  if 0 < w < math.inf], path, fld, "DOF pair")
     return {"n": n, "data": data}
 
 
