@@ -196,8 +196,8 @@ def _read_lis(path: Path) -> dict[str, Any]:
         a[k], b[k] = sec["A"], sec["B"]
     missing = np.isnan(a[:, 0, 0])
     if missing.any():
-        raise ParseError(f"no added-mass table at {table[missing][0]:g} rad/s", file=path,
-                         field="added_mass")
+        raise ParseError(f"no added-mass table at {table[missing][0]:g} rad/s (truncated "
+                         "listing?)", file=path, line=len(lines), field="added_mass")
     out: dict[str, Any] = {"omega": table, "added_mass": a, "damping": b, "rho": rho, "g": g,
                            "depth": depth, "lines": lines}
     for key, name in (("X", "excitation"), ("R", "rao")):
