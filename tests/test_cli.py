@@ -12,7 +12,7 @@ from fost.cli import main
 def test_info_on_the_shipped_wamit_run(capsys):
     assert main(["info", str(fost.data.path("sphere.out"))]) == 0
     out = capsys.readouterr().out
-    assert "bodies       1: body0 at (0, 0, -2) m" in out
+    assert "bodies       1: sphere at (0, 0, -2) m" in out
     assert "frequencies  420: 0.02 .. 8.4 rad/s" in out
     assert "headings     1: 0 deg" in out
     assert "A(inf)       yes" in out

@@ -82,7 +82,6 @@ def _read_lis(path: Path) -> dict[str, Any]:
     stiffness: list[list[float]] | None = None
     tables: dict[str, dict[tuple[float, float], tuple[np.ndarray, int]]] = {"X": {}, "R": {}}
     heading: float | None = None
-    last_w: float | None = None
     for ln, text in enumerate(lines, 1):
         s = text.strip()
         if not s or s == "1":  # blank or Fortran page-feed carriage control
@@ -120,10 +119,11 @@ def _read_lis(path: Path) -> dict[str, Any]:
                     "R" if s.startswith("R.A.O.S-VARIATION") else None)
             heading = None
             continue
-        if "VARIATION WITH" in s or s.startswith("* * * *"):
-            if mode not in ("X", "R") or "H Y D R O D Y N A M I C" not in s:
-                mode = None if mode not in ("X", "R") else mode
-            if "VARIATION WITH" in s:
+        if "VARIATION WITH" in s:  # other tables: by direction, velocity/acceleration RAOs
+            mode = None
+            continue
+        if s.startswith("* * * *"):  # page header: a force/RAO table continues past it
+            if mode not in ("X", "R"):
                 mode = None
             continue
         tok = s.split()
@@ -173,11 +173,9 @@ def _read_lis(path: Path) -> dict[str, Any]:
             else:
                 raise ParseError(f"expected 14 or 15 numbers, found {len(v)}", file=path,
                                  line=ln, field=fld)
-            last_w = v[1]
             arr = np.array(vals).reshape(6, 2)
             tables[mode][(heading, v[1])] = (_phasor(arr[:, 0], arr[:, 1]), ln)
             continue
-    del last_w
     if not freq:
         raise ParseError("no WAVE FREQUENCIES table (truncated listing?)", file=path,
                          line=len(lines), field="omega")

@@ -265,6 +265,7 @@ class _Out:
     rho: float | None = None
     version: str = ""
     bodies: list[list[float]] | None = None
+    gdf: list[str] | None = None
     hst: dict[tuple[int, int], float] | None = None
     # per omega: {(i, j): (Abar, Bbar)}; exciting: {(beta, i): Xbar}; rao likewise
     radiation: dict[float, dict[tuple[int, int], tuple[float, float]]] | None = None
@@ -285,7 +286,8 @@ def _read_out(path: Path) -> _Out:
     if not is_wamit_out(lines):
         raise ParseError("not a WAMIT .out listing (no WAMIT banner and 'Gravity:' line)",
                          file=path, line=1, field="header")
-    o = _Out(bodies=[], hst={}, radiation={}, exciting={}, haskind={}, rao={}, lines={})
+    o = _Out(bodies=[], gdf=[], hst={}, radiation={}, exciting={}, haskind={}, rao={},
+             lines={})
     assert o.bodies is not None and o.hst is not None and o.radiation is not None
     assert o.exciting is not None and o.haskind is not None and o.rao is not None
     assert o.lines is not None
@@ -298,6 +300,12 @@ def _read_out(path: Path) -> _Out:
             continue
         if not o.version and (m := re.search(r"WAMIT\s+Version\s+(\S+)", text)):
             o.version = m.group(1)
+        m_gdf = re.match(r"(?:Input from Geometric Data File:|N=\s*\d+)\s+(\S+\.gdf)\b", s,
+                         re.IGNORECASE)
+        if m_gdf and w is None:
+            assert o.gdf is not None
+            o.gdf.append(Path(m_gdf.group(1)).stem)
+            continue
         if s.startswith("Gravity:"):
             m = re.search(r"Gravity:\s*(" + _FLOAT + ")", s)
             m2 = re.search(r"Length scale:\s*(" + _FLOAT + ")", s)
@@ -424,18 +432,22 @@ def _assemble_complex(omega: NDArray[np.float64], betas: list[float],
                       per: dict[float, dict[Any, complex]], n: int, path: Path | str,
                       fld: str) -> NDArray[np.complex128]:
     x = np.zeros((omega.size, len(betas), n), complex)
+    keys = np.array(sorted(per))
+    used = set()
     for m, w in enumerate(omega):
-        e = per.get(float(w))
-        if e is None:
+        # the files print periods with 6 or 7 digits: match within 1e-5 relative
+        k = int(np.argmin(np.abs(keys - w))) if keys.size else -1
+        if k < 0 or abs(keys[k] - w) > 1e-5 * w:
             raise ParseError(f"no {fld} at {w:.6g} rad/s, which the added mass lists",
                              file=path, field=fld)
-        for (beta, i), val in e.items():
+        used.add(k)
+        for (beta, i), val in per[float(keys[k])].items():
             if i > n:
                 raise ParseError(f"mode {i} beyond the {n} modes of the added mass",
                                  file=path, field=fld)
             x[m, betas.index(beta), i - 1] = val
-    if len(per) != omega.size:
-        extra = sorted(set(per) - {float(w) for w in omega})
+    if len(used) != keys.size:
+        extra = [keys[k] for k in range(keys.size) if k not in used]
         raise ParseError(f"{fld} at {extra[0]:.6g} rad/s, which the added mass lacks",
                          file=path, field=fld)
     return x
@@ -595,13 +607,16 @@ def read_wamit(
         check_mass(mass, where, files[".mmx"])
 
     ref = None
+    names = _names(n)
     if o is not None and o.bodies and len(o.bodies) * 6 == n:
         ref = np.array(o.bodies)
+        if o.gdf and len(o.gdf) == len(o.bodies) and len(set(o.gdf)) == len(o.gdf):
+            names = {"body_names": tuple(o.gdf)}
     try:
         return HydroData(
             **rad, excitation=excitation, headings=headings, hydrostatics=hydrostatics,
             mass=mass, rho=rho_v, g=g_v, depth=depth_v, reference_points=ref, attrs=attrs,
-            **_names(n),
+            **names,
         )
     except InputError as exc:
         raise ParseError(str(exc), file=rad_file) from None
