@@ -214,13 +214,13 @@ def _read_lis(path: Path) -> dict[str, Any]:
         out[name] = x
         out["headings"] = np.deg2rad(heads)
     if mass is not None and len(inertia) == 3:
-        m = np.zeros((6, 6))
-        m[:3, :3] = np.eye(3) * mass
-        m[3:, 3:] = inertia
+        mm = np.zeros((6, 6))
+        mm[:3, :3] = np.eye(3) * mass
+        mm[3:, 3:] = inertia
         where = {(i, j): mass_line for i in range(3) for j in range(3)}
         where.update({(3 + i, 3 + j): inertia_lines[i] for i in range(3) for j in range(3)})
-        check_mass(m, where, path)
-        out["mass"] = m
+        check_mass(mm, where, path)
+        out["mass"] = mm
     if stiffness is not None and len(stiffness) == 6:
         out["hydrostatics"] = np.array(stiffness)
     out["cog"] = cog
