@@ -227,6 +227,28 @@ def test_rao_file_rotations_divided_by_ulen(tmp_path):
     assert r.rao[0, 0, 2] == 1.0 and r.rao[0, 0, 4] == pytest.approx(0.5j)
 
 
+def test_rao_table_of_the_out_listing(tmp_path):
+    """A .out whose per-period tables are RAOs (IOPTN(4) = 1) rather than exciting forces."""
+    text = SPHERE.read_text().replace("DIFFRACTION EXCITING FORCES AND MOMENTS",
+                                      "RESPONSE AMPLITUDE OPERATORS")
+    (tmp_path / "r.out").write_text(text)
+    r = read_wamit_rao(tmp_path / "r.out")
+    shutil.copy(SPHERE, tmp_path / "x.out")
+    x = fost.read_wamit(tmp_path / "x.out").excitation  # same numbers read as exciting forces
+    assert r.rao.shape == (420, 1, 6)
+    np.testing.assert_allclose(r.rao, x / (RHO * 9.81), rtol=1e-13)
+    assert fost.read_wamit(tmp_path / "r.out").excitation is None
+
+
+def test_haskind_file_used_when_there_is_no_diffraction_file(tmp_path):
+    shutil.copy(fost.data.path("sphere.1"), tmp_path / "h.1")
+    shutil.copy(fost.data.path("sphere.3"), tmp_path / "h.2")
+    hd = fost.read_wamit(tmp_path / "h.1")
+    assert hd.attrs["excitation_source"] == "h.2"
+    ref = fost.read_wamit(fost.data.path("sphere.1"))
+    np.testing.assert_array_equal(hd.excitation, ref.excitation * 9.80665 / 9.81)
+
+
 def test_mass_from_mmx_file(tmp_path):
     shutil.copy(fost.data.path("sphere.1"), tmp_path / "m.1")
     rows = "\n".join(f"{i:5d}{j:5d}  {(261.0 if i == j else 0.0):12.5E}  0.0  0.0"

@@ -278,7 +278,7 @@ class _Out:
 def is_wamit_out(lines: list[str]) -> bool:
     """Return True when the text looks like a WAMIT ``.out`` listing."""
     head = "\n".join(lines[:40]).upper()
-    return "WAMIT" in head and any("Gravity:" in s for s in lines[:2000])
+    return "WAMIT" in head and any(s.lstrip().startswith("Gravity:") for s in lines)
 
 
 def _read_out(path: Path) -> _Out:
