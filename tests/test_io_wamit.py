@@ -246,7 +246,7 @@ def test_haskind_file_used_when_there_is_no_diffraction_file(tmp_path):
     hd = fost.read_wamit(tmp_path / "h.1")
     assert hd.attrs["excitation_source"] == "h.2"
     ref = fost.read_wamit(fost.data.path("sphere.1"))
-    np.testing.assert_array_equal(hd.excitation, ref.excitation * 9.80665 / 9.81)
+    np.testing.assert_allclose(hd.excitation, ref.excitation * 9.80665 / 9.81, rtol=1e-14)
 
 
 def test_mass_from_mmx_file(tmp_path):
