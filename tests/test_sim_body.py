@@ -4,9 +4,9 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+from closed_form import Term, coefficients, hull6, kernel
 
 import fost
-from closed_form import Term, coefficients, hull6, kernel
 
 
 class OneModeTank:

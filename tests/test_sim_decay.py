@@ -5,9 +5,9 @@ from __future__ import annotations
 import numpy as np
 import pytest
 import scipy.linalg
+from closed_form import hull6, kernel, one_dof_hydro, state_space
 
 import fost
-from closed_form import hull6, kernel, one_dof_hydro, state_space
 
 
 def _exact(body, ss, x0, t):

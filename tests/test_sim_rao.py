@@ -5,9 +5,9 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+from closed_form import hull6, kernel, one_dof_hydro, state_space
 
 import fost
-from closed_form import hull6, kernel, one_dof_hydro, state_space
 
 AMP_TOL = 5e-3
 PHASE_TOL = 1e-2

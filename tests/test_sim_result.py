@@ -4,9 +4,9 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+from closed_form import hull6, kernel, state_space
 
 import fost
-from closed_form import hull6, kernel, state_space
 
 
 @pytest.fixture(scope="module")

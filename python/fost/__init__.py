@@ -30,6 +30,9 @@ from .io import (
 
 # --- kernels (issue 3) -----------------------------------------------------------------
 # isort: split
+# (end kernels)
+# --- simulator (issue 4) ---------------------------------------------------------------
+from .body import Body, KernelLike, StateSpaceLike, TankLike
 from .kernel import (
     Kernel,
     KernelCheck,
@@ -37,12 +40,7 @@ from .kernel import (
     kramers_kronig,
     retardation,
 )
-
-# (end kernels)
-
-# --- simulator (issue 4) ---------------------------------------------------------------
-from .body import Body, KernelLike, StateSpaceLike, TankLike
-from .mooring import ConstantForce, Connector, MooringLine, MooringStiffness
+from .mooring import Connector, ConstantForce, MooringLine, MooringStiffness
 from .postpro import DecayAnalysis, TimeDomainRAO, decay_test, rao_time_domain
 from .result import Result
 from .simulate import simulate

@@ -1,5 +1,8 @@
 """Type stubs of the compiled Rust extension ``fost._core`` (conversion layer only)."""
 
+from collections.abc import Sequence
+from typing import Any
+
 import numpy as np
 from numpy.typing import NDArray
 
@@ -68,10 +71,61 @@ def estimate_added_mass_inf(
 # (end)
 
 # --- waves -----------------------------------------------------------------------------------
+def jonswap(
+    omega: NDArray[np.float64], hs: float, tp: float, gamma: float = 3.3, sigma_a: float = 0.07,
+    sigma_b: float = 0.09,
+) -> NDArray[np.float64]: ...
+def pierson_moskowitz(omega: NDArray[np.float64], hs: float, tp: float) -> NDArray[np.float64]: ...
+def random_components(
+    spectrum: NDArray[np.float64], dw: float, seed: int
+) -> NDArray[np.complex128]: ...
+def interpolate_transfer(
+    omega: NDArray[np.float64], x: NDArray[np.complex128], w: NDArray[np.float64]
+) -> NDArray[np.complex128]: ...
+def synthesize_grid(
+    c: NDArray[np.complex128], k0: int, transfer: NDArray[np.complex128], n_fft: int,
+    n_samples: int,
+) -> NDArray[np.float64]: ...
+def synthesize_direct(
+    omega: NDArray[np.float64], c: NDArray[np.complex128], transfer: NDArray[np.complex128],
+    h: float, n_samples: int,
+) -> NDArray[np.float64]: ...
+def filter_record(
+    record: NDArray[np.float64], transfer: NDArray[np.complex128], n_fft: int, n_samples: int
+) -> NDArray[np.float64]: ...
 
 # (end)
 
 # --- cummins ---------------------------------------------------------------------------------
+_Spring = tuple[int, Sequence[float], Sequence[float], float, float, bool]
+_Connector = tuple[int, Sequence[float], int | None, Sequence[float], float, float, float]
+
+class CumminsSystem:
+    def __init__(
+        self, *, n: int, mass: NDArray[np.float64], damping: NDArray[np.float64],
+        stiffness: NDArray[np.float64], dt: float,
+        quadratic_damping: NDArray[np.float64] | None = None,
+        origins: NDArray[np.float64] | None = None, springs: list[_Spring] = ...,
+        connectors: list[_Connector] = ..., constant_force: NDArray[np.float64] | None = None,
+        kernel_t: NDArray[np.float64] | None = None,
+        kernel_values: NDArray[np.float64] | None = None, kernel_length: float | None = None,
+        block: int | None = None, pair_rtol: float = 1e-8,
+        ss_a: NDArray[np.float64] | None = None, ss_b: NDArray[np.float64] | None = None,
+        ss_c: NDArray[np.float64] | None = None, ss_d: NDArray[np.float64] | None = None,
+    ) -> None: ...
+    def run(
+        self, excitation: NDArray[np.float64], elevation: NDArray[np.float64],
+        mean_force: NDArray[np.float64], *, n_steps: int, output_every: int,
+        y0: Sequence[float], v0: Sequence[float], ramp: float,
+    ) -> dict[str, Any]: ...
+    def memory_info(self) -> tuple[list[tuple[int, int]], int, int] | None: ...
+
+def mooring_stiffness(
+    springs: list[_Spring], origins: NDArray[np.float64], n: int
+) -> NDArray[np.float64]: ...
+def connector_linearisation(
+    connectors: list[_Connector], origins: NDArray[np.float64], n: int
+) -> tuple[NDArray[np.float64], NDArray[np.float64]]: ...
 
 # (end)
 
@@ -80,5 +134,9 @@ def estimate_added_mass_inf(
 # (end)
 
 # --- stats -----------------------------------------------------------------------------------
+def summary(x: NDArray[np.float64], dt: float) -> NDArray[np.float64]: ...
+def welch(
+    x: NDArray[np.float64], dt: float, nperseg: int
+) -> tuple[NDArray[np.float64], NDArray[np.float64]]: ...
 
 # (end)

@@ -68,7 +68,7 @@ class TankLike(Protocol):
         ...
 
     def frozen(self) -> TankLike:
-        """The same liquid as a rigid mass (m = 0 extra coordinates)."""
+        """Return the same liquid as a rigid mass (m = 0 extra coordinates)."""
         ...
 
 
@@ -178,8 +178,12 @@ class Body:
         self.extra_stiffness = (np.zeros((n, n)) if stiffness is None
                                 else v.real_array(stiffness, "stiffness", (n, n)))
         ainf = hydro.added_mass_inf if added_mass_inf is None else added_mass_inf
-        self.added_mass_inf = None if ainf is None else v.real_array(
-            ainf, "added_mass_inf", (n, n))
+        if ainf is not None:
+            # A(inf) is symmetric in theory (Newman 1977, sec. 4.17); BEM output carries small
+            # asymmetries in the coupling terms, which the time-domain mass matrix must not.
+            ainf = v.real_array(ainf, "added_mass_inf", (n, n))
+            ainf = 0.5 * (ainf + ainf.T)
+        self.added_mass_inf = ainf
         self.user_linear_damping = (np.zeros((n, n)) if linear_damping is None
                                     else v.real_array(linear_damping, "linear_damping", (n, n)))
         if quadratic_damping is None:
@@ -189,7 +193,8 @@ class Body:
             if q.shape == (n,):
                 q = np.diag(q)
             elif q.shape != (n, n):
-                raise InputError(f"quadratic_damping: shape {q.shape}, expected ({n},) or ({n}, {n})")
+                raise InputError(
+                    f"quadratic_damping: shape {q.shape}, expected ({n},) or ({n}, {n})")
             self.quadratic_damping = q
         if n % 6 == 0:
             self.reference_points = np.asarray(hydro.reference_points, dtype=float)

@@ -75,7 +75,7 @@ class MooringLine:
         set_(self, "tension_only", bool(tension_only))
 
     def core_tuple(self, reference_points: NDArray[np.float64]) -> tuple:
-        """The line as ``fost._core`` takes it: (body, fairlead, anchor, k, L0, tension_only)."""
+        """Return the line as ``fost._core`` takes it: (body, fairlead, anchor, k, L0, slack)."""
         if not 0 <= self.body < len(reference_points):
             raise InputError(f"moorings: body index {self.body} out of range")
         o = reference_points[self.body]
@@ -166,7 +166,7 @@ class Connector:
         set_(self, "rest_length", None if rest_length is None else float(rest_length))
 
     def core_tuple(self, reference_points: NDArray[np.float64]) -> tuple:
-        """The connector as ``fost._core`` takes it."""
+        """Return the connector as ``fost._core`` takes it."""
         nb = len(reference_points)
         if not 0 <= self.body_a < nb or (self.body_b is not None and not 0 <= self.body_b < nb):
             raise InputError("connectors: body index out of range")

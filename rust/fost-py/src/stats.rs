@@ -4,6 +4,8 @@ use fost_core::stats;
 use numpy::{IntoPyArray, PyArray1, PyArray2, PyReadonlyArray2};
 use pyo3::prelude::*;
 
+type Spectrum<'py> = (Bound<'py, PyArray1<f64>>, Bound<'py, PyArray2<f64>>);
+
 /// Per-column (max, min, mean, std, tz) of `x` (n_t, n_ch) sampled every `dt` s: (n_ch, 5).
 #[pyfunction]
 fn summary<'py>(py: Python<'py>, x: PyReadonlyArray2<'py, f64>, dt: f64) -> PyResult<Bound<'py, PyArray2<f64>>> {
@@ -20,7 +22,7 @@ fn summary<'py>(py: Python<'py>, x: PyReadonlyArray2<'py, f64>, dt: f64) -> PyRe
 
 /// Welch PSD: (omega (rad/s), S (n_omega, n_ch) in unit^2 s/rad).
 #[pyfunction]
-fn welch<'py>(py: Python<'py>, x: PyReadonlyArray2<'py, f64>, dt: f64, nperseg: usize) -> PyResult<(Bound<'py, PyArray1<f64>>, Bound<'py, PyArray2<f64>>)> {
+fn welch<'py>(py: Python<'py>, x: PyReadonlyArray2<'py, f64>, dt: f64, nperseg: usize) -> PyResult<Spectrum<'py>> {
     let (w, s) = stats::welch(x.as_array(), dt, nperseg).map_err(crate::error::to_pyerr)?;
     Ok((w.into_pyarray(py), s.into_pyarray(py)))
 }

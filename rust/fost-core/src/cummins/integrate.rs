@@ -58,14 +58,18 @@ fn ramp(t: f64, tr: f64) -> f64 {
     if tr > 0.0 && t < tr { 0.5 * (1.0 - (std::f64::consts::PI * t / tr).cos()) } else { 1.0 }
 }
 
-struct Ctx<'s, 'f, 'g> {
+struct Ctx<'s, 'f> {
     sys: &'s System,
-    forcing: &'f Forcing<'g>,
+    /// Excitation, row-major (2 n_steps + 1) x n.
+    exc: &'f [f64],
+    /// Mean (drift) force, zero when none (n).
+    mean: Vec<f64>,
     ramp: f64,
 }
 
-impl Ctx<'_, '_, '_> {
-    /// Generalised force and acceleration at one stage; `dz` gets the radiation states' rate.
+impl Ctx<'_, '_> {
+    /// Acceleration at one stage (and `dz`, the radiation states' rate). With `record`, every
+    /// force component is also written to `w.comp` for the output (slow path, output times only).
     #[allow(clippy::too_many_arguments)]
     fn eval(
         &self,
@@ -77,77 +81,86 @@ impl Ctx<'_, '_, '_> {
         w: &mut Scratch,
         acc: &mut [f64],
         dz: &mut [f64],
+        record: bool,
     ) {
         let spec = &self.sys.spec;
         let (n, nn) = (spec.n, self.sys.size());
         let (y, v) = (stage.y, stage.v);
-        for c in w.comp.iter_mut() {
-            c.iter_mut().for_each(|x| *x = 0.0);
-        }
         let r = ramp(stage.t, self.ramp);
-        let exc = self.forcing.excitation.row(half_index);
-        for i in 0..n {
-            w.comp[0][i] = r * exc[i];
-        }
-        if !self.forcing.mean_force.is_empty() {
-            for i in 0..n {
-                w.comp[1][i] = r * self.forcing.mean_force[i];
-            }
-        }
-        for i in 0..n {
-            w.comp[2][i] = r * spec.constant_force[i];
-        }
         match (&spec.radiation, mem) {
             (Radiation::Convolution(_), Some(m)) => {
                 m.stage((2.0 * stage.fraction).round() as usize, v, &mut w.mu);
             }
             (Radiation::StateSpace(ss), _) => ss.eval(z, v, dz, &mut w.mu),
-            _ => w.mu.iter_mut().for_each(|x| *x = 0.0),
+            _ => {}
         }
+        // Non-linear and external forces g (the linear part is applied through M^-1 below).
+        let exc = &self.exc[half_index * n..(half_index + 1) * n];
+        let g = &mut w.f;
         for i in 0..n {
-            w.comp[3][i] = -w.mu[i];
+            g[i] = r * (exc[i] + self.mean[i] + spec.constant_force[i]) - w.mu[i];
         }
-        let (dd, cc) = (&self.sys.dense_d, &self.sys.dense_c);
-        for i in 0..nn {
-            let (mut sd, mut sc) = (0.0, 0.0);
-            for j in 0..nn {
-                sd += dd[i * nn + j] * v[j];
-                sc += cc[i * nn + j] * y[j];
+        for gi in g[n..].iter_mut() {
+            *gi = 0.0;
+        }
+        let extra = !spec.springs.is_empty() || !spec.connectors.is_empty() || spec.quadratic_damping.is_some();
+        if extra || record {
+            for c in w.comp[5..9].iter_mut() {
+                c.iter_mut().for_each(|x| *x = 0.0);
             }
-            w.comp[4][i] = -sd;
-            w.comp[6][i] = -sc;
-        }
-        if let Some(q) = &spec.quadratic_damping {
-            for i in 0..n {
-                let mut s = 0.0;
-                for j in 0..n {
-                    s += q[[i, j]] * v[j].abs() * v[j];
+            if let Some(q) = &spec.quadratic_damping {
+                for i in 0..n {
+                    let mut s = 0.0;
+                    for j in 0..n {
+                        s += q[[i, j]] * v[j].abs() * v[j];
+                    }
+                    w.comp[5][i] = -s;
                 }
-                w.comp[5][i] = -s;
             }
-        }
-        for (k, s) in spec.springs.iter().enumerate() {
-            w.tensions[k] = s.apply(&spec.origins, y, &mut w.comp[7]);
-        }
-        for (k, c) in spec.connectors.iter().enumerate() {
-            w.ctens[k] = c.apply(&spec.origins, y, v, &mut w.comp[8]);
+            for (k, s) in spec.springs.iter().enumerate() {
+                w.tensions[k] = s.apply(&spec.origins, y, &mut w.comp[7]);
+            }
+            for (k, c) in spec.connectors.iter().enumerate() {
+                w.ctens[k] = c.apply(&spec.origins, y, v, &mut w.comp[8]);
+            }
+            for c in [5, 7, 8] {
+                for i in 0..n {
+                    g[i] += w.comp[c][i];
+                }
+            }
         }
         for (l, run) in loads.iter_mut().enumerate() {
-            run.force(stage, &mut w.comp[COMPONENTS.len() + l]);
-        }
-        w.f.iter_mut().for_each(|x| *x = 0.0);
-        for c in &w.comp {
+            let f = &mut w.comp[COMPONENTS.len() + l];
+            f.iter_mut().for_each(|x| *x = 0.0);
+            run.force(stage, f);
             for i in 0..nn {
-                w.f[i] += c[i];
+                g[i] += f[i];
             }
         }
-        let minv = &self.sys.minv;
-        for i in 0..nn {
-            let mut s = 0.0;
-            for j in 0..nn {
-                s += minv[i * nn + j] * w.f[j];
+        let acc = &mut acc[..nn];
+        acc.iter_mut().for_each(|a| *a = 0.0);
+        for (col, &s) in self.sys.cols.chunks_exact(nn).zip(g.iter().chain(&y[..nn]).chain(&v[..nn])) {
+            for (a, &c) in acc.iter_mut().zip(col) {
+                *a += c * s;
             }
-            acc[i] = s;
+        }
+        if record {
+            for i in 0..n {
+                w.comp[0][i] = r * exc[i];
+                w.comp[1][i] = r * self.mean[i];
+                w.comp[2][i] = r * spec.constant_force[i];
+                w.comp[3][i] = -w.mu[i];
+            }
+            let (dd, cc) = (&self.sys.dense_d, &self.sys.dense_c);
+            for i in 0..nn {
+                let (mut sd, mut sc) = (0.0, 0.0);
+                for j in 0..nn {
+                    sd += dd[i * nn + j] * v[j];
+                    sc += cc[i * nn + j] * y[j];
+                }
+                w.comp[4][i] = -sd;
+                w.comp[6][i] = -sc;
+            }
         }
     }
 }
@@ -214,7 +227,16 @@ pub fn run(sys: &System, forcing: &Forcing, spec: &RunSpec, cancel: &(dyn Fn() -
         connector_tensions: Array2::zeros((n_out, s.connectors.len())),
         elevation: Vec::with_capacity(if forcing.elevation.is_empty() { 0 } else { n_out }),
     };
-    let ev = Ctx { sys, forcing, ramp: spec.ramp };
+    let exc_owned;
+    let exc = match forcing.excitation.as_slice() {
+        Some(sl) => sl,
+        None => {
+            exc_owned = forcing.excitation.iter().copied().collect::<Vec<f64>>();
+            &exc_owned[..]
+        }
+    };
+    let mean = if forcing.mean_force.is_empty() { vec![0.0; n] } else { forcing.mean_force.to_vec() };
+    let ev = Ctx { sys, exc, mean, ramp: spec.ramp };
     let (mut y, mut v) = (spec.y0.clone(), spec.v0.clone());
     let mut z = vec![0.0; nz];
     let (mut a1, mut a2, mut a3, mut a4) = (vec![0.0; nn], vec![0.0; nn], vec![0.0; nn], vec![0.0; nn]);
@@ -235,8 +257,9 @@ pub fn run(sys: &System, forcing: &Forcing, spec: &RunSpec, cancel: &(dyn Fn() -
         }
         // Stage 1 at t_k: the state itself (recorded at output times).
         let st = Stage { t, step: k, fraction: 0.0, y: &y, v: &v };
-        ev.eval(&st, 2 * k, &z, mem.as_ref(), &mut loads, &mut w, &mut a1, &mut d1);
-        if k % spec.output_every == 0 {
+        let record = k % spec.output_every == 0;
+        ev.eval(&st, 2 * k, &z, mem.as_ref(), &mut loads, &mut w, &mut a1, &mut d1, record);
+        if record {
             let r = k / spec.output_every;
             out.time.push(t);
             for i in 0..nn {
@@ -271,7 +294,7 @@ pub fn run(sys: &System, forcing: &Forcing, spec: &RunSpec, cancel: &(dyn Fn() -
             zs[i] = z[i] + 0.5 * h * d1[i];
         }
         let st = Stage { t: t + 0.5 * h, step: k, fraction: 0.5, y: &ys, v: &v2 };
-        ev.eval(&st, 2 * k + 1, &zs, mem.as_ref(), &mut loads, &mut w, &mut a2, &mut d2);
+        ev.eval(&st, 2 * k + 1, &zs, mem.as_ref(), &mut loads, &mut w, &mut a2, &mut d2, false);
         // Stage 3 at t_k + h/2.
         for i in 0..nn {
             ys[i] = y[i] + 0.5 * h * v2[i];
@@ -281,7 +304,7 @@ pub fn run(sys: &System, forcing: &Forcing, spec: &RunSpec, cancel: &(dyn Fn() -
             zs[i] = z[i] + 0.5 * h * d2[i];
         }
         let st = Stage { t: t + 0.5 * h, step: k, fraction: 0.5, y: &ys, v: &v3 };
-        ev.eval(&st, 2 * k + 1, &zs, mem.as_ref(), &mut loads, &mut w, &mut a3, &mut d3);
+        ev.eval(&st, 2 * k + 1, &zs, mem.as_ref(), &mut loads, &mut w, &mut a3, &mut d3, false);
         // Stage 4 at t_k + h.
         for i in 0..nn {
             ys[i] = y[i] + h * v3[i];
@@ -291,7 +314,7 @@ pub fn run(sys: &System, forcing: &Forcing, spec: &RunSpec, cancel: &(dyn Fn() -
             zs[i] = z[i] + h * d3[i];
         }
         let st = Stage { t: t + h, step: k, fraction: 1.0, y: &ys, v: &v4 };
-        ev.eval(&st, 2 * k + 2, &zs, mem.as_ref(), &mut loads, &mut w, &mut a4, &mut d4);
+        ev.eval(&st, 2 * k + 2, &zs, mem.as_ref(), &mut loads, &mut w, &mut a4, &mut d4, false);
         for i in 0..nn {
             y[i] += h / 6.0 * (v[i] + 2.0 * v2[i] + 2.0 * v3[i] + v4[i]);
             v[i] += h / 6.0 * (a1[i] + 2.0 * a2[i] + 2.0 * a3[i] + a4[i]);

@@ -42,7 +42,7 @@ pub struct MemoryKernel {
     k0: Vec<f64>,
     /// Full taps K(l h + c_s h): [shift s][pair][lag l], l < lags.
     taps: Vec<f64>,
-    /// Near taps interleaved for one pass: [pair][lag l][shift s], l < near_len.
+    /// Near taps, oldest lag first: [shift s][pair][near_len - 1 - l], l < near_len.
     near: Vec<f64>,
     /// Partition spectra: [pair][part q][shift s][B + 1]; part q holds lags (q+1)B .. (q+2)B.
     spectra: Vec<Complex64>,
@@ -61,6 +61,24 @@ impl std::fmt::Debug for MemoryKernel {
             .field("parts", &self.parts)
             .finish()
     }
+}
+
+/// Dot product with four independent accumulators (lets the compiler use SIMD and hides the
+/// floating-point add latency).
+fn dot(a: &[f64], b: &[f64]) -> f64 {
+    let (ca, cb) = (a.chunks_exact(4), b.chunks_exact(4));
+    let (ra, rb) = (ca.remainder(), cb.remainder());
+    let mut acc = [0.0; 4];
+    for (x, y) in ca.zip(cb) {
+        for q in 0..4 {
+            acc[q] += x[q] * y[q];
+        }
+    }
+    let mut s = (acc[0] + acc[1]) + (acc[2] + acc[3]);
+    for (x, y) in ra.iter().zip(rb) {
+        s += x * y;
+    }
+    s
 }
 
 /// Four-point Lagrange interpolation of a uniformly sampled series (error O(dt^4)).
@@ -185,11 +203,11 @@ impl MemoryKernel {
         };
         let parts = if lags > 2 * block { (lags - block).div_ceil(block) } else { 0 };
         let near_len = if parts > 0 { block } else { lags };
-        let mut near = vec![0.0; np * near_len * 3];
-        for p in 0..np {
-            for l in 0..near_len {
-                for s in 0..3 {
-                    near[(p * near_len + l) * 3 + s] = taps[(s * np + p) * lags + l];
+        let mut near = vec![0.0; 3 * np * near_len];
+        for s in 0..3 {
+            for p in 0..np {
+                for l in 0..near_len {
+                    near[(s * np + p) * near_len + near_len - 1 - l] = taps[(s * np + p) * lags + l];
                 }
             }
         }
@@ -258,6 +276,7 @@ impl MemoryKernel {
             seg: self.fwd.as_ref().map(|f| f.make_input_vec()).unwrap_or_default(),
             spec: self.fwd.as_ref().map(|f| f.make_output_vec()).unwrap_or_default(),
             base: vec![0.0; 3 * self.n],
+            ssum: vec![0.0; 3 * self.n],
         }
     }
 }
@@ -279,6 +298,7 @@ pub struct MemoryRun<'a> {
     spec: Vec<Complex64>,
     /// mu at each shift without the stage term: [shift][dof].
     base: Vec<f64>,
+    ssum: Vec<f64>,
 }
 
 impl MemoryRun<'_> {
@@ -309,30 +329,23 @@ impl MemoryRun<'_> {
         let np = mk.pairs.len();
         let r = k % b;
         // Far part (zero when there are no partitions).
-        let mut s_sum = [vec![0.0; n], vec![0.0; n], vec![0.0; n]];
-        if mk.parts > 0 {
-            for s in 0..3 {
-                for i in 0..n {
-                    s_sum[s][i] = self.far[(s * n + i) * b + r];
-                }
+        let s_sum = &mut self.ssum;
+        for s in 0..3 {
+            for i in 0..n {
+                s_sum[s * n + i] = if mk.parts > 0 { self.far[(s * n + i) * b + r] } else { 0.0 };
             }
         }
-        // Near part: direct sum over lags l < near_len.
+        // Near part: direct sum over lags l < near_len, as dot products of the taps (reversed,
+        // oldest first) with the contiguous latest velocities; four accumulators each.
         let len = mk.near_len.min(k + 1);
+        let top = pos + cap + 1;
         for (p, &(i, j)) in mk.pairs.iter().enumerate() {
-            let row = &self.buf[j * 2 * cap..(j + 1) * 2 * cap];
-            let top = pos + cap;
-            let taps = &mk.near[p * mk.near_len * 3..(p * mk.near_len + len) * 3];
-            let (mut a0, mut a1, mut a2) = (0.0, 0.0, 0.0);
-            for (l, t3) in taps.chunks_exact(3).enumerate() {
-                let vv = row[top - l];
-                a0 += t3[0] * vv;
-                a1 += t3[1] * vv;
-                a2 += t3[2] * vv;
+            let hist = &self.buf[j * 2 * cap + top - len..j * 2 * cap + top];
+            for s in 0..3 {
+                let off = (s * np + p) * mk.near_len + mk.near_len - len;
+                let taps = &mk.near[off..off + len];
+                s_sum[s * n + i] += dot(taps, hist);
             }
-            s_sum[0][i] += a0;
-            s_sum[1][i] += a1;
-            s_sum[2][i] += a2;
         }
         // Trapezoid end corrections (module docs).
         let h = mk.h;
@@ -340,7 +353,7 @@ impl MemoryRun<'_> {
             let c = s as f64 / 2.0;
             let base = &mut self.base[s * n..(s + 1) * n];
             for i in 0..n {
-                base[i] = h * s_sum[s][i];
+                base[i] = h * s_sum[s * n + i];
             }
             for (p, &(i, j)) in mk.pairs.iter().enumerate() {
                 let taps = &mk.taps[(s * np + p) * mk.lags..(s * np + p + 1) * mk.lags];

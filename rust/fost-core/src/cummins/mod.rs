@@ -40,6 +40,7 @@
 //!    can keep whatever history it needs (e.g. the two-sided internal-liquid kernel of the
 //!    thesis for periodic steady states). Its force (n + m entries) is part of the output.
 
+pub mod ensemble;
 pub mod geometry;
 pub mod integrate;
 pub mod load;

@@ -52,10 +52,11 @@ pub struct SystemSpec {
 /// The prepared system: `Send + Sync`, shared by many runs.
 pub struct System {
     pub(crate) spec: SystemSpec,
-    /// Inverse of the mass matrix, row-major (n + m)^2.
-    pub(crate) minv: Vec<f64>,
     pub(crate) dense_d: Vec<f64>,
     pub(crate) dense_c: Vec<f64>,
+    /// Columns of [M^-1 | -M^-1 C | -M^-1 D], 3 (n + m) columns of n + m: the acceleration is
+    /// a = sum_j (g_j col_j + y_j col_{nn+j} + v_j col_{2nn+j}), independent accumulations.
+    pub(crate) cols: Vec<f64>,
 }
 
 impl System {
@@ -84,12 +85,12 @@ impl System {
             return Err(FostError::input("origins", format!("{nb} bodies for {n} hull DOFs; moorings need 6 per body")));
         }
         for (k, s) in spec.springs.iter().enumerate() {
-            if s.body >= nb || !(s.stiffness >= 0.0) || !(s.rest_length >= 0.0) {
+            if s.body >= nb || s.stiffness.is_nan() || s.stiffness < 0.0 || s.rest_length.is_nan() || s.rest_length < 0.0 {
                 return Err(FostError::input(format!("moorings[{k}]"), "bad body index, stiffness or rest length"));
             }
         }
         for (k, c) in spec.connectors.iter().enumerate() {
-            if c.body_a >= nb || c.body_b.is_some_and(|b| b >= nb) || !(c.rest_length >= 0.0) {
+            if c.body_a >= nb || c.body_b.is_some_and(|b| b >= nb) || c.rest_length.is_nan() || c.rest_length < 0.0 {
                 return Err(FostError::input(format!("connectors[{k}]"), "bad body index or rest length"));
             }
         }
@@ -114,10 +115,20 @@ impl System {
             .cholesky()
             .ok_or_else(|| FostError::input("mass", "not positive definite"))?
             .inverse();
-        let minv = (0..nn * nn).map(|k| inv[(k / nn, k % nn)]).collect();
         let dense_d = spec.damping.iter().copied().collect();
         let dense_c = spec.stiffness.iter().copied().collect();
-        Ok(System { spec, minv, dense_d, dense_c })
+        let c = DMatrix::from_fn(nn, nn, |i, j| spec.stiffness[[i, j]]);
+        let d = DMatrix::from_fn(nn, nn, |i, j| spec.damping[[i, j]]);
+        let (ic, id) = (&inv * c, &inv * d);
+        let mut cols = vec![0.0; 3 * nn * nn];
+        for j in 0..nn {
+            for i in 0..nn {
+                cols[j * nn + i] = inv[(i, j)];
+                cols[(nn + j) * nn + i] = -ic[(i, j)];
+                cols[(2 * nn + j) * nn + i] = -id[(i, j)];
+            }
+        }
+        Ok(System { spec, dense_d, dense_c, cols })
     }
 
     /// Total number of coordinates n + m.

@@ -15,7 +15,7 @@ pub fn welch(x: ArrayView2<f64>, dt: f64, nperseg: usize) -> Result<(Array1<f64>
     if nperseg < 8 || nperseg > nt {
         return Err(FostError::input("nperseg", format!("{nperseg} must be in 8..={nt}")));
     }
-    if !(dt > 0.0) {
+    if dt.is_nan() || dt <= 0.0 {
         return Err(FostError::input("dt", "must be > 0"));
     }
     let step = nperseg / 2;

@@ -24,7 +24,7 @@ pub fn random_components(spectrum: ArrayView1<f64>, dw: f64, seed: u64) -> Resul
     if spectrum.iter().any(|&s| s < 0.0) {
         return Err(FostError::input("spectrum", "negative spectral density"));
     }
-    if !(dw > 0.0) {
+    if dw.is_nan() || dw <= 0.0 {
         return Err(FostError::input("dw", format!("must be > 0, got {dw}")));
     }
     let ph = phases(seed, spectrum.len());

@@ -1,0 +1,71 @@
+"""RM3 (WAMIT, two bodies): the float's time-domain RAO equals the frequency-domain RAO, with
+fost's own kernel from the BEM data; the two-body system with its hydrodynamic coupling."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+import fost
+
+pytestmark = pytest.mark.shared_data
+
+FLOAT_MASS = 725_833.0  # rho V with rho = 1000 kg/m^3, V = 725.833 m^3 (WEC-Sim RM3)
+FLOAT_INERTIA = (20_907_301.0, 21_306_091.0, 37_085_481.0)  # WEC-Sim RM3 example, kg m^2
+
+
+@pytest.fixture(scope="module")
+def rm3(request):
+    from conftest import SHARED
+
+    if not SHARED.is_dir():
+        pytest.skip(f"{SHARED} not present")
+    return fost.read_wamit(SHARED / "wecsim" / "rm3_wamit" / "rm3.out", rho=1000.0)
+
+
+def _float(hd):
+    s = slice(0, 6)
+    sub = fost.HydroData(
+        omega=hd.omega, added_mass=hd.added_mass[:, s, s], damping=hd.damping[:, s, s],
+        excitation=hd.excitation[:, :, s], headings=hd.headings,
+        added_mass_inf=hd.added_mass_inf[s, s], hydrostatics=hd.hydrostatics[s, s],
+        rho=hd.rho, g=hd.g, body_names=["float"], reference_points=hd.reference_points[:1])
+    mass = np.diag([FLOAT_MASS] * 3 + list(FLOAT_INERTIA))
+    t = np.arange(0, 60.0 + 1e-9, 0.05)
+    kern = fost.retardation(sub, t)
+    return fost.Body(sub, mass, kernel=kern, damping_ratio=[0.05, 0.05, 0, 0, 0, 0.05],
+                     moorings=[fost.MooringStiffness(np.diag([2e5, 2e5, 0, 0, 0, 2e7]))])
+
+
+PERIODS = np.array([3.0, 4.0, 5.0, 6.0, 8.0, 11.0, 15.0])
+
+
+def _kernel_model(body, omega):
+    """The frequency-domain model of the kernel itself: A, B rebuilt from K (Kramers-Kronig)."""
+    w = np.sort(omega)
+    a, b = fost.kramers_kronig(body.kernel, w, body.added_mass_inf)
+    hd = body.hydro
+    x = body.excitation_at(w, 0.0)[:, None, :]
+    sub = fost.HydroData(omega=w, added_mass=a, damping=b, excitation=x,
+                         added_mass_inf=body.added_mass_inf, hydrostatics=hd.hydrostatics,
+                         rho=hd.rho, g=hd.g, body_names=hd.body_names,
+                         reference_points=hd.reference_points)
+    return fost.Body(sub, body.mass, linear_damping=body.linear_damping,
+                     moorings=[fost.MooringStiffness(body.mooring_matrix)])
+
+
+def test_rm3_float_time_domain_rao_equals_frequency_domain(rm3):
+    body = _float(rm3)
+    td = fost.rao_time_domain(body, PERIODS, dt=0.025)
+    # Against the frequency-domain model the kernel represents: surge, heave and pitch.
+    fd = _kernel_model(body, td.omega).rao(td.omega)
+    for i in (0, 2, 4):
+        ratio = td.rao[:, i] / fd[:, i]
+        assert np.abs(np.abs(ratio) - 1).max() < 5e-3, (i, np.abs(ratio))
+        assert np.abs(np.angle(ratio)).max() < 1e-2, (i, np.angle(ratio))
+    # Against the BEM data's own A(w), B(w): heave, whose data are causal to 0.1 %. (Surge and
+    # pitch are not: A_11 and A_15 rebuilt from this kernel and the printed A_inf differ from
+    # the data by 4-35 %, which moves those RAOs by several per cent; see the kernel checks.)
+    ratio = td.rao[:, 2] / body.rao(td.omega)[:, 2]
+    assert np.abs(np.abs(ratio) - 1).max() < 5e-3, np.abs(ratio)
+    assert np.abs(np.angle(ratio)).max() < 1e-2
