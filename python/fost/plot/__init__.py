@@ -8,8 +8,14 @@ from __future__ import annotations
 
 # --- kernels (issue 3) ---
 # (end kernels)
-
 # --- simulator (issue 4) ---
+from .simulation import (  # noqa: F401
+    plot_decay,
+    plot_rao_comparison,
+    plot_response_spectrum,
+    plot_time_history,
+)
+
 # (end simulator)
 
 # --- sloshing (issue 5) ---
