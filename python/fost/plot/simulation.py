@@ -1,5 +1,6 @@
-"""Plots of time-domain runs: time histories, response spectra, decay tests, and time-domain
-against frequency-domain RAOs.
+"""Plots of time-domain runs.
+
+Time histories, response spectra, decay tests, and time-domain against frequency-domain RAOs.
 """
 
 from __future__ import annotations
@@ -87,9 +88,10 @@ def plot_decay(decay: Any, *, ax: Any = None) -> Any:
 
 def plot_rao_comparison(body: Any, td: Any, dofs: Sequence[int] | None = None, *,
                         axes: Any = None, degrees: bool = True) -> list[Any]:
-    """RAO amplitude: frequency domain (line, ``body.rao``) against the time domain (markers,
-    :func:`fost.rao_time_domain`). Rotations per unit amplitude in deg/m unless ``degrees=False``.
-    Returns the axes.
+    """Plot RAO amplitudes of the frequency and the time domain; returns the axes.
+
+    Lines: ``body.rao``; markers: :func:`fost.rao_time_domain`. Rotations per unit amplitude in
+    deg/m unless ``degrees=False``.
     """
     n = body.n
     dofs = list(range(n)) if dofs is None else list(dofs)
