@@ -59,6 +59,15 @@ from .waves import (
 # (end sloshing)
 
 # --- study and throughput (issues 6, 7) ------------------------------------------------
+from .throughput import (
+    Extremes,
+    gumbel_extremes,
+    rayleigh_maximum,
+    read_sea_states,
+    simulate_many,
+    sweep,
+)
+
 # (end study)
 
 __all__ = [
@@ -110,4 +119,10 @@ __all__ = [
     "simulate",
     # sloshing
     # study
+    "Extremes",
+    "gumbel_extremes",
+    "rayleigh_maximum",
+    "read_sea_states",
+    "simulate_many",
+    "sweep",
 ]

@@ -118,6 +118,10 @@ class CumminsSystem:
         mean_force: NDArray[np.float64], *, n_steps: int, output_every: int,
         y0: Sequence[float], v0: Sequence[float], ramp: float,
     ) -> dict[str, Any]: ...
+    def run_many(
+        self, seas: list[tuple[Any, ...]], *, n_steps: int, output_every: int,
+        y0: Sequence[float], v0: Sequence[float], ramp: float, statistics: bool,
+    ) -> list[Any]: ...
     def memory_info(self) -> tuple[list[tuple[int, int]], int, int] | None: ...
 
 def mooring_stiffness(

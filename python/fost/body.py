@@ -502,6 +502,12 @@ class Body:
         self._prepared[key] = prep
         return prep
 
+    def __getstate__(self) -> dict[str, Any]:
+        # The prepared Rust systems are a cache; workers of a sweep prepare their own.
+        state = dict(self.__dict__)
+        state["_prepared"] = {}
+        return state
+
     def __repr__(self) -> str:
         return (f"Body({self.hydro.n_bodies} bod{'y' if self.hydro.n_bodies == 1 else 'ies'}, "
                 f"{self.n} DOF, {len(self.mooring_lines)} lines, {len(self.connectors)} "

@@ -19,6 +19,9 @@ def build_parser() -> argparse.ArgumentParser:
     sub = parser.add_subparsers(dest="command", required=True)
     info = sub.add_parser("info", help="summarise a coefficient file (WAMIT, Capytaine, AQWA)")
     info.add_argument("path")
+    from .throughput import add_sweep_parser  # issue 7
+
+    add_sweep_parser(sub)
     return parser
 
 
@@ -36,6 +39,10 @@ def main(argv: Sequence[str] | None = None) -> int:
             return 1
         print(describe(hd))
         return 0
+    if args.command == "sweep":  # issue 7
+        from .throughput import cli_sweep
+
+        return cli_sweep(args)
     return 2
 
 

@@ -137,8 +137,12 @@ class _Spectral:
     def _peak(self) -> float:
         raise NotImplementedError
 
-    def realise(self, body: Body, *, n_samples: int, h: float) -> Realisation:
-        """Synthesise elevation and excitation by inverse FFT (module docs)."""
+    def sea(self, body: Body, *, n_samples: int, h: float) -> tuple:
+        """The sea on its FFT grid, as ``fost._core`` synthesises it.
+
+        Returns ``(spectrum (K,), dw, seed, k0, n_fft, transfer (K, 1 + n), mean_force (n,))``
+        for the components w_k = (k0 + k) dw, dw = 2 pi / (n_fft h), n_fft >= n_samples.
+        """
         n_fft = _fast_size(max(n_samples, 16))
         dw = 2 * np.pi / (n_fft * h)
         wmax = self.omega_max if self.omega_max is not None else 6.0 * self._peak()
@@ -147,20 +151,25 @@ class _Spectral:
         w = k * dw
         s = np.ascontiguousarray(self.density(w), dtype=float)
         _energy_check(w, s, body)
-        c = _core.random_components(s, dw, int(self.seed))
         x = body.excitation_at(w, self.heading)
-        tr = np.concatenate([np.ones((w.size, 1), complex), x], axis=1)
-        out = _core.synthesize_grid(c, 1, np.ascontiguousarray(tr), n_fft, n_samples)
+        tr = np.ascontiguousarray(np.concatenate([np.ones((w.size, 1), complex), x], axis=1))
         drift = body.drift_table(self.heading)
         if drift is None:
             mean = np.zeros(body.n)
         else:
             # Mean drift in irregular seas: sum_k a_k^2 D(w_k) = 2 int S D dw (Faltinsen 1990,
-            # eq. 5.43).
+            # eq. 5.43), a_k^2 = 2 S(w_k) dw.
             om = body.hydro.omega
             inside = (w >= om[0]) & (w <= om[-1])
-            a2 = np.abs(c) ** 2 * inside
+            a2 = 2 * s * dw * inside
             mean = np.array([np.sum(a2 * np.interp(w, om, d)) for d in drift.T])
+        return (s, dw, int(self.seed), 1, n_fft, tr, mean)
+
+    def realise(self, body: Body, *, n_samples: int, h: float) -> Realisation:
+        """Synthesise elevation and excitation by inverse FFT (module docs)."""
+        s, dw, seed, k0, n_fft, tr, mean = self.sea(body, n_samples=n_samples, h=h)
+        c = _core.random_components(s, dw, seed)
+        out = _core.synthesize_grid(c, k0, tr, n_fft, n_samples)
         return Realisation(h, out[:, 0].copy(), np.ascontiguousarray(out[:, 1:]), mean)
 
 
