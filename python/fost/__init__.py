@@ -32,6 +32,7 @@ from .io import (
 # isort: split
 # (end kernels)
 # --- simulator (issue 4) ---------------------------------------------------------------
+# isort: split
 from .body import Body, KernelLike, StateSpaceLike, TankLike
 from .kernel import (
     Kernel,
@@ -59,6 +60,7 @@ from .waves import (
 # (end sloshing)
 
 # --- study and throughput (issues 6, 7) ------------------------------------------------
+# isort: split
 from .throughput import (
     Extremes,
     gumbel_extremes,

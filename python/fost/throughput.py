@@ -1,6 +1,8 @@
-"""Ensembles of irregular-sea runs: :func:`simulate_many` (threads in the Rust core),
-:func:`sweep` (any ``concurrent.futures.Executor``, resumable), sea-state tables, and
-extreme-value statistics of the maxima (Gumbel fit; Rayleigh estimate from spectral moments).
+"""Ensembles of irregular-sea runs (issue 7).
+
+:func:`simulate_many` (threads in the Rust core), :func:`sweep` (any
+``concurrent.futures.Executor``, resumable), sea-state tables, and extreme-value statistics of
+the maxima (Gumbel fit; Rayleigh estimate from spectral moments).
 """
 
 from __future__ import annotations
@@ -214,8 +216,11 @@ def rayleigh_maximum(std: float, tz: float, duration: float) -> float:
 
 # ---------------------------------------------------------------------------------- sweeps
 def read_sea_states(path: str | PathLike[str]) -> list[dict[str, float]]:
-    """Read a sea-state table (CSV with a header: ``hs``, ``tp`` and optionally ``gamma``,
-    ``heading`` (deg), ``probability``); one dict per row, heading converted to radians."""
+    """Read a sea-state table: one dict per row of a CSV file.
+
+    The header names ``hs`` (m), ``tp`` (s) and optionally ``gamma``, ``heading`` (deg, converted
+    to radians) and ``probability`` (a scatter diagram's weight).
+    """
     rows: list[dict[str, float]] = []
     with open(path, newline="") as fh:
         reader = csv.DictReader(fh)

@@ -138,7 +138,7 @@ class _Spectral:
         raise NotImplementedError
 
     def sea(self, body: Body, *, n_samples: int, h: float) -> tuple:
-        """The sea on its FFT grid, as ``fost._core`` synthesises it.
+        """Return the sea on its FFT grid, as ``fost._core`` synthesises it.
 
         Returns ``(spectrum (K,), dw, seed, k0, n_fft, transfer (K, 1 + n), mean_force (n,))``
         for the components w_k = (k0 + k) dw, dw = 2 pi / (n_fft h), n_fft >= n_samples.
