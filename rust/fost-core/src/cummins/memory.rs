@@ -10,7 +10,7 @@
 //!
 //! with S_c(k) = sum_{l=0}^{k} K(l h + c h) v_{k-l}. S_c(k) depends only on accepted velocities,
 //! so it is computed once per step (for the three values of c, i.e. the kernel resampled on the
-//! dt/2 grid); the stage's own velocity enters only through the K(0) term, so no stage is lagged
+//! dt/2 grid; S_0(k) = K(0) v_k + S_1(k - 1) exactly, so only c = 1/2 and c = 1 are convolved); the stage's own velocity enters only through the K(0) term, so no stage is lagged
 //! or frozen. The error is the trapezoid rule's, O(h^2) (e.g. Davis & Rabinowitz, *Methods of
 //! Numerical Integration*, 1984, sec. 2.1.4).
 //!
@@ -44,8 +44,10 @@ pub struct MemoryKernel {
     taps: Vec<f64>,
     /// Near taps, oldest lag first: [shift s][pair][near_len - 1 - l], l < near_len.
     near: Vec<f64>,
-    /// Partition spectra: [pair][part q][shift s][B + 1]; part q holds lags (q+1)B .. (q+2)B.
-    spectra: Vec<Complex64>,
+    /// Partition spectra, real and imaginary parts apart (so the products vectorise):
+    /// [pair][part q][shift s][B + 1]; part q holds lags (q+1)B .. (q+2)B.
+    spectra_re: Vec<f64>,
+    spectra_im: Vec<f64>,
     fwd: Option<Arc<dyn RealToComplex<f64>>>,
     inv: Option<Arc<dyn ComplexToReal<f64>>>,
 }
@@ -211,18 +213,20 @@ impl MemoryKernel {
                 }
             }
         }
-        let (mut spectra, mut fwd, mut inv) = (Vec::new(), None, None);
+        let (mut spectra_re, mut spectra_im, mut fwd, mut inv) = (Vec::new(), Vec::new(), None, None);
         if parts > 0 {
             let mut planner = RealFftPlanner::<f64>::new();
             let f = planner.plan_fft_forward(2 * block);
             let g = planner.plan_fft_inverse(2 * block);
             let nb = block + 1;
-            spectra = vec![Complex64::new(0.0, 0.0); np * parts * 3 * nb];
+            spectra_re = vec![0.0; np * parts * 3 * nb];
+            spectra_im = vec![0.0; np * parts * 3 * nb];
             let mut inp = f.make_input_vec();
             let mut out = f.make_output_vec();
             for p in 0..np {
                 for q in 0..parts {
-                    for s in 0..3 {
+                    // Shift 0 is not convolved (see `accept`).
+                    for s in 1..3 {
                         inp.iter_mut().for_each(|x| *x = 0.0);
                         for r in 0..block {
                             let l = (q + 1) * block + r;
@@ -233,14 +237,17 @@ impl MemoryKernel {
                         f.process(&mut inp, &mut out)
                             .map_err(|e| FostError::numerical("partitioned FFT", e.to_string()))?;
                         let off = ((p * parts + q) * 3 + s) * nb;
-                        spectra[off..off + nb].copy_from_slice(&out);
+                        for f in 0..nb {
+                            spectra_re[off + f] = out[f].re;
+                            spectra_im[off + f] = out[f].im;
+                        }
                     }
                 }
             }
             fwd = Some(f);
             inv = Some(g);
         }
-        Ok(MemoryKernel { n, h, pairs, lags, block, parts, near_len, k0, taps, near, spectra, fwd, inv })
+        Ok(MemoryKernel { n, h, pairs, lags, block, parts, near_len, k0, taps, near, spectra_re, spectra_im, fwd, inv })
     }
 
     /// Number of DOFs n.
@@ -264,19 +271,21 @@ impl MemoryKernel {
     pub fn start(&self) -> MemoryRun<'_> {
         let cap = (2 * self.block + 2).max(self.near_len + 1);
         let nb = self.block + 1;
-        let z = Complex64::new(0.0, 0.0);
         MemoryRun {
             k: self,
             cap,
             buf: vec![0.0; self.n * 2 * cap],
             v0: vec![0.0; self.n],
-            fdl: vec![z; self.parts.max(1) * self.n * nb],
-            acc: vec![z; 3 * self.n * nb],
+            fdl_re: vec![0.0; self.parts.max(1) * self.n * nb],
+            fdl_im: vec![0.0; self.parts.max(1) * self.n * nb],
+            acc_re: vec![0.0; 3 * self.n * nb],
+            acc_im: vec![0.0; 3 * self.n * nb],
             far: vec![0.0; 3 * self.n * self.block],
             seg: self.fwd.as_ref().map(|f| f.make_input_vec()).unwrap_or_default(),
             spec: self.fwd.as_ref().map(|f| f.make_output_vec()).unwrap_or_default(),
             base: vec![0.0; 3 * self.n],
             ssum: vec![0.0; 3 * self.n],
+            prev: vec![0.0; self.n],
         }
     }
 }
@@ -290,8 +299,10 @@ pub struct MemoryRun<'a> {
     buf: Vec<f64>,
     v0: Vec<f64>,
     /// Frequency-domain delay line: [slot][dof][B + 1].
-    fdl: Vec<Complex64>,
-    acc: Vec<Complex64>,
+    fdl_re: Vec<f64>,
+    fdl_im: Vec<f64>,
+    acc_re: Vec<f64>,
+    acc_im: Vec<f64>,
     /// Far-lag sums of the current block: [shift][dof][r].
     far: Vec<f64>,
     seg: Vec<f64>,
@@ -299,6 +310,8 @@ pub struct MemoryRun<'a> {
     /// mu at each shift without the stage term: [shift][dof].
     base: Vec<f64>,
     ssum: Vec<f64>,
+    /// S_1 (the c = 1 sum) of the previous step.
+    prev: Vec<f64>,
 }
 
 impl MemoryRun<'_> {
@@ -330,7 +343,13 @@ impl MemoryRun<'_> {
         let r = k % b;
         // Far part (zero when there are no partitions).
         let s_sum = &mut self.ssum;
-        for s in 0..3 {
+        // S_0(k) = K(0) v_k + S_1(k - 1) exactly (K(l h + h) is the c = 1 kernel at lag l - 1),
+        // so only the c = 1/2 and c = 1 sums are convolved.
+        s_sum[..n].copy_from_slice(&self.prev[..n]);
+        for (p, &(i, j)) in mk.pairs.iter().enumerate() {
+            s_sum[i] += mk.k0[p] * v[j];
+        }
+        for s in 1..3 {
             for i in 0..n {
                 s_sum[s * n + i] = if mk.parts > 0 { self.far[(s * n + i) * b + r] } else { 0.0 };
             }
@@ -341,12 +360,13 @@ impl MemoryRun<'_> {
         let top = pos + cap + 1;
         for (p, &(i, j)) in mk.pairs.iter().enumerate() {
             let hist = &self.buf[j * 2 * cap + top - len..j * 2 * cap + top];
-            for s in 0..3 {
+            for s in 1..3 {
                 let off = (s * np + p) * mk.near_len + mk.near_len - len;
                 let taps = &mk.near[off..off + len];
                 s_sum[s * n + i] += dot(taps, hist);
             }
         }
+        self.prev.copy_from_slice(&s_sum[2 * n..3 * n]);
         // Trapezoid end corrections (module docs).
         let h = mk.h;
         for s in 0..3 {
@@ -384,7 +404,6 @@ impl MemoryRun<'_> {
     fn new_block(&mut self, bi: usize) -> Result<()> {
         let mk = self.k;
         let (n, b, nb, parts) = (mk.n, mk.block, mk.block + 1, mk.parts);
-        let zero = Complex64::new(0.0, 0.0);
         self.far.iter_mut().for_each(|x| *x = 0.0);
         if bi == 0 {
             return Ok(());
@@ -401,34 +420,41 @@ impl MemoryRun<'_> {
             fwd.process(&mut self.seg, &mut self.spec)
                 .map_err(|e| FostError::numerical("partitioned FFT", e.to_string()))?;
             let off = (slot * n + d) * nb;
-            self.fdl[off..off + nb].copy_from_slice(&self.spec);
+            for f in 0..nb {
+                self.fdl_re[off + f] = self.spec[f].re;
+                self.fdl_im[off + f] = self.spec[f].im;
+            }
         }
-        self.acc.iter_mut().for_each(|x| *x = zero);
-        let np = mk.pairs.len();
+        self.acc_re.iter_mut().for_each(|x| *x = 0.0);
+        self.acc_im.iter_mut().for_each(|x| *x = 0.0);
         for (p, &(i, j)) in mk.pairs.iter().enumerate() {
             for q in 0..parts.min(bi) {
                 // Part q (lags (q+1)B..) multiplies the segment spectrum X_{bi-1-q}.
                 let xs = ((q_new - q) % parts * n + j) * nb;
-                let x = &self.fdl[xs..xs + nb];
-                for s in 0..3 {
+                let (xr, xi) = (&self.fdl_re[xs..xs + nb], &self.fdl_im[xs..xs + nb]);
+                for s in 1..3 {
                     let hs = ((p * parts + q) * 3 + s) * nb;
-                    let hh = &mk.spectra[hs..hs + nb];
-                    let a = &mut self.acc[(s * n + i) * nb..(s * n + i + 1) * nb];
+                    let (hr, hi) = (&mk.spectra_re[hs..hs + nb], &mk.spectra_im[hs..hs + nb]);
+                    let o = (s * n + i) * nb;
+                    let (ar, ai) = (&mut self.acc_re[o..o + nb], &mut self.acc_im[o..o + nb]);
                     for f in 0..nb {
-                        a[f] += x[f] * hh[f];
+                        ar[f] += xr[f] * hr[f] - xi[f] * hi[f];
+                        ai[f] += xr[f] * hi[f] + xi[f] * hr[f];
                     }
                 }
             }
         }
-        let _ = np;
         let scale = 1.0 / (2 * b) as f64;
-        for s in 0..3 {
+        for s in 1..3 {
             for i in 0..n {
-                let a = &mut self.acc[(s * n + i) * nb..(s * n + i + 1) * nb];
-                if a.iter().all(|z| *z == zero) {
+                let o = (s * n + i) * nb;
+                let (ar, ai) = (&self.acc_re[o..o + nb], &self.acc_im[o..o + nb]);
+                if ar.iter().chain(ai).all(|x| *x == 0.0) {
                     continue;
                 }
-                self.spec.copy_from_slice(a);
+                for f in 0..nb {
+                    self.spec[f] = Complex64::new(ar[f], ai[f]);
+                }
                 self.spec[0].im = 0.0;
                 self.spec[nb - 1].im = 0.0;
                 inv.process(&mut self.spec, &mut self.seg)
