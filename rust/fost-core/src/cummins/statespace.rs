@@ -44,11 +44,56 @@ impl Csr {
     }
 }
 
+/// Diagonal blocks of A of size 1 or 2 (the modal form of the fit), when A has that shape.
+#[derive(Debug, Clone, PartialEq)]
+struct Blocks {
+    /// (first state, size, [a00, a01, a10, a11]).
+    blocks: Vec<(usize, usize, [f64; 4])>,
+}
+
+impl Blocks {
+    fn detect(a: ArrayView2<f64>) -> Option<Self> {
+        let nz = a.nrows();
+        let mut blocks = Vec::new();
+        let mut i = 0;
+        while i < nz {
+            let size = if i + 1 < nz && (a[[i, i + 1]] != 0.0 || a[[i + 1, i]] != 0.0) { 2 } else { 1 };
+            for r in i..i + size {
+                for c in 0..nz {
+                    if (c < i || c >= i + size) && a[[r, c]] != 0.0 {
+                        return None;
+                    }
+                }
+            }
+            let m = if size == 2 {
+                [a[[i, i]], a[[i, i + 1]], a[[i + 1, i]], a[[i + 1, i + 1]]]
+            } else {
+                [a[[i, i]], 0.0, 0.0, 0.0]
+            };
+            blocks.push((i, size, m));
+            i += size;
+        }
+        Some(Blocks { blocks })
+    }
+
+    fn mul_add(&self, z: &[f64], out: &mut [f64]) {
+        for &(i, size, m) in &self.blocks {
+            if size == 2 {
+                out[i] += m[0] * z[i] + m[1] * z[i + 1];
+                out[i + 1] += m[2] * z[i] + m[3] * z[i + 1];
+            } else {
+                out[i] += m[0] * z[i];
+            }
+        }
+    }
+}
+
 /// The radiation force realisation for n DOFs with nz states.
 #[derive(Debug, Clone, PartialEq)]
 pub struct StateSpaceRadiation {
     n: usize,
     nz: usize,
+    blocks: Option<Blocks>,
     a: Csr,
     b: Csr,
     c: Csr,
@@ -72,6 +117,7 @@ impl StateSpaceRadiation {
         Ok(StateSpaceRadiation {
             n,
             nz,
+            blocks: Blocks::detect(a),
             a: Csr::from_dense(a),
             b: Csr::from_dense(b),
             c: Csr::from_dense(c),
@@ -87,10 +133,42 @@ impl StateSpaceRadiation {
     /// dz = A z + B v and mu = C z + D v.
     pub fn eval(&self, z: &[f64], v: &[f64], dz: &mut [f64], mu: &mut [f64]) {
         dz.iter_mut().for_each(|x| *x = 0.0);
-        self.a.mul_add(z, dz);
+        match &self.blocks {
+            Some(b) => b.mul_add(z, dz),
+            None => self.a.mul_add(z, dz),
+        }
         self.b.mul_add(&v[..self.n], dz);
         mu[..self.n].iter_mut().for_each(|x| *x = 0.0);
         self.c.mul_add(z, &mut mu[..self.n]);
         self.d.mul_add(&v[..self.n], &mut mu[..self.n]);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use ndarray::array;
+
+    /// Block-diagonal and general storage give the same rates.
+    #[test]
+    fn block_form_equals_sparse_form() {
+        let a = array![[-0.3, 1.0, 0.0], [-1.0, -0.3, 0.0], [0.0, 0.0, -2.0]];
+        let b = array![[1.0], [0.0], [0.5]];
+        let c = array![[2.0, 0.1, 3.0]];
+        let d = array![[0.0]];
+        let ss = StateSpaceRadiation::new(a.view(), b.view(), c.view(), d.view()).unwrap();
+        assert_eq!(ss.blocks.as_ref().unwrap().blocks.len(), 2);
+        let mut coupled = a.clone();
+        coupled[[0, 2]] = 1e-300;
+        let general = StateSpaceRadiation::new(coupled.view(), b.view(), c.view(), d.view()).unwrap();
+        assert!(general.blocks.is_none());
+        let (z, v) = ([0.3, -0.2, 0.7], [1.5]);
+        let (mut d1, mut d2, mut m1, mut m2) = ([0.0; 3], [0.0; 3], [0.0], [0.0]);
+        ss.eval(&z, &v, &mut d1, &mut m1);
+        general.eval(&z, &v, &mut d2, &mut m2);
+        for k in 0..3 {
+            assert!((d1[k] - d2[k]).abs() < 1e-15);
+        }
+        assert_eq!(m1, m2);
     }
 }
