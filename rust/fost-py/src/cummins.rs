@@ -69,6 +69,15 @@ pub(crate) fn output_dict<'py>(py: Python<'py>, out: Output) -> PyResult<Bound<'
     Ok(d)
 }
 
+impl CumminsSystem {
+    /// Wrap a prepared core system (for other binding files, e.g. one whose `SystemSpec` carries
+    /// extra `Load`s such as the sloshing models).
+    #[allow(dead_code)]
+    pub(crate) fn from_system(system: System) -> Self {
+        CumminsSystem { inner: Arc::new(system) }
+    }
+}
+
 #[pymethods]
 impl CumminsSystem {
     /// Prepare a system (see `fost_core::cummins::SystemSpec`).
