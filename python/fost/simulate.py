@@ -101,16 +101,14 @@ def simulate(
     n_samples = 2 * n_steps + 1
     h = dt / 2
     if wave is None:
-        exc = np.zeros((n_samples, prep.n))
-        eta = np.zeros(n_samples)
+        exc = np.zeros((0, prep.n))  # calm water: no excitation series at all
+        eta = np.zeros(0)
         mean = np.zeros(prep.n)
         default_ramp = 0.0
     else:
         real = wave.realise(body, n_samples=n_samples, h=h)
         exc, eta, mean = real.force, real.elevation, real.mean_force
         default_ramp = 2.0 * wave.period if hasattr(wave, "period") else 20.0
-    if not exc.shape[1]:
-        raise InputError("wave: no excitation channels")
     r = default_ramp if ramp is None else float(ramp)
     if body.constant_force.any() and ramp is None:
         r = max(r, 20.0)

@@ -10,7 +10,7 @@ use ndarray::{Array2, ArrayView1, ArrayView2};
 /// One wave realisation on the half-step grid t_j = j dt / 2, j = 0 .. 2 n_steps.
 #[derive(Debug, Clone, Copy)]
 pub struct Forcing<'a> {
-    /// Excitation force (2 n_steps + 1, n) in N, N m.
+    /// Excitation force (2 n_steps + 1, n) in N, N m; (0, n): none (calm water).
     pub excitation: ArrayView2<'a, f64>,
     /// Wave elevation (2 n_steps + 1,) in m, or empty.
     pub elevation: ArrayView1<'a, f64>,
@@ -60,8 +60,9 @@ fn ramp(t: f64, tr: f64) -> f64 {
 
 struct Ctx<'s, 'f> {
     sys: &'s System,
-    /// Excitation, row-major (2 n_steps + 1) x n.
+    /// Excitation, row-major (2 n_steps + 1) x n; empty: none.
     exc: &'f [f64],
+    zeros: Vec<f64>,
     /// Mean (drift) force, zero when none (n).
     mean: Vec<f64>,
     ramp: f64,
@@ -95,7 +96,7 @@ impl Ctx<'_, '_> {
             _ => {}
         }
         // Non-linear and external forces g (the linear part is applied through M^-1 below).
-        let exc = &self.exc[half_index * n..(half_index + 1) * n];
+        let exc = if self.exc.is_empty() { &self.zeros[..] } else { &self.exc[half_index * n..(half_index + 1) * n] };
         let g = &mut w.f;
         for i in 0..n {
             g[i] = r * (exc[i] + self.mean[i] + spec.constant_force[i]) - w.mu[i];
@@ -171,7 +172,7 @@ pub fn run(sys: &System, forcing: &Forcing, spec: &RunSpec, cancel: &(dyn Fn() -
     let s = &sys.spec;
     let (n, nn, h) = (s.n, sys.size(), s.dt);
     let ns = spec.n_steps;
-    if forcing.excitation.dim() != (2 * ns + 1, n) {
+    if forcing.excitation.dim() != (2 * ns + 1, n) && forcing.excitation.dim() != (0, n) {
         return Err(FostError::input(
             "excitation",
             format!("shape {:?}, expected ({}, {n}) on the dt/2 grid", forcing.excitation.dim(), 2 * ns + 1),
@@ -236,7 +237,7 @@ pub fn run(sys: &System, forcing: &Forcing, spec: &RunSpec, cancel: &(dyn Fn() -
         }
     };
     let mean = if forcing.mean_force.is_empty() { vec![0.0; n] } else { forcing.mean_force.to_vec() };
-    let ev = Ctx { sys, exc, mean, ramp: spec.ramp };
+    let ev = Ctx { sys, exc, zeros: vec![0.0; n], mean, ramp: spec.ramp };
     let (mut y, mut v) = (spec.y0.clone(), spec.v0.clone());
     let mut z = vec![0.0; nz];
     let (mut a1, mut a2, mut a3, mut a4) = (vec![0.0; nn], vec![0.0; nn], vec![0.0; nn], vec![0.0; nn]);

@@ -1,0 +1,41 @@
+"""Ctrl-C stops a long run cleanly (the Rust loop polls Python's signal handler)."""
+
+from __future__ import annotations
+
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pytest
+
+SCRIPT = r"""
+import sys, time
+sys.path.insert(0, {tests!r})
+import numpy as np, fost
+from closed_form import hull6, kernel
+hd, terms = hull6()
+body = fost.Body(hd, kernel=kernel(terms, 6, np.arange(0, 60.0001, 0.05)),
+                 moorings=[fost.MooringStiffness(np.diag([2e5, 2e5, 0, 0, 0, 3e7]))])
+body.prepare(0.05)
+print("ready", flush=True)
+t0 = time.perf_counter()
+try:
+    fost.simulate(body, None, 3.6e6, 0.05, output_dt=100.0)  # 1000 hours
+except KeyboardInterrupt:
+    print(f"interrupted after {{time.perf_counter() - t0:.2f}} s", flush=True)
+"""
+
+
+@pytest.mark.skipif(sys.platform == "win32", reason="POSIX signals")
+def test_ctrl_c_interrupts_a_run():
+    code = SCRIPT.format(tests=str(Path(__file__).parent))
+    proc = subprocess.Popen([sys.executable, "-c", code], stdout=subprocess.PIPE, text=True)
+    assert proc.stdout is not None
+    assert proc.stdout.readline().strip() == "ready"
+    time.sleep(0.5)
+    proc.send_signal(signal.SIGINT)
+    out, _ = proc.communicate(timeout=60)
+    assert proc.returncode == 0
+    assert out.startswith("interrupted after")
