@@ -75,17 +75,39 @@ class TankLike(Protocol):
 class KernelLike(Protocol):
     """A retardation kernel: ``t`` (n_t,) uniform from 0 (s), ``values`` (n_t, n, n) (N/m)."""
 
-    t: NDArray[np.float64]
-    values: NDArray[np.float64]
+    @property
+    def t(self) -> NDArray[np.float64]:
+        """Sample times (s)."""
+        ...
+
+    @property
+    def values(self) -> NDArray[np.float64]:
+        """K(t) (n_t, n, n) in N/m (force in DOF i per velocity of DOF j)."""
+        ...
 
 
 class StateSpaceLike(Protocol):
     """A radiation realisation z' = a z + b v, mu = c z + d v."""
 
-    a: NDArray[np.float64]
-    b: NDArray[np.float64]
-    c: NDArray[np.float64]
-    d: NDArray[np.float64]
+    @property
+    def a(self) -> NDArray[np.float64]:
+        """State matrix (nz, nz)."""
+        ...
+
+    @property
+    def b(self) -> NDArray[np.float64]:
+        """Input matrix (nz, n)."""
+        ...
+
+    @property
+    def c(self) -> NDArray[np.float64]:
+        """Output matrix (n, nz)."""
+        ...
+
+    @property
+    def d(self) -> NDArray[np.float64]:
+        """Feed-through (n, n)."""
+        ...
 
 
 @dataclass(frozen=True)
@@ -212,19 +234,19 @@ class Body:
         self._conn_tuples = [cn.core_tuple(self.reference_points) for cn in self.connectors]
         self.mooring_matrix = np.zeros((n, n))
         self.constant_force = np.zeros(n)
-        for item in mats:
-            b = self._body_slice(item.body, "moorings")
-            self.mooring_matrix[b, b] += item.matrix
-        for item in forces:
-            b = self._body_slice(item.body, "moorings")
-            self.constant_force[b] += item.force
+        for mat in mats:
+            sl = self._body_slice(mat.body, "moorings")
+            self.mooring_matrix[sl, sl] += mat.matrix
+        for cf in forces:
+            sl = self._body_slice(cf.body, "moorings")
+            self.constant_force[sl] += cf.force
         self.tanks: tuple[tuple[TankLike, int], ...] = tuple(
             (t, 0) if isinstance(t, TankLike) else (t[0], int(t[1])) for t in tanks
         )
-        for k, (t, b) in enumerate(self.tanks):
+        for k, (t, bi) in enumerate(self.tanks):
             if not isinstance(t, TankLike):
                 raise InputError(f"tanks[{k}]: {type(t).__name__} does not follow fost.TankLike")
-            self._body_slice(b, "tanks")
+            self._body_slice(bi, "tanks")
         self._kernel = kernel
         self._state_space = state_space
         self._prepared: dict[tuple, _Prepared] = {}
@@ -386,7 +408,9 @@ class Body:
             if not hasattr(fost, "retardation"):
                 raise InputError("kernel: pass kernel= (fost.retardation is not available)")
             t = np.arange(0.0, 60.0 + 1e-9, 0.05)
-            self._kernel = fost.retardation(self.hydro, t)
+            kern: KernelLike = fost.retardation(self.hydro, t)
+            self._kernel = kern
+            return kern
         return self._kernel
 
     @property
@@ -397,7 +421,9 @@ class Body:
 
             if not hasattr(fost, "fit_state_space"):
                 raise InputError("state_space: pass state_space= (fost.fit_state_space missing)")
-            self._state_space = fost.fit_state_space(self.kernel)
+            ss: StateSpaceLike = fost.fit_state_space(self.kernel)
+            self._state_space = ss
+            return ss
         return self._state_space
 
     def mass_with_added_inf(self) -> NDArray[np.float64]:

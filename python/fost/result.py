@@ -176,7 +176,8 @@ class Result:
         with xr.open_dataset(path, engine="h5netcdf") as ds:
             ds = ds.load()
         names = tuple(str(c) for c in ds["coordinate"].values)
-        forces = {k[len("force_"):]: ds[k].values for k in ds.data_vars if k.startswith("force_")}
+        forces = {str(k)[len("force_"):]: ds[k].values for k in ds.data_vars
+                  if str(k).startswith("force_")}
         if "dt" not in ds.attrs:
             raise InputError(f"{path}: not a fost result (no dt attribute)")
         return cls(

@@ -147,9 +147,8 @@ class _Spectral:
         dw = 2 * np.pi / (n_fft * h)
         wmax = self.omega_max if self.omega_max is not None else 6.0 * self._peak()
         kmax = min(int(wmax / dw), n_fft // 2 - 1)
-        k = np.arange(1, kmax + 1)
-        w = k * dw
-        s = np.ascontiguousarray(self.density(w), dtype=float)
+        w = np.arange(1, kmax + 1, dtype=np.float64) * dw
+        s = np.ascontiguousarray(self.density(w), dtype=np.float64)
         _energy_check(w, s, body)
         x = body.excitation_at(w, self.heading)
         tr = np.ascontiguousarray(np.concatenate([np.ones((w.size, 1), complex), x], axis=1))
@@ -312,7 +311,7 @@ class ElevationRecord:
                              f"the run needs 0..{tg[-1]:.4g} s")
         eta = np.interp(tg, self.time, self.elevation)
         n_fft = _fast_size(n_samples + 2 * math.ceil(self.pad / h))
-        w = np.arange(n_fft // 2 + 1) * 2 * np.pi / (n_fft * h)
+        w = np.arange(n_fft // 2 + 1, dtype=np.float64) * (2 * np.pi / (n_fft * h))
         x = body.excitation_at(w, self.heading)
         force = _core.filter_record(eta, np.ascontiguousarray(x), n_fft, n_samples)
         return Realisation(h, eta, np.ascontiguousarray(force), np.zeros(body.n))
