@@ -24,6 +24,7 @@ from .kernel import (
     kramers_kronig,
     retardation,
 )
+from .statespace import PairBlock, StateSpace, fit_state_space
 
 # (end kernels)
 
@@ -53,6 +54,9 @@ __all__ = [
     "estimate_added_mass_inf",
     "kramers_kronig",
     "retardation",
+    "PairBlock",
+    "StateSpace",
+    "fit_state_space",
     # simulator
     # sloshing
     # study

@@ -65,6 +65,40 @@ def estimate_added_mass_inf(
     zero_tol: float = 1e-8,
 ) -> tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64]]: ...
 
+def fit_state_space(
+    t: NDArray[np.float64],
+    kernel: NDArray[np.float64],
+    *,
+    omega: NDArray[np.float64] | None = None,
+    damping: NDArray[np.float64] | None = None,
+    excess_added_mass: NDArray[np.float64] | None = None,
+    tol: float = 0.01,
+    freq_tol: float = 0.01,
+    max_order: int = 48,
+    drop_tol: float = 1e-2,
+    hankel_samples: int = 240,
+    check_added_mass: bool = False,
+    exclude: list[int] = ...,
+) -> tuple[
+    NDArray[np.int64],
+    NDArray[np.float64],
+    NDArray[np.int64],
+    NDArray[np.float64],
+    NDArray[np.int64],
+]: ...
+def modal_assemble(
+    n: int, mode_pair: NDArray[np.int64], mode_params: NDArray[np.float64]
+) -> tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64], NDArray[np.float64]]: ...
+def modal_impulse(
+    n: int, mode_pair: NDArray[np.int64], mode_params: NDArray[np.float64], t: NDArray[np.float64]
+) -> NDArray[np.float64]: ...
+def modal_frequency_response(
+    n: int,
+    mode_pair: NDArray[np.int64],
+    mode_params: NDArray[np.float64],
+    omega: NDArray[np.float64],
+) -> NDArray[np.complex128]: ...
+
 # (end)
 
 # --- waves -----------------------------------------------------------------------------------

@@ -4,6 +4,9 @@ use crate::convert::detached;
 use fost_core::kernel::quadrature::Interpolation;
 use fost_core::kernel::{self, Method, Quadrature, Resample, Settings};
 use fost_core::FostError;
+use fost_core::statespace::{self, FitSettings, Fits, FrequencyData, Mode, PairFit};
+use ndarray::{Array2, ArrayView2};
+use num_complex::Complex64;
 use numpy::{IntoPyArray, PyArray2, PyArray3, PyReadonlyArray1, PyReadonlyArray2, PyReadonlyArray3};
 use pyo3::prelude::*;
 
@@ -126,7 +129,177 @@ fn estimate_added_mass_inf<'py>(
     Ok((ai.into_pyarray(py), sp.into_pyarray(py), per.into_pyarray(py)))
 }
 
+/// Modes as a table: pair (n_modes, 2) [i, j] and params (n_modes, 4) [Re s, Im s, p, q]
+/// (Im s = 0: a real pole with amplitude p; Im s > 0: e^{Re s t} (p cos + q sin)(Im s t)).
+fn modes_table(fits: &Fits) -> (Array2<i64>, Array2<f64>) {
+    let rows: Vec<(usize, usize, Mode)> =
+        fits.pairs.iter().flat_map(|p| p.modes.iter().map(move |m| (p.i, p.j, *m))).collect();
+    let mut pair = Array2::<i64>::zeros((rows.len(), 2));
+    let mut par = Array2::<f64>::zeros((rows.len(), 4));
+    for (r, (i, j, m)) in rows.into_iter().enumerate() {
+        pair[[r, 0]] = i as i64;
+        pair[[r, 1]] = j as i64;
+        let v = match m {
+            Mode::Real { s, r } => [s, 0.0, r, 0.0],
+            Mode::Pair { sigma, w, p, q } => [sigma, w, p, q],
+        };
+        for (c, x) in v.into_iter().enumerate() {
+            par[[r, c]] = x;
+        }
+    }
+    (pair, par)
+}
+
+fn fits_from_table(n: usize, pair: ArrayView2<i64>, par: ArrayView2<f64>) -> fost_core::Result<Fits> {
+    if pair.ncols() != 2 || par.ncols() != 4 || pair.nrows() != par.nrows() {
+        return Err(FostError::input("modes", "expected pair (m, 2) and params (m, 4)"));
+    }
+    let mut pairs: Vec<PairFit> = Vec::new();
+    for r in 0..pair.nrows() {
+        let (i, j) = (pair[[r, 0]], pair[[r, 1]]);
+        if i < 0 || j < 0 || i as usize >= n || j as usize >= n {
+            return Err(FostError::input("modes", format!("pair ({i}, {j}) out of range for n = {n}")));
+        }
+        let (i, j) = (i as usize, j as usize);
+        let v = par.row(r);
+        let mode = if v[1] == 0.0 {
+            Mode::Real { s: v[0], r: v[2] }
+        } else {
+            Mode::Pair { sigma: v[0], w: v[1], p: v[2], q: v[3] }
+        };
+        match pairs.last_mut() {
+            Some(p) if p.i == i && p.j == j => p.modes.push(mode),
+            _ => pairs.push(PairFit {
+                i,
+                j,
+                modes: vec![mode],
+                k_error: f64::NAN,
+                b_error: f64::NAN,
+                a_error: f64::NAN,
+                min_damping: f64::NAN,
+                converged: true,
+                reflected: 0,
+            }),
+        }
+    }
+    Ok(Fits { n, pairs, dropped: Vec::new() })
+}
+
+type FitOut<'py> = (
+    Bound<'py, PyArray2<i64>>,
+    Arr2<'py>,
+    Bound<'py, PyArray2<i64>>,
+    Arr2<'py>,
+    Bound<'py, PyArray2<i64>>,
+);
+
+/// Per-pair modal fit of a kernel: (mode_pair (m, 2), mode_params (m, 4), fitted pairs
+/// (p, 2), stats (p, 7) [order, k_error, b_error, a_error, min_damping, converged, reflected],
+/// dropped pairs (d, 2)).
+#[pyfunction]
+#[pyo3(signature = (t, kernel, *, omega=None, damping=None, excess_added_mass=None, tol=0.01,
+    freq_tol=0.01, max_order=48, drop_tol=1e-2, hankel_samples=240, check_added_mass=false, exclude=Vec::new()))]
+fn fit_state_space<'py>(
+    py: Python<'py>,
+    t: PyReadonlyArray1<'py, f64>,
+    kernel: PyReadonlyArray3<'py, f64>,
+    omega: Option<PyReadonlyArray1<'py, f64>>,
+    damping: Option<PyReadonlyArray3<'py, f64>>,
+    excess_added_mass: Option<PyReadonlyArray3<'py, f64>>,
+    tol: f64,
+    freq_tol: f64,
+    max_order: usize,
+    drop_tol: f64,
+    hankel_samples: usize,
+    check_added_mass: bool,
+    exclude: Vec<usize>,
+) -> PyResult<FitOut<'py>> {
+    let st = FitSettings { tol, freq_tol, max_order, drop_tol, hankel_samples, check_added_mass, exclude };
+    let (tt, k) = (t.as_array(), kernel.as_array());
+    let freq = match (&omega, &damping) {
+        (Some(o), Some(b)) => Some(FrequencyData {
+            omega: o.as_array(),
+            damping: b.as_array(),
+            excess_added_mass: excess_added_mass.as_ref().map(|a| a.as_array()),
+        }),
+        (None, None) => None,
+        _ => {
+            return Err(crate::error::to_pyerr(FostError::input("omega/damping", "give both or neither")));
+        }
+    };
+    let fits = detached(py, |_| statespace::fit(tt, k, freq, &st))?;
+    let (mp, mpar) = modes_table(&fits);
+    let np = fits.pairs.len();
+    let mut pairs = Array2::<i64>::zeros((np, 2));
+    let mut stats = Array2::<f64>::zeros((np, 7));
+    for (r, p) in fits.pairs.iter().enumerate() {
+        pairs[[r, 0]] = p.i as i64;
+        pairs[[r, 1]] = p.j as i64;
+        let v = [
+            p.order() as f64,
+            p.k_error,
+            p.b_error,
+            p.a_error,
+            p.min_damping,
+            if p.converged { 1.0 } else { 0.0 },
+            p.reflected as f64,
+        ];
+        for (c, x) in v.into_iter().enumerate() {
+            stats[[r, c]] = x;
+        }
+    }
+    let mut dropped = Array2::<i64>::zeros((fits.dropped.len(), 2));
+    for (r, &(i, j)) in fits.dropped.iter().enumerate() {
+        dropped[[r, 0]] = i as i64;
+        dropped[[r, 1]] = j as i64;
+    }
+    Ok((mp.into_pyarray(py), mpar.into_pyarray(py), pairs.into_pyarray(py), stats.into_pyarray(py), dropped.into_pyarray(py)))
+}
+
+/// Assembled (A, B, C, D) of a modes table.
+#[pyfunction]
+fn modal_assemble<'py>(
+    py: Python<'py>,
+    n: usize,
+    mode_pair: PyReadonlyArray2<'py, i64>,
+    mode_params: PyReadonlyArray2<'py, f64>,
+) -> PyResult<(Arr2<'py>, Arr2<'py>, Arr2<'py>, Arr2<'py>)> {
+    let fits = fits_from_table(n, mode_pair.as_array(), mode_params.as_array()).map_err(crate::error::to_pyerr)?;
+    let (a, b, c, d) = fits.assemble();
+    Ok((a.into_pyarray(py), b.into_pyarray(py), c.into_pyarray(py), d.into_pyarray(py)))
+}
+
+/// Impulse response (n_t, n, n) of a modes table.
+#[pyfunction]
+fn modal_impulse<'py>(
+    py: Python<'py>,
+    n: usize,
+    mode_pair: PyReadonlyArray2<'py, i64>,
+    mode_params: PyReadonlyArray2<'py, f64>,
+    t: PyReadonlyArray1<'py, f64>,
+) -> PyResult<Arr3<'py>> {
+    let fits = fits_from_table(n, mode_pair.as_array(), mode_params.as_array()).map_err(crate::error::to_pyerr)?;
+    Ok(fits.impulse(t.as_array()).into_pyarray(py))
+}
+
+/// Frequency response K^(w) (n_w, n, n) complex of a modes table.
+#[pyfunction]
+fn modal_frequency_response<'py>(
+    py: Python<'py>,
+    n: usize,
+    mode_pair: PyReadonlyArray2<'py, i64>,
+    mode_params: PyReadonlyArray2<'py, f64>,
+    omega: PyReadonlyArray1<'py, f64>,
+) -> PyResult<Bound<'py, PyArray3<Complex64>>> {
+    let fits = fits_from_table(n, mode_pair.as_array(), mode_params.as_array()).map_err(crate::error::to_pyerr)?;
+    Ok(fits.frequency_response(omega.as_array()).into_pyarray(py))
+}
+
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add_function(wrap_pyfunction!(fit_state_space, m)?)?;
+    m.add_function(wrap_pyfunction!(modal_assemble, m)?)?;
+    m.add_function(wrap_pyfunction!(modal_impulse, m)?)?;
+    m.add_function(wrap_pyfunction!(modal_frequency_response, m)?)?;
     m.add_function(wrap_pyfunction!(retardation, m)?)?;
     m.add_function(wrap_pyfunction!(kramers_kronig, m)?)?;
     m.add_function(wrap_pyfunction!(estimate_added_mass_inf, m)?)?;

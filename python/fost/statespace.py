@@ -1,0 +1,305 @@
+"""State-space realisation of the radiation memory force (issue 3).
+
+    x' = A x + B v,    mu = C x + D v    ~    mu(t) = int_0^t K(t - s) v(s) ds,
+
+so that the radiation force is F_rad = -A_inf x'' - mu. Each non-zero DOF pair (i, j) has its
+own small SISO block (input: velocity of DOF j; output: force in DOF i) in real modal form:
+1x1 blocks [s] for real poles and 2x2 blocks [[sigma, w], [-w, sigma]] for complex pairs, so
+that a time integrator costs O(number of states) per step. Method: Kung's Hankel-SVD
+realisation for the poles (Kung 1978; Kristiansen, Egeland & Fossen 2005), least squares for the
+amplitudes, order from tolerances on K(t), B(w) and A(w); stability by construction (poles
+reflected into the left half-plane, Perez & Fossen 2009), passivity checked on the diagonal.
+The numerics are in the Rust core (``fost_core::statespace``).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from . import _core
+from . import _validate as v
+from .errors import InputError
+from .hydro import HydroData
+from .kernel import Kernel, estimate_added_mass_inf, retardation
+
+__all__ = ["PairBlock", "StateSpace", "fit_state_space"]
+
+
+@dataclass(frozen=True)
+class PairBlock:
+    """The realisation of one DOF pair: mu_i += c . x, x' = a x + b v_j.
+
+    Attributes
+    ----------
+    i, j
+        Output DOF (force) and input DOF (velocity).
+    offset
+        Index of the block's first state in the assembled state vector.
+    a, b, c
+        Block matrices (r, r), (r,), (r,): 1x1 real poles and 2x2 [[s, w], [-w, s]] blocks.
+    k_error, b_error, a_error
+        max |fit - data| / max |data| of K(t), of B(w) and of A(w) - A_inf (NaN where the
+        data were not given).
+    min_damping
+        min_w Re K_fit^(w) / max|B| on the diagonal (>= -1e-3: passive); NaN off the diagonal.
+    converged
+        All tolerances met within ``max_order``.
+    reflected
+        Number of right-half-plane poles reflected.
+
+    """
+
+    i: int
+    j: int
+    offset: int
+    a: NDArray[np.float64]
+    b: NDArray[np.float64]
+    c: NDArray[np.float64]
+    k_error: float
+    b_error: float
+    a_error: float
+    min_damping: float
+    converged: bool
+    reflected: int
+
+    @property
+    def order(self) -> int:
+        """Number of states of this block."""
+        return int(self.b.size)
+
+
+@dataclass(frozen=True, eq=False)
+class StateSpace:
+    """A fitted realisation of all DOF pairs of a radiation kernel.
+
+    ``mode_pair`` (m, 2) and ``mode_params`` (m, 4) [Re s, Im s, p, q] list the modes: a real
+    pole (Im s = 0) contributes p e^{s t}, a complex pair e^{Re s t} (p cos + q sin)(Im s t).
+    """
+
+    n_dof: int
+    mode_pair: NDArray[np.int64]
+    mode_params: NDArray[np.float64]
+    stats: NDArray[np.float64]
+    fitted_pairs: NDArray[np.int64]
+    dropped: NDArray[np.int64]
+    settings: dict[str, Any] = field(default_factory=dict)
+    dof_names: tuple[str, ...] = ()
+
+    # ------------------------------------------------------------------ matrices
+    def _abcd(self) -> tuple[NDArray[np.float64], ...]:
+        cache = self.__dict__.get("_abcd_cache")
+        if cache is None:
+            cache = _core.modal_assemble(self.n_dof, self.mode_pair, self.mode_params)
+            object.__setattr__(self, "_abcd_cache", cache)
+        return cache
+
+    @property
+    def a(self) -> NDArray[np.float64]:
+        """State matrix A (m, m), block diagonal (real modal form)."""
+        return self._abcd()[0]
+
+    @property
+    def b(self) -> NDArray[np.float64]:
+        """Input matrix B (m, n): velocity of DOF j drives the blocks of pairs (., j)."""
+        return self._abcd()[1]
+
+    @property
+    def c(self) -> NDArray[np.float64]:
+        """Output matrix C (n, m): the memory force mu_i = C[i] x."""
+        return self._abcd()[2]
+
+    @property
+    def d(self) -> NDArray[np.float64]:
+        """Feed-through D (n, n) = 0 (the kernel has no impulsive part)."""
+        return self._abcd()[3]
+
+    @property
+    def order(self) -> int:
+        """Total number of states."""
+        return int(self.stats[:, 0].sum()) if self.stats.size else 0
+
+    @property
+    def blocks(self) -> list[PairBlock]:
+        """One :class:`PairBlock` per fitted pair, in state order."""
+        a, b, c, _ = self._abcd()
+        out = []
+        k = 0
+        for (i, j), s in zip(self.fitted_pairs, self.stats, strict=True):
+            r = int(s[0])
+            out.append(
+                PairBlock(
+                    i=int(i), j=int(j), offset=k, a=a[k : k + r, k : k + r].copy(),
+                    b=b[k : k + r, int(j)].copy(), c=c[int(i), k : k + r].copy(),
+                    k_error=float(s[1]), b_error=float(s[2]), a_error=float(s[3]),
+                    min_damping=float(s[4]), converged=bool(s[5]), reflected=int(s[6]),
+                )
+            )
+            k += r
+        return out
+
+    @property
+    def poles(self) -> NDArray[np.complex128]:
+        """All eigenvalues of A (complex pairs listed once each sign)."""
+        re, im = self.mode_params[:, 0], self.mode_params[:, 1]
+        pos = re + 1j * im
+        return np.concatenate([pos, np.conj(pos[im > 0])])
+
+    @property
+    def stable(self) -> bool:
+        """All eigenvalues of A in the open left half-plane."""
+        return bool(self.mode_params.size == 0 or (self.mode_params[:, 0] < 0).all())
+
+    @property
+    def passive(self) -> bool:
+        """Re K_fit^(w) >= -1e-3 max B on every diagonal pair (checked on a dense grid)."""
+        diag = self.fitted_pairs[:, 0] == self.fitted_pairs[:, 1]
+        return bool(np.all(self.stats[diag, 4] >= -1e-3))
+
+    @property
+    def converged(self) -> bool:
+        """Every pair met its tolerances."""
+        return bool(np.all(self.stats[:, 5] == 1))
+
+    # ------------------------------------------------------------------ responses
+    def impulse(self, t: ArrayLike) -> NDArray[np.float64]:
+        """Fitted kernel K_fit(t) = C e^{A t} B, (n_t, n, n)."""
+        tt = v.real_array(t, "t", (None,))
+        return _core.modal_impulse(self.n_dof, self.mode_pair, self.mode_params, tt)
+
+    def frequency_response(self, omega: ArrayLike) -> NDArray[np.complex128]:
+        """K_fit^(w) = C (i w I - A)^{-1} B, (n_w, n, n): Re = B(w), Im = w (A(w) - A_inf)."""
+        w = v.real_array(omega, "omega", (None,))
+        return _core.modal_frequency_response(self.n_dof, self.mode_pair, self.mode_params, w)
+
+    def report(self) -> str:
+        """Return a per-pair table of orders and errors."""
+        names = self.dof_names or tuple(str(k) for k in range(self.n_dof))
+        lines = [f"{'pair':<40} order  K err    B err    A err    passive"]
+        for blk in self.blocks:
+            passive = "" if blk.i != blk.j else ("yes" if blk.min_damping >= -1e-3 else "NO")
+            lines.append(
+                f"{names[blk.i] + ' <- ' + names[blk.j]:<40} {blk.order:>5}  {blk.k_error:7.2e}  "
+                f"{blk.b_error:7.2e}  {blk.a_error:7.2e}  {passive}"
+                + ("" if blk.converged else "  (not converged)")
+            )
+        return "\n".join(lines)
+
+    # ------------------------------------------------------------------ persistence
+    def save(self, path: str | Path) -> None:
+        """Write to a ``.npz`` file (modes, statistics, settings)."""
+        np.savez(
+            Path(path), n_dof=self.n_dof, mode_pair=self.mode_pair, mode_params=self.mode_params,
+            stats=self.stats, fitted_pairs=self.fitted_pairs, dropped=self.dropped,
+            settings=np.array(repr(self.settings)), dof_names=np.array(self.dof_names, dtype=str),
+        )
+
+    @classmethod
+    def load(cls, path: str | Path) -> StateSpace:
+        """Read a file written by :meth:`save`."""
+        import ast
+
+        with np.load(Path(path), allow_pickle=False) as z:
+            return cls(
+                n_dof=int(z["n_dof"]), mode_pair=z["mode_pair"], mode_params=z["mode_params"],
+                stats=z["stats"], fitted_pairs=z["fitted_pairs"], dropped=z["dropped"],
+                settings=ast.literal_eval(str(z["settings"])),
+                dof_names=tuple(str(s) for s in z["dof_names"]),
+            )
+
+    def __repr__(self) -> str:
+        return (
+            f"StateSpace({self.n_dof} DOF, {len(self.fitted_pairs)} pairs, {self.order} states, "
+            f"stable={self.stable}, passive={self.passive}, converged={self.converged})"
+        )
+
+
+def _default_times(hd: HydroData, duration: float) -> NDArray[np.float64]:
+    dt = min(0.05, np.pi / (4.0 * float(hd.omega[-1])))
+    n = int(np.ceil(duration / dt)) + 1
+    return np.linspace(0.0, duration, n)
+
+
+def fit_state_space(
+    source: Kernel | HydroData,
+    *,
+    hd: HydroData | None = None,
+    tol: float = 0.01,
+    freq_tol: float = 0.01,
+    max_order: int = 48,
+    drop_tol: float = 1e-2,
+    duration: float = 100.0,
+    hankel_samples: int = 240,
+) -> StateSpace:
+    """Fit a stable state-space realisation of the radiation memory force of every DOF pair.
+
+    Parameters
+    ----------
+    source
+        A :class:`~fost.Kernel` (uniformly sampled) or a :class:`~fost.HydroData` (its kernel is
+        computed with :func:`~fost.retardation` defaults over ``duration``).
+    hd
+        Frequency-domain data to check the fit against (B(w), A(w) - A_inf); taken from
+        ``source`` when that is a HydroData.
+    tol
+        Tolerance on max_t |K_fit - K| / max_t |K| per pair.
+    freq_tol
+        Tolerance on max_w |Re K_fit^ - B| / max|B| and on the added mass, per pair.
+    max_order
+        Largest number of states per pair.
+    drop_tol
+        Pairs with max|K_ij| < drop_tol sqrt(max|K_ii| max|K_jj|) are dropped (zero). With
+        ``hd``, DOFs without radiation damping to speak of (max_w |B_ii| < 1e-6 w_max
+        max_w |A_ii|, e.g. the yaw of an axisymmetric body, whose kernel is numerical noise) are
+        dropped with all their pairs.
+    duration
+        Kernel length (s) when ``source`` is a HydroData.
+    hankel_samples
+        Kernel samples in Kung's Hankel matrix (the kernel is decimated to about this many).
+
+    Returns
+    -------
+    StateSpace
+
+    """
+    if isinstance(source, HydroData):
+        hd = source
+        kernel = retardation(hd, _default_times(hd, float(duration)))
+    elif isinstance(source, Kernel):
+        kernel = source
+    else:
+        raise InputError(f"source: expected a Kernel or HydroData, got {type(source).__name__}")
+    freq: dict[str, Any] = {}
+    exclude: list[int] = []
+    if hd is not None:
+        bmax = np.abs(np.diagonal(hd.damping, axis1=1, axis2=2)).max(axis=0)
+        amax = np.abs(np.diagonal(hd.added_mass, axis1=1, axis2=2)).max(axis=0)
+        exclude = [int(i) for i in np.flatnonzero(bmax < 1e-6 * hd.omega[-1] * amax)]
+        if hd.n_dof != kernel.n_dof:
+            raise InputError(f"hd: {hd.n_dof} DOF but the kernel has {kernel.n_dof}")
+        ainf = kernel.added_mass_inf if kernel.added_mass_inf is not None else hd.added_mass_inf
+        if ainf is None:
+            ainf, _ = estimate_added_mass_inf(hd)
+        freq = {
+            "omega": hd.omega,
+            "damping": hd.damping,
+            "excess_added_mass": np.ascontiguousarray(hd.added_mass - ainf[None]),
+        }
+    mp, mpar, pairs, stats, dropped = _core.fit_state_space(
+        kernel.t, kernel.values, tol=float(tol), freq_tol=float(freq_tol),
+        max_order=int(max_order), drop_tol=float(drop_tol), hankel_samples=int(hankel_samples),
+        exclude=exclude, **freq,
+    )
+    settings = {
+        "tol": tol, "freq_tol": freq_tol, "max_order": max_order, "drop_tol": drop_tol,
+        "hankel_samples": hankel_samples, "kernel": dict(kernel.settings), "excluded": exclude,
+        "method": "Kung Hankel-SVD poles + least-squares amplitudes, real modal blocks per pair",
+    }
+    return StateSpace(
+        n_dof=kernel.n_dof, mode_pair=mp, mode_params=mpar, stats=stats, fitted_pairs=pairs,
+        dropped=dropped, settings=settings, dof_names=kernel.dof_names,
+    )

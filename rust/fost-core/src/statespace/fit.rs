@@ -1,0 +1,339 @@
+//! Order selection, stability and passivity of the per-pair fits.
+//!
+//! Each non-zero DOF pair (i, j) gets its own SISO realisation (poles from Kung's Hankel-SVD
+//! method, [`super::hankel`]; amplitudes by least squares on K(t), [`super::residues`]), in real
+//! modal form ([`super::modal`]). The order grows from 1 until
+//!   max_t |K_fit - K| <= tol max_t |K|   and, where frequency data are given,
+//!   max_w |Re K_fit^(w) - B(w)| <= freq_tol max_w |B|,
+//!   max_w |Im K_fit^(w)/w - (A(w) - A_inf)| <= freq_tol max_w |A - A_inf|,
+//! (`converged`). On the diagonal, passivity Re K_fit^(w) >= -1e-3 max|B| is checked on a dense
+//! grid (Perez & Fossen, Modeling, Identification and Control 29, 2008; Re K^(w) = B(w) >= 0);
+//! when the first accurate order is not passive, up to four more orders are tried for one that
+//! is (the repair), else the violation is reported in `min_damping` (typically inherited from
+//! data whose own damping is negative, e.g. near irregular frequencies).
+//! Stability is guaranteed by construction: poles found in the right half-plane are reflected
+//! (s -> -conj(s)), which keeps |K^(i w)| of that mode and only changes its phase (Perez &
+//! Fossen 2009, "A Matlab toolbox for parametric identification of radiation-force models");
+//! the amplitudes are then refitted. A pair that meets no tolerance up to `max_order` keeps
+//! its most accurate fit and is reported (`converged = false`).
+
+use super::hankel::Hankel;
+use super::modal::Mode;
+use super::residues::fit_amplitudes;
+use crate::error::{FostError, Result};
+use ndarray::{ArrayView1, ArrayView3};
+use num_complex::Complex64;
+use rayon::prelude::*;
+
+/// Fit options.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FitSettings {
+    /// Tolerance on max_t |K_fit - K| / max_t |K|.
+    pub tol: f64,
+    /// Tolerance on the frequency response against B(w) and A(w) - A_inf (relative to max).
+    pub freq_tol: f64,
+    /// Largest number of states per pair.
+    pub max_order: usize,
+    /// Pairs with max|K_ij| < drop_tol sqrt(max|K_ii| max|K_jj|) are dropped (zero).
+    pub drop_tol: f64,
+    /// DOFs whose pairs are all dropped (no radiation damping to speak of, e.g. the yaw of an
+    /// axisymmetric body whose kernel is numerical noise).
+    pub exclude: Vec<usize>,
+    /// Number of kernel samples in the Hankel matrix (the kernel is decimated to about this,
+    /// but never below two samples per period of the highest data frequency).
+    pub hankel_samples: usize,
+    /// Also require the added-mass error below `freq_tol` (off by default: BEM data are
+    /// often not Kramers-Kronig consistent with their own A_inf, see `kernel::ainf`).
+    pub check_added_mass: bool,
+}
+
+impl Default for FitSettings {
+    fn default() -> Self {
+        FitSettings { tol: 0.01, freq_tol: 0.01, max_order: 48, drop_tol: 1e-2, hankel_samples: 240, check_added_mass: false, exclude: Vec::new() }
+    }
+}
+
+/// Frequency-domain data to check the fit against.
+#[derive(Debug, Clone, Copy)]
+pub struct FrequencyData<'a> {
+    pub omega: ArrayView1<'a, f64>,
+    /// B(w) (n_w, n, n)
+    pub damping: ArrayView3<'a, f64>,
+    /// A(w) - A_inf (n_w, n, n), where known
+    pub excess_added_mass: Option<ArrayView3<'a, f64>>,
+}
+
+/// The fit of one DOF pair: force in DOF `i` from velocity of DOF `j`.
+#[derive(Debug, Clone)]
+pub struct PairFit {
+    pub i: usize,
+    pub j: usize,
+    pub modes: Vec<Mode>,
+    /// max_t |K_fit - K| / max_t |K|
+    pub k_error: f64,
+    /// max_w |Re K_fit^ - B| / max|B| (NaN without frequency data)
+    pub b_error: f64,
+    /// max_w |Im K_fit^/w - (A - A_inf)| / max|A - A_inf| (NaN without added-mass data)
+    pub a_error: f64,
+    /// min_w Re K_fit^(w) / max|B| on the diagonal (NaN off the diagonal)
+    pub min_damping: f64,
+    /// All criteria met.
+    pub converged: bool,
+    /// Number of right-half-plane poles that were reflected.
+    pub reflected: usize,
+}
+
+impl PairFit {
+    pub fn order(&self) -> usize {
+        self.modes.iter().map(Mode::order).sum()
+    }
+    pub fn impulse(&self, t: f64) -> f64 {
+        self.modes.iter().map(|m| m.impulse(t)).sum()
+    }
+    pub fn transfer(&self, w: f64) -> Complex64 {
+        self.modes.iter().map(|m| m.transfer(w)).sum()
+    }
+    pub fn passive(&self) -> bool {
+        self.i != self.j || self.min_damping >= -1e-3
+    }
+}
+
+/// Every pair's fit, and the pairs dropped as zero.
+#[derive(Debug, Clone)]
+pub struct Fits {
+    pub n: usize,
+    pub pairs: Vec<PairFit>,
+    pub dropped: Vec<(usize, usize)>,
+}
+
+/// One pair's frequency data: (omega, B_ij, (A - A_inf)_ij).
+type PairFreq<'a> = Option<(&'a [f64], &'a [f64], Option<&'a [f64]>)>;
+
+struct Candidate {
+    modes: Vec<Mode>,
+    k_error: f64,
+    b_error: f64,
+    a_error: f64,
+    min_damping: f64,
+    reflected: usize,
+}
+
+/// Comparisons that treat NaN (quantity not available) as passing.
+trait NanOk {
+    fn nan_or_le(self, x: f64) -> bool;
+    fn nan_or_ge(self, x: f64) -> bool;
+}
+
+impl NanOk for f64 {
+    fn nan_or_le(self, x: f64) -> bool {
+        self.is_nan() || self <= x
+    }
+    fn nan_or_ge(self, x: f64) -> bool {
+        self.is_nan() || self >= x
+    }
+}
+
+fn stabilise(poles: &[Complex64], min_decay: f64) -> (Vec<Complex64>, usize) {
+    let mut out = Vec::new();
+    let mut reflected = 0;
+    for p in poles {
+        let tiny = 1e-9 * p.norm().max(1e-12);
+        if p.im < -tiny {
+            continue; // the conjugate of a pair listed once, with Im > 0
+        }
+        let im = if p.im.abs() <= tiny { 0.0 } else { p.im };
+        let mut re = p.re;
+        if re > 0.0 {
+            re = -re;
+            reflected += 1;
+        }
+        re = re.min(-min_decay);
+        out.push(Complex64::new(re, im));
+    }
+    (out, reflected)
+}
+
+#[allow(clippy::too_many_arguments)]
+fn evaluate(
+    modes: Vec<Mode>,
+    reflected: usize,
+    t: &[f64],
+    y: &[f64],
+    scale: f64,
+    freq: PairFreq,
+    passivity_grid: Option<(&[f64], f64)>,
+) -> Candidate {
+    let k_error = t
+        .iter()
+        .zip(y)
+        .map(|(&tt, &v)| (modes.iter().map(|m| m.impulse(tt)).sum::<f64>() - v).abs())
+        .fold(0.0, f64::max)
+        / scale;
+    let h = |w: f64| -> Complex64 { modes.iter().map(|m| m.transfer(w)).sum() };
+    let (mut b_error, mut a_error) = (f64::NAN, f64::NAN);
+    if let Some((om, b, a)) = freq {
+        let bs = b.iter().fold(0.0_f64, |m, v| m.max(v.abs())).max(f64::MIN_POSITIVE);
+        b_error = om.iter().zip(b).map(|(&w, &bv)| (h(w).re - bv).abs()).fold(0.0, f64::max) / bs;
+        if let Some(a) = a {
+            let s = a.iter().fold(0.0_f64, |m, v| m.max(v.abs())).max(f64::MIN_POSITIVE);
+            a_error = om.iter().zip(a).map(|(&w, &av)| (h(w).im / w - av).abs()).fold(0.0, f64::max) / s;
+        }
+    }
+    let mut min_damping = f64::NAN;
+    if let Some((grid, bscale)) = passivity_grid {
+        min_damping = grid.iter().map(|&w| h(w).re).fold(f64::INFINITY, f64::min) / bscale;
+    }
+    Candidate { modes, k_error, b_error, a_error, min_damping, reflected }
+}
+
+fn fit_pair(
+    t: &[f64],
+    y: &[f64],
+    dt: f64,
+    freq: PairFreq,
+    diagonal: bool,
+    st: &FitSettings,
+) -> (Candidate, bool) {
+    let scale = y.iter().fold(0.0_f64, |m, v| m.max(v.abs()));
+    // the part of the kernel that carries information: up to where |K| has fallen below 1e-4
+    let last = y.iter().rposition(|v| v.abs() > 1e-4 * scale).unwrap_or(0);
+    let n_eff = (last + 1).max(8).min(y.len());
+    // Decimate to about `hankel_samples`, keeping the sampling rate above twice the highest
+    // data frequency (Nyquist) so that no content is aliased, with at most 1000 samples.
+    let w_hi = freq.map_or(std::f64::consts::PI / dt, |(om, _, _)| om[om.len() - 1]);
+    let max_factor = ((std::f64::consts::PI / (2.0 * w_hi)) / dt).floor().max(1.0) as usize;
+    let factor = n_eff.div_ceil(st.hankel_samples).clamp(1, max_factor).max(n_eff.div_ceil(1000));
+    let h: Vec<f64> = (0..n_eff).step_by(factor).map(|k| y[k]).collect();
+    let hk = Hankel::new(&h, dt * factor as f64);
+    let t_end = t[t.len() - 1];
+    let min_decay = 0.5 / t_end.max(dt);
+    // Passivity grid: 600 points up to 1.25 times the highest data frequency (or a quarter of
+    // the kernel's Nyquist frequency without data): beyond the data the fit is extrapolation.
+    let w_grid = freq.map_or(std::f64::consts::PI / (4.0 * dt), |(om, _, _)| 1.25 * om[om.len() - 1]);
+    let grid: Vec<f64> = (1..=600).map(|k| w_grid * k as f64 / 600.0).collect();
+    let bscale = freq.map(|(_, b, _)| b.iter().fold(0.0_f64, |m, v| m.max(v.abs())).max(f64::MIN_POSITIVE));
+    let accurate = |c: &Candidate| {
+        c.k_error <= st.tol
+            && c.b_error.nan_or_le(st.freq_tol)
+            && (!st.check_added_mass || c.a_error.nan_or_le(st.freq_tol))
+    };
+    let passive = |c: &Candidate| c.min_damping.nan_or_ge(-1e-3);
+    let score = |c: &Candidate| c.k_error + if c.b_error.is_nan() { 0.0 } else { c.b_error };
+    let mut best: Option<Candidate> = None;
+    let mut first_accurate: Option<(Candidate, usize)> = None;
+    let rmax = hk.max_order().min(st.max_order);
+    for r in 1..=rmax {
+        if let Some((_, r0)) = &first_accurate {
+            if r > r0 + 4 {
+                break; // no passive accurate fit within four more orders: keep the first
+            }
+        }
+        let (poles, reflected) = stabilise(&hk.poles(r), min_decay);
+        let modes = fit_amplitudes(t, y, &poles);
+        if modes.is_empty() || modes.iter().map(Mode::order).sum::<usize>() > st.max_order {
+            continue;
+        }
+        let pgrid_scale = bscale.unwrap_or_else(|| {
+            grid.iter().map(|&w| modes.iter().map(|m| m.transfer(w).re).sum::<f64>().abs()).fold(0.0, f64::max)
+        });
+        let pgrid = if diagonal { Some((grid.as_slice(), pgrid_scale.max(f64::MIN_POSITIVE))) } else { None };
+        let c = evaluate(modes, reflected, t, y, scale, freq, pgrid);
+        if accurate(&c) {
+            if passive(&c) {
+                return (c, true);
+            }
+            if first_accurate.is_none() {
+                first_accurate = Some((c, r));
+                continue;
+            }
+        } else if best.as_ref().is_none_or(|b| score(&c) < score(b)) {
+            best = Some(c);
+        }
+    }
+    if let Some((c, _)) = first_accurate {
+        return (c, true); // accurate, passivity violated: reported through min_damping
+    }
+    let c = best.unwrap_or(Candidate {
+        modes: Vec::new(),
+        k_error: 1.0,
+        b_error: f64::NAN,
+        a_error: f64::NAN,
+        min_damping: f64::NAN,
+        reflected: 0,
+    });
+    (c, false)
+}
+
+/// Fit every non-zero pair of the kernel `k` (n_t, n, n) sampled at uniform times `t`.
+pub fn fit(
+    t: ArrayView1<f64>,
+    k: ArrayView3<f64>,
+    freq: Option<FrequencyData>,
+    st: &FitSettings,
+) -> Result<Fits> {
+    crate::validate::frequencies("t", t)?;
+    crate::validate::finite("kernel", k)?;
+    let nt = t.len();
+    let n = k.shape()[1];
+    if k.shape() != [nt, n, n] {
+        return Err(FostError::input("kernel", format!("shape {:?}, expected ({nt}, n, n)", k.shape())));
+    }
+    if nt < 16 {
+        return Err(FostError::input("t", "need at least 16 kernel samples"));
+    }
+    let dt = (t[nt - 1] - t[0]) / (nt - 1) as f64;
+    if (1..nt).any(|r| ((t[r] - t[r - 1]) - dt).abs() > 1e-6 * dt) {
+        return Err(FostError::input("t", "the state-space fit needs uniformly spaced kernel samples"));
+    }
+    if st.max_order == 0 || st.tol.is_nan() || st.tol <= 0.0 {
+        return Err(FostError::input("max_order/tol", "must be > 0"));
+    }
+    if let Some(f) = &freq {
+        crate::validate::per_frequency("damping", f.damping, f.omega.len(), n)?;
+    }
+    let peak = |i: usize, j: usize| (0..nt).map(|r| k[[r, i, j]].abs()).fold(0.0, f64::max);
+    let mut todo = Vec::new();
+    let mut dropped = Vec::new();
+    for i in 0..n {
+        for j in 0..n {
+            let p = peak(i, j);
+            let s = (peak(i, i) * peak(j, j)).sqrt();
+            if p == 0.0 || p < st.drop_tol * s || st.exclude.contains(&i) || st.exclude.contains(&j) {
+                if p > 0.0 {
+                    dropped.push((i, j));
+                }
+            } else {
+                todo.push((i, j));
+            }
+        }
+    }
+    let tv = t.to_vec();
+    let pairs: Vec<PairFit> = todo
+        .par_iter()
+        .map(|&(i, j)| {
+            let y: Vec<f64> = (0..nt).map(|r| k[[r, i, j]]).collect();
+            type Owned = Option<(Vec<f64>, Vec<f64>, Option<Vec<f64>>)>;
+            let fb: Owned = freq.map(|f| {
+                (
+                    f.omega.to_vec(),
+                    f.damping.slice(ndarray::s![.., i, j]).to_vec(),
+                    f.excess_added_mass.map(|a| a.slice(ndarray::s![.., i, j]).to_vec()),
+                )
+            });
+            let fr = fb.as_ref().map(|(o, b, a)| (o.as_slice(), b.as_slice(), a.as_deref()));
+            let (c, converged) = fit_pair(&tv, &y, dt, fr, i == j, st);
+            PairFit {
+                i,
+                j,
+                modes: c.modes,
+                k_error: c.k_error,
+                b_error: c.b_error,
+                a_error: c.a_error,
+                min_damping: c.min_damping,
+                converged,
+                reflected: c.reflected,
+            }
+        })
+        .collect();
+    Ok(Fits { n, pairs, dropped })
+}
