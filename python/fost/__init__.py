@@ -17,6 +17,7 @@ from .rao import rao
 
 # --- kernels (issue 3) -----------------------------------------------------------------
 # isort: split
+from .internal import InternalKernel, heave_correction, internal_retardation
 from .kernel import (
     Kernel,
     KernelCheck,
@@ -57,6 +58,9 @@ __all__ = [
     "PairBlock",
     "StateSpace",
     "fit_state_space",
+    "InternalKernel",
+    "heave_correction",
+    "internal_retardation",
     # simulator
     # sloshing
     # study

@@ -99,6 +99,34 @@ def modal_frequency_response(
     omega: NDArray[np.float64],
 ) -> NDArray[np.complex128]: ...
 
+def internal_retardation(
+    omega: NDArray[np.float64],
+    a_internal: NDArray[np.float64],
+    t: NDArray[np.float64],
+    poles: list[float],
+    *,
+    pole_masses: NDArray[np.float64] | None = None,
+    added_mass_inf: NDArray[np.float64] | None = None,
+    tail: bool = True,
+) -> tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64], NDArray[np.float64]]: ...
+def internal_retardation_resampled(
+    omega: NDArray[np.float64],
+    a_internal: NDArray[np.float64],
+    added_mass_inf: NDArray[np.float64],
+    t: NDArray[np.float64],
+    domega: float,
+) -> NDArray[np.float64]: ...
+def detect_poles(omega: NDArray[np.float64], a_internal: NDArray[np.float64]) -> list[float]: ...
+def heave_correction(
+    omega: NDArray[np.float64],
+    a33_total: NDArray[np.float64],
+    a33_external: NDArray[np.float64],
+    c33_tank: float,
+    *,
+    g: float = 9.81,
+    depth: float = ...,
+) -> NDArray[np.float64]: ...
+
 # (end)
 
 # --- waves -----------------------------------------------------------------------------------

@@ -295,7 +295,70 @@ fn modal_frequency_response<'py>(
     Ok(fits.frequency_response(omega.as_array()).into_pyarray(py))
 }
 
+/// Internal-liquid kernel: (values (n_t, n, n), a_inf (n, n), pole masses (n_p, n, n),
+/// remainder (n, n)).
+#[pyfunction]
+#[pyo3(signature = (omega, a_internal, t, poles, *, pole_masses=None, added_mass_inf=None, tail=true))]
+fn internal_retardation<'py>(
+    py: Python<'py>,
+    omega: PyReadonlyArray1<'py, f64>,
+    a_internal: PyReadonlyArray3<'py, f64>,
+    t: PyReadonlyArray1<'py, f64>,
+    poles: Vec<f64>,
+    pole_masses: Option<PyReadonlyArray3<'py, f64>>,
+    added_mass_inf: Option<PyReadonlyArray2<'py, f64>>,
+    tail: bool,
+) -> PyResult<(Arr3<'py>, Arr2<'py>, Arr3<'py>, Arr2<'py>)> {
+    let (o, a, tt) = (omega.as_array(), a_internal.as_array(), t.as_array());
+    let pm = pole_masses.as_ref().map(|m| m.as_array());
+    let ai = added_mass_inf.as_ref().map(|m| m.as_array());
+    let k = detached(py, |_| kernel::internal_retardation(o, a, &poles, pm, ai, tt, tail))?;
+    Ok((k.values.into_pyarray(py), k.added_mass_inf.into_pyarray(py), k.pole_masses.into_pyarray(py), k.remainder.into_pyarray(py)))
+}
+
+/// The thesis's resampled trapezoid internal kernel (frequency-step study only).
+#[pyfunction]
+fn internal_retardation_resampled<'py>(
+    py: Python<'py>,
+    omega: PyReadonlyArray1<'py, f64>,
+    a_internal: PyReadonlyArray3<'py, f64>,
+    added_mass_inf: PyReadonlyArray2<'py, f64>,
+    t: PyReadonlyArray1<'py, f64>,
+    domega: f64,
+) -> PyResult<Arr3<'py>> {
+    let (o, a, ai, tt) = (omega.as_array(), a_internal.as_array(), added_mass_inf.as_array(), t.as_array());
+    let k = detached(py, |_| kernel::internal_retardation_resampled(o, a, ai, tt, domega))?;
+    Ok(k.into_pyarray(py))
+}
+
+/// Poles (rad/s) found in the diagonal of a(w).
+#[pyfunction]
+fn detect_poles(omega: PyReadonlyArray1<'_, f64>, a_internal: PyReadonlyArray3<'_, f64>) -> Vec<f64> {
+    kernel::internal::detect_poles(omega.as_array(), a_internal.as_array())
+}
+
+/// Heave correction of thesis eq. 4.5.
+#[pyfunction]
+#[pyo3(signature = (omega, a33_total, a33_external, c33_tank, *, g=9.81, depth=f64::INFINITY))]
+fn heave_correction<'py>(
+    py: Python<'py>,
+    omega: PyReadonlyArray1<'py, f64>,
+    a33_total: PyReadonlyArray1<'py, f64>,
+    a33_external: PyReadonlyArray1<'py, f64>,
+    c33_tank: f64,
+    g: f64,
+    depth: f64,
+) -> PyResult<Bound<'py, numpy::PyArray1<f64>>> {
+    let r = kernel::heave_correction(omega.as_array(), a33_total.as_array(), a33_external.as_array(), c33_tank, g, depth)
+        .map_err(crate::error::to_pyerr)?;
+    Ok(r.into_pyarray(py))
+}
+
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add_function(wrap_pyfunction!(internal_retardation, m)?)?;
+    m.add_function(wrap_pyfunction!(internal_retardation_resampled, m)?)?;
+    m.add_function(wrap_pyfunction!(detect_poles, m)?)?;
+    m.add_function(wrap_pyfunction!(heave_correction, m)?)?;
     m.add_function(wrap_pyfunction!(fit_state_space, m)?)?;
     m.add_function(wrap_pyfunction!(modal_assemble, m)?)?;
     m.add_function(wrap_pyfunction!(modal_impulse, m)?)?;

@@ -13,3 +13,6 @@ pub mod kramers_kronig;
 
 pub use ainf::estimate_added_mass_inf;
 pub use kramers_kronig::kramers_kronig;
+pub mod internal;
+
+pub use internal::{heave_correction, internal_retardation, internal_retardation_resampled, InternalKernel};
