@@ -7,6 +7,11 @@ on, so that scripts and the demo report can compose them.
 from __future__ import annotations
 
 # --- kernels (issue 3) ---
+from .kernels import internal_kernel as internal_kernel
+from .kernels import kernel_methods as kernel_methods
+from .kernels import kramers_kronig_check as kramers_kronig_check
+from .kernels import state_space_fit as state_space_fit
+
 # (end kernels)
 
 # --- simulator (issue 4) ---
