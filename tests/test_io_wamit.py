@@ -15,6 +15,7 @@ from fost.io.wamit import read_wamit_rao
 
 SPHERE = fost.data.path("sphere.out")
 RHO = 1025.0
+MMX_HEAD = " WAMIT mmx\n External force matrices:\n  I    J   Mass  Damping  Stiffness\n"
 
 
 def raw_rows(path: Path, ncols: int) -> list[list[float]]:
@@ -253,7 +254,7 @@ def test_mass_from_mmx_file(tmp_path):
     shutil.copy(fost.data.path("sphere.1"), tmp_path / "m.1")
     rows = "\n".join(f"{i:5d}{j:5d}  {(261.0 if i == j else 0.0):12.5E}  0.0  0.0"
                      for i in range(1, 7) for j in range(1, 7))
-    (tmp_path / "m.mmx").write_text(" WAMIT mmx\n  I    J   Mass  Damping  Stiffness\n" + rows)
+    (tmp_path / "m.mmx").write_text(MMX_HEAD + rows)
     hd = fost.read_wamit(tmp_path / "m.1")
     np.testing.assert_allclose(hd.mass, RHO * 261.0 * np.eye(6))
 
@@ -343,14 +344,14 @@ def test_non_symmetric_and_non_positive_mass(tmp_path):
     def mmx(entries):
         rows = [f"{i:5d}{j:5d}  {entries.get((i, j), 0.0):12.5E}  0.0  0.0"
                 for i in range(1, 7) for j in range(1, 7)]
-        return " WAMIT mmx\n  I    J   Mass  Damping  Stiffness\n" + "\n".join(rows)
+        return MMX_HEAD + "\n".join(rows)
     diag = {(i, i): 261.0 for i in range(1, 7)}
     (tmp_path / "m.mmx").write_text(mmx(diag | {(1, 5): 10.0}))
-    with pytest.raises(fost.ParseError, match=r"m\.mmx:27, field 'mass': mass matrix not "
+    with pytest.raises(fost.ParseError, match=r"m\.mmx:28, field 'mass': mass matrix not "
                                               r"symmetric: \[0,4\]"):
         fost.read_wamit(tmp_path / "m.1")
     (tmp_path / "m.mmx").write_text(mmx(diag | {(4, 4): -1.0}))
-    with pytest.raises(fost.ParseError, match=r"m\.mmx:24, field 'mass': mass matrix not "
+    with pytest.raises(fost.ParseError, match=r"m\.mmx:25, field 'mass': mass matrix not "
                                               r"positive: diagonal \[3,3\]"):
         fost.read_wamit(tmp_path / "m.1")
 

@@ -232,24 +232,31 @@ def _read_hst(path: Path) -> tuple[dict[tuple[int, int], float], int]:
 
 
 def _read_mmx(path: Path) -> tuple[dict[tuple[int, int], float], dict[tuple[int, int], int]]:
-    """Mass matrix of a ``.mmx`` file: rows ``I J mass damping stiffness`` after the header.
+    """Mass matrix of a ``.mmx`` file.
 
-    The mass is nondimensionalised like the added mass (``rho L^k``), as WAMIT writes it.
+    Rows ``I J mass damping stiffness`` follow each "External force matrices:" line and its
+    column header (WAMIT manual, .mmx output). The mass is nondimensionalised like the added
+    mass (``rho L^k``), as WAMIT writes it.
     """
     fld = "mass"
     lines = read_lines(path)
     out: dict[tuple[int, int], float] = {}
     where: dict[tuple[int, int], int] = {}
+    inside = False
     for ln, text in enumerate(lines, 1):
+        if "External force matrices" in text:
+            inside = True
+            continue
         tok = text.split()
-        if len(tok) != 5 or not (tok[0].isdigit() and tok[1].isdigit()):
+        if not inside or len(tok) != 5 or not (tok[0].isdigit() and tok[1].isdigit()):
             continue
         v = numbers(text, path, ln, fld)
         i, j = int(v[0]), int(v[1])
         out[(i, j)] = v[2]
         where[(i - 1, j - 1)] = ln
     if not out:
-        raise ParseError("no 'I J mass damping stiffness' rows found", file=path, field=fld)
+        raise ParseError("no 'External force matrices' rows 'I J mass damping stiffness'",
+                         file=path, line=len(lines), field=fld)
     return out, where
 
 
