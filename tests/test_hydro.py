@@ -103,6 +103,9 @@ def test_sel_dofs_by_name_and_index(sphere):
     assert body1.body_names == ("b1",)
     np.testing.assert_array_equal(body1.reference_points, hd.reference_points[1:])
     np.testing.assert_array_equal(body1.mass, hd.mass[6:, 6:])
+    mixed = hd.sel_dofs([0, 1, 2, 8, 9, 10])  # half of each body: a reduced 6-DOF model
+    assert mixed.body_names == ("b0+b1",) and mixed.dof_names[3] == "b1__Heave"
+    np.testing.assert_array_equal(mixed.added_mass[:, 3, 0], hd.added_mass[:, 8, 0])
     with pytest.raises(fost.InputError, match="dofs: 'nope' is not one of"):
         hd.sel_dofs(["nope"])
     with pytest.raises(fost.InputError, match="dofs: repeated"):

@@ -329,11 +329,21 @@ class HydroData:
         def m(a: NDArray[np.float64] | None) -> NDArray[np.float64] | None:
             return None if a is None else a[sub]
 
-        keep_bodies = sorted({i // 6 for i in idx}) if self.n_dof % 6 == 0 else [0]
-        full = len(idx) % 6 == 0 and all(
-            sorted(i % 6 for i in idx if i // 6 == b) == list(range(6)) for b in keep_bodies
-        ) and len(idx) == 6 * len(keep_bodies)
+        # whole bodies, each surge..yaw in order: body metadata carries over
+        chunks = [idx[k:k + 6] for k in range(0, len(idx), 6)]
+        full = self.n_dof % 6 == 0 and len(idx) % 6 == 0 and all(
+            c == list(range(c[0], c[0] + 6)) and c[0] % 6 == 0 for c in chunks)
+        keep_bodies = ([c[0] // 6 for c in chunks] if full else
+                       sorted({i // 6 for i in idx}) if self.n_dof % 6 == 0 else [0])
         assert self.reference_points is not None
+        if full:
+            names = [self.body_names[b] for b in keep_bodies]
+            refs = self.reference_points[keep_bodies]
+        else:  # a reduced model: dof_names identify the DOFs, one (or n/6) pseudo-bodies
+            joined = "+".join(self.body_names[b] for b in keep_bodies)
+            nb = len(idx) // 6 if len(idx) % 6 == 0 else 1
+            names = [joined] if nb == 1 else [f"{joined}[{k}]" for k in range(nb)]
+            refs = np.repeat(self.reference_points[keep_bodies[:1]], nb, axis=0)
         return HydroData(
             omega=self.omega, added_mass=self.added_mass[:, ix][:, :, ix],
             damping=self.damping[:, ix][:, :, ix],
@@ -342,10 +352,7 @@ class HydroData:
             added_mass_zero=m(self.added_mass_zero), hydrostatics=m(self.hydrostatics),
             mass=m(self.mass), rho=self.rho, g=self.g, depth=self.depth,
             drift=None if self.drift is None else self.drift[:, :, ix],
-            body_names=[self.body_names[b] for b in keep_bodies] if full else [
-                "+".join(self.body_names[b] for b in keep_bodies)],
-            reference_points=self.reference_points[keep_bodies] if full else
-            self.reference_points[keep_bodies[:1]],
+            body_names=names, reference_points=refs,
             dof_names=[self.dof_names[i] for i in idx], attrs=self.attrs,
         )
 
