@@ -8,6 +8,7 @@ import numpy as np
 import pytest
 
 import fost
+import fost.data
 from fost.io import read_aqwa_rao
 
 
@@ -87,6 +88,16 @@ def test_the_phase_reading_is_what_makes_the_raos_match(cylinder):
             > 0.05 * np.abs(printed.rao[heave, 1, 2])).any()
 
 
+def test_heading_zero_surge_force_leads_the_wave_by_90_degrees_as_in_wamit(cylinder):
+    """Long waves along +x: Froude-Krylov surge force ~ fluid acceleration, +90 deg ahead of
+    the crest in exp(+i w t); both readers must say so (WAMIT's sphere as the reference)."""
+    aqwa = fost.read_aqwa(cylinder / "cylinder.LIS")
+    wam = fost.read_wamit(fost.data.path("sphere.out"))
+    h0 = int(np.argmin(abs(aqwa.headings)))
+    assert np.angle(aqwa.excitation[0, h0, 0], deg=True) == pytest.approx(90.0, abs=0.5)
+    assert np.angle(wam.excitation[5, 0, 0], deg=True) == pytest.approx(90.0, abs=0.5)
+
+
 def test_box_listing_from_shared_data(shared_data):
     """BEMRosetta's Box1 (GPL, not copied): 4 frequencies, 5 headings; measured 0.28 %."""
     lis = shared_data / "aqwa_bemrosetta/Box1_ANALYSIS.LIS"
@@ -163,8 +174,6 @@ def test_non_positive_mass_in_database(cylinder, tmp_path):
 
 
 def test_mislabelled_listing(tmp_path):
-    import fost.data
-
     (tmp_path / "x.LIS").write_bytes(fost.data.path("sphere.out").read_bytes())
     with pytest.raises(fost.ParseError, match=r"x\.LIS:1, field 'header': not an AQWA listing"):
         fost.read_aqwa(tmp_path / "x.LIS")

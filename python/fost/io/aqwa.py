@@ -5,11 +5,12 @@ for the RAO tables; the coefficients are about the structure's centre of gravity
 ("WITH RESPECT TO STRUCTURE COG"), and so are :attr:`HydroData.reference_points` here.
 Headings are the direction the waves travel towards, measured from +x, as in WAMIT.
 
-AQWA prints phases as lags: a printed (amplitude ``a``, phase ``p`` deg) means
-``a cos(w t - p)``, i.e. ``X = a e^{-i p}`` in fost's ``Re[X e^{i w t}]`` convention (AQWA
-Theory Manual, section 2.1 "Wave theory": phase lag relative to the wave crest at the origin).
-This reading is verified in ``tests/test_io_aqwa.py``: RAOs that :func:`fost.rao` computes from
-the listing's own mass, stiffness, added mass, damping and forces match the RAOs it printed.
+AQWA prints phases as lags relative to the wave crest at the origin: a printed (amplitude
+``a``, phase ``p`` deg) means ``a cos(w t - p)``, i.e. ``X = a e^{-i p}`` in fost's
+``Re[X e^{i w t}]`` convention. This reading is verified in ``tests/test_io_aqwa.py`` rather
+than taken on trust: RAOs that :func:`fost.rao` computes from the listing's own mass,
+stiffness, added mass, damping and forces match the RAOs it printed (and the opposite sign
+does not), and heading-0 surge forces lead the wave by 90 degrees as WAMIT's do.
 
 Only single-structure runs are read (multi-structure listings carry coupling blocks that this
 reader does not parse; they raise :class:`~fost.ParseError`).

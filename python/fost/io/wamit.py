@@ -2,9 +2,10 @@
 
 SESAM HydroD runs that use WAMIT as their solver write the same files, so they are read here too.
 
-Non-dimensionalisation (WAMIT User Manual v7, section 4.1 "Definitions of the output
-quantities"), with L = ULEN, rho the water density, g gravity, A the wave amplitude and
-``nrot`` the number of rotational indices (modes 4-6 of each body) of the entry:
+Non-dimensionalisation (WAMIT User Manual v7, chapter 4 "Definitions of the output
+quantities"; the same in every WAMIT version), with L = ULEN, rho the water density, g gravity,
+A the wave amplitude and ``nrot`` the number of rotational indices (modes 4-6 of each body)
+of the entry:
 
 - added mass ``A_ij = rho L^k Abar_ij``, damping ``B_ij = rho L^k w Bbar_ij``, ``k = 3 + nrot``
   (3 translation-translation, 4 translation-rotation, 5 rotation-rotation);
@@ -633,7 +634,7 @@ def read_wamit_rao(path: PathArg, *, ulen: float | None = None,
                    iperout: int | None = None) -> PrintedRAO:
     """Motion RAOs that WAMIT printed: the ``.4`` file, else the ``.out`` RAO tables.
 
-    Rotations are returned in rad/m (``xi = Xibar / ULEN`` for rotations, WAMIT manual 4.1).
+    Rotations are returned in rad/m (``xi = Xibar / ULEN`` for rotations, WAMIT manual, chapter 4).
     """
     out_path, prefix = _resolve(path)
     o = _read_out(out_path) if out_path is not None else None
