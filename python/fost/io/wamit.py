@@ -2,8 +2,8 @@
 
 SESAM HydroD runs that use WAMIT as their solver write the same files, so they are read here too.
 
-Non-dimensionalisation (WAMIT User Manual v7, chapter 4 "Definitions of the output
-quantities"; the same in every WAMIT version), with L = ULEN, rho the water density, g gravity,
+Non-dimensionalisation (WAMIT User Manual v7, chapter 4, the definitions of the output
+quantities), with L = ULEN, rho the water density, g gravity,
 A the wave amplitude and ``nrot`` the number of rotational indices (modes 4-6 of each body)
 of the entry:
 
