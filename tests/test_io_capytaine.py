@@ -174,3 +174,13 @@ def test_nan_in_a_capytaine_dataset_names_the_field():
     with pytest.raises(fost.ParseError, match=r"damping: non-finite value nan at index "
                                               r"\(1, 2, 2\)"):
         fost.read_capytaine(ds)
+
+
+def test_dofs_in_another_order_are_put_in_fost_order():
+    ds, a, _, x = capytaine_like([0.5, 1.0])
+    order = [2, 0, 5, 1, 4, 3]  # Heave, Surge, Yaw, Sway, Pitch, Roll
+    shuffled = ds.isel(radiating_dof=order, influenced_dof=order)
+    hd = fost.read_capytaine(shuffled)
+    assert hd.dof_names == tuple(DOFS)
+    np.testing.assert_array_equal(hd.added_mass, a)
+    np.testing.assert_array_equal(hd.excitation, np.conj(x))
