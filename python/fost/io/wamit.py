@@ -574,6 +574,10 @@ def read_wamit(
     else:
         raise ParseError("no added mass: neither a .1 file nor ADDED-MASS tables in the .out",
                          file=out_path or files[".1"], field="added_mass")
+    if n % 6 and ulen_v != 1.0:
+        # generalised modes (beyond 6 per body) have user-defined units: no ULEN scaling known
+        raise ParseError(f"{n} modes (generalised modes) with ULEN = {ulen_v}: their "
+                         "dimensional scaling is not defined here", file=rad_file, field="ULEN")
     omega = rad["omega"]
     if omega.size == 0:
         raise ParseError("no finite, non-zero frequency in the radiation data",
