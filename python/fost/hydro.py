@@ -138,10 +138,9 @@ class HydroData:
         else:
             x = v.complex_array(excitation, "excitation", (nw, None, n))
             nh = x.shape[1]
-            h = np.zeros(1) if headings is None and nh == 1 else headings
-            if h is None:
+            if headings is None and nh != 1:
                 raise InputError(f"headings: required when excitation has {nh} headings")
-            h = v.real_array(h, "headings", (nh,))
+            h = v.real_array(np.zeros(1) if headings is None else headings, "headings", (nh,))
         drift_a = None
         if drift is not None:
             nh_d = None if h is None else h.size
