@@ -88,3 +88,22 @@ def test_every_real_dataset_stable_and_within_two_percent(path):
     for i, j in zip(*np.nonzero(peak), strict=True):
         if (i, j) not in fitted and i not in excluded and j not in excluded:
             assert peak[i, j] < 1e-2 * np.sqrt(peak[i, i] * peak[j, j])
+
+
+@pytest.mark.shared_data
+def test_passivity_is_repaired_or_reported(shared_data):
+    hd = load_wamit_1(shared_data / "openfast_5mw_via_bemrosetta/ITI_Barge/barge.1")
+    plain = fost.fit_state_space(hd, repair_passivity=False)
+    fixed = fost.fit_state_space(hd)
+    assert not plain.passive and fixed.passive and fixed.converged
+    # where a violation remains, the reported minimum is the fit's own
+    hd = load_wamit_1(shared_data / "wecsim/sphere_wamit/sphere.1")
+    ss = fost.fit_state_space(hd)
+    w = 1.25 * hd.omega[-1] * np.arange(1, 601) / 600  # the grid the fit checks
+    h = ss.frequency_response(w)
+    for blk in ss.blocks:
+        if blk.i == blk.j:
+            bmax = np.abs(hd.damping[:, blk.i, blk.i]).max()
+            assert h[:, blk.i, blk.i].real.min() / bmax == pytest.approx(blk.min_damping, rel=1e-9)
+            if blk.min_damping < -1e-3:  # inherited: the data's own damping is as negative
+                assert hd.damping[:, blk.i, blk.i].min() / bmax < 0.5 * blk.min_damping

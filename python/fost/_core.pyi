@@ -79,6 +79,7 @@ def fit_state_space(
     hankel_samples: int = 240,
     check_added_mass: bool = False,
     exclude: list[int] = ...,
+    repair_passivity: bool = True,
 ) -> tuple[
     NDArray[np.int64],
     NDArray[np.float64],

@@ -234,6 +234,7 @@ def fit_state_space(
     drop_tol: float = 1e-2,
     duration: float = 100.0,
     hankel_samples: int = 240,
+    repair_passivity: bool = True,
 ) -> StateSpace:
     """Fit a stable state-space realisation of the radiation memory force of every DOF pair.
 
@@ -260,6 +261,10 @@ def fit_state_space(
         Kernel length (s) when ``source`` is a HydroData.
     hankel_samples
         Kernel samples in Kung's Hankel matrix (the kernel is decimated to about this many).
+    repair_passivity
+        Refit a diagonal pair whose damping Re K_fit^(w) goes negative with soft constraints
+        Re K_fit^(w) = 0 there (kept when still within the tolerances); violations that remain,
+        usually inherited from negative damping in the data, are reported (``min_damping``).
 
     Returns
     -------
@@ -292,11 +297,12 @@ def fit_state_space(
     mp, mpar, pairs, stats, dropped = _core.fit_state_space(
         kernel.t, kernel.values, tol=float(tol), freq_tol=float(freq_tol),
         max_order=int(max_order), drop_tol=float(drop_tol), hankel_samples=int(hankel_samples),
-        exclude=exclude, **freq,
+        exclude=exclude, repair_passivity=bool(repair_passivity), **freq,
     )
     settings = {
         "tol": tol, "freq_tol": freq_tol, "max_order": max_order, "drop_tol": drop_tol,
         "hankel_samples": hankel_samples, "kernel": dict(kernel.settings), "excluded": exclude,
+        "repair_passivity": repair_passivity,
         "method": "Kung Hankel-SVD poles + least-squares amplitudes, real modal blocks per pair",
     }
     return StateSpace(

@@ -198,7 +198,7 @@ type FitOut<'py> = (
 /// dropped pairs (d, 2)).
 #[pyfunction]
 #[pyo3(signature = (t, kernel, *, omega=None, damping=None, excess_added_mass=None, tol=0.01,
-    freq_tol=0.01, max_order=48, drop_tol=1e-2, hankel_samples=240, check_added_mass=false, exclude=Vec::new()))]
+    freq_tol=0.01, max_order=48, drop_tol=1e-2, hankel_samples=240, check_added_mass=false, exclude=Vec::new(), repair_passivity=true))]
 fn fit_state_space<'py>(
     py: Python<'py>,
     t: PyReadonlyArray1<'py, f64>,
@@ -213,8 +213,9 @@ fn fit_state_space<'py>(
     hankel_samples: usize,
     check_added_mass: bool,
     exclude: Vec<usize>,
+    repair_passivity: bool,
 ) -> PyResult<FitOut<'py>> {
-    let st = FitSettings { tol, freq_tol, max_order, drop_tol, hankel_samples, check_added_mass, exclude };
+    let st = FitSettings { tol, freq_tol, max_order, drop_tol, hankel_samples, check_added_mass, exclude, repair_passivity };
     let (tt, k) = (t.as_array(), kernel.as_array());
     let freq = match (&omega, &damping) {
         (Some(o), Some(b)) => Some(FrequencyData {

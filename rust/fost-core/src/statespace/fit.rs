@@ -7,10 +7,12 @@
 //!   max_w |Re K_fit^(w) - B(w)| <= freq_tol max_w |B|,
 //!   max_w |Im K_fit^(w)/w - (A(w) - A_inf)| <= freq_tol max_w |A - A_inf|,
 //! (`converged`). On the diagonal, passivity Re K_fit^(w) >= -1e-3 max|B| is checked on a dense
-//! grid (Perez & Fossen, Modeling, Identification and Control 29, 2008; Re K^(w) = B(w) >= 0);
-//! when the first accurate order is not passive, up to four more orders are tried for one that
-//! is (the repair), else the violation is reported in `min_damping` (typically inherited from
-//! data whose own damping is negative, e.g. near irregular frequencies).
+//! grid (Perez & Fossen, Modeling, Identification and Control 29, 2008; Re K^(w) = B(w) >= 0).
+//! An accurate fit that is not passive is repaired: its amplitudes are refitted with soft
+//! constraints Re K^(w) = 0 where it is negative (weights growing), kept if it stays within the
+//! tolerances; else up to four more orders are tried, else the violation is reported in
+//! `min_damping` (typically inherited from data whose own damping is negative, e.g. near
+//! irregular frequencies).
 //! Stability is guaranteed by construction: poles found in the right half-plane are reflected
 //! (s -> -conj(s)), which keeps |K^(i w)| of that mode and only changes its phase (Perez &
 //! Fossen 2009, "A Matlab toolbox for parametric identification of radiation-force models");
@@ -19,7 +21,7 @@
 
 use super::hankel::Hankel;
 use super::modal::Mode;
-use super::residues::fit_amplitudes;
+use super::residues::{damping_row, fit_amplitudes, fit_amplitudes_with};
 use crate::error::{FostError, Result};
 use ndarray::{ArrayView1, ArrayView3};
 use num_complex::Complex64;
@@ -42,6 +44,8 @@ pub struct FitSettings {
     /// Number of kernel samples in the Hankel matrix (the kernel is decimated to about this,
     /// but never below two samples per period of the highest data frequency).
     pub hankel_samples: usize,
+    /// Refit non-passive diagonal fits with soft constraints (see the module docs).
+    pub repair_passivity: bool,
     /// Also require the added-mass error below `freq_tol` (off by default: BEM data are
     /// often not Kramers-Kronig consistent with their own A_inf, see `kernel::ainf`).
     pub check_added_mass: bool,
@@ -49,7 +53,7 @@ pub struct FitSettings {
 
 impl Default for FitSettings {
     fn default() -> Self {
-        FitSettings { tol: 0.01, freq_tol: 0.01, max_order: 48, drop_tol: 1e-2, hankel_samples: 240, check_added_mass: false, exclude: Vec::new() }
+        FitSettings { tol: 0.01, freq_tol: 0.01, max_order: 48, drop_tol: 1e-2, hankel_samples: 240, check_added_mass: false, exclude: Vec::new(), repair_passivity: true }
     }
 }
 
@@ -241,6 +245,37 @@ fn fit_pair(
         if accurate(&c) {
             if passive(&c) {
                 return (c, true);
+            }
+            // Repair with the same poles: least squares with soft constraints Re K^(w_g) = 0 at
+            // the grid points where the fit's damping is negative, weights growing until the
+            // fit is passive; kept only if it stays within the tolerances.
+            if let Some((g, bs)) = pgrid.filter(|_| st.repair_passivity) {
+                let (poles, _) = stabilise(&hk.poles(r), min_decay);
+                let mut extra: Vec<(Vec<f64>, f64)> = Vec::new();
+                let mut weight = scale / bs * (t.len() as f64).sqrt();
+                let mut current = c.modes.clone();
+                for _ in 0..6 {
+                    for &w in g {
+                        let re: f64 = current.iter().map(|m| m.transfer(w).re).sum();
+                        if re < 0.0 {
+                            extra.push((damping_row(&poles, w), 0.0));
+                        }
+                    }
+                    let rows: Vec<(Vec<f64>, f64)> =
+                        extra.iter().map(|(row, tg)| (row.iter().map(|v| v * weight).collect(), tg * weight)).collect();
+                    current = fit_amplitudes_with(t, y, &poles, &rows);
+                    if current.is_empty() {
+                        break;
+                    }
+                    let cand = evaluate(current.clone(), reflected, t, y, scale, freq, pgrid);
+                    if passive(&cand) {
+                        if accurate(&cand) {
+                            return (cand, true);
+                        }
+                        break;
+                    }
+                    weight *= 4.0;
+                }
             }
             if first_accurate.is_none() {
                 first_accurate = Some((c, r));

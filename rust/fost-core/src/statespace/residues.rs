@@ -10,11 +10,34 @@ use num_complex::Complex64;
 /// Modes with amplitudes fitted to (t, k) for the given stable poles (one entry per real pole
 /// or per complex pair, with Im > 0).
 pub fn fit_amplitudes(t: &[f64], k: &[f64], poles: &[Complex64]) -> Vec<Mode> {
+    fit_amplitudes_with(t, k, poles, &[])
+}
+
+/// Re K^(w) of each basis function (same column order as the amplitudes): the row of the
+/// linear map from amplitudes to the damping of the fit at w.
+pub fn damping_row(poles: &[Complex64], w: f64) -> Vec<f64> {
+    let mut row = Vec::new();
+    for p in poles {
+        if p.im > 0.0 {
+            let cos = Mode::Pair { sigma: p.re, w: p.im, p: 1.0, q: 0.0 }.transfer(w).re;
+            let sin = Mode::Pair { sigma: p.re, w: p.im, p: 0.0, q: 1.0 }.transfer(w).re;
+            row.push(cos);
+            row.push(sin);
+        } else {
+            row.push(Mode::Real { s: p.re, r: 1.0 }.transfer(w).re);
+        }
+    }
+    row
+}
+
+/// As [`fit_amplitudes`], with extra weighted rows (row, target) appended to the least-squares
+/// system (soft linear constraints, e.g. on the damping of the fit).
+pub fn fit_amplitudes_with(t: &[f64], k: &[f64], poles: &[Complex64], extra: &[(Vec<f64>, f64)]) -> Vec<Mode> {
     let cols: usize = poles.iter().map(|p| if p.im > 0.0 { 2 } else { 1 }).sum();
     if cols == 0 {
         return Vec::new();
     }
-    let mut m = DMatrix::<f64>::zeros(t.len(), cols);
+    let mut m = DMatrix::<f64>::zeros(t.len() + extra.len(), cols);
     for (r, &tt) in t.iter().enumerate() {
         let mut c = 0;
         for p in poles {
@@ -29,7 +52,14 @@ pub fn fit_amplitudes(t: &[f64], k: &[f64], poles: &[Complex64]) -> Vec<Mode> {
             }
         }
     }
-    let rhs = DVector::from_column_slice(k);
+    let mut rhs = DVector::<f64>::zeros(t.len() + extra.len());
+    rhs.rows_mut(0, t.len()).copy_from_slice(k);
+    for (e, (row, target)) in extra.iter().enumerate() {
+        for (c, v) in row.iter().enumerate() {
+            m[(t.len() + e, c)] = *v;
+        }
+        rhs[t.len() + e] = *target;
+    }
     let svd = m.svd(true, true);
     let eps = 1e-12 * svd.singular_values.max();
     let x = match svd.solve(&rhs, eps) {
