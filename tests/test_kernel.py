@@ -22,6 +22,7 @@ def test_closed_form_kernel_damping_with_tail_within_half_percent():
     for s in range(2):
         assert _rel_err(kern.values[:, s, s], (1 + s) * exact) < 5e-3
     assert not kern.active[0, 1] and np.all(kern.values[:, 0, 1] == 0.0)
+    np.testing.assert_array_equal(kern.significant(), np.eye(2, dtype=bool))
     # the estimate is an upper bound of the actual error, and the tail was needed
     actual = np.abs(kern.values[:, 0, 0] - exact).max()
     assert kern.error[0, 0] >= actual

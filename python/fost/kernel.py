@@ -103,6 +103,18 @@ class Kernel:
         """Return the active (computed, non-zero) DOF pairs (i, j)."""
         return [(int(i), int(j)) for i, j in np.argwhere(self.active)]
 
+    def significant(self, tol: float = 1e-2) -> NDArray[np.bool_]:
+        """Pairs whose max_t |K_ij| >= tol sqrt(max|K_ii| max|K_jj|) (bool (n, n)).
+
+        ``active`` keeps every pair above numerical zero (1e-8 by default); BEM data of
+        symmetric hulls carry many coupling pairs at 1e-6..1e-3 of the diagonal that are
+        numerical noise. A time integrator can skip the pairs outside this mask (the
+        state-space fit drops them with the same rule, ``drop_tol``).
+        """
+        peak = np.abs(self.values).max(axis=0)
+        d = np.diag(peak)
+        return self.active & (peak >= tol * np.sqrt(np.outer(d, d)))
+
     def relative_error(self) -> NDArray[np.float64]:
         """``error / max_t |K|`` per pair (0 for inactive pairs)."""
         peak = np.abs(self.values).max(axis=0)
