@@ -263,7 +263,7 @@ def retardation(
     method
         ``"damping"``: K(t) = (2/pi) int_0^inf B(w) cos(w t) dw; ``"added_mass"``:
         K(t) = -(2/pi) int_0^inf w (A(w) - A_inf) sin(w t) dw; ``"combined"``: their mean
-        (seed thesis eqs. 2.47, 2.48 and Fig. 4.3; Ogilvie 1964).
+        (Ogilvie 1964; compared in the seed thesis, Fig. 4.3).
     tail
         Add the high-frequency tail beyond the last frequency W: B = B(W) (W/w)^n, n fitted to
         the last ``tail_points`` frequencies; A - A_inf = d/w^2 + e/w^4 with d = -K(0) (exact

@@ -50,6 +50,9 @@ pub fn kramers_kronig(
     if nt < 2 {
         return Err(FostError::input("t", "need at least two samples"));
     }
+    if t[0] != 0.0 {
+        return Err(FostError::input("t", format!("the kernel must start at t = 0, got {}", t[0])));
+    }
     validate::finite("kernel", k)?;
     validate::square("added_mass_inf", added_mass_inf, n)?;
     let pairs = nonzero_pairs(k);

@@ -1,6 +1,6 @@
 //! The radiation retardation function K(t) of the Cummins equation for every DOF pair.
 //!
-//! Cummins (1962) / Ogilvie (1964); the three forms follow the seed thesis (eqs. 2.47, 2.48):
+//! Cummins (1962) / Ogilvie (1964); the three forms are those the seed thesis compares (Fig. 4.3):
 //!   damping:     K(t) =  (2/pi) int_0^inf B(w) cos(w t) dw
 //!   added mass:  K(t) = -(2/pi) int_0^inf w (A(w) - A_inf) sin(w t) dw
 //!   combined:    the mean of the two.
