@@ -149,3 +149,20 @@ def test_wamit_added_mass_inf_recovered_within_two_percent(shared_data, path):
             assert err < 2e-2 or err < inconsistency + 5e-3, (i, err, inconsistency)
         assert spread[i, i] < 1e-2 * abs(ref[i, i])
     assert checked >= 4
+
+
+def test_bad_input_names_the_field():
+    hd, _ = closed_form_hydro()
+    with pytest.raises(fost.InputError, match="t: times must be >= 0"):
+        fost.retardation(hd, [-1.0, 0.0])
+    with pytest.raises(fost.InputError, match="method"):
+        fost.retardation(hd, T60, method="magic")
+    with pytest.raises(fost.InputError, match="recipe"):
+        fost.retardation(hd, T60, recipe="hydrodyn")
+    with pytest.raises(fost.InputError, match="domega"):
+        fost.retardation(hd, T60, domega=-0.1)
+    kern = fost.retardation(hd, np.array([0.0, 0.1, 0.3] + list(np.linspace(0.5, 20, 40))))
+    with pytest.raises(fost.InputError, match="uniformly spaced"):
+        fost.fit_state_space(kern)
+    with pytest.raises(fost.InputError, match="start at t = 0"):
+        fost.kramers_kronig(fost.retardation(hd, T60[1:]), hd.omega, hd.added_mass_inf)

@@ -47,6 +47,9 @@ pub struct InternalKernel {
 pub fn detect_poles(omega: ArrayView1<f64>, a: ArrayView3<f64>) -> Vec<f64> {
     let (nw, n) = (a.shape()[0], a.shape()[1]);
     let mut poles: Vec<f64> = Vec::new();
+    if nw < 3 || omega.len() != nw || a.shape()[2] != n {
+        return poles;
+    }
     for i in 0..n {
         let col: Vec<f64> = (0..nw).map(|k| a[[k, i, i]]).collect();
         let mut sorted = col.clone();
@@ -153,8 +156,8 @@ pub fn internal_retardation(
     tail: bool,
 ) -> Result<InternalKernel> {
     validate::frequencies("omega", omega)?;
-    if omega[0] <= 0.0 {
-        return Err(FostError::input("omega", "must be > 0"));
+    if omega[0] <= 0.0 || omega.len() < 3 {
+        return Err(FostError::input("omega", "need at least three frequencies, all > 0"));
     }
     let (nw, n) = (omega.len(), a.shape()[1]);
     validate::per_frequency("a_internal", a, nw, n)?;
@@ -250,6 +253,9 @@ pub fn internal_retardation_resampled(
 ) -> Result<Array3<f64>> {
     validate::frequencies("omega", omega)?;
     let (nw, n) = (omega.len(), a.shape()[1]);
+    if nw < 2 {
+        return Err(FostError::input("omega", "need at least two frequencies"));
+    }
     validate::per_frequency("a_internal", a, nw, n)?;
     validate::square("added_mass_inf", added_mass_inf, n)?;
     if domega.is_nan() || domega <= 0.0 {

@@ -343,6 +343,12 @@ pub fn retardation(
         return Err(FostError::input("omega", "must be > 0 (zero-frequency values go in added_mass_zero)"));
     }
     let nw = omega.len();
+    if nw < 2 {
+        return Err(FostError::input("omega", "need at least two frequencies"));
+    }
+    if damping.ndim() != 3 || damping.shape()[1] != damping.shape()[2] {
+        return Err(FostError::input("damping", format!("shape {:?}, expected (n_omega, n, n)", damping.shape())));
+    }
     let n = damping.shape()[1];
     validate::per_frequency("damping", damping, nw, n)?;
     validate::finite("t", t)?;
@@ -559,5 +565,8 @@ pub(crate) mod tests {
         let w = Array1::from(vec![0.1, 0.2]);
         let st = Settings { method: Method::AddedMass, ..Settings::default() };
         assert!(retardation(w.view(), b.view(), None, None, None, t.view(), &st).is_err());
+        let one = Array1::from(vec![0.1]);
+        let b1 = Array3::<f64>::zeros((1, 1, 1));
+        assert!(retardation(one.view(), b1.view(), None, None, None, t.view(), &Settings::default()).is_err());
     }
 }

@@ -323,6 +323,9 @@ pub fn fit(
     if st.max_order == 0 || st.tol.is_nan() || st.tol <= 0.0 {
         return Err(FostError::input("max_order/tol", "must be > 0"));
     }
+    if st.hankel_samples < 16 {
+        return Err(FostError::input("hankel_samples", "must be >= 16"));
+    }
     if let Some(f) = &freq {
         crate::validate::per_frequency("damping", f.damping, f.omega.len(), n)?;
     }
