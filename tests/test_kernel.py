@@ -62,7 +62,8 @@ def test_bemio_irf_reproduced_and_default_difference_is_the_tail(shared_data, fo
     diag = np.diag(peak)
     on = peak > 1e-3 * np.sqrt(np.outer(diag, diag))  # pairs above numerical noise
     err = np.abs(bemio.values - k_ref).max(axis=0)
-    assert np.all(err[on] <= 1e-6 * peak[on]), float((err[on] / peak[on]).max())
+    stored = peak > 0  # every pair BEMIO stored, noise pairs included
+    assert np.all(err[stored] <= 1e-6 * peak[stored]), float((err[stored] / peak[stored]).max())
     # The same integrand without fost's extensions, integrated exactly (Filon) on the data's own
     # grid instead of resampled, agrees with BEMIO to 1e-3 ...
     bare = fost.retardation(hd, t, tail=False, low_frequency=False, interpolation="linear")
