@@ -55,6 +55,14 @@ def test_resampling_step_converges_to_the_filon_result():
     ],
 )
 def test_bemio_irf_reproduced_and_default_difference_is_the_tail(shared_data, folder, file):
+    # the Capytaine run of each file, with its own IRF settings (RM3: wMax = 1.9 rad/s)
+    hd, t, k_ref, ra_w = load_bemio(shared_data / "wecsim" / folder / file, "CAP_hydro")
+    cap = fost.retardation(hd, t, recipe="bemio", omega_range=(ra_w[0], ra_w[-1]))
+    peak = np.abs(k_ref).max(axis=0)
+    stored = peak > 0
+    err = np.abs(cap.values - k_ref).max(axis=0)
+    assert np.all(err[stored] <= 1e-6 * peak[stored]), float((err[stored] / peak[stored]).max())
+
     hd, t, k_ref, ra_w = load_bemio(shared_data / "wecsim" / folder / file)
     assert ra_w[0] == pytest.approx(hd.omega[0]) and ra_w[-1] == pytest.approx(hd.omega[-1])
     bemio = fost.retardation(hd, t, recipe="bemio")
@@ -162,6 +170,10 @@ def test_bad_input_names_the_field():
         fost.retardation(hd, T60, recipe="hydrodyn")
     with pytest.raises(fost.InputError, match="domega"):
         fost.retardation(hd, T60, domega=-0.1)
+    with pytest.raises(fost.InputError, match="omega_range"):
+        fost.retardation(hd, T60, omega_range=(0.1, 2.0))  # with the tail
+    with pytest.raises(fost.InputError, match="omega_range"):
+        fost.retardation(hd, T60, recipe="bemio", omega_range=(0.1, 9.0))
     kern = fost.retardation(hd, np.array([0.0, 0.1, 0.3] + list(np.linspace(0.5, 20, 40))))
     with pytest.raises(fost.InputError, match="uniformly spaced"):
         fost.fit_state_space(kern)

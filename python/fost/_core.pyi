@@ -38,6 +38,7 @@ def retardation(
     tail_points: int = 5,
     zero_tol: float = 1e-8,
     resample_over_omega: bool = False,
+    omega_range: tuple[float, float] | None = None,
 ) -> tuple[
     NDArray[np.float64],
     NDArray[np.float64],

@@ -44,6 +44,7 @@ BEMIO_RECIPE: dict[str, Any] = {
     "tail": False,
     "low_frequency": False,
     "resample_over_omega": True,
+    "zero_tol": 0.0,
 }
 
 
@@ -250,6 +251,7 @@ def retardation(
     tail_points: int = 5,
     zero_tol: float = 1e-8,
     added_mass_inf: ArrayLike | None = None,
+    omega_range: tuple[float, float] | None = None,
 ) -> Kernel:
     """Radiation retardation kernels K(t) of every DOF pair of ``hd``.
 
@@ -281,8 +283,12 @@ def retardation(
         reproducing other codes or the thesis's frequency-step study: Filon integration on the
         data's own grid does not need it.
     recipe
-        ``"bemio"``: WEC-Sim BEMIO ``radiationIRF`` (linear interpolation onto 1001 points over
-        the data range, trapezoid, no extension); overrides the options above.
+        ``"bemio"``: WEC-Sim BEMIO ``radiationIRF`` (linear interpolation of B/w onto 1001
+        points over the data range, trapezoid, no extension, every pair computed); overrides
+        the options above.
+    omega_range
+        (w_min, w_max) of the resampled grid, inside the data (BEMIO's ``wMin``, ``wMax``);
+        needs ``n_resample``/``domega`` (or the recipe) and no tail.
     tail_points
         Number of last frequencies the tail exponent is fitted to.
     zero_tol
@@ -309,6 +315,9 @@ def retardation(
         "zero_tol": float(zero_tol),
         "resample_over_omega": False,
     }
+    if omega_range is not None:
+        lo, hi = (float(x) for x in omega_range)
+        opts["omega_range"] = (lo, hi)
     if recipe is not None:
         if recipe != "bemio":
             raise InputError(f"recipe: unknown recipe {recipe!r} (known: 'bemio')")

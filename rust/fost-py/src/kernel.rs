@@ -24,6 +24,7 @@ fn settings(
     tail_points: usize,
     zero_tol: f64,
     resample_over_omega: bool,
+    resample_range: Option<(f64, f64)>,
 ) -> fost_core::Result<Settings> {
     let method = match method {
         "damping" => Method::Damping,
@@ -47,7 +48,18 @@ fn settings(
         (None, Some(n)) => Resample::Points(n),
         (None, None) => Resample::None,
     };
-    Ok(Settings { method, interpolation, quadrature, resample, tail, low_frequency, tail_points, resample_over_omega, zero_tol })
+    Ok(Settings {
+        method,
+        interpolation,
+        quadrature,
+        resample,
+        tail,
+        low_frequency,
+        tail_points,
+        resample_over_omega,
+        resample_range,
+        zero_tol,
+    })
 }
 
 /// Retardation kernels: (values (n_t, n, n), tail (n, n), error (n, n), tail_exponent (n, n),
@@ -55,7 +67,7 @@ fn settings(
 #[pyfunction]
 #[pyo3(signature = (omega, damping, t, *, added_mass=None, added_mass_inf=None, added_mass_zero=None,
     method="damping", interpolation="cubic", quadrature="filon", domega=None, n_resample=None,
-    tail=true, low_frequency=true, tail_points=5, zero_tol=1e-8, resample_over_omega=false))]
+    tail=true, low_frequency=true, tail_points=5, zero_tol=1e-8, resample_over_omega=false, omega_range=None))]
 fn retardation<'py>(
     py: Python<'py>,
     omega: PyReadonlyArray1<'py, f64>,
@@ -74,8 +86,9 @@ fn retardation<'py>(
     tail_points: usize,
     zero_tol: f64,
     resample_over_omega: bool,
+    omega_range: Option<(f64, f64)>,
 ) -> PyResult<(Arr3<'py>, Arr2<'py>, Arr2<'py>, Arr2<'py>, Arr2<'py>)> {
-    let st = settings(method, interpolation, quadrature, domega, n_resample, tail, low_frequency, tail_points, zero_tol, resample_over_omega)
+    let st = settings(method, interpolation, quadrature, domega, n_resample, tail, low_frequency, tail_points, zero_tol, resample_over_omega, omega_range)
         .map_err(crate::error::to_pyerr)?;
     let (o, b, tt) = (omega.as_array(), damping.as_array(), t.as_array());
     let a = added_mass.as_ref().map(|a| a.as_array());
@@ -122,7 +135,7 @@ fn estimate_added_mass_inf<'py>(
     tail_points: usize,
     zero_tol: f64,
 ) -> PyResult<(Arr2<'py>, Arr2<'py>, Arr3<'py>)> {
-    let st = settings("damping", interpolation, "filon", None, None, tail, low_frequency, tail_points, zero_tol, false)
+    let st = settings("damping", interpolation, "filon", None, None, tail, low_frequency, tail_points, zero_tol, false, None)
         .map_err(crate::error::to_pyerr)?;
     let (o, b, a) = (omega.as_array(), damping.as_array(), added_mass.as_array());
     let (ai, sp, per) = detached(py, |_| kernel::estimate_added_mass_inf(o, b, a, &st, duration))?;

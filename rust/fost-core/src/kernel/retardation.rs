@@ -65,6 +65,9 @@ pub struct Settings {
     /// Resample y/w instead of y (then multiply by w): BEMIO interpolates its stored
     /// B/(rho w), not B.
     pub resample_over_omega: bool,
+    /// Frequency range (rad/s) of the resampled grid, inside the data (default: the data
+    /// range); BEMIO's `radiationIRF` takes one (`wMin`, `wMax`). Not combined with the tail.
+    pub resample_range: Option<(f64, f64)>,
     /// A pair (i, j) is skipped (K = 0) when max_w |B_ij| (and |A_ij - A_inf,ij| for the
     /// added-mass forms) is below `zero_tol * sqrt(max|B_ii| max|B_jj|)`.
     pub zero_tol: f64,
@@ -81,6 +84,7 @@ impl Default for Settings {
             low_frequency: true,
             tail_points: 5,
             resample_over_omega: false,
+            resample_range: None,
             zero_tol: 1e-8,
         }
     }
@@ -98,6 +102,7 @@ impl Settings {
             tail: false,
             low_frequency: false,
             resample_over_omega: true,
+            zero_tol: 0.0,
             ..Settings::default()
         }
     }
@@ -190,7 +195,7 @@ fn transform(
         Resample::Points(_) | Resample::Step(_) if omega.len() < 2 => (omega.to_vec(), y.to_owned()),
         Resample::Points(np) => {
             let np = np.max(2);
-            let (a, b) = (omega[0], omega[omega.len() - 1]);
+            let (a, b) = st.resample_range.unwrap_or((omega[0], omega[omega.len() - 1]));
             let g: Vec<f64> = (0..np).map(|k| a + (b - a) * k as f64 / (np - 1) as f64).collect();
             let d = resample_linear(omega, y, &g, st.resample_over_omega);
             (g, d)
@@ -199,7 +204,7 @@ fn transform(
             if dw.is_nan() || dw <= 0.0 {
                 return Err(FostError::input("domega", format!("must be > 0, got {dw}")));
             }
-            let (a, b) = (omega[0], omega[omega.len() - 1]);
+            let (a, b) = st.resample_range.unwrap_or((omega[0], omega[omega.len() - 1]));
             let np = ((b - a) / dw).floor() as usize + 1;
             let mut g: Vec<f64> = (0..np).map(|k| a + dw * k as f64).collect();
             if b - g[np - 1] > 1e-9 * dw {
@@ -354,6 +359,15 @@ pub fn retardation(
     validate::finite("t", t)?;
     if t.iter().any(|&v| v < 0.0) {
         return Err(FostError::input("t", "times must be >= 0"));
+    }
+    if let Some((lo, hi)) = st.resample_range {
+        let (w0, w1) = (omega[0], omega[nw - 1]);
+        if !(lo.is_finite() && hi.is_finite()) || lo < w0 * (1.0 - 1e-9) || hi > w1 * (1.0 + 1e-9) || hi <= lo {
+            return Err(FostError::input("omega_range", format!("({lo}, {hi}) must be an interval inside the data range ({w0}, {w1})")));
+        }
+        if st.tail || st.resample == Resample::None {
+            return Err(FostError::input("omega_range", "needs resampling (n_resample or domega) and tail=False"));
+        }
     }
     let needs_a = st.method != Method::Damping;
     let excess = if needs_a {
