@@ -30,10 +30,7 @@ from .io import (
 
 # --- kernels (issue 3) -----------------------------------------------------------------
 # isort: split
-# (end kernels)
-# --- simulator (issue 4) ---------------------------------------------------------------
-# isort: split
-from .body import Body, KernelLike, StateSpaceLike, TankLike
+from .internal import InternalKernel, heave_correction, internal_retardation
 from .kernel import (
     Kernel,
     KernelCheck,
@@ -41,6 +38,13 @@ from .kernel import (
     kramers_kronig,
     retardation,
 )
+from .statespace import PairBlock, StateSpace, fit_state_space
+
+# (end kernels)
+
+# --- simulator (issue 4) ---------------------------------------------------------------
+# isort: split
+from .body import Body, KernelLike, StateSpaceLike, TankLike
 from .mooring import Connector, ConstantForce, MooringLine, MooringStiffness
 from .postpro import DecayAnalysis, TimeDomainRAO, decay_test, rao_time_domain
 from .result import Result
@@ -98,6 +102,12 @@ __all__ = [
     "estimate_added_mass_inf",
     "kramers_kronig",
     "retardation",
+    "PairBlock",
+    "StateSpace",
+    "fit_state_space",
+    "InternalKernel",
+    "heave_correction",
+    "internal_retardation",
     # simulator
     "Body",
     "ConstantForce",

@@ -1,6 +1,6 @@
 //! The radiation retardation function K(t) of the Cummins equation for every DOF pair.
 //!
-//! Cummins (1962) / Ogilvie (1964); the three forms follow the seed thesis (eqs. 2.47, 2.48):
+//! Cummins (1962) / Ogilvie (1964); the three forms are those the seed thesis compares (Fig. 4.3):
 //!   damping:     K(t) =  (2/pi) int_0^inf B(w) cos(w t) dw
 //!   added mass:  K(t) = -(2/pi) int_0^inf w (A(w) - A_inf) sin(w t) dw
 //!   combined:    the mean of the two.
@@ -65,6 +65,9 @@ pub struct Settings {
     /// Resample y/w instead of y (then multiply by w): BEMIO interpolates its stored
     /// B/(rho w), not B.
     pub resample_over_omega: bool,
+    /// Frequency range (rad/s) of the resampled grid, inside the data (default: the data
+    /// range); BEMIO's `radiationIRF` takes one (`wMin`, `wMax`). Not combined with the tail.
+    pub resample_range: Option<(f64, f64)>,
     /// A pair (i, j) is skipped (K = 0) when max_w |B_ij| (and |A_ij - A_inf,ij| for the
     /// added-mass forms) is below `zero_tol * sqrt(max|B_ii| max|B_jj|)`.
     pub zero_tol: f64,
@@ -81,6 +84,7 @@ impl Default for Settings {
             low_frequency: true,
             tail_points: 5,
             resample_over_omega: false,
+            resample_range: None,
             zero_tol: 1e-8,
         }
     }
@@ -98,6 +102,7 @@ impl Settings {
             tail: false,
             low_frequency: false,
             resample_over_omega: true,
+            zero_tol: 0.0,
             ..Settings::default()
         }
     }
@@ -190,7 +195,7 @@ fn transform(
         Resample::Points(_) | Resample::Step(_) if omega.len() < 2 => (omega.to_vec(), y.to_owned()),
         Resample::Points(np) => {
             let np = np.max(2);
-            let (a, b) = (omega[0], omega[omega.len() - 1]);
+            let (a, b) = st.resample_range.unwrap_or((omega[0], omega[omega.len() - 1]));
             let g: Vec<f64> = (0..np).map(|k| a + (b - a) * k as f64 / (np - 1) as f64).collect();
             let d = resample_linear(omega, y, &g, st.resample_over_omega);
             (g, d)
@@ -199,7 +204,7 @@ fn transform(
             if dw.is_nan() || dw <= 0.0 {
                 return Err(FostError::input("domega", format!("must be > 0, got {dw}")));
             }
-            let (a, b) = (omega[0], omega[omega.len() - 1]);
+            let (a, b) = st.resample_range.unwrap_or((omega[0], omega[omega.len() - 1]));
             let np = ((b - a) / dw).floor() as usize + 1;
             let mut g: Vec<f64> = (0..np).map(|k| a + dw * k as f64).collect();
             if b - g[np - 1] > 1e-9 * dw {
@@ -343,11 +348,26 @@ pub fn retardation(
         return Err(FostError::input("omega", "must be > 0 (zero-frequency values go in added_mass_zero)"));
     }
     let nw = omega.len();
+    if nw < 2 {
+        return Err(FostError::input("omega", "need at least two frequencies"));
+    }
+    if damping.ndim() != 3 || damping.shape()[1] != damping.shape()[2] {
+        return Err(FostError::input("damping", format!("shape {:?}, expected (n_omega, n, n)", damping.shape())));
+    }
     let n = damping.shape()[1];
     validate::per_frequency("damping", damping, nw, n)?;
     validate::finite("t", t)?;
     if t.iter().any(|&v| v < 0.0) {
         return Err(FostError::input("t", "times must be >= 0"));
+    }
+    if let Some((lo, hi)) = st.resample_range {
+        let (w0, w1) = (omega[0], omega[nw - 1]);
+        if !(lo.is_finite() && hi.is_finite()) || lo < w0 * (1.0 - 1e-9) || hi > w1 * (1.0 + 1e-9) || hi <= lo {
+            return Err(FostError::input("omega_range", format!("({lo}, {hi}) must be an interval inside the data range ({w0}, {w1})")));
+        }
+        if st.tail || st.resample == Resample::None {
+            return Err(FostError::input("omega_range", "needs resampling (n_resample or domega) and tail=False"));
+        }
     }
     let needs_a = st.method != Method::Damping;
     let excess = if needs_a {
@@ -559,5 +579,8 @@ pub(crate) mod tests {
         let w = Array1::from(vec![0.1, 0.2]);
         let st = Settings { method: Method::AddedMass, ..Settings::default() };
         assert!(retardation(w.view(), b.view(), None, None, None, t.view(), &st).is_err());
+        let one = Array1::from(vec![0.1]);
+        let b1 = Array3::<f64>::zeros((1, 1, 1));
+        assert!(retardation(one.view(), b1.view(), None, None, None, t.view(), &Settings::default()).is_err());
     }
 }
