@@ -164,6 +164,38 @@ def main() -> None:
               f"(synthesis + integration; preparation, once per body and dt, not counted), "
               f"{per_hour_ref / (t_int * 3600 / duration):7.0f}x (integration only)")
     print(f"(kernel construction of the closed-form test kernel: {1e3 * t_k:.1f} ms)")
+    rm3_float(duration, per_hour_ref)
+
+
+def rm3_float(duration: float, per_hour_ref: float) -> None:
+    """The same runs for RM3's float (WAMIT data, fost's kernel and fitted state space)."""
+    try:
+        from test_sim_rm3 import _float
+
+        hd = fost.read_wamit(Path(__file__).resolve().parents[2] / "shared" / "data" / "real"
+                             / "wecsim" / "rm3_wamit" / "rm3.out", rho=1000.0)
+    except (FileNotFoundError, fost.FostError) as exc:
+        print(f"RM3 float skipped ({exc})")
+        return
+    body = _float(hd)
+    t0 = time.process_time()
+    ss = body.state_space
+    t_fit = time.process_time() - t0
+    n_steps = int(round(duration / DT))
+    wave = fost.Jonswap(2.0, 8.0, seed=1)
+    real_w = wave.realise(body, n_samples=2 * n_steps + 1, h=DT / 2)
+    for mode in ("convolution", "state_space"):
+        prep = body.prepare(DT, radiation=mode)
+        t0 = time.process_time()
+        prep.system.run(real_w.force, real_w.elevation, real_w.mean_force, n_steps=n_steps,
+                        output_every=10, y0=[0.0] * 6, v0=[0.0] * 6, ramp=20.0)
+        t_int = time.process_time() - t0
+        info = prep.system.memory_info()
+        what = (f"{len(info[0])} pairs" if info else f"{ss.a.shape[0]} states, fit "
+                f"{1e3 * t_fit:.0f} ms")
+        print(f"RM3 float {mode:12s} ({what}): {1e6 * t_int / n_steps:.2f} us/step, "
+              f"{per_hour_ref / (t_int * 3600 / duration):.0f}x the numpy reference "
+              "(integration only)")
 
 
 if __name__ == "__main__":

@@ -69,3 +69,22 @@ def test_rm3_float_time_domain_rao_equals_frequency_domain(rm3):
     ratio = td.rao[:, 2] / body.rao(td.omega)[:, 2]
     assert np.abs(np.abs(ratio) - 1).max() < 5e-3, np.abs(ratio)
     assert np.abs(np.angle(ratio)).max() < 1e-2
+
+
+def test_rm3_float_fitted_state_space_against_convolution(rm3):
+    """fost.fit_state_space's realisation (1 % tolerance on K) in the same RK4 step."""
+    body = _float(rm3)
+    wave = fost.Jonswap(2.0, 8.0, seed=3)
+    conv = fost.simulate(body, wave, 1800.0, 0.05, output_dt=0.5)
+    ss = fost.simulate(body, wave, 1800.0, 0.05, output_dt=0.5, radiation="state_space")
+    for i in (0, 2, 4):
+        s_c, s_s = conv.motion[:, i].std(), ss.motion[:, i].std()
+        assert abs(s_s / s_c - 1) < 5e-3, (i, s_c, s_s)
+        assert np.abs(conv.motion[:, i] - ss.motion[:, i]).max() < 0.03 * s_c
+    td = fost.rao_time_domain(body, PERIODS, dt=0.025, radiation="state_space")
+    fd = _kernel_model(body, td.omega).rao(td.omega)
+    for i in (0, 2, 4):
+        ratio = td.rao[:, i] / fd[:, i]
+        # The fit's own tolerance (1 % of max|K| per pair) bounds the RAO difference.
+        assert np.abs(np.abs(ratio) - 1).max() < 1e-2, (i, np.abs(ratio))
+        assert np.abs(np.angle(ratio)).max() < 2e-2, (i, np.angle(ratio))

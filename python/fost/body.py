@@ -164,6 +164,11 @@ class Body:
         when needed and not given.
     added_mass_inf
         A(inf) (n, n); defaults to ``hydro.added_mass_inf``.
+    pair_tol
+        The convolution skips kernel pairs with max|K_ij| < pair_tol sqrt(max|K_ii| max|K_jj|):
+        BEM data of symmetric hulls carry coupling pairs at 1e-6..1e-3 of the diagonal that are
+        numerical noise (``Kernel.significant`` uses the same rule; the state-space fit drops
+        pairs below 1e-2). 0 keeps every pair that is not exactly zero.
 
     """
 
@@ -183,6 +188,7 @@ class Body:
         kernel: KernelLike | None = None,
         state_space: StateSpaceLike | None = None,
         added_mass_inf: ArrayLike | None = None,
+        pair_tol: float = 1e-3,
     ) -> None:
         if not isinstance(hydro, HydroData):
             raise InputError(f"hydro: expected a fost.HydroData, got {type(hydro).__name__}")
@@ -247,6 +253,9 @@ class Body:
             if not isinstance(t, TankLike):
                 raise InputError(f"tanks[{k}]: {type(t).__name__} does not follow fost.TankLike")
             self._body_slice(bi, "tanks")
+        if not np.isfinite(pair_tol) or pair_tol < 0:
+            raise InputError(f"pair_tol: must be finite and >= 0, got {pair_tol}")
+        self.pair_tol = float(pair_tol)
         self._kernel = kernel
         self._state_space = state_space
         self._prepared: dict[tuple, _Prepared] = {}
@@ -504,7 +513,8 @@ class Body:
             k = self.kernel
             kwargs.update(kernel_t=np.ascontiguousarray(k.t, dtype=float),
                           kernel_values=np.ascontiguousarray(k.values, dtype=float),
-                          kernel_length=kernel_length, block=block)
+                          kernel_length=kernel_length, block=block,
+                          pair_rtol=max(self.pair_tol, 1e-14))
         elif radiation == "state_space":
             s = self.state_space
             kwargs.update(ss_a=np.ascontiguousarray(s.a, dtype=float),
