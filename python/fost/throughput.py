@@ -94,6 +94,8 @@ def simulate_many(
     if keep not in ("statistics", "series"):
         raise InputError(f"keep: expected 'statistics' or 'series', got {keep!r}")
     waves = list(waves)
+    if not waves:
+        raise InputError("waves: empty")
     for k, w in enumerate(waves):
         if not hasattr(w, "sea"):
             raise InputError(f"waves[{k}]: {type(w).__name__} is not an irregular sea")
