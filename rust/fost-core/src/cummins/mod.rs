@@ -39,6 +39,9 @@
 //!    (time, coordinates, velocities, accelerations) through [`load::LoadRun::accepted`], so it
 //!    can keep whatever history it needs (e.g. the two-sided internal-liquid kernel of the
 //!    thesis for periodic steady states). Its force (n + m entries) is part of the output.
+//!    From Python, a binding that builds a `SystemSpec` with loads wraps the prepared system with
+//!    `CumminsSystem::from_system` (rust/fost-py/src/cummins.rs); `fost.Body.prepare` builds the
+//!    load-free system.
 
 pub mod ensemble;
 pub mod geometry;
