@@ -14,14 +14,13 @@ from .rao import rao
 
 # --- foundation (issue 2): readers, writers ------------------------------------------
 # (end foundation)
-
 # --- kernels (issue 3) -----------------------------------------------------------------
 # (end kernels)
-
 # --- simulator (issue 4) ---------------------------------------------------------------
 # (end simulator)
-
 # --- sloshing (issue 5) ----------------------------------------------------------------
+from .tanks import CylindricalTank, FrozenTank, RectangularTank, SloshModes, TabulatedTank
+
 # (end sloshing)
 
 # --- study and throughput (issues 6, 7) ------------------------------------------------
@@ -41,5 +40,10 @@ __all__ = [
     # kernels
     # simulator
     # sloshing
+    "CylindricalTank",
+    "FrozenTank",
+    "RectangularTank",
+    "SloshModes",
+    "TabulatedTank",
     # study
 ]

@@ -32,6 +32,23 @@ def rao(
 # (end)
 
 # --- slosh -----------------------------------------------------------------------------------
+from typing import Any as _Any  # noqa: E402
+
+def slosh_tank(
+    shape: str,
+    dims: list[float],
+    fill_height: float,
+    density: float,
+    g: float,
+    n_modes: int,
+    yaw_modes: int,
+    position: list[float],
+    heading: float,
+    reference_point: list[float],
+    damping_ratio: float,
+    omega: NDArray[np.float64] | None = None,
+) -> dict[str, _Any]: ...
+def j1_prime_zeros(n: int) -> NDArray[np.float64]: ...
 
 # (end)
 

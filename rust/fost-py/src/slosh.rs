@@ -1,7 +1,91 @@
-//! Bindings of `fost_core::slosh` (under construction).
+//! Bindings of `fost_core::slosh`: one call builds a tank's liquid model and returns every
+//! quantity the Python layer needs as numpy arrays (conversion only).
 
+use fost_core::slosh::{self, Excitation, Placement, TankModel};
+use fost_core::FostError;
+use numpy::{IntoPyArray, PyReadonlyArray1};
 use pyo3::prelude::*;
+use pyo3::types::PyDict;
 
-pub fn register(_m: &Bound<'_, PyModule>) -> PyResult<()> {
-    Ok(())
+fn build(shape: &str, dims: &[f64], fill_height: f64, density: f64, g: f64, n_modes: usize, yaw_modes: usize) -> fost_core::Result<TankModel> {
+    match (shape, dims) {
+        ("cylinder", [r]) => slosh::cylinder::model(*r, fill_height, density, g, n_modes),
+        ("rectangle", [l, b]) => slosh::rectangle::model(*l, *b, fill_height, density, g, n_modes, yaw_modes),
+        _ => Err(FostError::input("shape", format!("unknown tank shape {shape:?} with {} dimensions", dims.len()))),
+    }
+}
+
+/// Liquid model of one upright tank placed in a hull (see `fost.tanks`).
+#[pyfunction]
+#[pyo3(signature = (shape, dims, fill_height, density, g, n_modes, yaw_modes, position, heading, reference_point, damping_ratio, omega=None))]
+fn slosh_tank<'py>(
+    py: Python<'py>,
+    shape: &str,
+    dims: Vec<f64>,
+    fill_height: f64,
+    density: f64,
+    g: f64,
+    n_modes: usize,
+    yaw_modes: usize,
+    position: [f64; 3],
+    heading: f64,
+    reference_point: [f64; 3],
+    damping_ratio: f64,
+    omega: Option<PyReadonlyArray1<'py, f64>>,
+) -> PyResult<Bound<'py, PyDict>> {
+    let omega = omega.map(|o| o.as_array().to_owned());
+    let shape = shape.to_owned();
+    let pl = Placement { position, heading, reference_point };
+    let (model, sys, frozen, freq) = crate::convert::detached(py, |_| {
+        let model = build(&shape, &dims, fill_height, density, g, n_modes, yaw_modes)?;
+        let sys = slosh::system(&model, &pl, damping_ratio)?;
+        let frozen = slosh::frozen(&model, &pl)?;
+        let freq = match &omega {
+            Some(w) => Some(slosh::frequency_load(&model, &pl, damping_ratio, w.view())?),
+            None => None,
+        };
+        Ok((model, sys, frozen, freq))
+    })?;
+    let out = PyDict::new(py);
+    let modes = &model.modes;
+    let code = |e: Excitation| match e {
+        Excitation::X => 0i64,
+        Excitation::Y => 1,
+        Excitation::Yaw => 2,
+    };
+    let col = |f: &dyn Fn(&slosh::Mode) -> f64| modes.iter().map(f).collect::<Vec<f64>>();
+    out.set_item("direction", modes.iter().map(|m| code(m.excitation)).collect::<Vec<i64>>().into_pyarray(py))?;
+    out.set_item("index_i", modes.iter().map(|m| m.index.0 as i64).collect::<Vec<i64>>().into_pyarray(py))?;
+    out.set_item("index_j", modes.iter().map(|m| m.index.1 as i64).collect::<Vec<i64>>().into_pyarray(py))?;
+    out.set_item("omega", col(&|m| m.omega).into_pyarray(py))?;
+    out.set_item("modal_mass", col(&|m| m.mass).into_pyarray(py))?;
+    out.set_item("excitation_height", col(&|m| m.height).into_pyarray(py))?;
+    out.set_item("hinge_length", col(&|m| m.hinge_length(g)).into_pyarray(py))?;
+    out.set_item("wall_elevation", col(&|m| m.wall_elevation).into_pyarray(py))?;
+    out.set_item("liquid_mass", model.mass)?;
+    out.set_item("lid_inertia", model.lid.to_vec().into_pyarray(py))?;
+    out.set_item("rigid_inertia", model.rigid.to_vec().into_pyarray(py))?;
+    out.set_item("free_surface", model.free_surface.to_vec().into_pyarray(py))?;
+    out.set_item("system_mass", sys.mass.into_pyarray(py))?;
+    out.set_item("system_damping", sys.damping.into_pyarray(py))?;
+    out.set_item("system_stiffness", sys.stiffness.into_pyarray(py))?;
+    out.set_item("restoring", sys.restoring.into_pyarray(py))?;
+    out.set_item("frozen_mass", frozen.0.into_pyarray(py))?;
+    out.set_item("frozen_restoring", frozen.1.into_pyarray(py))?;
+    if let Some((a, b)) = freq {
+        out.set_item("added_mass", a.into_pyarray(py))?;
+        out.set_item("damping", b.into_pyarray(py))?;
+    }
+    Ok(out)
+}
+
+/// Zeros of J1' (the first `n`), the wave numbers times R of a circular tank's modes.
+#[pyfunction]
+fn j1_prime_zeros<'py>(py: Python<'py>, n: usize) -> Bound<'py, numpy::PyArray1<f64>> {
+    slosh::bessel::j1_prime_zeros(n).into_pyarray(py)
+}
+
+pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add_function(wrap_pyfunction!(slosh_tank, m)?)?;
+    m.add_function(wrap_pyfunction!(j1_prime_zeros, m)?)
 }

@@ -1,1 +1,23 @@
-//! (module under construction; see lib.rs)
+//! Internal-tank sloshing in linear potential flow (issue 5; derivation in `docs/sloshing.md`).
+//!
+//! * [`cylinder`] and [`rectangle`] reduce an upright tank's liquid to constants in its own frame
+//!   ([`tank::TankModel`]): natural frequencies, modal masses, excitation heights, rigid-lid
+//!   inertia, free-surface moments;
+//! * [`load`] moves loads from the tank frame to the hull's reference point;
+//! * [`modal`] assembles the modes as extra coordinates of the hull's equation of motion (the
+//!   causal model of `tank_model="modal"`) and eliminates them for the frequency domain;
+//! * [`bessel`] provides the Bessel functions the cylinder needs.
+
+pub mod bessel;
+pub mod cylinder;
+pub mod load;
+pub mod modal;
+pub mod rectangle;
+pub mod tank;
+
+pub use load::Placement;
+pub use modal::{frequency_load, frozen, restoring, system, ModalSystem};
+pub use tank::{Excitation, Mode, TankModel};
+
+#[cfg(test)]
+mod tests;

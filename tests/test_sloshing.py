@@ -1,0 +1,215 @@
+"""Sloshing tanks (issue 5): tank physics against closed forms and an independent numerical
+solution of the tank's potential problem; filled-case RAOs of a synthetic box hull."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+import scipy.sparse as sp
+import scipy.sparse.linalg as spl
+
+import fost
+from fost import _core
+
+G = 9.81
+
+
+# --------------------------------------------------------------------------- natural frequencies
+def test_fost_tank_first_period_is_8_03_s():
+    tank = fost.CylindricalTank(16.0, 5.28, 870.0)
+    t1 = 2 * math.pi / tank.natural_frequencies(1, g=G)["x"][0]
+    assert t1 == pytest.approx(8.03, abs=5e-3)
+
+
+def test_bessel_zeros_are_zeros_of_j1_prime():
+    # Independent J1' from Bessel's integral by scipy's adaptive quadrature.
+    from scipy.integrate import quad
+
+    def j1p(x: float) -> float:
+        j0 = quad(lambda t: math.cos(x * math.sin(t)), 0, math.pi)[0] / math.pi
+        j1 = quad(lambda t: math.cos(t - x * math.sin(t)), 0, math.pi)[0] / math.pi
+        return j0 - j1 / x
+
+    for xi in _core.j1_prime_zeros(8):
+        assert abs(j1p(float(xi))) < 1e-10
+
+
+def test_fill_level_changes_the_frequency_as_the_formula_says():
+    tank = fost.CylindricalTank(16.0, 5.28, 870.0)
+    k = 1.8411837813406593 / 16.0
+    for h in (3.0, 7.92):
+        w = tank.with_fill(h).natural_frequencies(1)["x"][0]
+        assert w == pytest.approx(math.sqrt(G * k * math.tanh(k * h)), rel=1e-10)
+    rect = fost.RectangularTank(30.0, 10.0, 4.0, 1000.0)
+    for h in (2.0, 6.0):
+        f = rect.with_fill(h).natural_frequencies(2)
+        k = np.array([1, 3]) * math.pi / np.array([[30.0], [10.0]])
+        assert f["x"] == pytest.approx(np.sqrt(G * k[0] * np.tanh(k[0] * h)), rel=1e-12)
+        assert f["y"] == pytest.approx(np.sqrt(G * k[1] * np.tanh(k[1] * h)), rel=1e-12)
+
+
+def test_modal_mass_formulas():
+    r, h = 16.0, 5.28
+    tank = fost.CylindricalTank(r, h, 870.0)
+    xi = _core.j1_prime_zeros(3)
+    m = tank.modal_masses(3)["x"] / tank.mass
+    expect = 2 * (r / h) * np.tanh(xi * h / r) / (xi * (xi**2 - 1))
+    assert m == pytest.approx(expect, rel=1e-12)
+    length, h = 24.0, 3.0
+    rect = fost.RectangularTank(length, 8.0, h, 1000.0)
+    n = np.arange(1, 4)
+    k = (2 * n - 1) * np.pi / length
+    m = rect.modal_masses(3)["x"] / rect.mass
+    assert m == pytest.approx(8 * (length / h) * np.tanh(k * h) / ((2 * n - 1) ** 3 * np.pi**3),
+                              rel=1e-12)
+
+
+# --------------------------------------------------------------------------- independent solution
+def _fd_tank(length: float, h: float, omega: float | None, nx: int, nz: int) -> np.ndarray:
+    """Second-order finite differences for the 2-D liquid of a rectangular tank (unit breadth,
+    unit density) forced in surge and pitch about the bottom centre: Laplace's equation,
+    dphi/dn = wall velocity on the walls and bottom, -w^2 phi + g phi_z = 0 on the free surface
+    (phi = 0 when omega is None: the w -> inf limit). Returns [[a11, a15], [a51, a55]] from the
+    dynamic pressure on the walls and bottom (the weight and free-surface shift are in c)."""
+    x = np.linspace(-length / 2, length / 2, nx + 1)
+    z = np.linspace(0.0, h, nz + 1)
+    dx, dz = x[1] - x[0], z[1] - z[0]
+    ii, jj = np.meshgrid(np.arange(nx + 1), np.arange(nz + 1))
+    ii, jj = ii.ravel(), jj.ravel()
+    idx = jj * (nx + 1) + ii
+    n = idx.size
+    rows, cols, vals = [idx], [idx], [np.full(n, -2 / dx**2 - 2 / dz**2)]
+    # Neighbours, mirrored into the domain at the boundaries (ghost nodes; data go in the rhs).
+    for di in (-1, 1):
+        nb = ii + di
+        nb = np.where((nb < 0) | (nb > nx), ii - di, nb)
+        rows.append(idx), cols.append(jj * (nx + 1) + nb), vals.append(np.full(n, 1 / dx**2))
+    for dj in (-1, 1):
+        nb = jj + dj
+        nb = np.where(nb < 0, 1, np.where(nb > nz, nz - 1, nb))
+        rows.append(idx), cols.append(nb * (nx + 1) + ii), vals.append(np.full(n, 1 / dz**2))
+    top = jj == nz
+    if omega is not None:
+        # Free-surface ghost: phi_{nz+1} = phi_{nz-1} + 2 dz (w^2/g) phi_nz.
+        rows.append(idx[top]), cols.append(idx[top])
+        vals.append(np.full(top.sum(), 2 * omega**2 / (G * dz)))
+    a = sp.csr_matrix((np.concatenate(vals), (np.concatenate(rows), np.concatenate(cols))),
+                      shape=(n, n)).tolil()
+    if omega is None:
+        for r in idx[top]:
+            a.rows[r], a.data[r] = [r], [1.0]
+    lu = spl.splu(a.tocsc())
+
+    def solve(wall, bottom) -> np.ndarray:
+        b = np.zeros(n)
+        live = ~top if omega is None else np.ones(n, bool)
+        right, left, bot = (ii == nx) & live, (ii == 0) & live, (jj == 0) & live
+        b[idx[right]] -= 2 * wall(z[jj[right]]) / dx
+        b[idx[left]] += 2 * wall(z[jj[left]]) / dx
+        b[idx[bot]] += 2 * bottom(x[ii[bot]]) / dz
+        return lu.solve(b).reshape(nz + 1, nx + 1)
+
+    p1 = solve(lambda zz: np.ones_like(zz), lambda xx: np.zeros_like(xx))
+    p5 = solve(lambda zz: zz, lambda xx: -xx)
+
+    def force(p):
+        return np.trapezoid(p[:, -1] - p[:, 0], z)
+
+    def moment(p):
+        return np.trapezoid(z * (p[:, -1] - p[:, 0]), z) + np.trapezoid(x * p[0, :], x)
+
+    return np.array([[force(p1), force(p5)], [moment(p1), moment(p5)]])
+
+
+def _fd_richardson(length, h, omega, nx):
+    nz = int(round(nx * h / length))
+    coarse = _fd_tank(length, h, omega, nx, nz)
+    fine = _fd_tank(length, h, omega, 2 * nx, 2 * nz)
+    return (4 * fine - coarse) / 3
+
+
+@pytest.mark.parametrize("omega", [0.3, 0.8, 1.6])
+def test_surge_and_pitch_terms_match_a_finite_difference_solution(omega):
+    """Surge, pitch and their coupling (the excitation and hinge heights, the rigid-lid inertia,
+    the residual of the modes not kept) against a direct solution of the potential problem."""
+    length, h = 20.0, 6.0
+    fd = _fd_richardson(length, h, omega, 80)
+    scale = np.abs(fd).max()
+    # 60 dynamic modes: exact to the FD's own accuracy (about 1e-6); 5 modes and the static
+    # residual of the rest: still within 0.2 % up to twice the first sloshing frequency.
+    for n_modes, tol in ((60, 2e-6), (5, 2e-3)):
+        tank = fost.RectangularTank(length, 1.0, h, 1.0, n_modes=n_modes, yaw_modes=0)
+        a = tank.added_mass([omega], g=G)[0]
+        ours = np.array([[a[0, 0], a[0, 4]], [a[4, 0], a[4, 4]]])
+        assert np.abs(ours - fd).max() < tol * scale, (n_modes, ours, fd)
+
+
+def test_high_frequency_limit_is_the_impulsive_liquid():
+    """w -> inf: the free surface becomes a pressure-release surface (phi = 0); the liquid load
+    tends to the impulsive inertia, less than the frozen (rigid) one."""
+    length, h = 20.0, 6.0
+    fd = _fd_richardson(length, h, None, 80)
+    tank = fost.RectangularTank(length, 1.0, h, 1.0, n_modes=150, yaw_modes=0)
+    a = tank.added_mass([3.0e3], g=G)[0]
+    ours = np.array([[a[0, 0], a[0, 4]], [a[4, 0], a[4, 4]]])
+    assert np.abs(ours - fd).max() < 2e-4 * np.abs(fd).max(), (ours, fd)
+    rigid = tank.frozen().added_mass([1.0])[0]
+    assert a[0, 0] < rigid[0, 0] and a[4, 4] < rigid[4, 4]
+
+
+def test_zero_frequency_limit_is_the_rigid_mass_and_the_free_surface_restoring():
+    r, h, rho = 16.0, 5.28, 870.0
+    ref = (1.0, -2.0, 3.0)
+    tank = fost.CylindricalTank(r, h, rho, position=(4.0, 1.0, -6.5))
+    a0 = tank.added_mass([1e-6], reference_point=ref)[0]
+    frozen = tank.frozen().added_mass([1.0], reference_point=ref)[0]
+    assert a0[:3, :3] == pytest.approx(frozen[:3, :3], rel=1e-10)
+    c = tank.restoring(reference_point=ref)
+    cf = tank.frozen().restoring(reference_point=ref)
+    fs = rho * G * math.pi * r**4 / 4
+    assert (c - cf)[3:5, 3:5] == pytest.approx(-fs * np.eye(2), rel=1e-12)
+    assert np.abs((c - cf)).sum() == pytest.approx(2 * fs, rel=1e-12)
+
+
+def test_free_surface_moment_is_held_by_the_modes():
+    """sum_n m_n g / w_n^2 = rho I_fs to 1e-6 (pi R^4 / 4 and B L^3 / 12)."""
+    rho = 870.0
+    for tank, ifs in ((fost.CylindricalTank(16.0, 5.28, rho), math.pi * 16.0**4 / 4),
+                      (fost.RectangularTank(30.0, 12.0, 7.0, rho), 12.0 * 30.0**3 / 12)):
+        m = tank.modes(4000)
+        x = np.array(m.direction) == "x"
+        s = np.sum(m.modal_mass[x] * G / m.omega[x] ** 2)
+        assert s == pytest.approx(rho * ifs, rel=1e-6)
+        assert np.sum(m.modal_mass[x]) < tank.mass
+
+
+def test_modal_system_static_stiffness_excludes_what_the_modes_hold():
+    tank = fost.CylindricalTank(16.0, 5.28, 870.0, n_modes=3)
+    mm, _, kk = tank.modal_system(reference_point=(0, 0, 0))
+    # Condensing the modes statically gives back the complete restoring (weight + free surface).
+    kxx, kxu, kuu = kk[:6, :6], kk[:6, 6:], kk[6:, 6:]
+    assert kxx - kxu @ np.linalg.solve(kuu, kxu.T) == pytest.approx(tank.restoring(), abs=1e-3)
+    assert np.allclose(mm, mm.T) and np.all(np.linalg.eigvalsh(mm) > 0)
+
+
+def test_bad_input_names_the_field():
+    with pytest.raises(fost.InputError, match="radius"):
+        fost.CylindricalTank(-1.0, 1.0, 1.0)
+    with pytest.raises(fost.InputError, match="omega"):
+        fost.CylindricalTank(5.0, 1.0, 1.0).added_mass([0.5, 0.4])
+    tank = fost.CylindricalTank(16.0, 5.28, 870.0)
+    w1 = tank.natural_frequencies(1)["x"][0]
+    with pytest.raises(fost.InputError, match="sloshing frequency"):
+        tank.added_mass([w1])
+    with pytest.raises(fost.InputError, match="modal model"):
+        fost.TabulatedTank([0.1, 0.2], np.zeros((2, 6, 6)), mass=1.0).modal_system()
+
+
+def test_tabulated_tank_interpolates_its_table():
+    tank = fost.CylindricalTank(16.0, 5.28, 870.0)
+    w = np.linspace(0.1, 0.7, 61)
+    t = fost.TabulatedTank(w, tank.added_mass(w), mass=tank.mass, restoring=tank.restoring())
+    assert t.added_mass(w[3:5]) == pytest.approx(tank.added_mass(w[3:5]), rel=1e-12)
+    assert t.restoring() == pytest.approx(tank.restoring())
