@@ -213,3 +213,84 @@ def test_tabulated_tank_interpolates_its_table():
     t = fost.TabulatedTank(w, tank.added_mass(w), mass=tank.mass, restoring=tank.restoring())
     assert t.added_mass(w[3:5]) == pytest.approx(tank.added_mass(w[3:5]), rel=1e-12)
     assert t.restoring() == pytest.approx(tank.restoring())
+
+
+# --------------------------------------------------------------------------- filled-case RAOs
+RHO_W = 1025.0
+
+
+def _box_hull(omega: np.ndarray, *, side=35.0, draft=8.0, mass_body=6.35e6, zg=-2.0):
+    """A synthetic 35 m box hull (reference point on the waterline): Froude-Krylov excitation
+    in deep water integrated over the wetted surface, constant added mass, hydrostatics with the
+    body's own weight (without the tank liquid). Returns HydroData and the body mass matrix."""
+    a = side / 2
+    k = omega**2 / G
+    xs = np.linspace(-a, a, 401)
+    zs = np.linspace(-draft, 0.0, 161)
+    x_exc = np.zeros((omega.size, 1, 6), complex)
+    for i, kk in enumerate(k):
+        # Incident pressure rho g e^{kz} e^{-ikx} (WAMIT e^{iwt}); force = int p n dS, n into the
+        # body; moments about the origin.
+        pb = RHO_W * G * np.exp(-kk * draft) * np.exp(-1j * kk * xs)
+        fz = side * np.trapezoid(pb, xs)
+        my_bottom = -side * np.trapezoid(xs * pb, xs)
+        ps = RHO_W * G * np.exp(kk * zs)
+        up, down = np.exp(1j * kk * a), np.exp(-1j * kk * a)
+        fx = side * (up - down) * np.trapezoid(ps, zs)
+        my_sides = side * (up - down) * np.trapezoid(zs * ps, zs)
+        x_exc[i, 0] = [fx, 0, fz, 0, my_bottom + my_sides, 0]
+    disp = RHO_W * side**2 * draft
+    added = np.diag([0.4 * disp, 0.4 * disp, 0.9 * disp, 0.1 * disp * side**2 / 12,
+                     0.1 * disp * side**2 / 12, 0.05 * disp * side**2 / 6])
+    c = np.zeros((6, 6))
+    c[2, 2] = RHO_W * G * side**2
+    iwp = side**4 / 12
+    c[3, 3] = c[4, 4] = RHO_W * G * (iwp - side**2 * draft * draft / 2) - mass_body * G * zg
+    m = np.diag([mass_body] * 3 + [mass_body * 13.6**2, mass_body * 13.6**2, mass_body * 15.0**2])
+    m[0, 4] = m[4, 0] = mass_body * zg
+    m[1, 3] = m[3, 1] = -mass_body * zg
+    hd = fost.HydroData(omega=omega, added_mass=np.broadcast_to(added, (omega.size, 6, 6)),
+                        damping=np.zeros((omega.size, 6, 6)), excitation=x_exc, rho=RHO_W, g=G)
+    return hd, m, c
+
+
+def _raos(tank, omega, hd, m, c):
+    """RAO with a tank through the frequency-domain protocol (a_tank added to M + A, c_tank to
+    C), linear damping of 4 % of critical per DOF on the body's own mass and added mass."""
+    a_t = tank.added_mass(omega)
+    hd_t = hd.replace(added_mass=hd.added_mass + a_t)
+    m_tot = m + hd.added_mass[0] + tank.frozen().added_mass([1.0])[0]
+    c_t = c + tank.restoring()
+    w_n = np.sqrt(np.maximum(np.diag(c_t), 1.0) / np.diag(m_tot))
+    w_n[[0, 1, 5]] = 0.15
+    bl = np.diag(2 * 0.04 * w_n * np.diag(m_tot))
+    return fost.rao(hd_t, mass=m, hydrostatics=c_t, linear_damping=bl)
+
+
+def _peaks(y):
+    return int(np.sum((y[1:-1] > y[:-2]) & (y[1:-1] > y[2:])))
+
+
+def test_filled_raos_show_the_thesis_findings():
+    """Surge nearly vanishes at the first sloshing frequency, the solid case's single pitch peak
+    splits into two, heave is unchanged (thesis Figs. 3.5-3.7)."""
+    tank = fost.CylindricalTank(16.0, 5.28, 870.0, position=(0.0, 0.0, -6.5))
+    w1 = tank.natural_frequencies(1)["x"][0]
+    omega = np.unique(np.concatenate([np.linspace(0.3, 1.4, 441), [w1 * (1 + 1e-7)]]))
+    hd, m, c = _box_hull(omega)
+    filled = _raos(tank, omega, hd, m, c)
+    solid = _raos(tank.frozen(), omega, hd, m, c)
+    k1 = int(np.argmin(np.abs(omega - w1)))
+    # Surge: at w_1 the hinge point of mode 1 stands still, x1 + z_hinge x5 = 0 (pole of a(w)).
+    z_hinge = -6.5 + tank.modes(1).hinge_height[0]
+    assert abs(filled[k1, 0] + z_hinge * filled[k1, 4]) < 1e-5 * abs(solid[k1, 0])
+    # ... so surge (at the reference point: -z_hinge x5) has a deep minimum next to w_1.
+    near = np.flatnonzero((omega > 0.85 * w1) & (omega < 1.15 * w1))
+    kmin = near[np.argmin(np.abs(filled[near, 0]))]
+    assert abs(filled[kmin, 0]) < 0.1 * abs(solid[kmin, 0])
+    # Pitch: one peak solid, two filled.
+    band = (omega > 0.4) & (omega < 1.2)
+    assert _peaks(np.abs(solid[band, 4])) == 1
+    assert _peaks(np.abs(filled[band, 4])) == 2
+    # Heave: the liquid moves rigidly in heave; identical RAOs.
+    assert np.abs(filled[:, 2]) == pytest.approx(np.abs(solid[:, 2]), rel=1e-9)

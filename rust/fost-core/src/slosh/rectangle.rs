@@ -3,7 +3,7 @@
 //! * x'-modes sin(k_n x') cosh(k_n z)/cosh(k_n h), k_n = (2n-1) pi / L, w_n^2 = g k_n tanh(k_n h),
 //!   m_n / m_l = 8 (L/h) tanh(k_n h) / ((2n-1)^3 pi^3) (Abramson 1966, NASA SP-106, sect. 6.2,
 //!   eqs. 6.20-6.22; Graham & Rodriguez 1952); y'-modes the same with B;
-//! * yaw: the rigid-lid potential Psi_6 = -x'y' + chi (docs/sloshing.md eq. S20) and the modes
+//! * yaw: the rigid-lid potential Psi_6 = -x'y' + chi (docs/sloshing.md sect. 8) and the modes
 //!   sin(k_i x') sin(k_j y') (Faltinsen & Timokha 2009, *Sloshing*, sect. 5.4.3, yaw excitation
 //!   of a rectangular tank), with projections
 //!   Psi_ij = 16 s_i s_j (k_j^2 - k_i^2) / (L B k_i^2 k_j^2 (k_i^2 + k_j^2)), s = (-1)^(n+1),
