@@ -170,7 +170,7 @@ def test_zero_frequency_limit_is_the_rigid_mass_and_the_free_surface_restoring()
     cf = tank.frozen().restoring(reference_point=ref)
     fs = rho * G * math.pi * r**4 / 4
     assert (c - cf)[3:5, 3:5] == pytest.approx(-fs * np.eye(2), rel=1e-12)
-    assert np.abs((c - cf)).sum() == pytest.approx(2 * fs, rel=1e-12)
+    assert np.abs(c - cf).sum() == pytest.approx(2 * fs, rel=1e-12)
 
 
 def test_free_surface_moment_is_held_by_the_modes():
@@ -294,3 +294,27 @@ def test_filled_raos_show_the_thesis_findings():
     assert _peaks(np.abs(filled[band, 4])) == 2
     # Heave: the liquid moves rigidly in heave; identical RAOs.
     assert np.abs(filled[:, 2]) == pytest.approx(np.abs(solid[:, 2]), rel=1e-9)
+
+
+# --------------------------------------------------------------------------- time domain
+def _box_body(tank, omega=None):
+    omega = np.linspace(0.2, 2.0, 50) if omega is None else omega
+    hd, m, c = _box_hull(omega)
+    return fost.Body(hd, m, hydrostatics=c, linear_damping=np.diag([2e5, 2e5, 2e6, 1e8, 1e8, 1e8]),
+                     tanks=(tank,), added_mass_inf=hd.added_mass[0])
+
+
+def test_modal_time_domain_equals_the_filled_frequency_domain():
+    """Causal modal model (modes in the RK4 state, 2 % modal damping): regular-wave RAOs at
+    steady state equal body.rao (which adds the tanks' a(w), b(w) and c) within 1e-3."""
+    tank = fost.CylindricalTank(16.0, 5.28, 870.0, position=(0.0, 0.0, -6.5), n_modes=3,
+                                damping_ratio=0.02)
+    body = _box_body(tank)
+    periods = np.array([12.0, 9.5, 6.5, 5.0])
+    td = fost.rao_time_domain(body, periods, radiation="none", transient=600.0)
+    fd = body.rao(2 * np.pi / periods)
+    for dof in (0, 2, 4):
+        assert np.abs(td.rao[:, dof] - fd[:, dof]).max() < 1e-3 * np.abs(fd[:, dof]).max()
+    # And the frozen case is a different answer (the comparison can fail).
+    frozen = _box_body(tank.frozen()).rao(2 * np.pi / periods)
+    assert np.abs(frozen[:, 4] - fd[:, 4]).max() > 0.05 * np.abs(fd[:, 4]).max()

@@ -255,6 +255,18 @@ class Body:
                                           g=self.hydro.g)
         return a
 
+    # --- sloshing (issue 5): a tank's modal damping in the frequency domain ---
+    def _tank_damping(self, w: NDArray[np.float64]) -> NDArray[np.float64]:
+        b_t = np.zeros((w.size, self.n, self.n))
+        for tank, b in self.tanks:
+            damping = getattr(tank, "damping", None)
+            if damping is not None:
+                s = self._body_slice(b, "tanks")
+                b_t[:, s, s] += damping(w, reference_point=self.reference_points[b],
+                                        g=self.hydro.g)
+        return b_t
+    # --- (end sloshing) ---
+
     def _ratio_damping(self, ratio: ArrayLike | float | None) -> NDArray[np.float64]:
         n = self.n
         if ratio is None:
@@ -323,6 +335,7 @@ class Body:
             a, b = _interp_rows(w, hd.omega, hd.added_mass), _interp_rows(w, hd.omega, hd.damping)
         x = self.excitation_at(w, heading)
         a = a + self._tank_added_mass(w)
+        b = b + self._tank_damping(w)  # sloshing (issue 5): modal damping of the tanks
         c = self.total_stiffness + self._tank_restoring()
         return _core.rao(np.ascontiguousarray(w), self.mass, np.ascontiguousarray(a),
                          np.ascontiguousarray(b), self.linear_damping, np.ascontiguousarray(c),
