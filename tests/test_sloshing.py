@@ -318,3 +318,53 @@ def test_modal_time_domain_equals_the_filled_frequency_domain():
     # And the frozen case is a different answer (the comparison can fail).
     frozen = _box_body(tank.frozen()).rao(2 * np.pi / periods)
     assert np.abs(frozen[:, 4] - fd[:, 4]).max() > 0.05 * np.abs(fd[:, 4]).max()
+
+
+def test_kernel_model_equals_the_frequency_domain_at_steady_state():
+    """Thesis model 1: impulsive inertia plus the internal kernel (eq. 2.53) as a two-sided
+    convolution over the periodic steady state; equal to body.rao within 1e-3 where it settles."""
+    tank = fost.CylindricalTank(16.0, 5.28, 870.0, position=(0.0, 0.0, -6.5), n_modes=3)
+    body = _box_body(tank)
+    periods = np.array([12.0, 5.0, 4.0])
+    td = fost.rao_time_domain(body, periods, radiation="none", tank_model="kernel",
+                              transient=600.0)
+    fd = body.rao(2 * np.pi / periods)
+    for dof in (0, 2, 4):
+        assert np.abs(td.rao[:, dof] - fd[:, dof]).max() < 1e-3 * np.abs(fd[:, dof]).max()
+
+
+def test_kernel_model_says_when_it_has_no_steady_state():
+    tank = fost.CylindricalTank(16.0, 5.28, 870.0, position=(0.0, 0.0, -6.5), n_modes=3)
+    body = _box_body(tank)
+    with pytest.warns(RuntimeWarning, match="no periodic steady state"):
+        fost.rao_time_domain(body, [9.5], radiation="none", tank_model="kernel",
+                             transient=150.0)
+
+
+def test_kernel_model_refuses_irregular_waves():
+    tank = fost.CylindricalTank(16.0, 5.28, 870.0, position=(0.0, 0.0, -6.5), n_modes=3)
+    body = _box_body(tank)
+    with pytest.raises(fost.InputError, match="regular waves"):
+        fost.simulate(body, fost.Jonswap(2.0, 7.0), 100.0, 0.05, radiation="none",
+                      tank_model="kernel")
+
+
+def test_internal_kernel_is_the_transform_of_the_added_mass():
+    """k(t) = -(1/pi) int w (a(w) - a_inf) sin(w t) dw: with a small modal damping the integrand
+    is smooth, and k(t) e^{-zeta w_n t} is the damped kernel's leading term; check the undamped
+    closed form against quadrature of the damped a(w) for zeta -> 0 at short times."""
+    from scipy.integrate import quad
+
+    tank = fost.RectangularTank(20.0, 8.0, 4.0, 1000.0, n_modes=1, yaw_modes=0,
+                                damping_ratio=1e-3)
+    w1 = tank.natural_frequencies(1)["x"][0]
+    a_inf = tank.impulsive_system()[0][0, 0]
+    t = np.array([0.7, 2.3])
+    k_closed = fost.RectangularTank(20.0, 8.0, 4.0, 1000.0, n_modes=1,
+                                    yaw_modes=0).internal_kernel(t)[:, 0, 0]
+    for ti, kc in zip(t, k_closed, strict=True):
+        def f(w, ti=ti):
+            return w * (tank.added_mass([w])[0, 0, 0] - a_inf) * np.sin(w * ti)
+        val = sum(quad(f, lo, hi, limit=400, points=[w1] if lo < w1 < hi else None)[0]
+                  for lo, hi in ((1e-6, 0.9 * w1), (0.9 * w1, 1.1 * w1), (1.1 * w1, 60.0)))
+        assert -val / np.pi == pytest.approx(kc * math.exp(-1e-3 * w1 * ti), rel=2e-2)

@@ -49,6 +49,36 @@ def slosh_tank(
     omega: NDArray[np.float64] | None = None,
 ) -> dict[str, _Any]: ...
 def j1_prime_zeros(n: int) -> NDArray[np.float64]: ...
+def slosh_periodic_kernel(
+    shape: str,
+    dims: list[float],
+    fill_height: float,
+    density: float,
+    g: float,
+    n_modes: int,
+    yaw_modes: int,
+    position: list[float],
+    heading: float,
+    reference_point: list[float],
+    period: float,
+    dt: float,
+) -> NDArray[np.float64]: ...
+def slosh_internal_kernel(
+    shape: str,
+    dims: list[float],
+    fill_height: float,
+    density: float,
+    g: float,
+    n_modes: int,
+    yaw_modes: int,
+    position: list[float],
+    heading: float,
+    reference_point: list[float],
+    t: NDArray[np.float64],
+) -> NDArray[np.float64]: ...
+def slosh_fold_kernel(
+    t: NDArray[np.float64], values: NDArray[np.float64], period: float, dt: float
+) -> NDArray[np.float64]: ...
 
 # (end)
 

@@ -397,13 +397,20 @@ class Body:
         ``tank_model="modal"`` appends each tank's modal coordinates; ``"frozen"`` uses each
         tank's rigid equivalent (``tank.frozen()``, m = 0).
         """
-        if tank_model not in ("modal", "frozen"):
-            raise InputError(f"tank_model: expected 'modal' or 'frozen', got {tank_model!r}")
+        if tank_model not in ("modal", "frozen", "kernel"):
+            raise InputError(
+                f"tank_model: expected 'modal', 'kernel' or 'frozen', got {tank_model!r}")
         n = self.n
         blocks = []
         for tank, b in self.tanks:
             t = tank.frozen() if tank_model == "frozen" else tank
-            mt, dt_, kt = (np.asarray(a, dtype=float) for a in t.modal_system(
+            # sloshing (issue 5): the kernel model keeps only the impulsive inertia and the
+            # complete restoring in the matrices; its memory is the periodic kernel load.
+            system_of = (getattr(t, "impulsive_system", None) if tank_model == "kernel"
+                         else t.modal_system)
+            if system_of is None:
+                raise InputError(f"tank_model: {type(t).__name__} has no kernel model")
+            mt, dt_, kt = (np.asarray(a, dtype=float) for a in system_of(
                 reference_point=self.reference_points[b], g=self.hydro.g))
             blocks.append((b, mt, dt_, kt))
         m_extra = sum(mt.shape[0] - 6 for _, mt, _, _ in blocks)
@@ -444,10 +451,14 @@ class Body:
         kernel_length: float | None = None,
         tank_model: str = "modal",
         block: int | None = None,
+        wave_period: float | None = None,
     ) -> _Prepared:
-        """Prepare (and cache) the Rust system for time step ``dt``: prepare once, run many."""
+        """Prepare (and cache) the Rust system for time step ``dt``: prepare once, run many.
+
+        ``wave_period`` is required by ``tank_model="kernel"`` (periodic steady states).
+        """
         dt = v.positive(dt, "dt")
-        key = (dt, radiation, kernel_length, tank_model, block)
+        key = (dt, radiation, kernel_length, tank_model, block, wave_period)
         if key in self._prepared:
             return self._prepared[key]
         periods = self.natural_periods(tank_model)
@@ -473,6 +484,19 @@ class Body:
         elif radiation != "none":
             raise InputError(
                 f"radiation: expected 'convolution', 'state_space' or 'none', got {radiation!r}")
+        # --- sloshing (issue 5): the thesis's kernel model as a periodic two-sided convolution
+        if tank_model == "kernel" and self.tanks:
+            if wave_period is None:
+                raise InputError("tank_model: 'kernel' needs the period of a regular wave")
+            kp = None
+            for tank, b in self.tanks:
+                kt = np.asarray(tank.periodic_kernel(
+                    wave_period, dt, reference_point=self.reference_points[b], g=self.hydro.g))
+                if kp is None:
+                    kp = np.zeros((kt.shape[0], self.n, self.n))
+                kp[:, 6 * b:6 * b + 6, 6 * b:6 * b + 6] += kt
+            kwargs["periodic_kernel"] = np.ascontiguousarray(kp)
+        # --- (end sloshing)
         system = _core.CumminsSystem(
             n=self.n, mass=mm, damping=dd, stiffness=kk, dt=dt,
             quadratic_damping=self.quadratic_damping,

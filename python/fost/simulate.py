@@ -78,7 +78,9 @@ def simulate(
     kernel_length
         Truncate the retardation kernel to this length (s); its full length by default.
     tank_model
-        ``"modal"`` (tank modes as coordinates) or ``"frozen"`` (rigid liquid).
+        ``"modal"`` (tank modes as coordinates, causal), ``"kernel"`` (the thesis's model 1:
+        impulsive inertia plus the internal kernel as a two-sided convolution, regular waves
+        only) or ``"frozen"`` (rigid liquid).
 
     Returns
     -------
@@ -93,8 +95,19 @@ def simulate(
     every = 1 if output_dt is None else int(round(v.positive(output_dt, "output_dt") / dt))
     if every < 1 or abs(every * dt - (output_dt or dt)) > 1e-6 * dt:
         raise InputError(f"output_dt: {output_dt} s is not a multiple of dt = {dt} s")
+    # sloshing (issue 5): the kernel model is valid for periodic steady states only.
+    period = None
+    if tank_model == "kernel" and body.tanks:
+        from .waves import RegularWave
+
+        period = wave.period if isinstance(wave, RegularWave) else None
+        if period is None:
+            raise InputError(
+                "tank_model: 'kernel' (the thesis's two-sided internal kernel) holds only for "
+                "periodic steady states in regular waves; use tank_model='modal' for irregular "
+                "waves, transients and decay tests")
     prep = body.prepare(dt, radiation=radiation, kernel_length=kernel_length,
-                        tank_model=tank_model)
+                        tank_model=tank_model, wave_period=period)
     size = prep.n + prep.m
     y0 = _initial(x0, "x0", size, prep.n)
     vel0 = _initial(v0, "v0", size, prep.n)
@@ -117,8 +130,35 @@ def simulate(
     out = prep.system.run(np.ascontiguousarray(exc), np.ascontiguousarray(eta),
                           np.ascontiguousarray(mean), n_steps=n_steps, output_every=every,
                           y0=y0, v0=vel0, ramp=r)
-    return _result(out, prep, dt, {"radiation": radiation, "tank_model": tank_model,
-                                    "wave": repr(wave), "ramp": r})
+    res = _result(out, prep, dt, {"radiation": radiation, "tank_model": tank_model,
+                                   "wave": repr(wave), "ramp": r})
+    if period is not None:
+        _check_periodic(res, period)  # sloshing (issue 5)
+    return res
+
+
+# --- sloshing (issue 5) ---
+def _check_periodic(res: Result, period: float) -> None:
+    """Warn when a kernel-model run has not reached its periodic steady state."""
+    import warnings
+
+    step = float(res.time[1] - res.time[0]) if res.time.size > 1 else period
+    n_p = int(round(period / step))
+    if abs(n_p * step - period) > 1e-6 * period or res.time.size < 2 * n_p + 1:
+        return
+    last, prev = res.motion[-n_p:], res.motion[-2 * n_p:-n_p]
+    scale = np.abs(last).max(axis=0)
+    live = scale > 0
+    if not live.any():
+        return
+    change = float((np.abs(last - prev).max(axis=0)[live] / scale[live]).max())
+    if not np.isfinite(change) or change > 1e-3:
+        warnings.warn(
+            f"tank_model='kernel': no periodic steady state reached (the last two periods differ "
+            f"by {100 * change:.3g} %); the non-causal internal kernel has no stable transient "
+            "near coupled hull-liquid resonances: use tank_model='modal' there",
+            RuntimeWarning, stacklevel=3)
+# --- (end sloshing) ---
 
 
 def _result(out: dict[str, Any], prep: Any, dt: float, attrs: dict[str, Any]) -> Result:

@@ -231,6 +231,48 @@ class _AnalyticTank:
         """Return the same liquid as a rigid body (the thesis's solid case)."""
         return FrozenTank(self)
 
+    # ------------------------------------------------------------------ kernel model
+    def _args(self, reference_point: ArrayLike, g: float) -> list[Any]:
+        return [self._shape, list(self._dims), self.fill_height, self.density,
+                v.positive(g, "g"), self.n_modes, self.yaw_modes, list(self.position),
+                self.heading, list(_point(reference_point, "reference_point"))]
+
+    def impulsive_system(self, *, reference_point: ArrayLike = (0.0, 0.0, 0.0),
+                         g: float = 9.81
+                         ) -> tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64]]:
+        """Matrices (6, 6) of the kernel model: a(inf), zero damping, the complete restoring.
+
+        a(inf) is the impulsive inertia (the w -> inf limit of :meth:`added_mass`); the rest of
+        the liquid load is the internal kernel's convolution (:meth:`periodic_kernel`).
+        """
+        d = self._call(reference_point=reference_point, g=g)
+        return (np.asarray(d["impulsive_inertia"]), np.zeros((6, 6)),
+                np.asarray(d["restoring"]))
+
+    def internal_kernel(self, t: ArrayLike, *, reference_point: ArrayLike = (0.0, 0.0, 0.0),
+                        g: float = 9.81) -> NDArray[np.float64]:
+        """Return the internal kernel k(t) (n_t, 6, 6) of thesis eq. 2.53 in closed form.
+
+        k(t) = -(1/pi) int_0^inf w (a(w) - a_inf) sin(w t) dw = sum_n (m_n w_n^2 / 2)
+        cos(w_n t) d_n d_n^T for t > 0 (principal value at the poles), odd in t: the load is
+        F(t) = -a_inf x'' - int k(tau) x'(t - tau) dtau over all tau (two-sided).
+        """
+        tt = v.real_array(t, "t", (None,))
+        return np.asarray(_core.slosh_internal_kernel(*self._args(reference_point, g), tt))
+
+    def periodic_kernel(self, period: float, dt: float, *,
+                        reference_point: ArrayLike = (0.0, 0.0, 0.0), g: float = 9.81
+                        ) -> NDArray[np.float64]:
+        """Return the internal kernel periodised for a steady state of ``period`` (N_P, 6, 6).
+
+        The two-sided convolution of a P-periodic velocity with k equals a one-period causal one
+        with k_P(s) = sum_j k(s + j P); for the poles the images sum in closed form
+        (``fost_core::slosh::periodic``, eq. P2). ``dt`` must divide ``period``.
+        """
+        return np.asarray(_core.slosh_periodic_kernel(
+            *self._args(reference_point, g), v.positive(period, "period"),
+            v.positive(dt, "dt")))
+
 
 class CylindricalTank(_AnalyticTank):
     """Upright circular cylindrical tank partly filled with liquid.
@@ -381,6 +423,19 @@ class FrozenTank:
         """Itself."""
         return self
 
+    def impulsive_system(self, *, reference_point: ArrayLike = (0.0, 0.0, 0.0),
+                         g: float = 9.81
+                         ) -> tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64]]:
+        """As :meth:`modal_system`: a rigid liquid has no memory."""
+        return self.modal_system(reference_point=reference_point, g=g)
+
+    def periodic_kernel(self, period: float, dt: float, *,
+                        reference_point: ArrayLike = (0.0, 0.0, 0.0), g: float = 9.81
+                        ) -> NDArray[np.float64]:
+        """Zero kernel (N_P, 6, 6)."""
+        n = int(round(v.positive(period, "period") / v.positive(dt, "dt")))
+        return np.zeros((n, 6, 6))
+
     def __repr__(self) -> str:
         return f"FrozenTank({self.tank!r})"
 
@@ -408,13 +463,22 @@ class TabulatedTank:
         :meth:`frozen` (restoring zero when not given).
     reference_point
         The point the table refers to (m); calls must use the same one.
+    added_mass_inf
+        a_int(inf) (6, 6) for the kernel model; the table's last row by default.
+    kernel
+        Internal kernel k(t) for ``tank_model="kernel"``: an object with ``t`` (n_t,) = 0, dt,
+        2 dt, ... and ``values`` (n_t, 6, 6), e.g. from ``fost.internal_retardation`` (thesis
+        eq. 2.53, with its ``domega`` resampling for the thesis's frequency-step study). It is
+        folded over the wave period (images inside its own length, as the thesis's truncated
+        kernels); its time step must be the run's.
 
     """
 
     def __init__(self, omega: ArrayLike, added_mass: ArrayLike, *, mass: float,
                  restoring: ArrayLike | None = None, rigid_inertia: ArrayLike | None = None,
                  rigid_restoring: ArrayLike | None = None,
-                 reference_point: ArrayLike = (0.0, 0.0, 0.0)) -> None:
+                 reference_point: ArrayLike = (0.0, 0.0, 0.0),
+                 added_mass_inf: ArrayLike | None = None, kernel: Any = None) -> None:
         self.omega = v.frequencies(omega, "omega")
         self.table = v.real_array(added_mass, "added_mass", (self.omega.size, 6, 6))
         self._mass = v.positive(mass, "mass")
@@ -425,11 +489,34 @@ class TabulatedTank:
         self.rigid_restoring = (np.zeros((6, 6)) if rigid_restoring is None
                                 else v.real_array(rigid_restoring, "rigid_restoring", (6, 6)))
         self.reference_point = _point(reference_point, "reference_point")
+        self.added_mass_inf = (self.table[-1].copy() if added_mass_inf is None
+                               else v.real_array(added_mass_inf, "added_mass_inf", (6, 6)))
+        self.kernel = kernel
 
     @property
     def mass(self) -> float:
         """Liquid mass in kg."""
         return self._mass
+
+    def impulsive_system(self, *, reference_point: ArrayLike = (0.0, 0.0, 0.0),
+                         g: float = 9.81
+                         ) -> tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64]]:
+        """Matrices (6, 6) of the kernel model: a_int(inf), zero, the given restoring."""
+        self._check_point(reference_point)
+        return self.added_mass_inf.copy(), np.zeros((6, 6)), self._restoring.copy()
+
+    def periodic_kernel(self, period: float, dt: float, *,
+                        reference_point: ArrayLike = (0.0, 0.0, 0.0), g: float = 9.81
+                        ) -> NDArray[np.float64]:
+        """Fold the given kernel over ``period``: (N_P, 6, 6) (see the class docstring)."""
+        self._check_point(reference_point)
+        if self.kernel is None:
+            raise InputError("kernel: a TabulatedTank needs its internal kernel for "
+                             "tank_model='kernel' (e.g. from fost.internal_retardation)")
+        t = v.real_array(self.kernel.t, "kernel.t", (None,))
+        k = v.real_array(self.kernel.values, "kernel.values", (t.size, 6, 6))
+        return np.asarray(_core.slosh_fold_kernel(t, k, v.positive(period, "period"),
+                                                  v.positive(dt, "dt")))
 
     def _check_point(self, reference_point: ArrayLike) -> None:
         p = _point(reference_point, "reference_point")

@@ -56,7 +56,8 @@ impl CumminsSystem {
     #[new]
     #[pyo3(signature = (*, n, mass, damping, stiffness, dt, quadratic_damping=None, origins=None,
         springs=vec![], connectors=vec![], constant_force=None, kernel_t=None, kernel_values=None,
-        kernel_length=None, block=None, pair_rtol=1e-8, ss_a=None, ss_b=None, ss_c=None, ss_d=None))]
+        kernel_length=None, block=None, pair_rtol=1e-8, ss_a=None, ss_b=None, ss_c=None, ss_d=None,
+        periodic_kernel=None))]
     fn new(
         n: usize,
         mass: PyReadonlyArray2<'_, f64>,
@@ -77,6 +78,7 @@ impl CumminsSystem {
         ss_b: Option<PyReadonlyArray2<'_, f64>>,
         ss_c: Option<PyReadonlyArray2<'_, f64>>,
         ss_d: Option<PyReadonlyArray2<'_, f64>>,
+        periodic_kernel: Option<PyReadonlyArray3<'_, f64>>,
         py: Python<'_>,
     ) -> PyResult<Self> {
         let radiation = match (kernel_t, kernel_values, ss_a, ss_b, ss_c, ss_d) {
@@ -123,7 +125,14 @@ impl CumminsSystem {
                 })
                 .collect(),
             constant_force: constant_force.map(|c| c.as_array().to_vec()).unwrap_or_else(|| vec![0.0; n]),
-            loads: vec![],
+            // sloshing (issue 5): tank_model="kernel" adds the periodic two-sided convolution.
+            loads: match periodic_kernel {
+                Some(k) => vec![std::sync::Arc::new(
+                    fost_core::slosh::periodic::PeriodicKernelLoad::new(k.as_array(), dt)
+                        .map_err(crate::error::to_pyerr)?,
+                ) as std::sync::Arc<dyn fost_core::cummins::load::Load>],
+                None => vec![],
+            },
             dt,
         };
         let inner = System::new(spec).map_err(crate::error::to_pyerr)?;

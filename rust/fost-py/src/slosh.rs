@@ -3,7 +3,7 @@
 
 use fost_core::slosh::{self, Excitation, Placement, TankModel};
 use fost_core::FostError;
-use numpy::{IntoPyArray, PyReadonlyArray1};
+use numpy::{IntoPyArray, PyArray3, PyReadonlyArray1, PyReadonlyArray3};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 
@@ -40,11 +40,12 @@ fn slosh_tank<'py>(
         let model = build(&shape, &dims, fill_height, density, g, n_modes, yaw_modes)?;
         let sys = slosh::system(&model, &pl, damping_ratio)?;
         let frozen = slosh::frozen(&model, &pl)?;
+        let impulsive = slosh::modal::impulsive_inertia(&model, &pl)?;
         let freq = match &omega {
             Some(w) => Some(slosh::frequency_load(&model, &pl, damping_ratio, w.view())?),
             None => None,
         };
-        Ok((model, sys, frozen, freq))
+        Ok((model, sys, (frozen, impulsive), freq))
     })?;
     let out = PyDict::new(py);
     let modes = &model.modes;
@@ -70,13 +71,84 @@ fn slosh_tank<'py>(
     out.set_item("system_damping", sys.damping.into_pyarray(py))?;
     out.set_item("system_stiffness", sys.stiffness.into_pyarray(py))?;
     out.set_item("restoring", sys.restoring.into_pyarray(py))?;
-    out.set_item("frozen_mass", frozen.0.into_pyarray(py))?;
-    out.set_item("frozen_restoring", frozen.1.into_pyarray(py))?;
+    let ((frozen_mass, frozen_restoring), impulsive) = frozen;
+    out.set_item("frozen_mass", frozen_mass.into_pyarray(py))?;
+    out.set_item("frozen_restoring", frozen_restoring.into_pyarray(py))?;
+    out.set_item("impulsive_inertia", impulsive.into_pyarray(py))?;
     if let Some((a, b)) = freq {
         out.set_item("added_mass", a.into_pyarray(py))?;
         out.set_item("damping", b.into_pyarray(py))?;
     }
     Ok(out)
+}
+
+/// The periodised internal kernel (N_P, 6, 6) of an analytic tank for wave period `period`
+/// (thesis model 1; `fost_core::slosh::periodic::analytic`).
+#[pyfunction]
+#[pyo3(signature = (shape, dims, fill_height, density, g, n_modes, yaw_modes, position, heading, reference_point, period, dt))]
+fn slosh_periodic_kernel<'py>(
+    py: Python<'py>,
+    shape: &str,
+    dims: Vec<f64>,
+    fill_height: f64,
+    density: f64,
+    g: f64,
+    n_modes: usize,
+    yaw_modes: usize,
+    position: [f64; 3],
+    heading: f64,
+    reference_point: [f64; 3],
+    period: f64,
+    dt: f64,
+) -> PyResult<Bound<'py, PyArray3<f64>>> {
+    let shape = shape.to_owned();
+    let pl = Placement { position, heading, reference_point };
+    let k = crate::convert::detached(py, |_| {
+        let model = build(&shape, &dims, fill_height, density, g, n_modes, yaw_modes)?;
+        slosh::periodic::analytic(&model, &pl, period, dt)
+    })?;
+    Ok(k.into_pyarray(py))
+}
+
+/// The closed-form internal kernel (n_t, 6, 6) of an analytic tank at times `t`.
+#[pyfunction]
+#[pyo3(signature = (shape, dims, fill_height, density, g, n_modes, yaw_modes, position, heading, reference_point, t))]
+fn slosh_internal_kernel<'py>(
+    py: Python<'py>,
+    shape: &str,
+    dims: Vec<f64>,
+    fill_height: f64,
+    density: f64,
+    g: f64,
+    n_modes: usize,
+    yaw_modes: usize,
+    position: [f64; 3],
+    heading: f64,
+    reference_point: [f64; 3],
+    t: PyReadonlyArray1<'py, f64>,
+) -> PyResult<Bound<'py, PyArray3<f64>>> {
+    let shape = shape.to_owned();
+    let t = t.as_array();
+    let pl = Placement { position, heading, reference_point };
+    let k = crate::convert::detached(py, |_| {
+        let model = build(&shape, &dims, fill_height, density, g, n_modes, yaw_modes)?;
+        slosh::periodic::analytic_kernel(&model, &pl, t)
+    })?;
+    Ok(k.into_pyarray(py))
+}
+
+/// Fold a kernel sampled at 0, dt, 2 dt, ... into its periodic form (N_P, n, n).
+#[pyfunction]
+fn slosh_fold_kernel<'py>(
+    py: Python<'py>,
+    t: PyReadonlyArray1<'py, f64>,
+    values: PyReadonlyArray3<'py, f64>,
+    period: f64,
+    dt: f64,
+) -> PyResult<Bound<'py, PyArray3<f64>>> {
+    let (t, v) = (t.as_array(), values.as_array());
+    let out = crate::convert::detached(py, |_| slosh::periodic::fold(t, v, period, dt))?;
+    Ok(out.into_pyarray(py))
 }
 
 /// Zeros of J1' (the first `n`), the wave numbers times R of a circular tank's modes.
@@ -87,5 +159,8 @@ fn j1_prime_zeros<'py>(py: Python<'py>, n: usize) -> Bound<'py, numpy::PyArray1<
 
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(slosh_tank, m)?)?;
+    m.add_function(wrap_pyfunction!(slosh_periodic_kernel, m)?)?;
+    m.add_function(wrap_pyfunction!(slosh_fold_kernel, m)?)?;
+    m.add_function(wrap_pyfunction!(slosh_internal_kernel, m)?)?;
     m.add_function(wrap_pyfunction!(j1_prime_zeros, m)?)
 }

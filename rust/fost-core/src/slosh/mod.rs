@@ -6,12 +6,14 @@
 //! * [`load`] moves loads from the tank frame to the hull's reference point;
 //! * [`modal`] assembles the modes as extra coordinates of the hull's equation of motion (the
 //!   causal model of `tank_model="modal"`) and eliminates them for the frequency domain;
+//! * [`periodic`] is the thesis's two-sided kernel convolution for periodic steady states;
 //! * [`bessel`] provides the Bessel functions the cylinder needs.
 
 pub mod bessel;
 pub mod cylinder;
 pub mod load;
 pub mod modal;
+pub mod periodic;
 pub mod rectangle;
 pub mod tank;
 

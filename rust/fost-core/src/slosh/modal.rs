@@ -32,7 +32,7 @@ pub struct ModalSystem {
 }
 
 /// b_n and e_n of a mode in the tank frame (docs eq. S13).
-fn local_vectors(mode: &Mode) -> (Array1<f64>, Array1<f64>) {
+pub(crate) fn local_vectors(mode: &Mode) -> (Array1<f64>, Array1<f64>) {
     let mut b = Array1::zeros(6);
     let mut e = Array1::zeros(6);
     match mode.excitation {
@@ -91,6 +91,22 @@ pub fn frozen(model: &TankModel, placement: &Placement) -> Result<(Array2<f64>, 
     placement.check()?;
     let local = axial_inertia(model.mass, 0.5 * model.fill_height, model.rigid);
     Ok((placement.to_hull(&local), weight(model, placement)))
+}
+
+/// The w -> inf liquid inertia about the reference point (the impulsive part): M_xx minus
+/// sum_n m_n b_n b_n^T (docs/sloshing.md sect. 6); the mass term of the kernel model.
+pub fn impulsive_inertia(model: &TankModel, placement: &Placement) -> Result<Array2<f64>> {
+    placement.check()?;
+    let mut a = local_constant_inertia(model);
+    for md in &model.modes {
+        let (b, _) = local_vectors(md);
+        for i in 0..6 {
+            for j in 0..6 {
+                a[[i, j]] -= md.mass * b[i] * b[j];
+            }
+        }
+    }
+    Ok(placement.to_hull(&a))
 }
 
 /// Assemble M, D, K (6 + m) for the modes of `model`, modal damping ratio `zeta` on each mode.

@@ -1,0 +1,285 @@
+//! The thesis's model 1 (`tank_model="kernel"`): the internal liquid's load from its added mass
+//! alone, as a two-sided convolution valid for periodic steady states.
+//!
+//! The internal kernel k(t) = -(1/pi) int_0^inf w (a(w) - a_inf) sin(w t) dw (thesis eq. 2.53) is
+//! odd in t and the load F(t) = -a_inf x'' - int_{-inf}^{inf} k(tau) x'(t - tau) dtau needs the
+//! future. For a motion of period P, x'(t + s) = x'(t + s - jP), so the two-sided integral equals a
+//! one-period integral over the past with the periodised kernel
+//!
+//! k_P(s) = sum_j k(s + jP),   0 <= s < P,                                             (P1)
+//!
+//! (Poisson summation: its Fourier coefficients are K(q 2 pi / P) = i q w (a - a_inf) at every
+//! harmonic). For an undamped pole m w_n^2 d d^T / (w_n^2 - w^2) the kernel is
+//! (m w_n^2 / 2) cos(w_n t) sgn(t) d d^T, which does not decay; its images sum (Abel) to
+//!
+//! k_P(s) = -(m w_n^2 / 2) sin(w_n (s - P/2)) / sin(w_n P / 2) d d^T,   0 < s < P,        (P2)
+//!
+//! exact for any P that is not a multiple of 2 pi / w_n. A numerical kernel given on [0, T_k]
+//! is folded with its images inside |tau| <= T_k, which is what the thesis's truncated kernels do.
+//! k_P jumps at s = 0 (k(0+) = -k(0-)); the periodic trapezoidal rule with the jump's mean (0) is
+//! second-order accurate.
+//!
+//! The non-causal kernel has no well-posed initial-value problem: integrated forward from rest,
+//! the transient can grow (near the coupled hull-liquid resonances it does). The steady state,
+//! where reached, is exact; `fost.simulate` checks that the last two periods agree and warns
+//! otherwise. Irregular seas and transients need the causal modal model.
+
+use super::load::Placement;
+use super::tank::TankModel;
+use crate::cummins::load::{Accepted, Load, LoadContext, LoadRun, Stage};
+use crate::error::{FostError, Result};
+use ndarray::{Array3, ArrayView1, ArrayView3};
+
+/// Steps per period, requiring dt to divide P.
+pub fn steps_per_period(period: f64, dt: f64) -> Result<usize> {
+    if !(period.is_finite() && period > 0.0 && dt.is_finite() && dt > 0.0) {
+        return Err(FostError::input("period", format!("period {period} s and dt {dt} s must be > 0")));
+    }
+    let n = (period / dt).round();
+    if n < 4.0 || ((n * dt - period) / period).abs() > 1e-9 {
+        return Err(FostError::input(
+            "dt",
+            format!("{dt} s must divide the wave period {period} s (at least 4 steps) for the periodic kernel"),
+        ));
+    }
+    Ok(n as usize)
+}
+
+/// (P2) for the modes of an analytic tank, as (N_P, 6, 6) about the reference point.
+pub fn analytic(model: &TankModel, placement: &Placement, period: f64, dt: f64) -> Result<Array3<f64>> {
+    placement.check()?;
+    let np = steps_per_period(period, dt)?;
+    let mut out = Array3::zeros((np, 6, 6));
+    let g = model.g;
+    for md in &model.modes {
+        let (b, e) = super::modal::local_vectors(md);
+        let d = placement.load_to_hull(&(&b + &(&e * md.hinge_length(g))));
+        let wn = md.omega;
+        let den = (0.5 * wn * period).sin();
+        if den.abs() < 1e-9 {
+            return Err(FostError::input(
+                "period",
+                format!("a harmonic of the wave period {period} s falls on the sloshing frequency {wn} rad/s"),
+            ));
+        }
+        let amp = 0.5 * md.mass * wn * wn;
+        for i in 1..np {
+            let s = i as f64 * dt;
+            let k = -amp * (wn * (s - 0.5 * period)).sin() / den;
+            for r in 0..6 {
+                for c in 0..6 {
+                    out[[i, r, c]] += k * d[r] * d[c];
+                }
+            }
+        }
+    }
+    Ok(out)
+}
+
+/// The internal kernel itself (thesis eq. 2.53) of an analytic tank at times `t` >= 0, in closed
+/// form: k(t) = sum_n (m_n w_n^2 / 2) cos(w_n t) d_n d_n^T (the principal value of
+/// -(1/pi) int w m w_n^2 / (w_n^2 - w^2) sin(w t) dw), (n_t, 6, 6) about the reference point;
+/// k(-t) = -k(t).
+pub fn analytic_kernel(model: &TankModel, placement: &Placement, t: ArrayView1<f64>) -> Result<Array3<f64>> {
+    placement.check()?;
+    crate::validate::finite("t", t)?;
+    let mut out = Array3::zeros((t.len(), 6, 6));
+    for md in &model.modes {
+        let (b, e) = super::modal::local_vectors(md);
+        let d = placement.load_to_hull(&(&b + &(&e * md.hinge_length(model.g))));
+        let amp = 0.5 * md.mass * md.omega * md.omega;
+        for (i, &ti) in t.iter().enumerate() {
+            let k = if ti == 0.0 { 0.0 } else { amp * (md.omega * ti.abs()).cos() * ti.signum() };
+            for r in 0..6 {
+                for c in 0..6 {
+                    out[[i, r, c]] += k * d[r] * d[c];
+                }
+            }
+        }
+    }
+    Ok(out)
+}
+
+/// Fold a kernel sampled at t = 0, dt, 2 dt, ... (odd in t, values (n_t, n, n)) into (P1).
+pub fn fold(t: ArrayView1<f64>, k: ArrayView3<f64>, period: f64, dt: f64) -> Result<Array3<f64>> {
+    let np = steps_per_period(period, dt)?;
+    let nt = t.len();
+    if k.dim().0 != nt || k.dim().1 != k.dim().2 {
+        return Err(FostError::input("kernel", format!("values shape {:?} for {nt} times", k.dim())));
+    }
+    crate::validate::finite("kernel", k)?;
+    for (i, &ti) in t.iter().enumerate() {
+        if (ti - i as f64 * dt).abs() > 1e-9 * dt.max(ti) {
+            return Err(FostError::input("kernel", format!("times must be 0, dt, 2 dt, ... with dt = {dt} s (index {i}: {ti})")));
+        }
+    }
+    let n = k.dim().1;
+    let mut out = Array3::zeros((np, n, n));
+    for i in 1..np {
+        let mut pos = i;
+        while pos < nt {
+            out.slice_mut(ndarray::s![i, .., ..]).scaled_add(1.0, &k.slice(ndarray::s![pos, .., ..]));
+            pos += np;
+        }
+        let mut neg = np - i;
+        while neg < nt {
+            out.slice_mut(ndarray::s![i, .., ..]).scaled_add(-1.0, &k.slice(ndarray::s![neg, .., ..]));
+            neg += np;
+        }
+    }
+    Ok(out)
+}
+
+/// The periodic two-sided convolution as an extra load on the hull DOFs of a run.
+#[derive(Debug, Clone)]
+pub struct PeriodicKernelLoad {
+    n: usize,
+    dt: f64,
+    /// (lag i, row, column, value) for the non-zero entries, lag 1..np-1.
+    entries: Vec<(usize, usize, usize, f64)>,
+}
+
+impl PeriodicKernelLoad {
+    /// `kernel` (N_P, n, n) on the lags 0, dt, .., P - dt (the value at lag 0 is ignored: it is
+    /// the mean of the jump, zero for an odd kernel).
+    pub fn new(kernel: ArrayView3<f64>, dt: f64) -> Result<Self> {
+        crate::validate::finite("kernel", kernel)?;
+        let (np, n, n2) = kernel.dim();
+        if n != n2 || np < 4 {
+            return Err(FostError::input("kernel", format!("shape {:?}, expected (N_P >= 4, n, n)", kernel.dim())));
+        }
+        let scale = kernel.iter().fold(0.0_f64, |m, v| m.max(v.abs()));
+        let mut entries = Vec::new();
+        for i in 1..np {
+            for r in 0..n {
+                for c in 0..n {
+                    let v = kernel[[i, r, c]];
+                    if v.abs() > 1e-14 * scale {
+                        entries.push((i, r, c, v));
+                    }
+                }
+            }
+        }
+        Ok(Self { n, dt, entries })
+    }
+}
+
+struct PeriodicRun<'a> {
+    load: &'a PeriodicKernelLoad,
+    /// Hull velocities at the step points, by step index (all of them: runs are short).
+    history: Vec<Vec<f64>>,
+}
+
+impl PeriodicRun<'_> {
+    fn at(&self, index: isize, j: usize) -> f64 {
+        if index < 0 {
+            return 0.0;
+        }
+        self.history.get(index as usize).map_or(0.0, |v| v[j])
+    }
+
+    /// Velocity of DOF j at t_k + f dt - lag dt (f = 0, 1/2, 1), from the stored step points:
+    /// 4-point Lagrange interpolation at mid-steps (central where possible).
+    fn velocity(&self, k: usize, fraction: f64, lag: usize, j: usize) -> f64 {
+        let k = k as isize;
+        let lag = lag as isize;
+        if fraction == 0.0 {
+            return self.at(k - lag, j);
+        }
+        if fraction == 1.0 {
+            return self.at(k + 1 - lag, j);
+        }
+        // Mid-point of [t_{k-lag}, t_{k-lag+1}].
+        let a = k - lag;
+        if a + 2 <= k {
+            (-self.at(a - 1, j) + 9.0 * self.at(a, j) + 9.0 * self.at(a + 1, j) - self.at(a + 2, j)) / 16.0
+        } else {
+            (self.at(a - 2, j) - 5.0 * self.at(a - 1, j) + 15.0 * self.at(a, j) + 5.0 * self.at(a + 1, j)) / 16.0
+        }
+    }
+}
+
+impl LoadRun for PeriodicRun<'_> {
+    fn force(&mut self, stage: &Stage, f: &mut [f64]) {
+        let l = self.load;
+        for &(lag, r, c, kv) in &l.entries {
+            f[r] -= l.dt * kv * self.velocity(stage.step, stage.fraction, lag, c);
+        }
+    }
+
+    fn accepted(&mut self, step: &Accepted) {
+        let v = step.v[..self.load.n].to_vec();
+        if step.index == self.history.len() {
+            self.history.push(v);
+        } else if step.index < self.history.len() {
+            self.history[step.index] = v;
+        }
+    }
+}
+
+impl Load for PeriodicKernelLoad {
+    fn name(&self) -> &str {
+        "slosh_kernel"
+    }
+
+    fn start(&self, ctx: &LoadContext) -> Result<Box<dyn LoadRun + '_>> {
+        if ctx.n != self.n {
+            return Err(FostError::input("kernel", format!("{} DOFs for a system of {} hull DOFs", self.n, ctx.n)));
+        }
+        if (ctx.dt - self.dt).abs() > 1e-12 * self.dt {
+            return Err(FostError::input("kernel", format!("prepared for dt = {} s, run with {} s", self.dt, ctx.dt)));
+        }
+        Ok(Box::new(PeriodicRun { load: self, history: Vec::with_capacity(ctx.n_steps + 1) }))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use ndarray::Array1;
+
+    /// (P2) has the Fourier coefficient i w (a - a_inf) of the pole at the wave frequency and its
+    /// harmonics: check by the periodic trapezoidal rule.
+    #[test]
+    fn periodised_pole_kernel_has_the_right_transform() {
+        let (m, wn) = (3.0, 0.8);
+        let period = 7.3;
+        let np = 4000;
+        let dt = period / np as f64;
+        let amp = 0.5 * m * wn * wn;
+        for q in 1..4 {
+            let w = q as f64 * 2.0 * std::f64::consts::PI / period;
+            let (mut re, mut im) = (0.0, 0.0);
+            for i in 1..np {
+                let s = i as f64 * dt;
+                let k = -amp * (wn * (s - 0.5 * period)).sin() / (0.5 * wn * period).sin();
+                re += dt * k * (w * s).cos();
+                im -= dt * k * (w * s).sin();
+            }
+            let expect = w * m * wn * wn / (wn * wn - w * w);
+            assert!(re.abs() < 1e-3 * expect.abs(), "q = {q}: real part {re}");
+            assert!((im / expect - 1.0).abs() < 1e-5, "q = {q}: {im} vs {expect}");
+        }
+    }
+
+    /// Folding a decaying odd kernel equals its images summed by hand.
+    #[test]
+    fn fold_sums_the_images() {
+        let dt = 0.1;
+        let nt = 500;
+        let t = Array1::from_iter((0..nt).map(|i| i as f64 * dt));
+        let k = Array3::from_shape_fn((nt, 1, 1), |(i, _, _)| {
+            let s = i as f64 * dt;
+            (-0.05 * s).exp() * (1.3 * s).sin()
+        });
+        let period = 4.0;
+        let kp = fold(t.view(), k.view(), period, dt).unwrap();
+        let f = |s: f64| if s.abs() <= (nt - 1) as f64 * dt + 1e-9 { s.signum() * (-0.05 * s.abs()).exp() * (1.3 * s.abs()).sin() } else { 0.0 };
+        for i in [1usize, 7, 39] {
+            let s = i as f64 * dt;
+            let expect: f64 = (-20..20).map(|j| f(s + j as f64 * period)).sum();
+            assert!((kp[[i, 0, 0]] - expect).abs() < 1e-12, "{} vs {expect}", kp[[i, 0, 0]]);
+        }
+        assert!(fold(t.view(), k.view(), 4.05, dt).is_err());
+    }
+}
