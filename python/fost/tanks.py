@@ -232,10 +232,11 @@ class _AnalyticTank:
         return FrozenTank(self)
 
     # ------------------------------------------------------------------ kernel model
-    def _args(self, reference_point: ArrayLike, g: float) -> list[Any]:
-        return [self._shape, list(self._dims), self.fill_height, self.density,
+    def _args(self, reference_point: ArrayLike, g: float) -> tuple[
+            str, list[float], float, float, float, int, int, list[float], float, list[float]]:
+        return (self._shape, list(self._dims), self.fill_height, self.density,
                 v.positive(g, "g"), self.n_modes, self.yaw_modes, list(self.position),
-                self.heading, list(_point(reference_point, "reference_point"))]
+                self.heading, list(_point(reference_point, "reference_point")))
 
     def impulsive_system(self, *, reference_point: ArrayLike = (0.0, 0.0, 0.0),
                          g: float = 9.81
