@@ -368,3 +368,27 @@ def test_internal_kernel_is_the_transform_of_the_added_mass():
         val = sum(quad(f, lo, hi, limit=400, points=[w1] if lo < w1 < hi else None)[0]
                   for lo, hi in ((1e-6, 0.9 * w1), (0.9 * w1, 1.1 * w1), (1.1 * w1, 60.0)))
         assert -val / np.pi == pytest.approx(kc * math.exp(-1e-3 * w1 * ti), rel=2e-2)
+
+
+def test_sloshing_plots_draw():
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    from fost import plot
+
+    tank = fost.CylindricalTank(16.0, 5.28, 870.0, position=(0.0, 0.0, -6.5), n_modes=2)
+    w = np.linspace(0.2, 2.0, 200)
+    ax = plot.internal_added_mass(tank, w, pair=(4, 4))
+    assert len(ax.lines) >= 2
+    ax = plot.internal_kernel(tank, np.linspace(0, 60, 300))
+    assert ax.lines[0].get_ydata().size == 300
+    body = _box_body(tank)
+    omega = np.linspace(0.3, 1.4, 50)
+    fig = plot.raos_solid_filled(omega, body.rao(omega), _box_body(tank.frozen()).rao(omega))
+    assert len(fig.axes) == 3
+    res = fost.simulate(body, fost.RegularWave(1.0, 8.0), 40.0, 0.05, radiation="none")
+    ax = plot.mode_histories(res)
+    assert len(ax.lines) == 4
+    plt.close("all")

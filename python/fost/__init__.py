@@ -33,6 +33,7 @@ from .waves import (
 
 # (end simulator)
 # --- sloshing (issue 5) ----------------------------------------------------------------
+# isort: split
 from .tanks import CylindricalTank, FrozenTank, RectangularTank, SloshModes, TabulatedTank
 
 # (end sloshing)

@@ -13,6 +13,12 @@ from __future__ import annotations
 # (end simulator)
 
 # --- sloshing (issue 5) ---
+# isort: split
+from .sloshing import internal_added_mass as internal_added_mass
+from .sloshing import internal_kernel as internal_kernel
+from .sloshing import mode_histories as mode_histories
+from .sloshing import raos_solid_filled as raos_solid_filled
+
 # (end sloshing)
 
 # --- study (issue 6) ---
