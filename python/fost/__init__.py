@@ -13,8 +13,32 @@ from .hydro import DOF_NAMES, HydroData
 from .rao import rao
 
 # --- foundation (issue 2): readers, writers ------------------------------------------
+# isort: split
+from .io import (
+    PrintedRAO,
+    load,
+    read_any,
+    read_aqwa,
+    read_aqwa_rao,
+    read_capytaine,
+    read_wamit,
+    read_wamit_rao,
+    write_wamit,
+)
+
 # (end foundation)
 # --- kernels (issue 3) -----------------------------------------------------------------
+# isort: split
+from .internal import InternalKernel, heave_correction, internal_retardation
+from .kernel import (
+    Kernel,
+    KernelCheck,
+    estimate_added_mass_inf,
+    kramers_kronig,
+    retardation,
+)
+from .statespace import PairBlock, StateSpace, fit_state_space
+
 # (end kernels)
 # --- simulator (issue 4) ---------------------------------------------------------------
 from .body import Body, KernelLike, StateSpaceLike, TankLike
@@ -52,7 +76,27 @@ __all__ = [
     "__version__",
     "rao",
     # foundation
+    "PrintedRAO",
+    "load",
+    "read_any",
+    "read_aqwa",
+    "read_aqwa_rao",
+    "read_capytaine",
+    "read_wamit",
+    "read_wamit_rao",
+    "write_wamit",
     # kernels
+    "Kernel",
+    "KernelCheck",
+    "estimate_added_mass_inf",
+    "kramers_kronig",
+    "retardation",
+    "PairBlock",
+    "StateSpace",
+    "fit_state_space",
+    "InternalKernel",
+    "heave_correction",
+    "internal_retardation",
     # simulator
     "Body",
     "ConstantForce",
