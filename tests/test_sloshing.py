@@ -382,7 +382,7 @@ def test_sloshing_plots_draw():
     w = np.linspace(0.2, 2.0, 200)
     ax = plot.internal_added_mass(tank, w, pair=(4, 4))
     assert len(ax.lines) >= 2
-    ax = plot.internal_kernel(tank, np.linspace(0, 60, 300))
+    ax = plot.tank_internal_kernel(tank, np.linspace(0, 60, 300))
     assert ax.lines[0].get_ydata().size == 300
     body = _box_body(tank)
     omega = np.linspace(0.3, 1.4, 50)

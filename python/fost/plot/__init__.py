@@ -20,9 +20,9 @@ from .kernels import state_space_fit as state_space_fit
 # --- sloshing (issue 5) ---
 # isort: split
 from .sloshing import internal_added_mass as internal_added_mass
-from .sloshing import internal_kernel as internal_kernel
 from .sloshing import mode_histories as mode_histories
 from .sloshing import raos_solid_filled as raos_solid_filled
+from .sloshing import tank_internal_kernel as tank_internal_kernel
 
 # (end sloshing)
 

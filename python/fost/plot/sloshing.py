@@ -14,7 +14,7 @@ from numpy.typing import ArrayLike
 
 from ..hydro import DOF_NAMES
 
-__all__ = ["internal_added_mass", "internal_kernel", "mode_histories", "raos_solid_filled"]
+__all__ = ["internal_added_mass", "mode_histories", "raos_solid_filled", "tank_internal_kernel"]
 
 _UNITS = ("m", "m", "m", "rad", "rad", "rad")
 
@@ -55,7 +55,7 @@ def internal_added_mass(tank: Any, omega: ArrayLike, *, pair: tuple[int, int] = 
     return ax
 
 
-def internal_kernel(tank: Any, t: ArrayLike, *, pair: tuple[int, int] = (0, 0),
+def tank_internal_kernel(tank: Any, t: ArrayLike, *, pair: tuple[int, int] = (0, 0),
                     reference_point: ArrayLike = (0.0, 0.0, 0.0), g: float = 9.81,
                     ax: Any = None) -> Any:
     """Plot the internal kernel k_ij(t) (thesis eq. 2.53, Fig. 4.5), odd in t."""
