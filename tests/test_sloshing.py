@@ -392,3 +392,55 @@ def test_sloshing_plots_draw():
     ax = plot.mode_histories(res)
     assert len(ax.lines) == 4
     plt.close("all")
+
+
+def _tank_table(tank, w_max=6.0):
+    m = tank.modes()
+    w = np.linspace(0.05, w_max, 600)
+    for p in m.omega:
+        w = w[np.abs(w - p) > 1e-3]
+    return w, tank.added_mass(w), tank.impulsive_system()[0], sorted(set(m.omega.tolist()))
+
+
+def test_internal_retardation_agrees_with_the_tanks_closed_form_kernel():
+    """The kernels area's fost.internal_retardation (poles as poles, Filon remainder) and the
+    tank's own closed form are independent implementations of thesis eq. 2.53."""
+    tank = fost.CylindricalTank(16.0, 5.28, 870.0, position=(3.0, 0.0, -6.5), n_modes=3)
+    w, a, a_inf, poles = _tank_table(tank)
+    t = np.arange(0.0, 60.0, 0.05)
+    k = fost.internal_retardation(w, a, t, poles=poles, added_mass_inf=a_inf)
+    ours = tank.internal_kernel(t)
+    assert np.abs(k.values - ours).max() < 1e-7 * np.abs(ours).max()
+
+
+def test_tabulated_tank_kernel_model_and_the_frequency_step_study():
+    """Thesis model 1 on an added-mass table (as from a BEM run with internal tanks): with the
+    kernel's poles as poles the steady state equals body.rao; with the thesis's resampled
+    recipe it depends on the frequency step (thesis Figs. 4.9, 4.10), coarse steps worst."""
+    import warnings
+
+    tank = fost.CylindricalTank(16.0, 5.28, 870.0, position=(0.0, 0.0, -6.5), n_modes=3)
+    w, a, a_inf, poles = _tank_table(tank, w_max=3.0)
+    period, dt = 5.0, 0.05
+    exact = _box_body(tank).rao([2 * np.pi / period])[0]
+    t = np.arange(0.0, 100.0 + 1e-9, dt)
+
+    def steady(domega):
+        k = fost.internal_retardation(w, a, t, poles=poles, added_mass_inf=a_inf, domega=domega)
+        tab = fost.TabulatedTank(w, a, mass=tank.mass, restoring=tank.restoring(),
+                                 added_mass_inf=a_inf, kernel=k)
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore", RuntimeWarning)
+            td = fost.rao_time_domain(_box_body(tab), [period], radiation="none",
+                                      tank_model="kernel", transient=600.0, dt=dt)
+        return np.abs(td.rao[0, 0] - exact[0]) / np.abs(exact[0])
+
+    exact_poles = steady(None)
+    assert exact_poles < 1e-3
+    # The resampled kernel does not decay (undamped poles), so its truncated fold is wrong by
+    # an amount that depends on the step: the coarse step is worst, the fine ones agree with
+    # each other, and none reaches the answer of the kernel with its poles as poles.
+    errors = {dw: steady(dw) for dw in (0.05, 0.005, 0.001)}
+    assert errors[0.05] > errors[0.005] + 0.1, errors
+    assert abs(errors[0.005] - errors[0.001]) < 0.05, errors
+    assert errors[0.001] > 100 * exact_poles, errors

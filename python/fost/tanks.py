@@ -468,10 +468,12 @@ class TabulatedTank:
         a_int(inf) (6, 6) for the kernel model; the table's last row by default.
     kernel
         Internal kernel k(t) for ``tank_model="kernel"``: an object with ``t`` (n_t,) = 0, dt,
-        2 dt, ... and ``values`` (n_t, 6, 6), e.g. from ``fost.internal_retardation`` (thesis
-        eq. 2.53, with its ``domega`` resampling for the thesis's frequency-step study). It is
-        folded over the wave period (images inside its own length, as the thesis's truncated
-        kernels); its time step must be the run's.
+        2 dt, ... and ``values`` (n_t, 6, 6), e.g. a :class:`fost.InternalKernel` from
+        ``fost.internal_retardation`` (thesis eq. 2.53). Its time step must be the run's. Where
+        the kernel carries its poles (``poles``, ``pole_masses``), their images over the wave
+        period are summed in closed form and only the decaying remainder is folded; a kernel
+        from the thesis's resampled recipe (``domega=``) is folded as it is, images inside its
+        own length, which is the thesis's frequency-step study.
 
     """
 
@@ -516,8 +518,20 @@ class TabulatedTank:
                              "tank_model='kernel' (e.g. from fost.internal_retardation)")
         t = v.real_array(self.kernel.t, "kernel.t", (None,))
         k = v.real_array(self.kernel.values, "kernel.values", (t.size, 6, 6))
-        return np.asarray(_core.slosh_fold_kernel(t, k, v.positive(period, "period"),
-                                                  v.positive(dt, "dt")))
+        per, h = v.positive(period, "period"), v.positive(dt, "dt")
+        settings = getattr(self.kernel, "settings", {}) or {}
+        poles = getattr(self.kernel, "poles", None)
+        if poles is None or len(poles) == 0 or settings.get("domega") is not None:
+            # A kernel without separated poles (e.g. the thesis's resampled recipe): fold it
+            # as it is, images inside its own length.
+            return np.asarray(_core.slosh_fold_kernel(t, k, per, h))
+        # Poles as poles: their images summed in closed form (eq. P2), the decaying remainder
+        # folded numerically.
+        p = [float(x) for x in poles]
+        masses = v.real_array(self.kernel.pole_masses, "kernel.pole_masses", (len(p), 6, 6))
+        remainder = k - _core.slosh_pole_kernel(p, masses, t)
+        return (np.asarray(_core.slosh_fold_kernel(t, remainder, per, h))
+                + np.asarray(_core.slosh_pole_images(p, masses, per, h)))
 
     def _check_point(self, reference_point: ArrayLike) -> None:
         p = _point(reference_point, "reference_point")

@@ -151,6 +151,33 @@ fn slosh_fold_kernel<'py>(
     Ok(out.into_pyarray(py))
 }
 
+/// Periodised pole terms (N_P, n, n) for poles (n_p,) and pole mass matrices (n_p, n, n).
+#[pyfunction]
+fn slosh_pole_images<'py>(
+    py: Python<'py>,
+    poles: Vec<f64>,
+    masses: PyReadonlyArray3<'py, f64>,
+    period: f64,
+    dt: f64,
+) -> PyResult<Bound<'py, PyArray3<f64>>> {
+    let m = masses.as_array();
+    let out = crate::convert::detached(py, |_| slosh::periodic::pole_images(&poles, m, period, dt))?;
+    Ok(out.into_pyarray(py))
+}
+
+/// Pole part (n_t, n, n) of an internal kernel at times `t`.
+#[pyfunction]
+fn slosh_pole_kernel<'py>(
+    py: Python<'py>,
+    poles: Vec<f64>,
+    masses: PyReadonlyArray3<'py, f64>,
+    t: PyReadonlyArray1<'py, f64>,
+) -> PyResult<Bound<'py, PyArray3<f64>>> {
+    let (m, t) = (masses.as_array(), t.as_array());
+    let out = crate::convert::detached(py, |_| slosh::periodic::pole_kernel(&poles, m, t))?;
+    Ok(out.into_pyarray(py))
+}
+
 /// Zeros of J1' (the first `n`), the wave numbers times R of a circular tank's modes.
 #[pyfunction]
 fn j1_prime_zeros<'py>(py: Python<'py>, n: usize) -> Bound<'py, numpy::PyArray1<f64>> {
@@ -162,5 +189,7 @@ pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(slosh_periodic_kernel, m)?)?;
     m.add_function(wrap_pyfunction!(slosh_fold_kernel, m)?)?;
     m.add_function(wrap_pyfunction!(slosh_internal_kernel, m)?)?;
+    m.add_function(wrap_pyfunction!(slosh_pole_images, m)?)?;
+    m.add_function(wrap_pyfunction!(slosh_pole_kernel, m)?)?;
     m.add_function(wrap_pyfunction!(j1_prime_zeros, m)?)
 }

@@ -45,16 +45,20 @@ pub fn steps_per_period(period: f64, dt: f64) -> Result<usize> {
     Ok(n as usize)
 }
 
-/// (P2) for the modes of an analytic tank, as (N_P, 6, 6) about the reference point.
-pub fn analytic(model: &TankModel, placement: &Placement, period: f64, dt: f64) -> Result<Array3<f64>> {
-    placement.check()?;
+/// (P2) for poles `omega` (n_p,) with pole mass matrices `masses` (n_p, n, n) (the terms
+/// M_n w_n^2 / (w_n^2 - w^2) of a(w) - a_inf): the periodised kernel (N_P, n, n).
+pub fn pole_images(omega: &[f64], masses: ArrayView3<f64>, period: f64, dt: f64) -> Result<Array3<f64>> {
     let np = steps_per_period(period, dt)?;
-    let mut out = Array3::zeros((np, 6, 6));
-    let g = model.g;
-    for md in &model.modes {
-        let (b, e) = super::modal::local_vectors(md);
-        let d = placement.load_to_hull(&(&b + &(&e * md.hinge_length(g))));
-        let wn = md.omega;
+    let (npoles, n, n2) = masses.dim();
+    if npoles != omega.len() || n != n2 {
+        return Err(FostError::input("pole_masses", format!("shape {:?} for {} poles", masses.dim(), omega.len())));
+    }
+    crate::validate::finite("pole_masses", masses)?;
+    let mut out = Array3::zeros((np, n, n));
+    for (p, &wn) in omega.iter().enumerate() {
+        if !(wn.is_finite() && wn > 0.0) {
+            return Err(FostError::input("poles", format!("must be finite and > 0, got {wn}")));
+        }
         let den = (0.5 * wn * period).sin();
         if den.abs() < 1e-9 {
             return Err(FostError::input(
@@ -62,15 +66,51 @@ pub fn analytic(model: &TankModel, placement: &Placement, period: f64, dt: f64) 
                 format!("a harmonic of the wave period {period} s falls on the sloshing frequency {wn} rad/s"),
             ));
         }
-        let amp = 0.5 * md.mass * wn * wn;
         for i in 1..np {
             let s = i as f64 * dt;
-            let k = -amp * (wn * (s - 0.5 * period)).sin() / den;
-            for r in 0..6 {
-                for c in 0..6 {
-                    out[[i, r, c]] += k * d[r] * d[c];
-                }
+            let k = -0.5 * wn * wn * (wn * (s - 0.5 * period)).sin() / den;
+            out.slice_mut(ndarray::s![i, .., ..]).scaled_add(k, &masses.slice(ndarray::s![p, .., ..]));
+        }
+    }
+    Ok(out)
+}
+
+/// The pole terms of an analytic tank: frequencies and mass matrices m_n d_n d_n^T about the
+/// reference point (d_n the hinge vector, docs/sloshing.md sect. 6).
+pub fn tank_poles(model: &TankModel, placement: &Placement) -> Result<(Vec<f64>, Array3<f64>)> {
+    placement.check()?;
+    let mut masses = Array3::zeros((model.modes.len(), 6, 6));
+    for (p, md) in model.modes.iter().enumerate() {
+        let (b, e) = super::modal::local_vectors(md);
+        let d = placement.load_to_hull(&(&b + &(&e * md.hinge_length(model.g))));
+        for r in 0..6 {
+            for c in 0..6 {
+                masses[[p, r, c]] = md.mass * d[r] * d[c];
             }
+        }
+    }
+    Ok((model.modes.iter().map(|m| m.omega).collect(), masses))
+}
+
+/// (P2) for the modes of an analytic tank, as (N_P, 6, 6) about the reference point.
+pub fn analytic(model: &TankModel, placement: &Placement, period: f64, dt: f64) -> Result<Array3<f64>> {
+    let (poles, masses) = tank_poles(model, placement)?;
+    pole_images(&poles, masses.view(), period, dt)
+}
+
+/// The pole part of an internal kernel, (1/2) M_n w_n^2 cos(w_n t) sgn(t) summed (n_t, n, n)
+/// (the closed-form transform of M_n w_n^2 / (w_n^2 - w^2) by eq. 2.53).
+pub fn pole_kernel(omega: &[f64], masses: ArrayView3<f64>, t: ArrayView1<f64>) -> Result<Array3<f64>> {
+    crate::validate::finite("t", t)?;
+    let (npoles, n, _) = masses.dim();
+    if npoles != omega.len() {
+        return Err(FostError::input("pole_masses", format!("{npoles} matrices for {} poles", omega.len())));
+    }
+    let mut out = Array3::zeros((t.len(), n, n));
+    for (p, &wn) in omega.iter().enumerate() {
+        for (i, &ti) in t.iter().enumerate() {
+            let k = if ti == 0.0 { 0.0 } else { 0.5 * wn * wn * (wn * ti.abs()).cos() * ti.signum() };
+            out.slice_mut(ndarray::s![i, .., ..]).scaled_add(k, &masses.slice(ndarray::s![p, .., ..]));
         }
     }
     Ok(out)
@@ -81,23 +121,8 @@ pub fn analytic(model: &TankModel, placement: &Placement, period: f64, dt: f64) 
 /// -(1/pi) int w m w_n^2 / (w_n^2 - w^2) sin(w t) dw), (n_t, 6, 6) about the reference point;
 /// k(-t) = -k(t).
 pub fn analytic_kernel(model: &TankModel, placement: &Placement, t: ArrayView1<f64>) -> Result<Array3<f64>> {
-    placement.check()?;
-    crate::validate::finite("t", t)?;
-    let mut out = Array3::zeros((t.len(), 6, 6));
-    for md in &model.modes {
-        let (b, e) = super::modal::local_vectors(md);
-        let d = placement.load_to_hull(&(&b + &(&e * md.hinge_length(model.g))));
-        let amp = 0.5 * md.mass * md.omega * md.omega;
-        for (i, &ti) in t.iter().enumerate() {
-            let k = if ti == 0.0 { 0.0 } else { amp * (md.omega * ti.abs()).cos() * ti.signum() };
-            for r in 0..6 {
-                for c in 0..6 {
-                    out[[i, r, c]] += k * d[r] * d[c];
-                }
-            }
-        }
-    }
-    Ok(out)
+    let (poles, masses) = tank_poles(model, placement)?;
+    pole_kernel(&poles, masses.view(), t)
 }
 
 /// Fold a kernel sampled at t = 0, dt, 2 dt, ... (odd in t, values (n_t, n, n)) into (P1).
