@@ -130,6 +130,85 @@ def _fd_richardson(length, h, omega, nx):
     return (4 * fine - coarse) / 3
 
 
+def _fd_cylinder(R, h, omega, nr, nz):
+    """Finite differences in (r, z) for the cos(theta) harmonic f(r, z) cos(theta) of the liquid
+    in an upright cylinder (unit density) forced in surge and pitch about the bottom centre:
+    f_rr + f_r / r - f / r^2 + f_zz = 0, f = 0 on the axis, f_r = 1 (surge) or z (pitch) on the
+    wall, f_z = 0 or -r on the bottom, -w^2 f + g f_z = 0 on the free surface (f = 0 for
+    w -> inf). Returns [[a11, a15], [a51, a55]] from the dynamic pressure on wall and bottom."""
+    r = np.linspace(0, R, nr + 1)
+    z = np.linspace(0, h, nz + 1)
+    dr, dz = r[1]-r[0], z[1]-z[0]
+    ii, jj = np.meshgrid(np.arange(nr + 1), np.arange(nz + 1))
+    ii, jj = ii.ravel(), jj.ravel()
+    idx = jj * (nr + 1) + ii
+    n = idx.size
+    rr = r[ii]
+    axis = ii == 0
+    top = jj == nz
+    dirichlet = axis | (top if omega is None else np.zeros(n, bool))
+    live = ~dirichlet
+    rows, cols, vals = [], [], []
+
+    def add(m, c, v):
+        rows.append(idx[m])
+        cols.append(c)
+        vals.append(v)
+
+    ri = np.where(axis, 1.0, rr)
+    add(live, idx[live], (-2/dr**2 - 2/dz**2 - 1/ri**2)[live])
+    # r neighbours
+    cu = 1 / dr**2 + 1 / (2 * ri * dr)
+    cd = 1 / dr**2 - 1 / (2 * ri * dr)
+    # at the wall the ghost f_{nr+1} = f_{nr-1} + 2 dr q: coefficient of f_{nr-1} is cu + cd
+    wall = ii == nr
+    add(live & ~wall, (jj*(nr+1)+ii+1)[live & ~wall], cu[live & ~wall])
+    add(live & ~wall, (jj*(nr+1)+ii-1)[live & ~wall], cd[live & ~wall])
+    add(live & wall, (jj*(nr+1)+ii-1)[live & wall], (cu+cd)[live & wall])
+    for dj in (-1, 1):
+        nb = jj + dj
+        nb = np.where(nb < 0, 1, np.where(nb > nz, nz - 1, nb))
+        add(live, (nb*(nr+1)+ii)[live], np.full(live.sum(), 1/dz**2))
+    if omega is not None:
+        m = live & top
+        add(m, idx[m], np.full(m.sum(), 2*omega**2/(G*dz)))
+    add(dirichlet, idx[dirichlet], np.ones(dirichlet.sum()))
+    mat = sp.csr_matrix((np.concatenate(vals), (np.concatenate(rows), np.concatenate(cols))),
+                        shape=(n, n))
+    lu = spl.splu(mat.tocsc())
+    def solve(wallq, botq):
+        b = np.zeros(n)
+        m = live & wall
+        b[idx[m]] -= 2*dr*wallq(z[jj[m]])*cu[m]
+        m = live & (jj == 0)
+        b[idx[m]] += 2*botq(rr[m])/dz
+        return lu.solve(b).reshape(nz+1, nr+1)
+    f1 = solve(lambda zz: np.ones_like(zz), lambda x: np.zeros_like(x))
+    f5 = solve(lambda zz: zz, lambda x: -x)
+
+    def force(f):
+        return np.pi * R * np.trapezoid(f[:, -1], z)
+
+    def moment(f):
+        return np.pi * (R * np.trapezoid(z * f[:, -1], z) + np.trapezoid(r**2 * f[0, :], r))
+
+    return np.array([[force(f1), force(f5)], [moment(f1), moment(f5)]])
+
+
+@pytest.mark.parametrize("omega", [0.3, 0.8, 1.6, None])
+def test_cylinder_terms_match_an_axisymmetric_finite_difference_solution(omega):
+    """The cylinder's modes (zeros of J1'), modal masses, excitation heights and rigid-lid
+    inertia (modified Bessel series) against a direct solution of its potential problem."""
+    r, h = 8.0, 5.0
+    coarse, fine = _fd_cylinder(r, h, omega, 64, 40), _fd_cylinder(r, h, omega, 128, 80)
+    fd = (4 * fine - coarse) / 3
+    a = fost.CylindricalTank(r, h, 1.0, n_modes=60).added_mass([3e3 if omega is None
+                                                                 else omega])[0]
+    ours = np.array([[a[0, 0], a[0, 4]], [a[4, 0], a[4, 4]]])
+    tol = 1e-4 if omega is None else 1e-6
+    assert np.abs(ours - fd).max() < tol * np.abs(fd).max(), (ours, fd)
+
+
 @pytest.mark.parametrize("omega", [0.3, 0.8, 1.6])
 def test_surge_and_pitch_terms_match_a_finite_difference_solution(omega):
     """Surge, pitch and their coupling (the excitation and hinge heights, the rigid-lid inertia,
