@@ -523,3 +523,58 @@ def test_tabulated_tank_kernel_model_and_the_frequency_step_study():
     assert errors[0.05] > errors[0.005] + 0.1, errors
     assert abs(errors[0.005] - errors[0.001]) < 0.05, errors
     assert errors[0.001] > 100 * exact_poles, errors
+
+
+def _lap1d(n: int, d: float) -> sp.lil_matrix:
+    """Second difference on n + 1 nodes, mirrored ghost nodes at both ends (Neumann data go in
+    the right-hand side)."""
+    m = sp.diags([np.ones(n), np.full(n + 1, -2.0), np.ones(n)], [-1, 0, 1],
+                 shape=(n + 1, n + 1)).tolil()
+    m[0, 1] = 2.0
+    m[n, n - 1] = 2.0
+    return m / d**2
+
+
+def _fd_yaw(length, breadth, h, omega, nx, ny, nz):
+    """3-D finite differences for the liquid of a rectangular tank yawing about its axis (unit
+    density and yaw rate): walls dphi/dn = x n_y - y n_x, bottom dphi/dz = 0, free surface
+    -w^2 phi + g phi_z = 0. Returns a66 from the dynamic pressure moment on the walls."""
+    x = np.linspace(-length / 2, length / 2, nx + 1)
+    y = np.linspace(-breadth / 2, breadth / 2, ny + 1)
+    z = np.linspace(0.0, h, nz + 1)
+    dx, dy, dz = x[1] - x[0], y[1] - y[0], z[1] - z[0]
+    dzz = _lap1d(nz, dz)
+    dzz[nz, nz] += 2 * omega**2 / (G * dz)
+    eye = sp.identity
+    mat = (sp.kron(eye(nz + 1), sp.kron(eye(ny + 1), _lap1d(nx, dx)))
+           + sp.kron(eye(nz + 1), sp.kron(_lap1d(ny, dy), eye(nx + 1)))
+           + sp.kron(dzz.tocsr(), eye((ny + 1) * (nx + 1))))
+    # Index (k (ny + 1) + j) (nx + 1) + i.
+    xi = np.tile(x, (nz + 1) * (ny + 1))
+    yj = np.tile(np.repeat(y, nx + 1), nz + 1)
+    i = np.tile(np.arange(nx + 1), (nz + 1) * (ny + 1))
+    j = np.tile(np.repeat(np.arange(ny + 1), nx + 1), nz + 1)
+    b = np.zeros(xi.size)
+    b[i == nx] += 2 * yj[i == nx] / dx   # phi_x = -y on both x-walls
+    b[i == 0] -= 2 * yj[i == 0] / dx
+    b[j == ny] -= 2 * xi[j == ny] / dy   # phi_y = x on both y-walls
+    b[j == 0] += 2 * xi[j == 0] / dy
+    phi = spl.splu(mat.tocsc()).solve(b).reshape(nz + 1, ny + 1, nx + 1)
+
+    def over_z(f):
+        return np.trapezoid(f, z, axis=0)
+
+    walls_x = np.trapezoid(over_z(-phi[:, :, -1] * y + phi[:, :, 0] * y), y)
+    walls_y = np.trapezoid(over_z(phi[:, -1, :] * x - phi[:, 0, :] * x), x)
+    return walls_x + walls_y
+
+
+@pytest.mark.parametrize("omega", [0.6, 1.5])
+def test_rectangle_yaw_matches_a_3d_finite_difference_solution(omega):
+    """Yaw: the rigid-lid inertia J66 and the (odd, odd) yaw modes against a 3-D solution."""
+    length, breadth, h = 12.0, 7.0, 4.0
+    coarse = _fd_yaw(length, breadth, h, omega, 16, 10, 6)
+    fine = _fd_yaw(length, breadth, h, omega, 32, 20, 12)
+    fd = (4 * fine - coarse) / 3
+    tank = fost.RectangularTank(length, breadth, h, 1.0, n_modes=1, yaw_modes=14)
+    assert tank.added_mass([omega])[0, 5, 5] == pytest.approx(fd, rel=5e-4)
