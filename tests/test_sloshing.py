@@ -578,3 +578,33 @@ def test_rectangle_yaw_matches_a_3d_finite_difference_solution(omega):
     fd = (4 * fine - coarse) / 3
     tank = fost.RectangularTank(length, breadth, h, 1.0, n_modes=1, yaw_modes=14)
     assert tank.added_mass([omega])[0, 5, 5] == pytest.approx(fd, rel=5e-4)
+
+
+def test_several_tanks_per_body_and_irregular_seas_with_the_modal_model():
+    """Two tanks off the centre line (one rotated): the modal system grows by both tanks'
+    modes, the frequency domain adds both loads, an irregular run integrates the modes."""
+    fore = fost.RectangularTank(10.0, 6.0, 3.0, 870.0, position=(8.0, 0.0, -6.5), heading=0.3,
+                                n_modes=2, yaw_modes=1, damping_ratio=0.02)
+    aft = fost.CylindricalTank(5.0, 2.0, 1000.0, position=(-9.0, 2.0, -6.0), n_modes=2,
+                               damping_ratio=0.02)
+    assert set(fore.natural_frequencies()) == {"x", "y", "yaw"}
+    body = _box_body(fore)
+    hd, m, c = _box_hull(np.linspace(0.1, 3.5, 80))
+    both = fost.Body(hd, m, hydrostatics=c, linear_damping=np.diag([2e5, 2e5, 2e6, 1e8, 1e8, 1e8]),
+                     tanks=(fore, aft), added_mass_inf=hd.added_mass[0])
+    mm, _, _ = both.augmented_matrices("modal")
+    m_fore = fore.modal_system()[0].shape[0] - 6
+    m_aft = aft.modal_system()[0].shape[0] - 6
+    assert mm.shape[0] == 6 + m_fore + m_aft
+    w = np.array([0.5, 0.9])
+    single = body.rao(w)
+    assert not np.allclose(both.rao(w), single)
+    # Offsets couple heave and pitch through the liquid's rigid inertia (a35 = -m x).
+    a = aft.added_mass([0.5], reference_point=(0, 0, 0))[0]
+    assert a[2, 4] == pytest.approx(-aft.mass * -9.0, rel=1e-12)
+    # A cylinder's liquid does not turn with it in yaw about its own axis.
+    assert aft.added_mass([0.5], reference_point=(-9.0, 2.0, 0.0))[0, 5, 5] == pytest.approx(
+        0.0, abs=1e-6 * aft.mass)
+    res = fost.simulate(both, fost.Jonswap(2.0, 7.0, seed=3), 300.0, 0.05, radiation="none")
+    q = res.coordinates[:, 6:]
+    assert np.isfinite(q).all() and np.abs(q).max() > 1e-3

@@ -169,12 +169,15 @@ class _AnalyticTank:
                             ) -> dict[str, NDArray[np.float64]]:
         """Natural sloshing frequencies (rad/s) per direction: ``{"x": ..., "y": ...}``.
 
+        Rectangular tanks with yaw modes also give ``"yaw"`` (w_ij^2 = g k tanh(k h),
+        k^2 = k_i^2 + k_j^2).
+
         w_n^2 = g k_n tanh(k_n h) (Abramson 1966, NASA SP-106, eqs. 2.16 and 6.1): k_n = xi_n / R
         with xi_n the zeros of J1' for a cylinder, k_n = (2n - 1) pi / L for a rectangle.
         """
         m = self.modes(n_modes, g=g)
         d = np.array(m.direction)
-        return {k: m.omega[d == k] for k in ("x", "y")}
+        return {k: m.omega[d == k] for k in _DIRECTIONS if (d == k).any()}
 
     def modal_masses(self, n_modes: int | None = None, *, g: float = 9.81
                      ) -> dict[str, NDArray[np.float64]]:
