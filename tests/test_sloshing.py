@@ -443,7 +443,7 @@ def test_internal_kernel_is_the_transform_of_the_added_mass():
                                     yaw_modes=0).internal_kernel(t)[:, 0, 0]
     for ti, kc in zip(t, k_closed, strict=True):
         def f(w, ti=ti):
-            return w * (tank.added_mass([w])[0, 0, 0] - a_inf) * np.sin(w * ti)
+            return w * (tank.added_mass([w])[0, 0, 0].real - a_inf) * np.sin(w * ti)
         val = sum(quad(f, lo, hi, limit=400, points=[w1] if lo < w1 < hi else None)[0]
                   for lo, hi in ((1e-6, 0.9 * w1), (0.9 * w1, 1.1 * w1), (1.1 * w1, 60.0)))
         assert -val / np.pi == pytest.approx(kc * math.exp(-1e-3 * w1 * ti), rel=2e-2)

@@ -192,16 +192,24 @@ class _AnalyticTank:
 
     # ------------------------------------------------------------------ protocol
     def added_mass(self, omega: ArrayLike, *, reference_point: ArrayLike = (0.0, 0.0, 0.0),
-                   g: float = 9.81) -> NDArray[np.float64]:
+                   g: float = 9.81) -> NDArray[Any]:
         """Frequency-dependent liquid inertia a(w) (n_omega, 6, 6) about ``reference_point``.
 
         Poles at the sloshing frequencies (an undamped tank evaluated exactly at one raises
         :class:`~fost.errors.InputError`). The load on the hull is F = (w^2 a(w) - c) x with
         ``c = restoring()``; a(w) -> the rigid liquid mass in translation as w -> 0
-        (docs/sloshing.md eq. S16).
+        (docs/sloshing.md eq. S16). Real for an undamped tank; with a modal damping ratio it is
+        complex, a = a_r - i b / w with b = :meth:`damping` (so that w^2 a x = w^2 a_r x
+        - i w b x), as :class:`fost.Body` expects.
         """
-        return np.asarray(self._call(reference_point=reference_point, g=g, omega=omega)[
-            "added_mass"])
+        d = self._call(reference_point=reference_point, g=g, omega=omega)
+        a = np.asarray(d["added_mass"])
+        if self.damping_ratio == 0.0:
+            return a
+        w = v.frequencies(omega, "omega")
+        if w[0] <= 0.0:
+            raise InputError("omega: a damped tank's complex added mass needs w > 0")
+        return a - 1j * np.asarray(d["damping"]) / w[:, None, None]
 
     def damping(self, omega: ArrayLike, *, reference_point: ArrayLike = (0.0, 0.0, 0.0),
                 g: float = 9.81) -> NDArray[np.float64]:
