@@ -608,3 +608,24 @@ def test_several_tanks_per_body_and_irregular_seas_with_the_modal_model():
     res = fost.simulate(both, fost.Jonswap(2.0, 7.0, seed=3), 300.0, 0.05, radiation="none")
     q = res.coordinates[:, 6:]
     assert np.isfinite(q).all() and np.abs(q).max() > 1e-3
+
+
+def test_a_turned_rectangle_is_the_swapped_rectangle():
+    """Heading pi/2 turns L x B into B x L: loads, restoring and frozen inertia agree (checks the
+    rotation of the tank frame, including the free-surface couple and the yaw modes)."""
+    pos, ref = (5.0, -2.0, -4.0), (1.0, 0.5, 2.0)
+    turned = fost.RectangularTank(18.0, 7.0, 3.0, 900.0, position=pos, heading=np.pi / 2,
+                                  n_modes=3, yaw_modes=2)
+    swapped = fost.RectangularTank(7.0, 18.0, 3.0, 900.0, position=pos, n_modes=3, yaw_modes=2)
+    w = np.array([0.3, 0.9, 1.7])
+    a, b = turned.added_mass(w, reference_point=ref), swapped.added_mass(w, reference_point=ref)
+    assert np.abs(a - b).max() < 1e-9 * np.abs(b).max()
+    assert turned.restoring(reference_point=ref) == pytest.approx(
+        swapped.restoring(reference_point=ref), rel=1e-12, abs=1e-6)
+    assert turned.frozen().added_mass([1.0], reference_point=ref) == pytest.approx(
+        swapped.frozen().added_mass([1.0], reference_point=ref), rel=1e-12, abs=1e-6)
+    # An oblique tank couples roll and pitch through its free surface (c45 = rho g int x y).
+    oblique = fost.RectangularTank(18.0, 7.0, 3.0, 900.0, heading=0.5)
+    c = oblique.restoring()
+    ixy = (18.0 * 7.0**3 / 12 - 7.0 * 18.0**3 / 12) * np.sin(0.5) * np.cos(0.5)
+    assert c[3, 4] == pytest.approx(-900.0 * G * ixy, rel=1e-12)

@@ -41,9 +41,10 @@ def internal_added_mass(tank: Any, omega: ArrayLike, *, pair: tuple[int, int] = 
     for p in poles:
         keep &= np.abs(w / p - 1.0) > 2e-3
     i, j = pair
-    a = tank.added_mass(w[keep], reference_point=reference_point, g=g)[:, i, j]
+    a = np.real(tank.added_mass(w[keep], reference_point=reference_point, g=g)[:, i, j])
     ax.plot(w[keep], a, label=f"liquid a{i + 1}{j + 1}(w)")
-    frozen = tank.frozen().added_mass(w[:1], reference_point=reference_point, g=g)[0, i, j]
+    frozen = float(np.real(
+        tank.frozen().added_mass(w[:1], reference_point=reference_point, g=g)[0, i, j]))
     ax.axhline(frozen, ls="--", color="k", lw=0.8, label="frozen (solid)")
     for p in poles[(poles >= w.min()) & (poles <= w.max())]:
         ax.axvline(p, color="0.7", lw=0.6)
