@@ -629,3 +629,20 @@ def test_a_turned_rectangle_is_the_swapped_rectangle():
     c = oblique.restoring()
     ixy = (18.0 * 7.0**3 / 12 - 7.0 * 18.0**3 / 12) * np.sin(0.5) * np.cos(0.5)
     assert c[3, 4] == pytest.approx(-900.0 * G * ixy, rel=1e-12)
+
+
+def test_a_new_fill_level_moves_the_surge_dip_with_the_same_hull_data():
+    """No new BEM data: the same HydroData with the tank at 60 % of its height instead of 40 %
+    puts the hinge-point node (and the surge dip) at the new first sloshing frequency."""
+    tank = fost.CylindricalTank(16.0, 5.28, 870.0, position=(0.0, 0.0, -6.5))
+    fuller = tank.with_fill(7.92)
+    k = 1.8411837813406593 / 16.0
+    w1 = fuller.natural_frequencies(1)["x"][0]
+    assert w1 == pytest.approx(math.sqrt(G * k * math.tanh(k * 7.92)), rel=1e-12)
+    assert w1 > tank.natural_frequencies(1)["x"][0]
+    omega = np.array([w1 * (1 - 1e-7)])
+    hd, m, c = _box_hull(np.linspace(0.3, 1.4, 60))
+    x = fost.Body(hd, m, hydrostatics=c, tanks=(fuller,), added_mass_inf=hd.added_mass[0],
+                  linear_damping=np.diag([2e5, 2e5, 2e6, 1e8, 1e8, 1e8])).rao(omega)[0]
+    z_hinge = -6.5 + fuller.modes(1).hinge_height[0]
+    assert abs(x[0] + z_hinge * x[4]) < 1e-4 * abs(x[0])
