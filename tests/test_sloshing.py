@@ -606,6 +606,8 @@ def test_several_tanks_per_body_and_irregular_seas_with_the_modal_model():
     assert aft.added_mass([0.5], reference_point=(-9.0, 2.0, 0.0))[0, 5, 5] == pytest.approx(
         0.0, abs=1e-6 * aft.mass)
     res = fost.simulate(both, fost.Jonswap(2.0, 7.0, seed=3), 300.0, 0.05, radiation="none")
+    assert res.dof_names[6:9] == ("tank0_x1", "tank0_x2", "tank0_y1")
+    assert res.dof_names[-1] == "tank1_y2"
     q = res.coordinates[:, 6:]
     assert np.isfinite(q).all() and np.abs(q).max() > 1e-3
 

@@ -520,8 +520,19 @@ class Body:
             springs=self._line_tuples, connectors=self._conn_tuples,
             constant_force=self.constant_force, **kwargs,
         )
-        names = tuple(self.hydro.dof_names) + tuple(
-            f"tank_q{k}" for k in range(mm.shape[0] - self.n))
+        # sloshing (issue 5): tanks name their modal coordinates (e.g. tank0_x1, tank0_yaw12).
+        extra: list[str] = []
+        if tank_model == "modal":
+            for k, (tank, b) in enumerate(self.tanks):
+                own = getattr(tank, "coordinate_names", None)
+                m_t = np.asarray(tank.modal_system(reference_point=self.reference_points[b],
+                                                   g=self.hydro.g)[0]).shape[0] - 6
+                own_names = list(own()) if own is not None else []
+                extra += ([f"tank{k}_{nm}" for nm in own_names] if len(own_names) == m_t
+                          else [f"tank{k}_q{i}" for i in range(m_t)])
+        if len(extra) != mm.shape[0] - self.n:
+            extra = [f"tank_q{k}" for k in range(mm.shape[0] - self.n)]
+        names = tuple(self.hydro.dof_names) + tuple(extra)
         prep = _Prepared(system, self.n, mm.shape[0] - self.n, names)
         self._prepared[key] = prep
         return prep

@@ -242,6 +242,13 @@ class _AnalyticTank:
         """Return the same liquid as a rigid body (the thesis's solid case)."""
         return FrozenTank(self)
 
+    def coordinate_names(self) -> tuple[str, ...]:
+        """Names of the modal coordinates in :meth:`modal_system` order: x1, .., y1, .., yaw11."""
+        m = self.modes()
+        return tuple(
+            f"{d}{i}" if d != "yaw" else f"yaw{i}{j}"
+            for d, (i, j) in zip(m.direction, m.index.tolist(), strict=True))
+
     # ------------------------------------------------------------------ kernel model
     def _args(self, reference_point: ArrayLike, g: float) -> tuple[
             str, list[float], float, float, float, int, int, list[float], float, list[float]]:
