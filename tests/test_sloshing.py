@@ -648,3 +648,21 @@ def test_a_new_fill_level_moves_the_surge_dip_with_the_same_hull_data():
                   linear_damping=np.diag([2e5, 2e5, 2e6, 1e8, 1e8, 1e8])).rao(omega)[0]
     z_hinge = -6.5 + fuller.modes(1).hinge_height[0]
     assert abs(x[0] + z_hinge * x[4]) < 1e-4 * abs(x[0])
+
+
+def test_modal_time_domain_with_an_oblique_offset_tank_couples_all_dofs():
+    """A rotated, offset rectangular tank with yaw modes couples surge into sway, roll and yaw;
+    the causal modal run reproduces every DOF of body.rao."""
+    tank = fost.RectangularTank(14.0, 6.0, 3.0, 870.0, position=(6.0, -4.0, -6.5), heading=0.4,
+                                n_modes=2, yaw_modes=2, damping_ratio=0.03)
+    hd, m, c = _box_hull(np.linspace(0.2, 2.0, 50))
+    # Moorings in surge, sway and yaw so that every transient decays within the run.
+    body = fost.Body(hd, m, hydrostatics=c + np.diag([1e6, 1e6, 0, 0, 0, 1e7]),
+                     linear_damping=np.diag([1e6, 1e6, 2e6, 1e8, 1e8, 1e8]),
+                     tanks=(tank,), added_mass_inf=hd.added_mass[0])
+    periods = np.array([11.0, 6.0])
+    td = fost.rao_time_domain(body, periods, radiation="none", transient=500.0)
+    fd = body.rao(2 * np.pi / periods)
+    assert np.abs(fd[:, [1, 3, 5]]).max() > 1e-4   # the tank's heading couples sway/roll/yaw
+    for dof in range(6):
+        assert np.abs(td.rao[:, dof] - fd[:, dof]).max() < 2e-3 * np.abs(fd).max(axis=0)[dof]
