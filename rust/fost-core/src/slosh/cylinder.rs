@@ -25,11 +25,6 @@ fn cyl_mode(excitation: Excitation, n: usize, xi: f64, r: f64, h: f64, g: f64, m
     tank::mode(excitation, n, k, h, g, mass, wall)
 }
 
-/// The first `n` zeros of J1' are also the wave numbers k_n R; exposed for `natural_frequencies`.
-pub fn wave_numbers(radius: f64, n: usize) -> Vec<f64> {
-    j1_prime_zeros(n).into_iter().map(|xi| xi / radius).collect()
-}
-
 /// Build the tank constants with `n_modes` dynamic modes per horizontal direction.
 pub fn model(radius: f64, fill_height: f64, density: f64, g: f64, n_modes: usize) -> Result<TankModel> {
     tank::check_positive("radius", radius)?;

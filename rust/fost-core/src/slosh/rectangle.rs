@@ -24,11 +24,6 @@ fn rect_mode(excitation: Excitation, n: usize, len: f64, h: f64, g: f64, m_l: f6
     tank::mode(excitation, n, k, h, g, mass, wall)
 }
 
-/// Wave numbers k_n = (2n-1) pi / L of the first `n` modes along a side of length `len`.
-pub fn wave_numbers(len: f64, n: usize) -> Vec<f64> {
-    (1..=n).map(|i| (2 * i - 1) as f64 * PI / len).collect()
-}
-
 /// Yaw mode (i, j) of the L x B tank; `None` when its modal inertia vanishes (i = j, L = B).
 fn yaw_mode(i: usize, j: usize, l: f64, b: f64, h: f64, g: f64, rho: f64) -> Option<Mode> {
     let (ki, kj) = ((2 * i - 1) as f64 * PI / l, (2 * j - 1) as f64 * PI / b);
