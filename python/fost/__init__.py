@@ -27,7 +27,6 @@ from .io import (
 )
 
 # (end foundation)
-
 # --- kernels (issue 3) -----------------------------------------------------------------
 # isort: split
 from .internal import InternalKernel, heave_correction, internal_retardation
@@ -59,8 +58,10 @@ from .waves import (
 )
 
 # (end simulator)
-
 # --- sloshing (issue 5) ----------------------------------------------------------------
+# isort: split
+from .tanks import CylindricalTank, FrozenTank, RectangularTank, SloshModes, TabulatedTank
+
 # (end sloshing)
 
 # --- study and throughput (issues 6, 7) ------------------------------------------------
@@ -130,6 +131,11 @@ __all__ = [
     "rao_time_domain",
     "simulate",
     # sloshing
+    "CylindricalTank",
+    "FrozenTank",
+    "RectangularTank",
+    "SloshModes",
+    "TabulatedTank",
     # study
     "Extremes",
     "gumbel_extremes",

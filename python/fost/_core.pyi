@@ -198,6 +198,59 @@ def connector_linearisation(
 # (end)
 
 # --- slosh -----------------------------------------------------------------------------------
+from typing import Any as _Any  # noqa: E402
+
+def slosh_tank(
+    shape: str,
+    dims: list[float],
+    fill_height: float,
+    density: float,
+    g: float,
+    n_modes: int,
+    yaw_modes: int,
+    position: list[float],
+    heading: float,
+    reference_point: list[float],
+    damping_ratio: float,
+    omega: NDArray[np.float64] | None = None,
+) -> dict[str, _Any]: ...
+def j1_prime_zeros(n: int) -> NDArray[np.float64]: ...
+def slosh_periodic_kernel(
+    shape: str,
+    dims: list[float],
+    fill_height: float,
+    density: float,
+    g: float,
+    n_modes: int,
+    yaw_modes: int,
+    position: list[float],
+    heading: float,
+    reference_point: list[float],
+    period: float,
+    dt: float,
+) -> NDArray[np.float64]: ...
+def slosh_internal_kernel(
+    shape: str,
+    dims: list[float],
+    fill_height: float,
+    density: float,
+    g: float,
+    n_modes: int,
+    yaw_modes: int,
+    position: list[float],
+    heading: float,
+    reference_point: list[float],
+    t: NDArray[np.float64],
+) -> NDArray[np.float64]: ...
+def slosh_pole_images(
+    poles: list[float], masses: NDArray[np.float64], period: float, dt: float
+) -> NDArray[np.float64]: ...
+def slosh_pole_kernel(
+    poles: list[float], masses: NDArray[np.float64], t: NDArray[np.float64]
+) -> NDArray[np.float64]: ...
+def slosh_fold_kernel(
+    t: NDArray[np.float64], values: NDArray[np.float64], period: float, dt: float
+) -> NDArray[np.float64]: ...
 
 # (end)
 
