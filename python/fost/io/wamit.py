@@ -2,9 +2,10 @@
 
 SESAM HydroD runs that use WAMIT as their solver write the same files, so they are read here too.
 
-Non-dimensionalisation (WAMIT User Manual v7, section 4.1 "Definitions of the output
-quantities"), with L = ULEN, rho the water density, g gravity, A the wave amplitude and
-``nrot`` the number of rotational indices (modes 4-6 of each body) of the entry:
+Non-dimensionalisation (WAMIT User Manual v7, chapter 4, the definitions of the output
+quantities), with L = ULEN, rho the water density, g gravity,
+A the wave amplitude and ``nrot`` the number of rotational indices (modes 4-6 of each body)
+of the entry:
 
 - added mass ``A_ij = rho L^k Abar_ij``, damping ``B_ij = rho L^k w Bbar_ij``, ``k = 3 + nrot``
   (3 translation-translation, 4 translation-rotation, 5 rotation-rotation);
@@ -232,24 +233,31 @@ def _read_hst(path: Path) -> tuple[dict[tuple[int, int], float], int]:
 
 
 def _read_mmx(path: Path) -> tuple[dict[tuple[int, int], float], dict[tuple[int, int], int]]:
-    """Mass matrix of a ``.mmx`` file: rows ``I J mass damping stiffness`` after the header.
+    """Mass matrix of a ``.mmx`` file.
 
-    The mass is nondimensionalised like the added mass (``rho L^k``), as WAMIT writes it.
+    Rows ``I J mass damping stiffness`` follow each "External force matrices:" line and its
+    column header (WAMIT manual, .mmx output). The mass is nondimensionalised like the added
+    mass (``rho L^k``), as WAMIT writes it.
     """
     fld = "mass"
     lines = read_lines(path)
     out: dict[tuple[int, int], float] = {}
     where: dict[tuple[int, int], int] = {}
+    inside = False
     for ln, text in enumerate(lines, 1):
+        if "External force matrices" in text:
+            inside = True
+            continue
         tok = text.split()
-        if len(tok) != 5 or not (tok[0].isdigit() and tok[1].isdigit()):
+        if not inside or len(tok) != 5 or not (tok[0].isdigit() and tok[1].isdigit()):
             continue
         v = numbers(text, path, ln, fld)
         i, j = int(v[0]), int(v[1])
         out[(i, j)] = v[2]
         where[(i - 1, j - 1)] = ln
     if not out:
-        raise ParseError("no 'I J mass damping stiffness' rows found", file=path, field=fld)
+        raise ParseError("no 'External force matrices' rows 'I J mass damping stiffness'",
+                         file=path, line=len(lines), field=fld)
     return out, where
 
 
@@ -566,6 +574,10 @@ def read_wamit(
     else:
         raise ParseError("no added mass: neither a .1 file nor ADDED-MASS tables in the .out",
                          file=out_path or files[".1"], field="added_mass")
+    if n % 6 and ulen_v != 1.0:
+        # generalised modes (beyond 6 per body) have user-defined units: no ULEN scaling known
+        raise ParseError(f"{n} modes (generalised modes) with ULEN = {ulen_v}: their "
+                         "dimensional scaling is not defined here", file=rad_file, field="ULEN")
     omega = rad["omega"]
     if omega.size == 0:
         raise ParseError("no finite, non-zero frequency in the radiation data",
@@ -626,7 +638,7 @@ def read_wamit_rao(path: PathArg, *, ulen: float | None = None,
                    iperout: int | None = None) -> PrintedRAO:
     """Motion RAOs that WAMIT printed: the ``.4`` file, else the ``.out`` RAO tables.
 
-    Rotations are returned in rad/m (``xi = Xibar / ULEN`` for rotations, WAMIT manual 4.1).
+    Rotations are returned in rad/m (``xi = Xibar / ULEN`` for rotations, WAMIT manual, chapter 4).
     """
     out_path, prefix = _resolve(path)
     o = _read_out(out_path) if out_path is not None else None
