@@ -29,5 +29,7 @@ pub mod cummins;
 pub mod slosh;
 /// Statistics of time series and extreme values (issues 4 and 7).
 pub mod stats;
+/// Extreme values of ensembles: Gumbel fits over seeds, Rayleigh estimates (issue 7).
+pub mod extremes;
 
 pub use error::{FostError, Result};
