@@ -31,5 +31,7 @@ pub mod slosh;
 pub mod stats;
 /// Extreme values of ensembles: Gumbel fits over seeds, Rayleigh estimates (issue 7).
 pub mod extremes;
+/// Many runs of one system in parallel, reduced to statistics (issue 7).
+pub mod ensemble;
 
 pub use error::{FostError, Result};

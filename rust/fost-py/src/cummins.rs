@@ -44,7 +44,8 @@ fn connectors(list: Vec<ConnectorTuple>) -> Vec<Connector> {
 /// The prepared (immutable) system of the Cummins equation; `run` integrates one realisation.
 #[pyclass(frozen, module = "fost._core")]
 pub struct CumminsSystem {
-    inner: Arc<System>,
+    // pub(crate): the ensemble bindings (issue 7) run many realisations on the same system.
+    pub(crate) inner: Arc<System>,
 }
 
 pub(crate) fn output_dict<'py>(py: Python<'py>, out: Output) -> PyResult<Bound<'py, PyDict>> {

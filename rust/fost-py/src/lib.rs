@@ -9,6 +9,7 @@ mod convert;
 mod error;
 
 mod cummins;
+mod ensemble;
 mod kernel;
 mod rao;
 mod slosh;
@@ -24,5 +25,6 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     cummins::register(m)?;
     slosh::register(m)?;
     stats::register(m)?;
+    ensemble::register(m)?;
     Ok(())
 }

@@ -1,0 +1,246 @@
+"""Many runs of one body in parallel: :func:`simulate_many` (issue 7).
+
+Every run is the Rust function that :func:`fost.simulate` calls, on the same prepared system and
+on the realisation that ``wave.realise`` makes for it, so an ensemble's runs equal single
+``simulate`` calls with the same waves (and seeds) bit for bit. The runs are spread over all
+cores by rayon with the GIL released; each worker realises its own wave (the FFT synthesis runs in
+Rust too), so at most one realisation and one output per thread are in memory at a time. With
+``keep="statistics"`` each run is reduced to its statistics in Rust as soon as it ends, so the
+memory held does not grow with the number of runs nor, once returned, with the duration.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from collections.abc import Callable, Sequence
+from typing import Any
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from . import _core
+from . import _validate as v
+from .body import Body
+from .errors import InputError
+from .result import Result
+from .simulate import _initial, _result
+from .waves import Wave, WaveSpectrum
+
+__all__ = ["simulate_many", "with_seed"]
+
+_STATS = ("max", "min", "mean", "std", "tz")
+
+
+def with_seed(wave: Wave, seed: int) -> Wave:
+    """Return ``wave`` with another random seed (irregular waves only)."""
+    if isinstance(wave, WaveSpectrum):
+        assert wave.omega is not None and wave.values is not None
+        return WaveSpectrum(wave.omega, wave.values, wave.heading, int(seed))
+    if not hasattr(wave, "seed"):
+        raise InputError(f"seeds: {type(wave).__name__} has no random seed")
+    return dataclasses.replace(wave, seed=int(seed))  # type: ignore[type-var]
+
+
+def _steps(duration: float, dt: float, output_dt: float | None) -> tuple[int, int]:
+    """Number of steps and output stride, checked as :func:`fost.simulate` checks them."""
+    n_steps = int(round(duration / dt))
+    if abs(n_steps * dt - duration) > 1e-6 * dt:
+        raise InputError(f"duration: {duration} s is not a multiple of dt = {dt} s")
+    every = 1 if output_dt is None else int(round(v.positive(output_dt, "output_dt") / dt))
+    if every < 1 or abs(every * dt - (output_dt or dt)) > 1e-6 * dt:
+        raise InputError(f"output_dt: {output_dt} s is not a multiple of dt = {dt} s")
+    return n_steps, every
+
+
+def _forcing(body: Body, wave: Wave | None, n: int, n_samples: int, h: float,
+             ramp: float | None) -> tuple[NDArray[np.float64], NDArray[np.float64],
+                                          NDArray[np.float64], float]:
+    """Realisation and ramp of one run, exactly as :func:`fost.simulate` makes them."""
+    if wave is None:
+        exc, eta, mean = np.zeros((n_samples, n)), np.zeros(n_samples), np.zeros(n)
+        default_ramp = 0.0
+    else:
+        real = wave.realise(body, n_samples=n_samples, h=h)
+        exc, eta, mean = real.force, real.elevation, real.mean_force
+        default_ramp = 2.0 * wave.period if hasattr(wave, "period") else 20.0
+    if not exc.shape[1]:
+        raise InputError("wave: no excitation channels")
+    r = default_ramp if ramp is None else float(ramp)
+    if body.constant_force.any() and ramp is None:
+        r = max(r, 20.0)
+    return (np.ascontiguousarray(exc), np.ascontiguousarray(eta), np.ascontiguousarray(mean), r)
+
+
+class _Bar:
+    """A tqdm bar fed with the number of finished runs (the Rust side reports it)."""
+
+    def __init__(self, total: int, enabled: bool, desc: str) -> None:
+        self.bar: Any = None
+        if enabled:
+            from tqdm.auto import tqdm
+
+            self.bar = tqdm(total=total, desc=desc, unit="run")
+
+    def __call__(self, done: int) -> None:
+        if self.bar is not None:
+            self.bar.update(done - self.bar.n)
+
+    def close(self) -> None:
+        if self.bar is not None:
+            self.bar.close()
+
+
+def simulate_many(
+    body: Body,
+    waves: Sequence[Wave | None] | Wave,
+    duration: float,
+    dt: float,
+    *,
+    seeds: Sequence[int] | int | None = None,
+    keep: str = "statistics",
+    radiation: str = "convolution",
+    output_dt: float | None = None,
+    start: float | None = None,
+    x0: ArrayLike | None = None,
+    v0: ArrayLike | None = None,
+    ramp: float | None = None,
+    kernel_length: float | None = None,
+    tank_model: str = "modal",
+    workers: int | None = None,
+    progress: bool = True,
+    on_progress: Callable[[int], None] | None = None,
+) -> list[Result] | Any:
+    """Run many simulations of one body in parallel (all cores, GIL released).
+
+    Parameters
+    ----------
+    body
+        The body (or bodies), as for :func:`fost.simulate`.
+    waves
+        One wave per run (``None`` for calm water), or one irregular wave with ``seeds``.
+    duration, dt
+        Simulated time and fixed RK4 step (s), shared by all runs.
+    seeds
+        Random seeds (or their number, ``range(seeds)``): each wave is run once per seed
+        (``len(waves) * len(seeds)`` runs, wave-major).
+    keep
+        ``"statistics"``: reduce each run in Rust to its statistics and return an
+        :class:`xarray.Dataset` indexed by run; ``"series"``: return a list of
+        :class:`~fost.Result`.
+    radiation, output_dt, x0, v0, ramp, kernel_length, tank_model
+        As for :func:`fost.simulate`.
+    start
+        With ``keep="statistics"``: discard the output before this time (s), as
+        ``Result.statistics(start=...)``; the whole run by default.
+    workers
+        Number of threads; all cores by default.
+    progress
+        Show a tqdm progress bar (``False`` in scripts that want silence).
+    on_progress
+        Called with the number of finished runs as they finish (e.g. for a GUI).
+
+    Returns
+    -------
+    list of Result, or xarray.Dataset
+        For ``"statistics"``: variables ``max``, ``min``, ``mean``, ``std`` (m, rad), ``tz`` (s)
+        of the motions and ``velocity_std`` (m/s, rad/s; its square is the spectral moment m2)
+        indexed by (``run``, ``dof``); ``tension_*`` by (``run``, ``line``);
+        ``connector_tension_*`` by (``run``, ``connector``); ``elevation_*`` by ``run``; the
+        coordinates ``wave`` (repr), and ``hs``, ``tp``, ``seed`` where the waves have them.
+        These equal ``simulate(...).statistics(start=start)`` of each run bit for bit.
+
+    """
+    duration = v.positive(duration, "duration")
+    dt = v.positive(dt, "dt")
+    if keep not in ("statistics", "series"):
+        raise InputError(f"keep: expected 'statistics' or 'series', got {keep!r}")
+    wave_list: list[Wave | None] = (list(waves) if isinstance(waves, Sequence)
+                                    else [waves])
+    sea_state = None
+    if seeds is not None:
+        seed_list = list(range(seeds)) if isinstance(seeds, int) else [int(s) for s in seeds]
+        wave_list = [None if w is None else with_seed(w, s) for w in wave_list
+                     for s in seed_list]
+        sea_state = np.repeat(np.arange(len(wave_list) // max(len(seed_list), 1)),
+                              len(seed_list))
+    if not wave_list:
+        raise InputError("waves: no runs")
+    if workers is not None and int(workers) < 1:
+        raise InputError(f"workers: must be >= 1, got {workers}")
+    n_steps, every = _steps(duration, dt, output_dt)
+    prep = body.prepare(dt, radiation=radiation, kernel_length=kernel_length,
+                        tank_model=tank_model)
+    size = prep.n + prep.m
+    y0 = _initial(x0, "x0", size, prep.n)
+    vel0 = _initial(v0, "v0", size, prep.n)
+    n_samples, h = 2 * n_steps + 1, dt / 2
+    ramps = [0.0] * len(wave_list)
+
+    def realise(i: int) -> tuple[Any, ...]:
+        out = _forcing(body, wave_list[i], prep.n, n_samples, h, ramp)
+        ramps[i] = out[3]
+        return out
+
+    bar = _Bar(len(wave_list), progress, f"{len(wave_list)} runs")
+
+    def report(done: int) -> None:
+        bar(done)
+        if on_progress is not None:
+            on_progress(done)
+
+    try:
+        raw = _core.run_many(prep.system, realise, len(wave_list), n_steps=n_steps,
+                             output_every=every, y0=y0, v0=vel0, keep=keep,
+                             start=-np.inf if start is None else float(start),
+                             workers=None if workers is None else int(workers),
+                             progress=report)
+    finally:
+        bar.close()
+    if keep == "series":
+        return [_result(out, prep, dt, {"radiation": radiation, "tank_model": tank_model,
+                                        "wave": repr(w), "ramp": r})
+                for out, w, r in zip(raw, wave_list, ramps, strict=True)]
+    ds = _dataset(raw, wave_list, prep, body, dt * every,
+                    {"duration": duration, "dt": dt, "output_dt": dt * every,
+                     "radiation": radiation, "tank_model": tank_model,
+                     **({} if start is None else {"start": float(start)})})
+    if sea_state is not None:
+        ds = ds.assign_coords(sea_state=("run", sea_state))
+    return ds
+
+
+def _dataset(raw: dict[str, Any], waves: list[Wave | None], prep: Any, body: Body,
+             dt_out: float, attrs: dict[str, Any]) -> Any:
+    import xarray as xr
+
+    n_runs = len(waves)
+    coords: dict[str, Any] = {
+        "run": np.arange(n_runs),
+        "dof": list(prep.coordinate_names[:prep.n]),
+        "line": np.arange(raw["tensions"].shape[1]),
+        "connector": np.arange(raw["connector_tensions"].shape[1]),
+        "wave": ("run", [repr(w) for w in waves]),
+    }
+    for name in ("hs", "tp", "seed", "heading", "gamma"):
+        vals = [getattr(w, name, None) for w in waves]
+        if all(x is not None for x in vals):
+            coords[name] = ("run", np.asarray(vals))
+    data: dict[str, Any] = {}
+    for k, name in enumerate(_STATS):
+        data[name] = (("run", "dof"), raw["motion"][:, :, k])
+        data[f"tension_{name}"] = (("run", "line"), raw["tensions"][:, :, k])
+        data[f"connector_tension_{name}"] = (("run", "connector"),
+                                             raw["connector_tensions"][:, :, k])
+        data[f"elevation_{name}"] = (("run",), raw["elevation"][:, k])
+    data["velocity_std"] = (("run", "dof"), raw["velocity"][:, :, 3])
+    data["samples"] = (("run",), raw["samples"].astype(np.int64))
+    ds = xr.Dataset(data, coords=coords, attrs={**attrs, "analysed_duration":
+                                                 _analysed(raw, dt_out)})
+    ds["max"].attrs["units"] = "m or rad"
+    ds["tz"].attrs["long_name"] = "mean zero up-crossing period (s)"
+    return ds
+
+
+def _analysed(raw: dict[str, Any], dt_out: float) -> float:
+    """Duration (s) of the analysed window (samples - 1) * output_dt of the first run."""
+    return float((raw["samples"][0] - 1) * dt_out) if raw["samples"].size else 0.0

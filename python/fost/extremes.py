@@ -1,0 +1,274 @@
+"""Extreme values of ensembles: Gumbel fits over seeds and the Rayleigh estimate (issue 7).
+
+One 3-hour maximum is a single draw of a random variable; DNV-RP-C205 (2010, sec. 3.7.3) and
+DNV-RP-C103 ask for several seeds per sea state and a fitted extreme-value distribution. Here the
+maxima over seeds are fitted by a Gumbel distribution F(x) = exp(-exp(-(x - mu) / beta))
+(Gumbel 1958, *Statistics of Extremes*), by the method of moments or by maximum likelihood
+(Coles 2001, *An Introduction to Statistical Modeling of Extreme Values*, sec. 3.3), giving the
+most probable maximum (the mode mu) and any percentile with asymptotic (delta-method) confidence
+intervals; for comparison, the Rayleigh estimate sigma sqrt(2 ln N), N = T / Tz, from one run's
+spectral moments m0 = var(x), m2 = var(x') (Longuet-Higgins 1952). The numerics are in Rust
+(``fost_core::extremes``; formulas and references there).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from . import _core
+from . import _validate as v
+from .errors import InputError
+
+__all__ = ["GumbelFit", "RayleighMaximum", "extreme_values", "fit_gumbel", "rayleigh_maximum",
+           "spectral_moments"]
+
+_METHODS = {"mle": "mle", "maximum_likelihood": "mle", "moments": "moments"}
+
+
+def _method(method: str) -> str:
+    try:
+        return _METHODS[method]
+    except KeyError:
+        raise InputError(f"method: expected 'mle' or 'moments', got {method!r}") from None
+
+
+@dataclass(frozen=True)
+class GumbelFit:
+    """A Gumbel distribution fitted to maxima (one per run).
+
+    Attributes
+    ----------
+    location, scale
+        mu (the mode: the most probable maximum) and beta > 0, in the unit of the maxima.
+    n
+        Number of maxima fitted.
+    method
+        ``"mle"`` or ``"moments"``.
+    maxima
+        The fitted values.
+
+    """
+
+    location: float
+    scale: float
+    n: int
+    method: str
+    maxima: NDArray[np.float64]
+
+    @property
+    def most_probable(self) -> float:
+        """The most probable maximum, mu."""
+        return self.location
+
+    def cdf(self, x: ArrayLike) -> NDArray[np.float64]:
+        """F(x) = exp(-exp(-(x - mu) / beta))."""
+        z = (np.asarray(x, dtype=float) - self.location) / self.scale
+        return np.exp(-np.exp(-z))
+
+    def _row(self, probability: float, confidence: float) -> NDArray[np.float64]:
+        x = np.ascontiguousarray(self.maxima[None, :])
+        return _core.gumbel_fit(x, method=self.method, probability=float(probability),
+                                confidence=float(confidence))[0]
+
+    def quantile(self, probability: float) -> float:
+        """The p-quantile mu - beta ln(-ln p) (p = e^-1 gives the mode)."""
+        return float(self._row(probability, 0.5)[4])
+
+    def interval(self, probability: float, confidence: float = 0.9) -> tuple[float, float]:
+        """Two-sided asymptotic confidence interval of the p-quantile at level ``confidence``."""
+        r = self._row(probability, confidence)
+        return float(r[5]), float(r[6])
+
+
+def fit_gumbel(maxima: ArrayLike, *, method: str = "mle") -> GumbelFit:
+    """Fit a Gumbel distribution to maxima (at least 3; NaN entries are dropped).
+
+    Parameters
+    ----------
+    maxima
+        One maximum per run (e.g. per seed of one sea state).
+    method
+        ``"mle"`` (maximum likelihood, Coles 2001 sec. 3.3) or ``"moments"``
+        (beta = s sqrt(6) / pi, mu = mean - 0.5772 beta; Gumbel 1958).
+
+    """
+    m = _method(method)
+    x = np.asarray(maxima, dtype=float).ravel()
+    x = x[~np.isnan(x)]
+    r = _core.gumbel_fit(np.ascontiguousarray(x[None, :]), method=m, probability=0.5,
+                         confidence=0.5)[0]
+    return GumbelFit(float(r[0]), float(r[1]), int(r[7]), m, x)
+
+
+@dataclass(frozen=True)
+class RayleighMaximum:
+    """The Rayleigh estimate of the largest value above the mean in a duration.
+
+    Attributes
+    ----------
+    tz
+        Mean zero up-crossing period 2 pi sqrt(m0 / m2) (s).
+    n_cycles
+        N = duration / tz.
+    most_probable
+        sigma sqrt(2 ln N).
+    expected
+        sigma (sqrt(2 ln N) + 0.5772 / sqrt(2 ln N)).
+    quantile
+        The ``probability``-quantile sigma sqrt(-2 ln(1 - p^(1/N))).
+    probability
+        The p of ``quantile``.
+
+    """
+
+    tz: NDArray[np.float64]
+    n_cycles: NDArray[np.float64]
+    most_probable: NDArray[np.float64]
+    expected: NDArray[np.float64]
+    quantile: NDArray[np.float64]
+    probability: float
+
+
+def rayleigh_maximum(std: ArrayLike, std_velocity: ArrayLike, duration: float, *,
+                     probability: float = 0.9) -> RayleighMaximum:
+    """Rayleigh estimate of the maximum from m0 = std^2 and m2 = std_velocity^2.
+
+    Assumes a stationary, narrow-banded Gaussian response whose N = duration / Tz peaks are
+    independent and Rayleigh distributed (Longuet-Higgins 1952; Rice 1945 for Tz). The values
+    are measured from the mean. Arrays of any (matching) shape are accepted.
+    """
+    s = np.asarray(std, dtype=float)
+    sv = np.asarray(std_velocity, dtype=float)
+    if s.shape != sv.shape:
+        raise InputError(f"std_velocity: shape {sv.shape}, std has {s.shape}")
+    out = _core.rayleigh_estimate(np.ascontiguousarray(s.ravel() ** 2),
+                                  np.ascontiguousarray(sv.ravel() ** 2),
+                                  duration=v.positive(duration, "duration"),
+                                  probability=float(probability))
+    cols = [out[:, k].reshape(s.shape) for k in range(5)]
+    return RayleighMaximum(*cols, probability=float(probability))
+
+
+def spectral_moments(omega: ArrayLike, spectrum: ArrayLike,
+                     orders: tuple[int, ...] = (0, 2)) -> NDArray[np.float64]:
+    """Moments m_k = int w^k S(w) dw (trapezoid rule, in Rust) of spectra (n_w,) or (n_w, n_ch).
+
+    Returns (len(orders),) or (len(orders), n_ch).
+    """
+    w = v.frequencies(omega, "omega")
+    s = np.asarray(spectrum, dtype=float)
+    one = s.ndim == 1
+    s2 = np.ascontiguousarray(s[:, None] if one else s)
+    m = _core.spectral_moments(w, s2, [int(k) for k in orders])
+    return m[:, 0] if one else m
+
+
+def _grouped(ds: Any, name: str) -> tuple[NDArray[np.float64], list[str], dict[str, Any]]:
+    """Values of ``name`` as (groups, channel, seed), the group dims and their coordinates."""
+    da = ds[name]
+    if "seed" in da.dims:
+        group = [d for d in da.dims if d not in ("seed",)]
+        arr = da.transpose(*group, "seed").values
+        return arr, group, {d: ds[d] for d in group if d in ds.coords}
+    if "run" not in da.dims:
+        raise InputError(f"{name}: expected a 'seed' or 'run' dimension, got {da.dims}")
+    chans = [d for d in da.dims if d != "run"]
+    labels = (ds["sea_state"].values if "sea_state" in ds.coords
+              else np.zeros(ds.sizes["run"], int))
+    groups = np.unique(labels)
+    n_max = max(int((labels == g).sum()) for g in groups)
+    vals = da.transpose("run", *chans).values
+    arr = np.full((groups.size, *vals.shape[1:], n_max), np.nan)
+    for gi, g in enumerate(groups):
+        sel = vals[labels == g]
+        arr[gi, ..., :sel.shape[0]] = np.moveaxis(sel, 0, -1)
+    coords = {"sea_state": groups, **{d: ds[d] for d in chans if d in ds.coords}}
+    return arr, ["sea_state", *chans], coords
+
+
+def extreme_values(stats: Any, *, variables: tuple[str, ...] = ("max", "tension_max"),
+                   probability: float = 0.9, confidence: float = 0.9,
+                   method: str = "mle") -> Any:
+    """Gumbel fits of the maxima over seeds, per sea state and channel, and the Rayleigh estimate.
+
+    Parameters
+    ----------
+    stats
+        The statistics of :func:`fost.simulate_many` (runs grouped by their ``sea_state``
+        coordinate, or all one sea state without it) or of :func:`fost.sweep` (dims ``case``,
+        ``seed``).
+    variables
+        Variables of ``stats`` to fit; names ending in ``min`` are fitted as maxima of the
+        negated values and reported back in sign (their lower bound is the extreme).
+    probability
+        The percentile p of the maximum reported besides the most probable value (e.g. 0.9).
+    confidence
+        Level of the two-sided confidence intervals.
+    method
+        ``"mle"`` or ``"moments"``.
+
+    Returns
+    -------
+    xarray.Dataset
+        For each variable V: ``V_mpm`` (the Gumbel mode), ``V_mpm_lower``, ``V_mpm_upper``,
+        ``V_p`` (the p-quantile), ``V_p_lower``, ``V_p_upper``, ``V_location``, ``V_scale``;
+        for the motions (``max``/``min``): ``rayleigh_mpm`` and ``rayleigh_p``, the mean plus
+        (for ``min``: minus) the Rayleigh estimates from the first seed's run alone.
+
+    """
+    import xarray as xr
+
+    m = _method(method)
+    out: dict[str, Any] = {}
+    coords: dict[str, Any] = {}
+    for name in variables:
+        if name not in stats:
+            raise InputError(f"variables: {name!r} is not in the statistics")
+        sign = -1.0 if name.endswith("min") else 1.0
+        arr, dims, c = _grouped(stats, name)
+        coords.update(c)
+        if arr.shape[-1] < 3 or 0 in arr.shape:
+            if 0 in arr.shape[:-1]:
+                continue
+            raise InputError(f"{name}: {arr.shape[-1]} runs per sea state; a fit needs >= 3")
+        flat = np.ascontiguousarray(sign * arr.reshape(-1, arr.shape[-1]))
+        r = _core.gumbel_fit(flat, method=m, probability=float(probability),
+                             confidence=float(confidence)).reshape(*arr.shape[:-1], 8)
+        lo, hi = (3, 2) if sign < 0 else (2, 3)
+        qlo, qhi = (6, 5) if sign < 0 else (5, 6)
+        for suffix, k in (("mpm", 0), ("mpm_lower", lo), ("mpm_upper", hi), ("p", 4),
+                          ("p_lower", qlo), ("p_upper", qhi), ("location", 0)):
+            out[f"{name}_{suffix}"] = (dims, sign * r[..., k])
+        out[f"{name}_scale"] = (dims, r[..., 1])
+        if name in ("max", "min"):
+            out.update(_rayleigh(stats, sign, probability))
+    ds = xr.Dataset(out, coords=coords)
+    ds.attrs.update(probability=float(probability), confidence=float(confidence), method=m)
+    return ds
+
+
+def _rayleigh(stats: Any, sign: float, probability: float) -> dict[str, Any]:
+    dur = float(stats.attrs.get("analysed_duration", 0.0))
+    if dur <= 0:
+        raise InputError("stats: no analysed_duration attribute for the Rayleigh estimate")
+    first = stats.isel(seed=0) if "seed" in stats.dims else _first_runs(stats)
+    mean, std, vstd = first["mean"], first["std"], first["velocity_std"]
+    r = rayleigh_maximum(std.values, vstd.values, dur, probability=probability)
+    dims = list(std.dims)
+    return {"rayleigh_mpm": (dims, mean.values + sign * r.most_probable),
+            "rayleigh_p": (dims, mean.values + sign * r.quantile)}
+
+
+def _first_runs(stats: Any) -> Any:
+    """The first run of each sea state, indexed by ``sea_state``."""
+    if "sea_state" not in stats.coords:
+        return stats.isel(run=[0]).rename(run="sea_state").assign_coords(sea_state=[0])
+    labels = stats["sea_state"].values
+    groups = np.unique(labels)
+    idx = [int(np.flatnonzero(labels == g)[0]) for g in groups]
+    return (stats.isel(run=idx).drop_vars("sea_state").rename(run="sea_state")
+            .assign_coords(sea_state=groups))

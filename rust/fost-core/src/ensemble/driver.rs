@@ -1,0 +1,200 @@
+//! The parallel driver: runs `0..n_runs` on rayon's threads, results in run order.
+
+use super::reduce::{reduce, RunStatistics};
+use crate::cummins::{run, Forcing, Output, RunSpec, System};
+use crate::error::{FostError, Result};
+use ndarray::{Array1, Array2};
+use rayon::prelude::*;
+use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
+
+/// One run's wave realisation on the half-step grid and its start-up ramp, made by the caller.
+#[derive(Debug, Clone)]
+pub struct Job {
+    /// Excitation (2 n_steps + 1, n).
+    pub excitation: Array2<f64>,
+    /// Wave elevation (2 n_steps + 1,) or empty.
+    pub elevation: Array1<f64>,
+    /// Mean (drift) force (n) or empty.
+    pub mean_force: Vec<f64>,
+    /// Ramp duration (s), overriding the base [`RunSpec`]'s.
+    pub ramp: f64,
+}
+
+/// What to keep of each run.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Keep {
+    /// The whole output.
+    Series,
+    /// Only the statistics of the samples at t >= `start` (s).
+    Statistics { start: f64 },
+}
+
+/// What was kept of one run.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Kept {
+    Series(Output),
+    Statistics(RunStatistics),
+}
+
+/// Shared progress and cancellation of an ensemble: `done` counts finished runs; setting
+/// `cancel` stops the running runs (they poll it every 2048 steps) and skips the rest.
+#[derive(Debug, Default)]
+pub struct Progress {
+    pub done: AtomicUsize,
+    pub cancel: AtomicBool,
+}
+
+/// Run `n_runs` realisations made by `job(i)` on `threads` threads (rayon's global pool when
+/// None). The first error cancels the other runs and is returned (an interruption ranks below
+/// any other error, so the cause is reported rather than the cancellation it triggered).
+pub fn run_many<F>(
+    sys: &System,
+    n_runs: usize,
+    job: F,
+    base: &RunSpec,
+    keep: Keep,
+    threads: Option<usize>,
+    progress: &Progress,
+) -> Result<Vec<Kept>>
+where
+    F: Fn(usize) -> Result<Job> + Sync,
+{
+    let dt_out = sys.spec().dt * base.output_every as f64;
+    let n = sys.n();
+    let cancelled = || progress.cancel.load(Ordering::Relaxed);
+    let one = |i: usize| -> Result<Kept> {
+        if cancelled() {
+            return Err(FostError::Interrupted);
+        }
+        let j = job(i)?;
+        let spec = RunSpec { ramp: j.ramp, ..base.clone() };
+        let forcing = Forcing {
+            excitation: j.excitation.view(),
+            elevation: j.elevation.view(),
+            mean_force: &j.mean_force,
+        };
+        let out = run(sys, &forcing, &spec, &cancelled)?;
+        drop(j);
+        let kept = match keep {
+            Keep::Series => Kept::Series(out),
+            Keep::Statistics { start } => Kept::Statistics(reduce(&out, n, start, dt_out)?),
+        };
+        progress.done.fetch_add(1, Ordering::Relaxed);
+        Ok(kept)
+    };
+    let guarded = |i: usize| {
+        let r = one(i);
+        if r.is_err() {
+            progress.cancel.store(true, Ordering::Relaxed);
+        }
+        r
+    };
+    let results: Vec<Result<Kept>> = match threads {
+        None => (0..n_runs).into_par_iter().map(guarded).collect(),
+        Some(t) => {
+            if t == 0 {
+                return Err(FostError::input("workers", "must be >= 1"));
+            }
+            let pool = rayon::ThreadPoolBuilder::new()
+                .num_threads(t)
+                .build()
+                .map_err(|e| FostError::numerical("thread pool", e.to_string()))?;
+            pool.install(|| (0..n_runs).into_par_iter().map(guarded).collect())
+        }
+    };
+    let mut first_interrupt = None;
+    let mut kept = Vec::with_capacity(n_runs);
+    for r in results {
+        match r {
+            Ok(k) => kept.push(k),
+            Err(FostError::Interrupted) => first_interrupt = Some(FostError::Interrupted),
+            Err(e) => return Err(e),
+        }
+    }
+    match first_interrupt {
+        Some(e) => Err(e),
+        None => Ok(kept),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::cummins::{Radiation, SystemSpec};
+    use ndarray::Array2;
+
+    /// A damped oscillator (1 DOF) forced by a different sine per run.
+    fn system() -> System {
+        System::new(SystemSpec {
+            n: 1,
+            mass: Array2::from_elem((1, 1), 2.0),
+            damping: Array2::from_elem((1, 1), 0.3),
+            stiffness: Array2::from_elem((1, 1), 5.0),
+            quadratic_damping: None,
+            radiation: Radiation::None,
+            origins: vec![],
+            springs: vec![],
+            connectors: vec![],
+            constant_force: vec![0.0],
+            loads: vec![],
+            dt: 0.01,
+        })
+        .unwrap()
+    }
+
+    fn job(i: usize, ns: usize) -> Result<Job> {
+        let w = 1.0 + 0.1 * i as f64;
+        let exc = Array2::from_shape_fn((2 * ns + 1, 1), |(j, _)| (w * j as f64 * 0.005).sin());
+        Ok(Job { excitation: exc, elevation: Array1::zeros(0), mean_force: vec![], ramp: i as f64 })
+    }
+
+    /// Parallel runs equal serial single runs bit for bit, in order, and the statistics equal
+    /// the summary of the single run's series.
+    #[test]
+    fn equals_single_runs() {
+        let sys = system();
+        let ns = 3000;
+        let base = RunSpec { n_steps: ns, output_every: 2, y0: vec![0.1], v0: vec![0.0], ramp: 0.0 };
+        let p = Progress::default();
+        let series = run_many(&sys, 7, |i| job(i, ns), &base, Keep::Series, Some(2), &p).unwrap();
+        assert_eq!(p.done.load(Ordering::Relaxed), 7);
+        let stats = run_many(&sys, 7, |i| job(i, ns), &base, Keep::Statistics { start: 5.0 }, None, &Progress::default()).unwrap();
+        for i in 0..7 {
+            let j = job(i, ns).unwrap();
+            let f = Forcing { excitation: j.excitation.view(), elevation: j.elevation.view(), mean_force: &[] };
+            let single = run(&sys, &f, &RunSpec { ramp: j.ramp, ..base.clone() }, &|| false).unwrap();
+            assert_eq!(series[i], Kept::Series(single.clone()));
+            let k0 = single.time.iter().position(|&t| t >= 5.0 - 1e-9).unwrap();
+            let s = crate::stats::summary(single.y.slice(ndarray::s![k0.., ..]), 0.02).unwrap();
+            match &stats[i] {
+                Kept::Statistics(r) => {
+                    assert_eq!(r.motion, s);
+                    assert_eq!(r.samples, single.time.len() - k0);
+                    assert!(r.tensions.is_empty() && r.elevation.is_none());
+                }
+                _ => panic!("statistics expected"),
+            }
+        }
+    }
+
+    /// An error in one job is returned (not the interruption it triggers in the others).
+    #[test]
+    fn first_error_wins() {
+        let sys = system();
+        let base = RunSpec { n_steps: 100, output_every: 1, y0: vec![0.0], v0: vec![0.0], ramp: 0.0 };
+        let r = run_many(
+            &sys,
+            6,
+            |i| if i == 3 { Err(FostError::input("wave", "bad")) } else { job(i, 100) },
+            &base,
+            Keep::Series,
+            Some(2),
+            &Progress::default(),
+        );
+        assert_eq!(r.unwrap_err(), FostError::input("wave", "bad"));
+        let p = Progress::default();
+        p.cancel.store(true, Ordering::Relaxed);
+        let r = run_many(&sys, 3, |i| job(i, 100), &base, Keep::Series, None, &p);
+        assert_eq!(r.unwrap_err(), FostError::Interrupted);
+    }
+}

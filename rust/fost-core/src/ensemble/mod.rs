@@ -1,0 +1,15 @@
+//! Many runs of one prepared system in parallel (issue 7).
+//!
+//! Every run is the same pure function [`crate::cummins::run`] that a single simulation calls,
+//! on a shared `&System` and its own wave realisation, so an ensemble's runs equal single runs
+//! bit for bit. The runs are spread over rayon's threads ([`run_many`]); each realisation is made
+//! by the caller's closure inside the worker that runs it, so at most one realisation and one
+//! output per thread are alive at a time. With [`Keep::Statistics`] each run is reduced to its
+//! statistics ([`reduce`]) as soon as it ends and its series are dropped: the memory held does
+//! not grow with the number of runs, and what is kept does not grow with the duration.
+
+pub mod driver;
+pub mod reduce;
+
+pub use driver::{run_many, Job, Keep, Kept, Progress};
+pub use reduce::{reduce, RunStatistics};

@@ -1,0 +1,249 @@
+//! Bindings of `fost_core::ensemble` (parallel runs) and `fost_core::extremes` (issue 7).
+//!
+//! `run_many` runs on rayon's threads with the GIL released. Each worker asks the Python
+//! callable `realise(i)` for its run's realisation (the same `wave.realise` that
+//! `fost.simulate` calls; it holds the GIL only for its Python glue, the synthesis itself runs in
+//! Rust without it). Signals are only seen on Python's main thread, so the main thread waits
+//! here: every 0.1 s it checks for Ctrl-C (which cancels the runs) and reports the number of
+//! finished runs to the `progress` callable.
+
+use crate::cummins::{output_dict, CumminsSystem};
+use crate::error::to_pyerr;
+use fost_core::cummins::RunSpec;
+use fost_core::ensemble::{run_many as core_run_many, Job, Keep, Kept, Progress};
+use fost_core::extremes::{fit_gumbel, rayleigh_maximum, spectral_moments, GumbelMethod};
+use fost_core::stats::Summary;
+use fost_core::FostError;
+use numpy::{IntoPyArray, PyArray2, PyReadonlyArray1, PyReadonlyArray2};
+use pyo3::prelude::*;
+use pyo3::types::{PyDict, PyList};
+use std::sync::atomic::Ordering;
+use std::sync::Mutex;
+use std::time::Duration;
+
+fn rows(stats: &[Summary]) -> impl Iterator<Item = [f64; 5]> + '_ {
+    stats.iter().map(|s| [s.max, s.min, s.mean, s.std, s.tz])
+}
+
+/// (n_runs, k, 5) array of summaries, k taken from the first run.
+fn stack<'py>(py: Python<'py>, per_run: Vec<&[Summary]>) -> Bound<'py, numpy::PyArray3<f64>> {
+    let k = per_run.first().map_or(0, |r| r.len());
+    let mut a = ndarray::Array3::<f64>::zeros((per_run.len(), k, 5));
+    for (i, r) in per_run.iter().enumerate() {
+        for (j, row) in rows(r).enumerate() {
+            for c in 0..5 {
+                a[[i, j, c]] = row[c];
+            }
+        }
+    }
+    a.into_pyarray(py)
+}
+
+/// Run `n_runs` realisations of one system in parallel. `realise(i)` returns
+/// (excitation (2 n_steps + 1, n), elevation (2 n_steps + 1,), mean_force (n,), ramp).
+/// keep="series": a list of output dicts (as `CumminsSystem.run`); keep="statistics": a dict of
+/// (n_runs, k, 5) arrays of (max, min, mean, std, tz): motion, velocity, tensions,
+/// connector_tensions, and elevation (n_runs, 5) (NaN without one), samples (n_runs,).
+#[pyfunction]
+#[pyo3(signature = (system, realise, n_runs, *, n_steps, output_every, y0, v0, keep, start=0.0,
+    workers=None, progress=None))]
+fn run_many<'py>(
+    py: Python<'py>,
+    system: &CumminsSystem,
+    realise: Py<PyAny>,
+    n_runs: usize,
+    n_steps: usize,
+    output_every: usize,
+    y0: Vec<f64>,
+    v0: Vec<f64>,
+    keep: &str,
+    start: f64,
+    workers: Option<usize>,
+    progress: Option<Py<PyAny>>,
+) -> PyResult<Bound<'py, PyAny>> {
+    let keep = match keep {
+        "series" => Keep::Series,
+        "statistics" => Keep::Statistics { start },
+        other => {
+            return Err(to_pyerr(FostError::input("keep", format!("expected 'series' or 'statistics', got {other:?}"))))
+        }
+    };
+    let sys = system.inner.clone();
+    let base = RunSpec { n_steps, output_every, y0, v0, ramp: 0.0 };
+    let state = Progress::default();
+    let py_error: Mutex<Option<PyErr>> = Mutex::new(None);
+    let job = |i: usize| -> fost_core::Result<Job> {
+        Python::attach(|py| {
+            let got = realise.bind(py).call1((i,)).and_then(|r| {
+                let (e, el, m, ramp): (PyReadonlyArray2<f64>, PyReadonlyArray1<f64>, PyReadonlyArray1<f64>, f64) =
+                    r.extract()?;
+                Ok(Job {
+                    excitation: e.as_array().to_owned(),
+                    elevation: el.as_array().to_owned(),
+                    mean_force: m.as_array().to_vec(),
+                    ramp,
+                })
+            });
+            got.map_err(|err| {
+                let msg = err.to_string();
+                py_error.lock().expect("lock").get_or_insert(err);
+                FostError::numerical("realise", msg)
+            })
+        })
+    };
+    let mut interrupt: Option<PyErr> = None;
+    let result = py.detach(|| {
+        std::thread::scope(|s| {
+            let worker = s.spawn(|| core_run_many(&sys, n_runs, job, &base, keep, workers, &state));
+            let mut reported = usize::MAX;
+            loop {
+                let finished = worker.is_finished();
+                let done = state.done.load(Ordering::Relaxed);
+                Python::attach(|py| {
+                    if interrupt.is_none() {
+                        if let Err(e) = py.check_signals() {
+                            state.cancel.store(true, Ordering::Relaxed);
+                            interrupt = Some(e);
+                        }
+                    }
+                    if let Some(cb) = &progress {
+                        if done != reported {
+                            if let Err(e) = cb.bind(py).call1((done,)) {
+                                state.cancel.store(true, Ordering::Relaxed);
+                                py_error.lock().expect("lock").get_or_insert(e);
+                            }
+                            reported = done;
+                        }
+                    }
+                });
+                if finished {
+                    break;
+                }
+                std::thread::sleep(Duration::from_millis(100));
+            }
+            worker.join().unwrap_or(Err(FostError::numerical("ensemble", "a worker thread panicked")))
+        })
+    });
+    if let Some(e) = interrupt {
+        return Err(e);
+    }
+    if let Some(e) = py_error.lock().expect("lock").take() {
+        return Err(e);
+    }
+    let kept = result.map_err(to_pyerr)?;
+    if matches!(keep, Keep::Series) {
+        let list = PyList::empty(py);
+        for k in kept {
+            if let Kept::Series(out) = k {
+                list.append(output_dict(py, out)?)?;
+            }
+        }
+        return Ok(list.into_any());
+    }
+    let stats: Vec<_> = kept
+        .into_iter()
+        .filter_map(|k| match k {
+            Kept::Statistics(s) => Some(s),
+            Kept::Series(_) => None,
+        })
+        .collect();
+    let d = PyDict::new(py);
+    d.set_item("motion", stack(py, stats.iter().map(|s| &s.motion[..]).collect()))?;
+    d.set_item("velocity", stack(py, stats.iter().map(|s| &s.velocity[..]).collect()))?;
+    d.set_item("tensions", stack(py, stats.iter().map(|s| &s.tensions[..]).collect()))?;
+    d.set_item("connector_tensions", stack(py, stats.iter().map(|s| &s.connector_tensions[..]).collect()))?;
+    let el = ndarray::Array2::from_shape_fn((stats.len(), 5), |(i, c)| {
+        stats[i].elevation.map_or(f64::NAN, |s| [s.max, s.min, s.mean, s.std, s.tz][c])
+    });
+    d.set_item("elevation", el.into_pyarray(py))?;
+    d.set_item("samples", stats.iter().map(|s| s.samples as f64).collect::<Vec<_>>().into_pyarray(py))?;
+    Ok(d.into_any())
+}
+
+fn method(name: &str) -> PyResult<GumbelMethod> {
+    match name {
+        "moments" => Ok(GumbelMethod::Moments),
+        "mle" => Ok(GumbelMethod::MaximumLikelihood),
+        other => Err(to_pyerr(FostError::input("method", format!("expected 'moments' or 'mle', got {other:?}")))),
+    }
+}
+
+/// Gumbel fit of each row of `maxima` (n_groups, n_samples) (NaN entries ignored). Returns
+/// (n_groups, 8): location, scale, mpm_lower, mpm_upper, quantile, quantile_lower,
+/// quantile_upper, n (the mpm is the location).
+#[pyfunction]
+#[pyo3(signature = (maxima, *, method, probability, confidence))]
+fn gumbel_fit<'py>(
+    py: Python<'py>,
+    maxima: PyReadonlyArray2<'py, f64>,
+    method: &str,
+    probability: f64,
+    confidence: f64,
+) -> PyResult<Bound<'py, PyArray2<f64>>> {
+    let m = self::method(method)?;
+    let x = maxima.as_array();
+    let mut out = ndarray::Array2::<f64>::zeros((x.nrows(), 8));
+    for (g, row) in x.rows().into_iter().enumerate() {
+        let v: Vec<f64> = row.iter().copied().filter(|v| !v.is_nan()).collect();
+        let f = fit_gumbel(&v, m).map_err(|e| to_pyerr(prefix(e, g)))?;
+        let (ml, mu) = f.quantile_interval((-1f64).exp(), confidence).map_err(to_pyerr)?;
+        let (ql, qu) = f.quantile_interval(probability, confidence).map_err(to_pyerr)?;
+        let q = f.quantile(probability).map_err(to_pyerr)?;
+        for (c, val) in [f.location, f.scale, ml, mu, q, ql, qu, v.len() as f64].into_iter().enumerate() {
+            out[[g, c]] = val;
+        }
+    }
+    Ok(out.into_pyarray(py))
+}
+
+fn prefix(e: FostError, g: usize) -> FostError {
+    match e {
+        FostError::InvalidInput { field, reason } => FostError::input(format!("{field}[{g}]"), reason),
+        other => other,
+    }
+}
+
+/// Rayleigh estimate for each (m0, m2) pair over `duration` s: (k, 5) of tz, n_cycles,
+/// most probable, expected and p-quantile maxima (above the mean).
+#[pyfunction]
+#[pyo3(signature = (m0, m2, *, duration, probability))]
+fn rayleigh_estimate<'py>(
+    py: Python<'py>,
+    m0: PyReadonlyArray1<'py, f64>,
+    m2: PyReadonlyArray1<'py, f64>,
+    duration: f64,
+    probability: f64,
+) -> PyResult<Bound<'py, PyArray2<f64>>> {
+    let (a, b) = (m0.as_array(), m2.as_array());
+    if a.len() != b.len() {
+        return Err(to_pyerr(FostError::input("m2", format!("length {}, m0 has {}", b.len(), a.len()))));
+    }
+    let mut out = ndarray::Array2::<f64>::zeros((a.len(), 5));
+    for k in 0..a.len() {
+        let r = rayleigh_maximum(a[k], b[k], duration).map_err(|e| to_pyerr(prefix(e, k)))?;
+        let q = r.quantile(probability).map_err(to_pyerr)?;
+        for (c, val) in [r.tz, r.n_cycles, r.most_probable, r.expected, q].into_iter().enumerate() {
+            out[[k, c]] = val;
+        }
+    }
+    Ok(out.into_pyarray(py))
+}
+
+/// Spectral moments int w^k S(w) dw (trapezoid) of each column of `s` (n_w, n_ch): (n_k, n_ch).
+#[pyfunction]
+#[pyo3(name = "spectral_moments")]
+fn spectral_moments_of<'py>(
+    py: Python<'py>,
+    omega: PyReadonlyArray1<'py, f64>,
+    s: PyReadonlyArray2<'py, f64>,
+    orders: Vec<i32>,
+) -> PyResult<Bound<'py, PyArray2<f64>>> {
+    Ok(spectral_moments(omega.as_array(), s.as_array(), &orders).map_err(to_pyerr)?.into_pyarray(py))
+}
+
+pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add_function(wrap_pyfunction!(run_many, m)?)?;
+    m.add_function(wrap_pyfunction!(gumbel_fit, m)?)?;
+    m.add_function(wrap_pyfunction!(rayleigh_estimate, m)?)?;
+    m.add_function(pyo3::wrap_pyfunction!(spectral_moments_of, m)?)
+}
