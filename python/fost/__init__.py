@@ -59,6 +59,18 @@ from .waves import (
 # (end sloshing)
 
 # --- study and throughput (issues 6, 7) ------------------------------------------------
+# isort: split
+from .ensemble import simulate_many, with_seed
+from .extremes import (
+    GumbelFit,
+    RayleighMaximum,
+    extreme_values,
+    fit_gumbel,
+    rayleigh_maximum,
+    spectral_moments,
+)
+from .sweep import SeaStates, read_sea_states, sweep
+
 # (end study)
 
 __all__ = [
@@ -110,4 +122,15 @@ __all__ = [
     "simulate",
     # sloshing
     # study
+    "GumbelFit",
+    "RayleighMaximum",
+    "SeaStates",
+    "extreme_values",
+    "fit_gumbel",
+    "rayleigh_maximum",
+    "read_sea_states",
+    "simulate_many",
+    "spectral_moments",
+    "sweep",
+    "with_seed",
 ]

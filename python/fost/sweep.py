@@ -1,0 +1,376 @@
+"""Sweeps over sea states and seeds, on one machine or a cluster: :func:`sweep` (issue 7).
+
+A sweep runs every case (a sea state: Hs, Tp, ...) with every seed. One case (all its seeds,
+run in parallel by :func:`fost.simulate_many`) is one task: in this process by default, or on
+any :class:`concurrent.futures.Executor` (processes, or a cluster: Dask's
+``distributed.Client(...).get_executor()``, which dask-jobqueue's schedulers feed with
+workers on an HPC queue without any change here). The results are one :class:`xarray.Dataset`
+indexed by ``case`` and ``seed``; with ``out`` it is rewritten to NetCDF (atomically) after each
+finished case, so an interrupted sweep keeps what finished, and calling :func:`sweep` again with
+the same arguments runs only the missing cases.
+"""
+
+from __future__ import annotations
+
+import concurrent.futures as cf
+import copy
+import csv
+import math
+import os
+import re
+from collections.abc import Iterable, Mapping, Sequence
+from dataclasses import dataclass
+from os import PathLike
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from .body import Body
+from .ensemble import _Bar, simulate_many
+from .errors import InputError, ParseError
+from .waves import Jonswap, PiersonMoskowitz
+
+__all__ = ["SeaStates", "read_sea_states", "sweep"]
+
+_CASE_KEYS = ("hs", "tp", "gamma", "heading", "spectrum", "probability")
+_SPECTRA = ("jonswap", "pierson_moskowitz")
+
+
+@dataclass(frozen=True, eq=False)
+class SeaStates:
+    """A table of sea states (one case each).
+
+    Attributes
+    ----------
+    hs, tp
+        Significant wave height (m) and peak period (s) per case.
+    probability
+        Probability of occurrence per case (sums to 1 for a scatter diagram), NaN if unknown.
+    gamma
+        JONSWAP peak enhancement per case (3.3 by default).
+    heading
+        Wave heading per case (rad).
+
+    """
+
+    hs: NDArray[np.float64]
+    tp: NDArray[np.float64]
+    probability: NDArray[np.float64]
+    gamma: NDArray[np.float64]
+    heading: NDArray[np.float64]
+
+    @classmethod
+    def from_scatter(cls, hs: ArrayLike, tp: ArrayLike, occurrence: ArrayLike, *,
+                     gamma: float = 3.3, heading: float = 0.0) -> SeaStates:
+        """Cases from a scatter diagram: ``occurrence[i, j]`` for Hs ``hs[i]`` and Tp ``tp[j]``.
+
+        Empty cells are dropped; the occurrences are normalised to probabilities.
+        """
+        h = np.asarray(hs, dtype=float)
+        t = np.asarray(tp, dtype=float)
+        occ = np.asarray(occurrence, dtype=float)
+        if occ.shape != (h.size, t.size):
+            raise InputError(f"occurrence: shape {occ.shape}, expected ({h.size}, {t.size})")
+        if not np.isfinite(occ).all() or (occ < 0).any() or occ.sum() <= 0:
+            raise InputError("occurrence: must be finite, >= 0 and not all zero")
+        i, j = np.nonzero(occ > 0)
+        return cls(h[i], t[j], occ[i, j] / occ.sum(), np.full(i.size, float(gamma)),
+                   np.full(i.size, float(heading)))
+
+    def __len__(self) -> int:
+        return int(self.hs.size)
+
+    def cases(self) -> list[dict[str, float]]:
+        """The cases as dicts for :func:`sweep`."""
+        return [{"hs": float(self.hs[k]), "tp": float(self.tp[k]),
+                 "gamma": float(self.gamma[k]), "heading": float(self.heading[k]),
+                 "probability": float(self.probability[k])} for k in range(len(self))]
+
+
+def _key(name: str) -> str:
+    """Header cell to a key: lower case, units in brackets and spaces dropped."""
+    return re.sub(r"[\s_]*[\[(].*?[\])]", "", name.strip().lower()).replace(" ", "_")
+
+
+def _number(text: str, path: Path, line: int, field: str) -> float:
+    try:
+        return float(text)
+    except ValueError:
+        raise ParseError(f"not a number: {text!r}", path=str(path), line=line,
+                         field=field) from None
+
+
+def read_sea_states(path: str | PathLike[str]) -> SeaStates:
+    """Read a sea-state table from a CSV file.
+
+    Two layouts are recognised (``#`` starts a comment line):
+
+    * a list, with a header naming the columns ``hs`` (m), ``tp`` (s) and optionally
+      ``probability`` (or ``occurrence``/``count``, normalised to sum 1), ``gamma``,
+      ``heading_deg`` (degrees) or ``heading`` (radians); units in brackets are ignored;
+    * a scatter diagram: the first row holds a label and then the Tp values, each further row an
+      Hs value and then the occurrences (empty cells and zeros are dropped).
+    """
+    p = Path(path)
+    with open(p, newline="") as fh:
+        rows = [(k + 1, r) for k, r in enumerate(csv.reader(fh))
+                if r and not r[0].lstrip().startswith("#") and any(c.strip() for c in r)]
+    if len(rows) < 2:
+        raise ParseError("needs a header and at least one row", path=str(p), line=1)
+    line0, header = rows[0]
+    keys = [_key(c) for c in header]
+    if "hs" in keys and "tp" in keys:
+        return _read_list(p, keys, rows[1:])
+    tps = [_number(c, p, line0, f"column {j + 1}") for j, c in enumerate(header[1:]) if c.strip()]
+    hs, occ = [], []
+    for line, r in rows[1:]:
+        hs.append(_number(r[0], p, line, "hs"))
+        cells = [c.strip() for c in r[1:len(tps) + 1]] + [""] * (len(tps) + 1 - len(r))
+        occ.append([0.0 if not c else _number(c, p, line, f"tp={tps[j]:g}")
+                    for j, c in enumerate(cells[:len(tps)])])
+    return SeaStates.from_scatter(hs, tps, occ)
+
+
+def _read_list(p: Path, keys: list[str], rows: list[tuple[int, list[str]]]) -> SeaStates:
+    aliases = {"occurrence": "probability", "count": "probability", "prob": "probability"}
+    keys = [aliases.get(k, k) for k in keys]
+    known = {"hs", "tp", "probability", "gamma", "heading", "heading_deg", "heading_rad"}
+    for k in keys:
+        if k and k not in known:
+            raise ParseError(f"unknown column {k!r} (known: {sorted(known)})", path=str(p),
+                             line=1, field=k)
+    cols: dict[str, list[float]] = {k: [] for k in keys if k}
+    for line, r in rows:
+        for k, c in zip(keys, r, strict=False):
+            if k:
+                cols[k].append(_number(c, p, line, k) if c.strip() else math.nan)
+    n = len(cols["hs"])
+
+    def col(name: str, default: float) -> NDArray[np.float64]:
+        a = np.asarray(cols.get(name, [default] * n), dtype=float)
+        return np.where(np.isnan(a), default, a)
+
+    prob = np.asarray(cols.get("probability", [math.nan] * n), dtype=float)
+    if "probability" in cols and np.isfinite(prob).all() and prob.sum() > 0:
+        prob = prob / prob.sum()
+    heading = (np.deg2rad(col("heading_deg", 0.0)) if "heading_deg" in cols
+               else col("heading_rad" if "heading_rad" in cols else "heading", 0.0))
+    return SeaStates(np.asarray(cols["hs"], dtype=float), np.asarray(cols["tp"], dtype=float),
+                     prob, col("gamma", 3.3), heading)
+
+
+def _cases(cases: SeaStates | Iterable[Mapping[str, Any]] | str | PathLike[str]
+           ) -> list[dict[str, Any]]:
+    if isinstance(cases, str | PathLike):
+        cases = read_sea_states(cases)
+    if isinstance(cases, SeaStates):
+        return cases.cases()
+    out = []
+    for k, c in enumerate(cases):
+        bad = set(c) - set(_CASE_KEYS)
+        if bad:
+            raise InputError(f"cases[{k}]: unknown keys {sorted(bad)} (known: {_CASE_KEYS})")
+        if "hs" not in c or "tp" not in c:
+            raise InputError(f"cases[{k}]: needs 'hs' and 'tp'")
+        spectrum = str(c.get("spectrum", "jonswap"))
+        if spectrum not in _SPECTRA:
+            raise InputError(f"cases[{k}]: spectrum {spectrum!r} not in {_SPECTRA}")
+        out.append({"hs": float(c["hs"]), "tp": float(c["tp"]),
+                    "gamma": float(c.get("gamma", 1.0 if spectrum != "jonswap" else 3.3)),
+                    "heading": float(c.get("heading", 0.0)), "spectrum": spectrum,
+                    "probability": float(c.get("probability", math.nan))})
+    if not out:
+        raise InputError("cases: empty")
+    return out
+
+
+def _wave(case: Mapping[str, Any], seed: int) -> Jonswap | PiersonMoskowitz:
+    if case.get("spectrum", "jonswap") == "pierson_moskowitz":
+        return PiersonMoskowitz(case["hs"], case["tp"], heading=case["heading"], seed=seed)
+    return Jonswap(case["hs"], case["tp"], gamma=case["gamma"], heading=case["heading"],
+                   seed=seed)
+
+
+def _portable(body: Body) -> Body:
+    """A copy of ``body`` without its cache of prepared Rust systems, which do not pickle."""
+    b = copy.copy(body)
+    b._prepared = {}
+    return b
+
+
+def run_case(body: Body, case: Mapping[str, Any], seeds: Sequence[int],
+             settings: Mapping[str, Any]) -> Any:
+    """Run one case with all its seeds (the task a :func:`sweep` sends to an executor).
+
+    Returns the statistics of :func:`fost.simulate_many` indexed by ``seed``.
+    """
+    waves = [_wave(case, int(s)) for s in seeds]
+    ds = simulate_many(body, waves, settings["duration"], settings["dt"], keep="statistics",
+                       **{k: v for k, v in settings.items() if k not in ("duration", "dt")})
+    drop = [c for c in ("wave", "hs", "tp", "heading", "gamma", "seed", "run")
+            if c in ds.coords]
+    return (ds.drop_vars(drop).rename(run="seed").assign_coords(seed=np.asarray(seeds)))
+
+
+def sweep(
+    cases: SeaStates | Iterable[Mapping[str, Any]] | str | PathLike[str],
+    *,
+    body: Body,
+    seeds: Sequence[int] | int = 10,
+    duration: float = 10800.0,
+    dt: float,
+    executor: cf.Executor | None = None,
+    out: str | PathLike[str] | None = None,
+    radiation: str = "convolution",
+    output_dt: float | None = None,
+    start: float | None = None,
+    kernel_length: float | None = None,
+    tank_model: str = "modal",
+    workers: int | None = None,
+    progress: bool = True,
+) -> Any:
+    """Run every case with every seed; results as one Dataset indexed by case and seed.
+
+    Parameters
+    ----------
+    cases
+        Sea states: dicts with ``hs`` (m), ``tp`` (s) and optionally ``gamma``, ``heading``
+        (rad), ``spectrum`` (``"jonswap"`` or ``"pierson_moskowitz"``), ``probability``; or a
+        :class:`SeaStates`; or the path of a CSV table (:func:`read_sea_states`).
+    body
+        The body; sent (pickled, without its prepared systems) to the executor's workers.
+    seeds
+        Random seeds, or their number (``range(seeds)``).
+    duration, dt
+        Duration of each run and the RK4 step (s).
+    executor
+        Any :class:`concurrent.futures.Executor`, one task per case; None runs the cases here,
+        one after the other, each with all cores. For a cluster use Dask:
+        ``distributed.Client(cluster).get_executor()`` (``pip install fost[cluster]``).
+    out
+        NetCDF file rewritten after each finished case; an existing file of the same sweep is
+        resumed (its finished cases are not run again), one of another sweep is refused.
+    radiation, output_dt, start, kernel_length, tank_model
+        As for :func:`fost.simulate_many`.
+    workers
+        Threads per case (all cores of the machine running it by default).
+    progress
+        Show a tqdm progress bar of the finished cases.
+
+    Returns
+    -------
+    xarray.Dataset
+        The statistics of :func:`fost.simulate_many` with dims (``case``, ``seed``, ...), the
+        case parameters ``hs``, ``tp``, ``gamma``, ``heading``, ``probability`` as coordinates
+        along ``case``, and ``done`` (case), True for the cases that finished. Each run's
+        statistics equal those of a single :func:`fost.simulate` call with the same seed,
+        bit for bit.
+
+    """
+    case_list = _cases(cases)
+    seed_list = list(range(seeds)) if isinstance(seeds, int) else [int(s) for s in seeds]
+    if not seed_list:
+        raise InputError("seeds: none")
+    settings: dict[str, Any] = {"duration": float(duration), "dt": float(dt),
+                                "radiation": radiation, "output_dt": output_dt, "start": start,
+                                "kernel_length": kernel_length, "tank_model": tank_model,
+                                "workers": workers, "progress": False}
+    signature = _signature(settings, seed_list)
+    done: dict[int, Any] = {}
+    path = None if out is None else Path(out)
+    if path is not None and path.exists():
+        done = _resume(path, case_list, signature)
+    todo = [k for k in range(len(case_list)) if k not in done]
+    bar = _Bar(len(case_list), progress, f"{len(case_list)} cases x {len(seed_list)} seeds")
+    bar(len(done))
+    try:
+        if executor is None:
+            for k in todo:
+                done[k] = run_case(body, case_list[k], seed_list, settings)
+                _finish(path, done, case_list, seed_list, signature, bar)
+        else:
+            portable = _portable(body)
+            futures = {executor.submit(run_case, portable, case_list[k], seed_list, settings): k
+                       for k in todo}
+            try:
+                for f in cf.as_completed(futures):
+                    done[futures[f]] = f.result()
+                    _finish(path, done, case_list, seed_list, signature, bar)
+            finally:
+                for f in futures:
+                    f.cancel()
+    finally:
+        bar.close()
+    return _assemble(done, case_list, seed_list, signature)
+
+
+def _signature(settings: Mapping[str, Any], seeds: list[int]) -> dict[str, Any]:
+    """What must match for a file to be resumed (stored as attributes)."""
+    sig = {k: ("none" if v is None else v) for k, v in settings.items()
+           if k in ("duration", "dt", "radiation", "output_dt", "start", "kernel_length",
+                    "tank_model")}
+    sig["seeds"] = ",".join(str(s) for s in seeds)
+    return {f"sweep_{k}": v for k, v in sig.items()}
+
+
+def _case_table(case_list: list[dict[str, Any]]) -> dict[str, Any]:
+    return {name: ("case", np.asarray([c[name] for c in case_list],
+                                      dtype=object if name == "spectrum" else float))
+            for name in ("hs", "tp", "gamma", "heading", "probability", "spectrum")}
+
+
+def _assemble(done: Mapping[int, Any], case_list: list[dict[str, Any]], seeds: list[int],
+              signature: Mapping[str, Any]) -> Any:
+    import xarray as xr
+
+    if not done:
+        raise InputError("sweep: no finished case to assemble")
+    template = next(iter(done.values()))
+    blank = xr.full_like(template, np.nan)
+    parts = [done.get(k, blank) for k in range(len(case_list))]
+    ds = xr.concat(parts, dim="case", data_vars="all", coords="minimal", compat="override",
+                   join="override")
+    table = _case_table(case_list)
+    table["spectrum"] = ("case", np.asarray([c["spectrum"] for c in case_list], dtype=str))
+    ds = ds.assign_coords(case=np.arange(len(case_list)), **table)
+    ds["done"] = ("case", np.asarray([k in done for k in range(len(case_list))]))
+    ds.attrs.update(template.attrs)
+    ds.attrs.update(signature)
+    return ds
+
+
+def _finish(path: Path | None, done: Mapping[int, Any], case_list: list[dict[str, Any]],
+            seeds: list[int], signature: Mapping[str, Any], bar: _Bar) -> None:
+    """Record a finished case: rewrite the file atomically (write, then rename) and report."""
+    bar(len(done))
+    if path is None:
+        return
+    ds = _assemble(done, case_list, seeds, signature)
+    tmp = path.with_name(path.name + ".part")
+    ds.to_netcdf(tmp, engine="h5netcdf")
+    os.replace(tmp, path)
+
+
+def _resume(path: Path, case_list: list[dict[str, Any]], signature: Mapping[str, Any]
+            ) -> dict[int, Any]:
+    """The finished cases stored in ``path``, after checking it holds this very sweep."""
+    import xarray as xr
+
+    with xr.open_dataset(path, engine="h5netcdf") as f:
+        ds = f.load()
+    for k, val in signature.items():
+        if str(ds.attrs.get(k)) != str(val):
+            raise InputError(f"out: {path} holds another sweep ({k} = {ds.attrs.get(k)!r}, "
+                             f"this one has {val!r}); remove it or choose another file")
+    if ds.sizes.get("case") != len(case_list):
+        raise InputError(f"out: {path} holds {ds.sizes.get('case')} cases, this sweep "
+                         f"{len(case_list)}")
+    for name in ("hs", "tp", "gamma", "heading"):
+        if not np.allclose(ds[name].values, [c[name] for c in case_list], rtol=1e-12):
+            raise InputError(f"out: {path} holds other cases ({name} differs)")
+    keep = [c for c in ("hs", "tp", "gamma", "heading", "probability", "spectrum", "case")
+            if c in ds.coords]
+    return {int(k): ds.isel(case=int(k)).drop_vars(keep + ["done"])
+            for k in np.flatnonzero(ds["done"].values)}
