@@ -3,9 +3,9 @@
 from __future__ import annotations
 
 import numpy as np
+from closed_form import hull6, kernel, state_space
 
 import fost
-from closed_form import hull6, kernel, state_space
 
 
 def moored_hull6() -> fost.Body:

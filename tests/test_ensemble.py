@@ -4,9 +4,9 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+from ensemble_helpers import moored_hull6, same_statistics
 
 import fost
-from ensemble_helpers import moored_hull6, same_statistics
 
 
 @pytest.fixture(scope="module")

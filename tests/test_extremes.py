@@ -5,9 +5,9 @@ from __future__ import annotations
 import numpy as np
 import pytest
 import scipy.stats
+from ensemble_helpers import moored_hull6
 
 import fost
-from ensemble_helpers import moored_hull6
 
 GAMMA = 0.5772156649015329
 

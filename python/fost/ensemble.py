@@ -42,7 +42,7 @@ def with_seed(wave: Wave, seed: int) -> Wave:
 
 
 def _steps(duration: float, dt: float, output_dt: float | None) -> tuple[int, int]:
-    """Number of steps and output stride, checked as :func:`fost.simulate` checks them."""
+    """Return the number of steps and output stride, checked as `fost.simulate` does."""
     n_steps = int(round(duration / dt))
     if abs(n_steps * dt - duration) > 1e-6 * dt:
         raise InputError(f"duration: {duration} s is not a multiple of dt = {dt} s")

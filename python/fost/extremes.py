@@ -75,7 +75,7 @@ class GumbelFit:
                                 confidence=float(confidence))[0]
 
     def quantile(self, probability: float) -> float:
-        """The p-quantile mu - beta ln(-ln p) (p = e^-1 gives the mode)."""
+        """Return the p-quantile mu - beta ln(-ln p) (p = e^-1 gives the mode)."""
         return float(self._row(probability, 0.5)[4])
 
     def interval(self, probability: float, confidence: float = 0.9) -> tuple[float, float]:
@@ -264,7 +264,7 @@ def _rayleigh(stats: Any, sign: float, probability: float) -> dict[str, Any]:
 
 
 def _first_runs(stats: Any) -> Any:
-    """The first run of each sea state, indexed by ``sea_state``."""
+    """Return the first run of each sea state, indexed by ``sea_state``."""
     if "sea_state" not in stats.coords:
         return stats.isel(run=[0]).rename(run="sea_state").assign_coords(sea_state=[0])
     labels = stats["sea_state"].values

@@ -13,7 +13,6 @@ the same arguments runs only the missing cases.
 from __future__ import annotations
 
 import concurrent.futures as cf
-import copy
 import csv
 import math
 import os
@@ -83,7 +82,7 @@ class SeaStates:
         return int(self.hs.size)
 
     def cases(self) -> list[dict[str, float]]:
-        """The cases as dicts for :func:`sweep`."""
+        """Return the cases as dicts for :func:`sweep`."""
         return [{"hs": float(self.hs[k]), "tp": float(self.tp[k]),
                  "gamma": float(self.gamma[k]), "heading": float(self.heading[k]),
                  "probability": float(self.probability[k])} for k in range(len(self))]
@@ -98,7 +97,7 @@ def _number(text: str, path: Path, line: int, field: str) -> float:
     try:
         return float(text)
     except ValueError:
-        raise ParseError(f"not a number: {text!r}", path=str(path), line=line,
+        raise ParseError(f"not a number: {text!r}", file=path, line=line,
                          field=field) from None
 
 
@@ -118,7 +117,7 @@ def read_sea_states(path: str | PathLike[str]) -> SeaStates:
         rows = [(k + 1, r) for k, r in enumerate(csv.reader(fh))
                 if r and not r[0].lstrip().startswith("#") and any(c.strip() for c in r)]
     if len(rows) < 2:
-        raise ParseError("needs a header and at least one row", path=str(p), line=1)
+        raise ParseError("needs a header and at least one row", file=p, line=1)
     line0, header = rows[0]
     keys = [_key(c) for c in header]
     if "hs" in keys and "tp" in keys:
@@ -139,7 +138,7 @@ def _read_list(p: Path, keys: list[str], rows: list[tuple[int, list[str]]]) -> S
     known = {"hs", "tp", "probability", "gamma", "heading", "heading_deg", "heading_rad"}
     for k in keys:
         if k and k not in known:
-            raise ParseError(f"unknown column {k!r} (known: {sorted(known)})", path=str(p),
+            raise ParseError(f"unknown column {k!r} (known: {sorted(known)})", file=p,
                              line=1, field=k)
     cols: dict[str, list[float]] = {k: [] for k in keys if k}
     for line, r in rows:
@@ -166,7 +165,7 @@ def _cases(cases: SeaStates | Iterable[Mapping[str, Any]] | str | PathLike[str]
     if isinstance(cases, str | PathLike):
         cases = read_sea_states(cases)
     if isinstance(cases, SeaStates):
-        return cases.cases()
+        cases = cases.cases()
     out = []
     for k, c in enumerate(cases):
         bad = set(c) - set(_CASE_KEYS)
@@ -191,13 +190,6 @@ def _wave(case: Mapping[str, Any], seed: int) -> Jonswap | PiersonMoskowitz:
         return PiersonMoskowitz(case["hs"], case["tp"], heading=case["heading"], seed=seed)
     return Jonswap(case["hs"], case["tp"], gamma=case["gamma"], heading=case["heading"],
                    seed=seed)
-
-
-def _portable(body: Body) -> Body:
-    """A copy of ``body`` without its cache of prepared Rust systems, which do not pickle."""
-    b = copy.copy(body)
-    b._prepared = {}
-    return b
 
 
 def run_case(body: Body, case: Mapping[str, Any], seeds: Sequence[int],
@@ -240,7 +232,8 @@ def sweep(
         (rad), ``spectrum`` (``"jonswap"`` or ``"pierson_moskowitz"``), ``probability``; or a
         :class:`SeaStates`; or the path of a CSV table (:func:`read_sea_states`).
     body
-        The body; sent (pickled, without its prepared systems) to the executor's workers.
+        The body; pickled (without its prepared Rust systems) to a process or cluster
+        executor's workers, which prepare their own.
     seeds
         Random seeds, or their number (``range(seeds)``).
     duration, dt
@@ -291,8 +284,7 @@ def sweep(
                 done[k] = run_case(body, case_list[k], seed_list, settings)
                 _finish(path, done, case_list, seed_list, signature, bar)
         else:
-            portable = _portable(body)
-            futures = {executor.submit(run_case, portable, case_list[k], seed_list, settings): k
+            futures = {executor.submit(run_case, body, case_list[k], seed_list, settings): k
                        for k in todo}
             try:
                 for f in cf.as_completed(futures):
@@ -307,7 +299,7 @@ def sweep(
 
 
 def _signature(settings: Mapping[str, Any], seeds: list[int]) -> dict[str, Any]:
-    """What must match for a file to be resumed (stored as attributes)."""
+    """Return what must match for a file to be resumed (stored as attributes)."""
     sig = {k: ("none" if v is None else v) for k, v in settings.items()
            if k in ("duration", "dt", "radiation", "output_dt", "start", "kernel_length",
                     "tank_model")}
@@ -316,9 +308,12 @@ def _signature(settings: Mapping[str, Any], seeds: list[int]) -> dict[str, Any]:
 
 
 def _case_table(case_list: list[dict[str, Any]]) -> dict[str, Any]:
-    return {name: ("case", np.asarray([c[name] for c in case_list],
-                                      dtype=object if name == "spectrum" else float))
-            for name in ("hs", "tp", "gamma", "heading", "probability", "spectrum")}
+    """Return the case parameters as coordinates along ``case``."""
+    table: dict[str, Any] = {
+        name: ("case", np.asarray([c[name] for c in case_list], dtype=float))
+        for name in ("hs", "tp", "gamma", "heading", "probability")}
+    table["spectrum"] = ("case", np.asarray([c["spectrum"] for c in case_list], dtype=str))
+    return table
 
 
 def _assemble(done: Mapping[int, Any], case_list: list[dict[str, Any]], seeds: list[int],
@@ -328,13 +323,11 @@ def _assemble(done: Mapping[int, Any], case_list: list[dict[str, Any]], seeds: l
     if not done:
         raise InputError("sweep: no finished case to assemble")
     template = next(iter(done.values()))
-    blank = xr.full_like(template, np.nan)
+    blank = xr.full_like(template.astype(float), np.nan)
     parts = [done.get(k, blank) for k in range(len(case_list))]
     ds = xr.concat(parts, dim="case", data_vars="all", coords="minimal", compat="override",
                    join="override")
-    table = _case_table(case_list)
-    table["spectrum"] = ("case", np.asarray([c["spectrum"] for c in case_list], dtype=str))
-    ds = ds.assign_coords(case=np.arange(len(case_list)), **table)
+    ds = ds.assign_coords(case=np.arange(len(case_list)), **_case_table(case_list))
     ds["done"] = ("case", np.asarray([k in done for k in range(len(case_list))]))
     ds.attrs.update(template.attrs)
     ds.attrs.update(signature)
@@ -355,7 +348,7 @@ def _finish(path: Path | None, done: Mapping[int, Any], case_list: list[dict[str
 
 def _resume(path: Path, case_list: list[dict[str, Any]], signature: Mapping[str, Any]
             ) -> dict[int, Any]:
-    """The finished cases stored in ``path``, after checking it holds this very sweep."""
+    """Return the finished cases stored in ``path``, after checking it holds this very sweep."""
     import xarray as xr
 
     with xr.open_dataset(path, engine="h5netcdf") as f:
@@ -374,3 +367,43 @@ def _resume(path: Path, case_list: list[dict[str, Any]], signature: Mapping[str,
             if c in ds.coords]
     return {int(k): ds.isel(case=int(k)).drop_vars(keep + ["done"])
             for k in np.flatnonzero(ds["done"].values)}
+
+
+# ---------------------------------------------------------------------------------- CLI
+def add_sweep_parser(sub: Any) -> None:
+    """Register ``fost sweep`` on the CLI's subparsers."""
+    p = sub.add_parser("sweep", help="statistics of a sea-state table over seeds")
+    p.add_argument("table", help="CSV sea-state table: a list (hs, tp [, probability, gamma, "
+                   "heading_deg]) or a scatter diagram (Tp across, Hs down)")
+    p.add_argument("--body", required=True, help="Python file that defines `body` (a fost.Body)")
+    p.add_argument("--seeds", type=int, default=10, help="number of seeds (0, 1, ...)")
+    p.add_argument("--out", required=True, help="NetCDF file; an existing one is resumed")
+    p.add_argument("--duration", type=float, default=10800.0, help="s (default 3 hours)")
+    p.add_argument("--dt", type=float, default=0.05, help="RK4 step (s)")
+    p.add_argument("--output-dt", type=float, default=None, help="output spacing (s)")
+    p.add_argument("--start", type=float, default=None,
+                   help="discard the output before this time (s) in the statistics")
+    p.add_argument("--radiation", default="convolution", choices=["convolution", "state_space"])
+    p.add_argument("--workers", type=int, default=None, help="threads (all cores by default)")
+    p.add_argument("--no-progress", action="store_true", help="no progress bar")
+
+
+def cli_sweep(args: Any) -> int:
+    """Run ``fost sweep``."""
+    import runpy
+    import sys
+
+    from .errors import FostError
+
+    try:
+        body = runpy.run_path(args.body).get("body")
+        if not isinstance(body, Body):
+            raise InputError(f"--body: {args.body} must define `body`, a fost.Body")
+        ds = sweep(args.table, body=body, seeds=args.seeds, duration=args.duration, dt=args.dt,
+                   out=args.out, radiation=args.radiation, output_dt=args.output_dt,
+                   start=args.start, workers=args.workers, progress=not args.no_progress)
+    except (FostError, OSError) as exc:
+        print(f"fost sweep: {exc}", file=sys.stderr)
+        return 1
+    print(f"fost sweep: {ds.sizes['case']} cases x {ds.sizes['seed']} seeds -> {args.out}")
+    return 0
