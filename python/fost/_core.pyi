@@ -1,6 +1,6 @@
 """Type stubs of the compiled Rust extension ``fost._core`` (conversion layer only)."""
 
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from typing import Any
 
 import numpy as np
@@ -142,5 +142,33 @@ def summary(x: NDArray[np.float64], dt: float) -> NDArray[np.float64]: ...
 def welch(
     x: NDArray[np.float64], dt: float, nperseg: int
 ) -> tuple[NDArray[np.float64], NDArray[np.float64]]: ...
+
+# (end)
+
+# --- ensemble and extremes (issue 7) ---------------------------------------------------------
+def run_many(
+    system: CumminsSystem,
+    realise: Callable[[int], tuple[NDArray[np.float64], NDArray[np.float64],
+                                   NDArray[np.float64], float]],
+    n_runs: int,
+    *,
+    n_steps: int,
+    output_every: int,
+    y0: Sequence[float],
+    v0: Sequence[float],
+    keep: str,
+    start: float = 0.0,
+    workers: int | None = None,
+    progress: Callable[[int], None] | None = None,
+) -> list[dict[str, Any]] | dict[str, NDArray[np.float64]]: ...
+def gumbel_fit(
+    maxima: NDArray[np.float64], *, method: str, probability: float, confidence: float
+) -> NDArray[np.float64]: ...
+def rayleigh_estimate(
+    m0: NDArray[np.float64], m2: NDArray[np.float64], *, duration: float, probability: float
+) -> NDArray[np.float64]: ...
+def spectral_moments(
+    omega: NDArray[np.float64], s: NDArray[np.float64], orders: Sequence[int]
+) -> NDArray[np.float64]: ...
 
 # (end)

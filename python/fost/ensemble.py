@@ -13,7 +13,7 @@ from __future__ import annotations
 
 import dataclasses
 from collections.abc import Callable, Sequence
-from typing import Any
+from typing import Any, cast
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -38,7 +38,7 @@ def with_seed(wave: Wave, seed: int) -> Wave:
         return WaveSpectrum(wave.omega, wave.values, wave.heading, int(seed))
     if not hasattr(wave, "seed"):
         raise InputError(f"seeds: {type(wave).__name__} has no random seed")
-    return dataclasses.replace(wave, seed=int(seed))  # type: ignore[type-var]
+    return cast(Wave, dataclasses.replace(cast(Any, wave), seed=int(seed)))
 
 
 def _steps(duration: float, dt: float, output_dt: float | None) -> tuple[int, int]:
@@ -77,7 +77,7 @@ class _Bar:
     def __init__(self, total: int, enabled: bool, desc: str) -> None:
         self.bar: Any = None
         if enabled:
-            from tqdm.auto import tqdm
+            from tqdm.auto import tqdm  # type: ignore[import-untyped]
 
             self.bar = tqdm(total=total, desc=desc, unit="run")
 
@@ -189,7 +189,7 @@ def simulate_many(
             on_progress(done)
 
     try:
-        raw = _core.run_many(prep.system, realise, len(wave_list), n_steps=n_steps,
+        raw: Any = _core.run_many(prep.system, realise, len(wave_list), n_steps=n_steps,
                              output_every=every, y0=y0, v0=vel0, keep=keep,
                              start=-np.inf if start is None else float(start),
                              workers=None if workers is None else int(workers),

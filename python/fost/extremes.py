@@ -149,8 +149,9 @@ def rayleigh_maximum(std: ArrayLike, std_velocity: ArrayLike, duration: float, *
                                   np.ascontiguousarray(sv.ravel() ** 2),
                                   duration=v.positive(duration, "duration"),
                                   probability=float(probability))
-    cols = [out[:, k].reshape(s.shape) for k in range(5)]
-    return RayleighMaximum(*cols, probability=float(probability))
+    tz, n, mpm, mean, q = (out[:, k].reshape(s.shape) for k in range(5))
+    return RayleighMaximum(tz=tz, n_cycles=n, most_probable=mpm, expected=mean, quantile=q,
+                           probability=float(probability))
 
 
 def spectral_moments(omega: ArrayLike, spectrum: ArrayLike,

@@ -199,7 +199,7 @@ def run_case(body: Body, case: Mapping[str, Any], seeds: Sequence[int],
     Returns the statistics of :func:`fost.simulate_many` indexed by ``seed``.
     """
     waves = [_wave(case, int(s)) for s in seeds]
-    ds = simulate_many(body, waves, settings["duration"], settings["dt"], keep="statistics",
+    ds: Any = simulate_many(body, waves, settings["duration"], settings["dt"], keep="statistics",
                        **{k: v for k, v in settings.items() if k not in ("duration", "dt")})
     drop = [c for c in ("wave", "hs", "tp", "heading", "gamma", "seed", "run")
             if c in ds.coords]

@@ -135,7 +135,7 @@ fn run_many<'py>(
         let list = PyList::empty(py);
         for k in kept {
             if let Kept::Series(out) = k {
-                list.append(output_dict(py, out)?)?;
+                list.append(output_dict(py, *out)?)?;
             }
         }
         return Ok(list.into_any());

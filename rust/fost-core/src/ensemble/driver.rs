@@ -32,7 +32,7 @@ pub enum Keep {
 /// What was kept of one run.
 #[derive(Debug, Clone, PartialEq)]
 pub enum Kept {
-    Series(Output),
+    Series(Box<Output>),
     Statistics(RunStatistics),
 }
 
@@ -76,7 +76,7 @@ where
         let out = run(sys, &forcing, &spec, &cancelled)?;
         drop(j);
         let kept = match keep {
-            Keep::Series => Kept::Series(out),
+            Keep::Series => Kept::Series(Box::new(out)),
             Keep::Statistics { start } => Kept::Statistics(reduce(&out, n, start, dt_out)?),
         };
         progress.done.fetch_add(1, Ordering::Relaxed);
@@ -163,7 +163,7 @@ mod tests {
             let j = job(i, ns).unwrap();
             let f = Forcing { excitation: j.excitation.view(), elevation: j.elevation.view(), mean_force: &[] };
             let single = run(&sys, &f, &RunSpec { ramp: j.ramp, ..base.clone() }, &|| false).unwrap();
-            assert_eq!(series[i], Kept::Series(single.clone()));
+            assert_eq!(series[i], Kept::Series(Box::new(single.clone())));
             let k0 = single.time.iter().position(|&t| t >= 5.0 - 1e-9).unwrap();
             let s = crate::stats::summary(single.y.slice(ndarray::s![k0.., ..]), 0.02).unwrap();
             match &stats[i] {

@@ -138,7 +138,7 @@ pub fn fit_gumbel(x: &[f64], method: GumbelMethod) -> Result<GumbelFit> {
         return Err(FostError::input("maxima", "non-finite value"));
     }
     let (mean, s) = moments(x);
-    if !(s > 1e-14 * mean.abs().max(f64::MIN_POSITIVE)) {
+    if s <= 1e-14 * mean.abs().max(f64::MIN_POSITIVE) {
         return Err(FostError::input("maxima", "all values are equal: no spread to fit"));
     }
     let beta_m = s * 6f64.sqrt() / PI;
@@ -168,7 +168,7 @@ pub fn fit_gumbel(x: &[f64], method: GumbelMethod) -> Result<GumbelFit> {
         beta = next;
     }
     let (g, _, lnw) = score(x, mean, c, beta);
-    if !(g.abs() <= 1e-9 * s) {
+    if g.is_nan() || g.abs() > 1e-9 * s {
         return Err(FostError::numerical("Gumbel maximum likelihood", format!("no convergence (score {g:.3e})")));
     }
     Ok(GumbelFit { location: c - beta * lnw, scale: beta, n, method })

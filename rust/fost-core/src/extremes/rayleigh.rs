@@ -83,7 +83,7 @@ pub fn rayleigh_maximum(m0: f64, m2: f64, duration: f64) -> Result<RayleighMaxim
     let sigma = m0.sqrt();
     let tz = 2.0 * PI * (m0 / m2).sqrt();
     let n = duration / tz;
-    if !(n > 1.0) {
+    if n <= 1.0 {
         return Err(FostError::input("duration", format!("{duration} s holds {n:.3} cycles of Tz = {tz:.4} s (need > 1)")));
     }
     let r = (2.0 * n.ln()).sqrt();

@@ -1,0 +1,110 @@
+"""Benchmark: ensembles of 3-hour irregular runs (issue 7).
+
+Body: the 6-DOF closed-form hull of the tests (coupled surge-pitch and sway-roll kernels, 60 s
+kernel) with four mooring lines, JONSWAP Hs = 3 m, Tp = 9 s, dt = 0.05 s.
+
+1. Runs per minute of ``fost.simulate_many(..., keep="statistics")`` on 1 and on 2 threads, in
+   convolution and state-space modes, against the reference in the same process: a Python loop
+   of single ``fost.simulate`` calls followed by ``Result.statistics()``. The parallel efficiency
+   is (rate on 2 threads) / (2 x rate on 1 thread). Wall-clock times (the runs are parallel), so
+   other load on a shared machine lowers the 2-thread numbers: the load average is printed, and
+   so are the CPU seconds per run on 1 and 2 threads (equal when the threads do not slow each
+   other down: the work per run does not grow with the thread count).
+2. Peak memory (the child process's maximum resident set) of ``simulate_many`` with
+   ``keep="statistics"`` for 10 and for 100 runs: it must not grow with the number of runs.
+
+Run: python benches/bench_ensemble.py [--hours 3] [--runs 4] [--memory-runs 10 100]
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import resource
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+
+import fost
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))
+from ensemble_helpers import moored_hull6  # noqa: E402
+
+DT = 0.05
+WAVE = fost.Jonswap(3.0, 9.0)
+
+
+def rate(body, radiation, duration, runs, workers):
+    """Runs per minute (wall clock) and CPU seconds per run of simulate_many (statistics)."""
+    body.prepare(DT, radiation=radiation)
+    t0, c0 = time.perf_counter(), time.process_time()
+    fost.simulate_many(body, WAVE, duration, DT, seeds=runs, radiation=radiation,
+                       workers=workers, progress=False)
+    return 60.0 * runs / (time.perf_counter() - t0), (time.process_time() - c0) / runs
+
+
+def loop_rate(body, radiation, duration, runs):
+    """Runs per minute of a Python loop of single simulate calls + statistics()."""
+    body.prepare(DT, radiation=radiation)
+    t0 = time.perf_counter()
+    for s in range(runs):
+        fost.simulate(body, fost.Jonswap(3.0, 9.0, seed=s), duration, DT,
+                      radiation=radiation).statistics()
+    return 60.0 * runs / (time.perf_counter() - t0)
+
+
+def memory_child(runs, duration, radiation):
+    body = moored_hull6()
+    fost.simulate_many(body, WAVE, duration, DT, seeds=runs, radiation=radiation,
+                       progress=False)
+    print(resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0)  # MiB (Linux: KiB)
+
+
+def main():
+    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    p.add_argument("--hours", type=float, default=3.0)
+    p.add_argument("--runs", type=int, default=4, help="runs per throughput measurement")
+    p.add_argument("--memory-runs", type=int, nargs="*", default=[10, 100])
+    p.add_argument("--memory-hours", type=float, default=3.0)
+    p.add_argument("--memory-radiation", default="state_space")
+    p.add_argument("--memory-child", type=int, default=None, help=argparse.SUPPRESS)
+    a = p.parse_args()
+    if a.memory_child is not None:
+        memory_child(a.memory_child, 3600.0 * a.memory_hours, a.memory_radiation)
+        return
+    duration = 3600.0 * a.hours
+    body = moored_hull6()
+    print(f"6-DOF hull, 4 lines, JONSWAP 3 m / 9 s, {a.hours:g} h runs at dt = {DT} s, "
+          f"{a.runs} runs per measurement; {os.cpu_count()} cores, load average "
+          f"{os.getloadavg()[0]:.2f} at start")
+    print(f"{'radiation':<13}{'loop of simulate':>18}{'1 thread':>11}{'2 threads':>11}"
+          f"{'efficiency':>12}{'x loop (2 thr)':>16}{'CPU s/run 1|2 thr':>20}")
+    for radiation in ("state_space", "convolution"):
+        ref = loop_rate(body, radiation, duration, a.runs)
+        r1, c1 = rate(body, radiation, duration, a.runs, 1)
+        r2, c2 = rate(body, radiation, duration, a.runs, 2)
+        print(f"{radiation:<13}{ref:>13.1f} /min{r1:>6.1f} /min{r2:>6.1f} /min"
+              f"{100 * r2 / (2 * r1):>10.0f} %{r2 / ref:>15.2f}x{c1:>12.2f} | {c2:.2f}")
+    print(f"load average at end {os.getloadavg()[0]:.2f}")
+    if a.memory_runs:
+        print(f"peak memory, keep='statistics', {a.memory_radiation}, {a.memory_hours:g} h runs, "
+              f"output every step (each in-flight run holds its series until reduced):")
+        for n in a.memory_runs:
+            t0 = time.perf_counter()
+            out = subprocess.run([sys.executable, __file__, "--memory-child", str(n),
+                                  "--memory-hours", str(a.memory_hours),
+                                  "--memory-radiation", a.memory_radiation],
+                                 check=True, capture_output=True, text=True).stdout
+            print(f"  {n:>4} runs: peak RSS {float(out.split()[-1]):8.1f} MiB "
+                  f"({time.perf_counter() - t0:.0f} s)")
+    # Size check: what keep="series" would hold for one run (12 arrays of (n_t, 6) floats).
+    n_t = int(round(duration / DT)) + 1
+    print(f"(one {a.hours:g} h run kept as series: {12 * 6 * 8 * n_t / 2**20:.0f} MiB; "
+          f"kept as statistics: {np.dtype(float).itemsize * 5 * (6 * 2 + 4 + 1) / 1024:.1f} KiB)")
+
+
+if __name__ == "__main__":
+    main()
