@@ -76,3 +76,17 @@ def test_errors(body):
     with pytest.raises(fost.InputError, match="period"):
         fost.simulate_many(body, [None, fost.RegularWave(1.0, 500.0), None], 50.0, DT,
                            progress=False)
+
+
+def test_ctrl_c_stops_the_runs(body):
+    import os
+    import signal
+    import threading
+
+    done = []
+    threading.Timer(0.5, os.kill, (os.getpid(), signal.SIGINT)).start()
+    with pytest.raises(KeyboardInterrupt):
+        # 40 three-hour runs (tens of seconds of work) are cancelled after the first few.
+        fost.simulate_many(body, fost.Jonswap(3.0, 9.0), 10800.0, DT, seeds=40,
+                           radiation="state_space", progress=False, on_progress=done.append)
+    assert max(done, default=0) < 40

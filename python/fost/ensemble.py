@@ -16,14 +16,14 @@ from collections.abc import Callable, Sequence
 from typing import Any, cast
 
 import numpy as np
-from numpy.typing import ArrayLike, NDArray
+from numpy.typing import ArrayLike
 
 from . import _core
 from . import _validate as v
 from .body import Body
 from .errors import InputError
 from .result import Result
-from .simulate import _initial, _result
+from .simulate import _forcing, _initial, _result, _steps
 from .waves import Wave, WaveSpectrum
 
 __all__ = ["simulate_many", "with_seed"]
@@ -39,36 +39,6 @@ def with_seed(wave: Wave, seed: int) -> Wave:
     if not hasattr(wave, "seed"):
         raise InputError(f"seeds: {type(wave).__name__} has no random seed")
     return cast(Wave, dataclasses.replace(cast(Any, wave), seed=int(seed)))
-
-
-def _steps(duration: float, dt: float, output_dt: float | None) -> tuple[int, int]:
-    """Return the number of steps and output stride, checked as `fost.simulate` does."""
-    n_steps = int(round(duration / dt))
-    if abs(n_steps * dt - duration) > 1e-6 * dt:
-        raise InputError(f"duration: {duration} s is not a multiple of dt = {dt} s")
-    every = 1 if output_dt is None else int(round(v.positive(output_dt, "output_dt") / dt))
-    if every < 1 or abs(every * dt - (output_dt or dt)) > 1e-6 * dt:
-        raise InputError(f"output_dt: {output_dt} s is not a multiple of dt = {dt} s")
-    return n_steps, every
-
-
-def _forcing(body: Body, wave: Wave | None, n: int, n_samples: int, h: float,
-             ramp: float | None) -> tuple[NDArray[np.float64], NDArray[np.float64],
-                                          NDArray[np.float64], float]:
-    """Realisation and ramp of one run, exactly as :func:`fost.simulate` makes them."""
-    if wave is None:
-        exc, eta, mean = np.zeros((n_samples, n)), np.zeros(n_samples), np.zeros(n)
-        default_ramp = 0.0
-    else:
-        real = wave.realise(body, n_samples=n_samples, h=h)
-        exc, eta, mean = real.force, real.elevation, real.mean_force
-        default_ramp = 2.0 * wave.period if hasattr(wave, "period") else 20.0
-    if not exc.shape[1]:
-        raise InputError("wave: no excitation channels")
-    r = default_ramp if ramp is None else float(ramp)
-    if body.constant_force.any() and ramp is None:
-        r = max(r, 20.0)
-    return (np.ascontiguousarray(exc), np.ascontiguousarray(eta), np.ascontiguousarray(mean), r)
 
 
 class _Bar:

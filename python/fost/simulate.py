@@ -87,23 +87,38 @@ def simulate(
     """
     duration = v.positive(duration, "duration")
     dt = v.positive(dt, "dt")
+    n_steps, every = _steps(duration, dt, output_dt)
+    prep = body.prepare(dt, radiation=radiation, kernel_length=kernel_length,
+                        tank_model=tank_model)
+    size = prep.n + prep.m
+    y0 = _initial(x0, "x0", size, prep.n)
+    vel0 = _initial(v0, "v0", size, prep.n)
+    exc, eta, mean, r = _forcing(body, wave, prep.n, 2 * n_steps + 1, dt / 2, ramp)
+    out = prep.system.run(exc, eta, mean, n_steps=n_steps, output_every=every,
+                          y0=y0, v0=vel0, ramp=r)
+    return _result(out, prep, dt, {"radiation": radiation, "tank_model": tank_model,
+                                    "wave": repr(wave), "ramp": r})
+
+
+def _steps(duration: float, dt: float, output_dt: float | None) -> tuple[int, int]:
+    """Return the number of steps and the output stride (shared with ``simulate_many``)."""
     n_steps = int(round(duration / dt))
     if abs(n_steps * dt - duration) > 1e-6 * dt:
         raise InputError(f"duration: {duration} s is not a multiple of dt = {dt} s")
     every = 1 if output_dt is None else int(round(v.positive(output_dt, "output_dt") / dt))
     if every < 1 or abs(every * dt - (output_dt or dt)) > 1e-6 * dt:
         raise InputError(f"output_dt: {output_dt} s is not a multiple of dt = {dt} s")
-    prep = body.prepare(dt, radiation=radiation, kernel_length=kernel_length,
-                        tank_model=tank_model)
-    size = prep.n + prep.m
-    y0 = _initial(x0, "x0", size, prep.n)
-    vel0 = _initial(v0, "v0", size, prep.n)
-    n_samples = 2 * n_steps + 1
-    h = dt / 2
+    return n_steps, every
+
+
+def _forcing(body: Body, wave: Wave | None, n: int, n_samples: int, h: float,
+             ramp: float | None) -> tuple[Any, Any, Any, float]:
+    """Return one run's excitation, elevation, mean force (contiguous) and ramp duration.
+
+    Shared with ``simulate_many`` so that its runs equal ``simulate``'s bit for bit.
+    """
     if wave is None:
-        exc = np.zeros((n_samples, prep.n))
-        eta = np.zeros(n_samples)
-        mean = np.zeros(prep.n)
+        exc, eta, mean = np.zeros((n_samples, n)), np.zeros(n_samples), np.zeros(n)
         default_ramp = 0.0
     else:
         real = wave.realise(body, n_samples=n_samples, h=h)
@@ -114,11 +129,7 @@ def simulate(
     r = default_ramp if ramp is None else float(ramp)
     if body.constant_force.any() and ramp is None:
         r = max(r, 20.0)
-    out = prep.system.run(np.ascontiguousarray(exc), np.ascontiguousarray(eta),
-                          np.ascontiguousarray(mean), n_steps=n_steps, output_every=every,
-                          y0=y0, v0=vel0, ramp=r)
-    return _result(out, prep, dt, {"radiation": radiation, "tank_model": tank_model,
-                                    "wave": repr(wave), "ramp": r})
+    return (np.ascontiguousarray(exc), np.ascontiguousarray(eta), np.ascontiguousarray(mean), r)
 
 
 def _result(out: dict[str, Any], prep: Any, dt: float, attrs: dict[str, Any]) -> Result:
