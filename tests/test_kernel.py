@@ -22,6 +22,7 @@ def test_closed_form_kernel_damping_with_tail_within_half_percent():
     for s in range(2):
         assert _rel_err(kern.values[:, s, s], (1 + s) * exact) < 5e-3
     assert not kern.active[0, 1] and np.all(kern.values[:, 0, 1] == 0.0)
+    np.testing.assert_array_equal(kern.significant(), np.eye(2, dtype=bool))
     # the estimate is an upper bound of the actual error, and the tail was needed
     actual = np.abs(kern.values[:, 0, 0] - exact).max()
     assert kern.error[0, 0] >= actual
@@ -54,6 +55,14 @@ def test_resampling_step_converges_to_the_filon_result():
     ],
 )
 def test_bemio_irf_reproduced_and_default_difference_is_the_tail(shared_data, folder, file):
+    # the Capytaine run of each file, with its own IRF settings (RM3: wMax = 1.9 rad/s)
+    hd, t, k_ref, ra_w = load_bemio(shared_data / "wecsim" / folder / file, "CAP_hydro")
+    cap = fost.retardation(hd, t, recipe="bemio", omega_range=(ra_w[0], ra_w[-1]))
+    peak = np.abs(k_ref).max(axis=0)
+    stored = peak > 0
+    err = np.abs(cap.values - k_ref).max(axis=0)
+    assert np.all(err[stored] <= 1e-6 * peak[stored]), float((err[stored] / peak[stored]).max())
+
     hd, t, k_ref, ra_w = load_bemio(shared_data / "wecsim" / folder / file)
     assert ra_w[0] == pytest.approx(hd.omega[0]) and ra_w[-1] == pytest.approx(hd.omega[-1])
     bemio = fost.retardation(hd, t, recipe="bemio")
@@ -61,7 +70,8 @@ def test_bemio_irf_reproduced_and_default_difference_is_the_tail(shared_data, fo
     diag = np.diag(peak)
     on = peak > 1e-3 * np.sqrt(np.outer(diag, diag))  # pairs above numerical noise
     err = np.abs(bemio.values - k_ref).max(axis=0)
-    assert np.all(err[on] <= 1e-6 * peak[on]), float((err[on] / peak[on]).max())
+    stored = peak > 0  # every pair BEMIO stored, noise pairs included
+    assert np.all(err[stored] <= 1e-6 * peak[stored]), float((err[stored] / peak[stored]).max())
     # The same integrand without fost's extensions, integrated exactly (Filon) on the data's own
     # grid instead of resampled, agrees with BEMIO to 1e-3 ...
     bare = fost.retardation(hd, t, tail=False, low_frequency=False, interpolation="linear")
@@ -148,3 +158,24 @@ def test_wamit_added_mass_inf_recovered_within_two_percent(shared_data, path):
             assert err < 2e-2 or err < inconsistency + 5e-3, (i, err, inconsistency)
         assert spread[i, i] < 1e-2 * abs(ref[i, i])
     assert checked >= 4
+
+
+def test_bad_input_names_the_field():
+    hd, _ = closed_form_hydro()
+    with pytest.raises(fost.InputError, match="t: times must be >= 0"):
+        fost.retardation(hd, [-1.0, 0.0])
+    with pytest.raises(fost.InputError, match="method"):
+        fost.retardation(hd, T60, method="magic")
+    with pytest.raises(fost.InputError, match="recipe"):
+        fost.retardation(hd, T60, recipe="hydrodyn")
+    with pytest.raises(fost.InputError, match="domega"):
+        fost.retardation(hd, T60, domega=-0.1)
+    with pytest.raises(fost.InputError, match="omega_range"):
+        fost.retardation(hd, T60, omega_range=(0.1, 2.0))  # with the tail
+    with pytest.raises(fost.InputError, match="omega_range"):
+        fost.retardation(hd, T60, recipe="bemio", omega_range=(0.1, 9.0))
+    kern = fost.retardation(hd, np.array([0.0, 0.1, 0.3] + list(np.linspace(0.5, 20, 40))))
+    with pytest.raises(fost.InputError, match="uniformly spaced"):
+        fost.fit_state_space(kern)
+    with pytest.raises(fost.InputError, match="start at t = 0"):
+        fost.kramers_kronig(fost.retardation(hd, T60[1:]), hd.omega, hd.added_mass_inf)

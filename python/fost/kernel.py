@@ -44,6 +44,7 @@ BEMIO_RECIPE: dict[str, Any] = {
     "tail": False,
     "low_frequency": False,
     "resample_over_omega": True,
+    "zero_tol": 0.0,
 }
 
 
@@ -102,6 +103,18 @@ class Kernel:
     def pairs(self) -> list[tuple[int, int]]:
         """Return the active (computed, non-zero) DOF pairs (i, j)."""
         return [(int(i), int(j)) for i, j in np.argwhere(self.active)]
+
+    def significant(self, tol: float = 1e-2) -> NDArray[np.bool_]:
+        """Pairs whose max_t |K_ij| >= tol sqrt(max|K_ii| max|K_jj|) (bool (n, n)).
+
+        ``active`` keeps every pair above numerical zero (1e-8 by default); BEM data of
+        symmetric hulls carry many coupling pairs at 1e-6..1e-3 of the diagonal that are
+        numerical noise. A time integrator can skip the pairs outside this mask (the
+        state-space fit drops them with the same rule, ``drop_tol``).
+        """
+        peak = np.abs(self.values).max(axis=0)
+        d = np.diag(peak)
+        return self.active & (peak >= tol * np.sqrt(np.outer(d, d)))
 
     def relative_error(self) -> NDArray[np.float64]:
         """``error / max_t |K|`` per pair (0 for inactive pairs)."""
@@ -238,6 +251,7 @@ def retardation(
     tail_points: int = 5,
     zero_tol: float = 1e-8,
     added_mass_inf: ArrayLike | None = None,
+    omega_range: tuple[float, float] | None = None,
 ) -> Kernel:
     """Radiation retardation kernels K(t) of every DOF pair of ``hd``.
 
@@ -251,7 +265,7 @@ def retardation(
     method
         ``"damping"``: K(t) = (2/pi) int_0^inf B(w) cos(w t) dw; ``"added_mass"``:
         K(t) = -(2/pi) int_0^inf w (A(w) - A_inf) sin(w t) dw; ``"combined"``: their mean
-        (seed thesis eqs. 2.47, 2.48 and Fig. 4.3; Ogilvie 1964).
+        (Ogilvie 1964; compared in the seed thesis, Fig. 4.3).
     tail
         Add the high-frequency tail beyond the last frequency W: B = B(W) (W/w)^n, n fitted to
         the last ``tail_points`` frequencies; A - A_inf = d/w^2 + e/w^4 with d = -K(0) (exact
@@ -269,8 +283,12 @@ def retardation(
         reproducing other codes or the thesis's frequency-step study: Filon integration on the
         data's own grid does not need it.
     recipe
-        ``"bemio"``: WEC-Sim BEMIO ``radiationIRF`` (linear interpolation onto 1001 points over
-        the data range, trapezoid, no extension); overrides the options above.
+        ``"bemio"``: WEC-Sim BEMIO ``radiationIRF`` (linear interpolation of B/w onto 1001
+        points over the data range, trapezoid, no extension, every pair computed); overrides
+        the options above.
+    omega_range
+        (w_min, w_max) of the resampled grid, inside the data (BEMIO's ``wMin``, ``wMax``);
+        needs ``n_resample``/``domega`` (or the recipe) and no tail.
     tail_points
         Number of last frequencies the tail exponent is fitted to.
     zero_tol
@@ -297,6 +315,9 @@ def retardation(
         "zero_tol": float(zero_tol),
         "resample_over_omega": False,
     }
+    if omega_range is not None:
+        lo, hi = (float(x) for x in omega_range)
+        opts["omega_range"] = (lo, hi)
     if recipe is not None:
         if recipe != "bemio":
             raise InputError(f"recipe: unknown recipe {recipe!r} (known: 'bemio')")

@@ -118,14 +118,13 @@ def _forcing(body: Body, wave: Wave | None, n: int, n_samples: int, h: float,
     Shared with ``simulate_many`` so that its runs equal ``simulate``'s bit for bit.
     """
     if wave is None:
-        exc, eta, mean = np.zeros((n_samples, n)), np.zeros(n_samples), np.zeros(n)
+        # Calm water: no excitation series at all.
+        exc, eta, mean = np.zeros((0, n)), np.zeros(0), np.zeros(n)
         default_ramp = 0.0
     else:
         real = wave.realise(body, n_samples=n_samples, h=h)
         exc, eta, mean = real.force, real.elevation, real.mean_force
         default_ramp = 2.0 * wave.period if hasattr(wave, "period") else 20.0
-    if not exc.shape[1]:
-        raise InputError("wave: no excitation channels")
     r = default_ramp if ramp is None else float(ramp)
     if body.constant_force.any() and ramp is None:
         r = max(r, 20.0)
