@@ -148,3 +148,18 @@ def test_cli_sweep(tmp_path, capsys):
         assert ds.sizes["case"] == 2 and ds.sizes["seed"] == 2 and ds["done"].all()
         assert np.isnan(ds["probability"].values).all()
     assert "2 cases" in capsys.readouterr().out
+
+
+def test_extreme_values_of_a_sweep(body):
+    ds = fost.sweep([dict(hs=2.0, tp=7.0), dict(hs=3.0, tp=9.0)], body=body, seeds=3,
+                    duration=100.0, dt=0.1, progress=False)
+    ev = fost.extreme_values(ds, method="moments", probability=0.95)
+    assert ev["max_mpm"].dims == ("case", "dof")
+    for c in range(2):
+        f = fost.fit_gumbel(ds["max"].values[c, :, 2], method="moments")
+        assert ev["max_mpm"].values[c, 2] == f.most_probable
+        assert ev["max_p"].values[c, 2] == pytest.approx(f.quantile(0.95), rel=1e-14)
+        r = fost.rayleigh_maximum(ds["std"].values[c, 0, 2], ds["velocity_std"].values[c, 0, 2],
+                                  100.0)
+        assert ev["rayleigh_mpm"].values[c, 2] == pytest.approx(
+            ds["mean"].values[c, 0, 2] + r.most_probable, rel=1e-14)
