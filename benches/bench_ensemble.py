@@ -7,7 +7,8 @@ kernel) with four mooring lines, JONSWAP Hs = 3 m, Tp = 9 s, dt = 0.05 s.
    convolution and state-space modes, against the reference in the same process: a Python loop
    of single ``fost.simulate`` calls followed by ``Result.statistics()``. The parallel efficiency
    is (rate on 2 threads) / (2 x rate on 1 thread). Wall-clock times (the runs are parallel), so
-   other load on a shared machine lowers the 2-thread numbers: the load average is printed, and
+   other load on a shared machine lowers the 2-thread numbers: the load average is printed, as is
+   the efficiency the machine itself offers (a GIL-free SHA-256 loop on 1 and 2 threads), and
    so are the CPU seconds per run on 1 and 2 threads (equal when the threads do not slow each
    other down: the work per run does not grow with the thread count).
 2. Peak memory (the child process's maximum resident set) of ``simulate_many`` with
@@ -56,6 +57,33 @@ def loop_rate(body, radiation, duration, runs):
     return 60.0 * runs / (time.perf_counter() - t0)
 
 
+def machine_efficiency(seconds=1.0):
+    """Parallel efficiency the machine offers right now: SHA-256 of 64 MB (GIL released) on
+    1 and on 2 threads, rate(2) / (2 rate(1)). A loaded machine gives well under 100 %."""
+    import hashlib
+    import threading
+
+    data = os.urandom(64 * 2**20)
+
+    def rate(n):
+        done = [0] * n
+        stop = time.perf_counter() + seconds
+
+        def work(k):
+            while time.perf_counter() < stop:
+                hashlib.sha256(data).digest()
+                done[k] += 1
+        th = [threading.Thread(target=work, args=(k,)) for k in range(n)]
+        t0 = time.perf_counter()
+        for t in th:
+            t.start()
+        for t in th:
+            t.join()
+        return sum(done) / (time.perf_counter() - t0)
+
+    return rate(2) / (2 * rate(1))
+
+
 def memory_child(runs, duration, radiation):
     body = moored_hull6()
     fost.simulate_many(body, WAVE, duration, DT, seeds=runs, radiation=radiation,
@@ -88,7 +116,8 @@ def main():
         r2, c2 = rate(body, radiation, duration, a.runs, 2)
         print(f"{radiation:<13}{ref:>13.1f} /min{r1:>6.1f} /min{r2:>6.1f} /min"
               f"{100 * r2 / (2 * r1):>10.0f} %{r2 / ref:>15.2f}x{c1:>12.2f} | {c2:.2f}")
-    print(f"load average at end {os.getloadavg()[0]:.2f}")
+    print(f"load average at end {os.getloadavg()[0]:.2f}; the machine's own parallel efficiency "
+          f"now (SHA-256 on 1 and 2 threads): {100 * machine_efficiency():.0f} %")
     if a.memory_runs:
         print(f"peak memory, keep='statistics', {a.memory_radiation}, {a.memory_hours:g} h runs, "
               f"output every step (each in-flight run holds its series until reduced):")
