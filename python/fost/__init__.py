@@ -66,14 +66,16 @@ from .tanks import CylindricalTank, FrozenTank, RectangularTank, SloshModes, Tab
 
 # --- study and throughput (issues 6, 7) ------------------------------------------------
 # isort: split
-from .throughput import (
-    Extremes,
-    gumbel_extremes,
+from .ensemble import simulate_many, with_seed
+from .extremes import (
+    GumbelFit,
+    RayleighMaximum,
+    extreme_values,
+    fit_gumbel,
     rayleigh_maximum,
-    read_sea_states,
-    simulate_many,
-    sweep,
+    spectral_moments,
 )
+from .sweep import SeaStates, read_sea_states, sweep
 
 # (end study)
 
@@ -137,10 +139,15 @@ __all__ = [
     "SloshModes",
     "TabulatedTank",
     # study
-    "Extremes",
-    "gumbel_extremes",
+    "GumbelFit",
+    "RayleighMaximum",
+    "SeaStates",
+    "extreme_values",
+    "fit_gumbel",
     "rayleigh_maximum",
     "read_sea_states",
     "simulate_many",
+    "spectral_moments",
     "sweep",
+    "with_seed",
 ]

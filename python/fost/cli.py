@@ -19,7 +19,7 @@ def build_parser() -> argparse.ArgumentParser:
     sub = parser.add_subparsers(dest="command", required=True)
     info = sub.add_parser("info", help="summarise a coefficient file (WAMIT, Capytaine, AQWA)")
     info.add_argument("path")
-    from .throughput import add_sweep_parser  # issue 7
+    from .sweep import add_sweep_parser  # issue 7
 
     add_sweep_parser(sub)
     return parser
@@ -40,7 +40,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         print(describe(hd))
         return 0
     if args.command == "sweep":  # issue 7
-        from .throughput import cli_sweep
+        from .sweep import cli_sweep
 
         return cli_sweep(args)
     return 2

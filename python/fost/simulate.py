@@ -89,12 +89,7 @@ def simulate(
     """
     duration = v.positive(duration, "duration")
     dt = v.positive(dt, "dt")
-    n_steps = int(round(duration / dt))
-    if abs(n_steps * dt - duration) > 1e-6 * dt:
-        raise InputError(f"duration: {duration} s is not a multiple of dt = {dt} s")
-    every = 1 if output_dt is None else int(round(v.positive(output_dt, "output_dt") / dt))
-    if every < 1 or abs(every * dt - (output_dt or dt)) > 1e-6 * dt:
-        raise InputError(f"output_dt: {output_dt} s is not a multiple of dt = {dt} s")
+    n_steps, every = _steps(duration, dt, output_dt)
     # sloshing (issue 5): the kernel model is valid for periodic steady states only.
     period = None
     if tank_model == "kernel" and body.tanks:
@@ -111,12 +106,36 @@ def simulate(
     size = prep.n + prep.m
     y0 = _initial(x0, "x0", size, prep.n)
     vel0 = _initial(v0, "v0", size, prep.n)
-    n_samples = 2 * n_steps + 1
-    h = dt / 2
+    exc, eta, mean, r = _forcing(body, wave, prep.n, 2 * n_steps + 1, dt / 2, ramp)
+    out = prep.system.run(exc, eta, mean, n_steps=n_steps, output_every=every,
+                          y0=y0, v0=vel0, ramp=r)
+    res = _result(out, prep, dt, {"radiation": radiation, "tank_model": tank_model,
+                                   "wave": repr(wave), "ramp": r})
+    if period is not None:
+        _check_periodic(res, period)  # sloshing (issue 5)
+    return res
+
+
+def _steps(duration: float, dt: float, output_dt: float | None) -> tuple[int, int]:
+    """Return the number of steps and the output stride (shared with ``simulate_many``)."""
+    n_steps = int(round(duration / dt))
+    if abs(n_steps * dt - duration) > 1e-6 * dt:
+        raise InputError(f"duration: {duration} s is not a multiple of dt = {dt} s")
+    every = 1 if output_dt is None else int(round(v.positive(output_dt, "output_dt") / dt))
+    if every < 1 or abs(every * dt - (output_dt or dt)) > 1e-6 * dt:
+        raise InputError(f"output_dt: {output_dt} s is not a multiple of dt = {dt} s")
+    return n_steps, every
+
+
+def _forcing(body: Body, wave: Wave | None, n: int, n_samples: int, h: float,
+             ramp: float | None) -> tuple[Any, Any, Any, float]:
+    """Return one run's excitation, elevation, mean force (contiguous) and ramp duration.
+
+    Shared with ``simulate_many`` so that its runs equal ``simulate``'s bit for bit.
+    """
     if wave is None:
-        exc = np.zeros((0, prep.n))  # calm water: no excitation series at all
-        eta = np.zeros(0)
-        mean = np.zeros(prep.n)
+        # Calm water: no excitation series at all.
+        exc, eta, mean = np.zeros((0, n)), np.zeros(0), np.zeros(n)
         default_ramp = 0.0
     else:
         real = wave.realise(body, n_samples=n_samples, h=h)
@@ -125,14 +144,19 @@ def simulate(
     r = default_ramp if ramp is None else float(ramp)
     if body.constant_force.any() and ramp is None:
         r = max(r, 20.0)
-    out = prep.system.run(np.ascontiguousarray(exc), np.ascontiguousarray(eta),
-                          np.ascontiguousarray(mean), n_steps=n_steps, output_every=every,
-                          y0=y0, v0=vel0, ramp=r)
-    res = _result(out, prep, dt, {"radiation": radiation, "tank_model": tank_model,
-                                   "wave": repr(wave), "ramp": r})
-    if period is not None:
-        _check_periodic(res, period)  # sloshing (issue 5)
-    return res
+    return (np.ascontiguousarray(exc), np.ascontiguousarray(eta), np.ascontiguousarray(mean), r)
+
+
+def _result(out: dict[str, Any], prep: Any, dt: float, attrs: dict[str, Any]) -> Result:
+    n = prep.n
+    y, vel, acc = out["y"], out["v"], out["a"]
+    return Result(
+        time=out["time"], motion=y[:, :n], velocity=vel[:, :n], acceleration=acc[:, :n],
+        coordinates=y, coordinate_velocities=vel, forces=dict(out["forces"]),
+        line_tensions=out["tensions"], connector_tensions=out["connector_tensions"],
+        wave_elevation=out["elevation"] if out["elevation"].size else np.zeros(y.shape[0]),
+        dof_names=prep.coordinate_names, dt=dt, attrs=attrs,
+    )
 
 
 # --- sloshing (issue 5) ---
@@ -157,15 +181,3 @@ def _check_periodic(res: Result, period: float) -> None:
             "near coupled hull-liquid resonances: use tank_model='modal' there",
             RuntimeWarning, stacklevel=3)
 # --- (end sloshing) ---
-
-
-def _result(out: dict[str, Any], prep: Any, dt: float, attrs: dict[str, Any]) -> Result:
-    n = prep.n
-    y, vel, acc = out["y"], out["v"], out["a"]
-    return Result(
-        time=out["time"], motion=y[:, :n], velocity=vel[:, :n], acceleration=acc[:, :n],
-        coordinates=y, coordinate_velocities=vel, forces=dict(out["forces"]),
-        line_tensions=out["tensions"], connector_tensions=out["connector_tensions"],
-        wave_elevation=out["elevation"] if out["elevation"].size else np.zeros(y.shape[0]),
-        dof_names=prep.coordinate_names, dt=dt, attrs=attrs,
-    )

@@ -29,5 +29,9 @@ pub mod cummins;
 pub mod slosh;
 /// Statistics of time series and extreme values (issues 4 and 7).
 pub mod stats;
+/// Extreme values of ensembles: Gumbel fits over seeds, Rayleigh estimates (issue 7).
+pub mod extremes;
+/// Many runs of one system in parallel, reduced to statistics (issue 7).
+pub mod ensemble;
 
 pub use error::{FostError, Result};
