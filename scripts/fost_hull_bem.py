@@ -1,4 +1,4 @@
-"""Hull coefficients of the FOST (seed thesis, Table 3.1) computed with Capytaine, no licence needed.
+"""Hull coefficients of the FOST (seed thesis, Table 3.1) computed with Capytaine, no licence.
 
 Writes the NetCDF that fost ships as ``python/fost/data/fost_hull.nc``::
 
@@ -28,8 +28,9 @@ Capytaine 3.0.0 pitfalls, each handled here (see ``tests/test_fost_hull_data.py`
    an independent method of images (:func:`added_mass_inf_images`).
 3. Capytaine refuses kh <= 0.1 at finite depth, and its fit fails at any tolerance up to about
    kh = 0.15: the grid starts at the lowest kh where the seeded fit works
-   (:func:`lowest_fittable_kh`), about 0.085 rad/s at 30 m. A33 grows without bound (logarithmically) as
-   w -> 0 at finite depth (shallow-water limit), so no A(0) is written: nothing may assume one.
+   (:func:`lowest_fittable_kh`), about 0.08 rad/s at 30 m. A33 grows without bound
+   (logarithmically) as w -> 0 at finite depth (shallow-water limit), so no A(0) is written:
+   nothing may assume one.
 4. w = inf is solved without the lid (a lid at z = 0 shifts A33(inf) by about -1 %).
 5. With the lid, B_ii at the highest frequencies can come out slightly negative. Values down to
    ``--negative-damping-tol`` of the DOF's peak are clipped to 0 and listed in the attribute
@@ -234,7 +235,7 @@ def added_mass_inf_images(mesh: Any, depth: float, *, rho: float = 1025.0,
 
 
 def _damping_clip(ds: Any, tol: float) -> list[dict[str, float | str]]:
-    """Clip slightly negative diagonal damping to 0 in place; return what was clipped (pitfall 5)."""
+    """Clip slightly negative diagonal damping to 0 in place, return what was clipped."""
     notes: list[dict[str, float | str]] = []
     b = ds["radiation_damping"]
     finite = np.isfinite(ds["omega"].values)
