@@ -29,6 +29,15 @@ from .io import (
 # (end foundation)
 
 # --- kernels (issue 3) -----------------------------------------------------------------
+# isort: split
+from .kernel import (
+    Kernel,
+    KernelCheck,
+    estimate_added_mass_inf,
+    kramers_kronig,
+    retardation,
+)
+
 # (end kernels)
 
 # --- simulator (issue 4) ---------------------------------------------------------------
@@ -61,6 +70,11 @@ __all__ = [
     "read_wamit_rao",
     "write_wamit",
     # kernels
+    "Kernel",
+    "KernelCheck",
+    "estimate_added_mass_inf",
+    "kramers_kronig",
+    "retardation",
     # simulator
     # sloshing
     # study
