@@ -27,7 +27,6 @@ from .io import (
 )
 
 # (end foundation)
-
 # --- kernels (issue 3) -----------------------------------------------------------------
 # isort: split
 from .kernel import (
@@ -39,11 +38,25 @@ from .kernel import (
 )
 
 # (end kernels)
-
 # --- simulator (issue 4) ---------------------------------------------------------------
-# (end simulator)
+from .body import Body, KernelLike, StateSpaceLike, TankLike
+from .mooring import ConstantForce, Connector, MooringLine, MooringStiffness
+from .postpro import DecayAnalysis, TimeDomainRAO, decay_test, rao_time_domain
+from .result import Result
+from .simulate import simulate
+from .waves import (
+    ElevationRecord,
+    Jonswap,
+    PiersonMoskowitz,
+    Realisation,
+    RegularWave,
+    WaveSpectrum,
+)
 
+# (end simulator)
 # --- sloshing (issue 5) ----------------------------------------------------------------
+from .tanks import CylindricalTank, FrozenTank, RectangularTank, SloshModes, TabulatedTank
+
 # (end sloshing)
 
 # --- study and throughput (issues 6, 7) ------------------------------------------------
@@ -76,6 +89,31 @@ __all__ = [
     "kramers_kronig",
     "retardation",
     # simulator
+    "Body",
+    "ConstantForce",
+    "Connector",
+    "DecayAnalysis",
+    "ElevationRecord",
+    "Jonswap",
+    "KernelLike",
+    "MooringLine",
+    "MooringStiffness",
+    "PiersonMoskowitz",
+    "Realisation",
+    "RegularWave",
+    "Result",
+    "StateSpaceLike",
+    "TankLike",
+    "TimeDomainRAO",
+    "WaveSpectrum",
+    "decay_test",
+    "rao_time_domain",
+    "simulate",
     # sloshing
+    "CylindricalTank",
+    "FrozenTank",
+    "RectangularTank",
+    "SloshModes",
+    "TabulatedTank",
     # study
 ]
