@@ -141,3 +141,15 @@ def test_bad_geometry_names_the_field(kwargs, field):
 def test_sinking_loading_is_refused():
     with pytest.raises(InputError, match="draft"):
         fost_mass_properties(concrete_density=9000.0, fill=1.0)
+
+
+def test_hull_restoring_without_the_oil_weight():
+    p = fost_mass_properties()
+    oil = p.part("oil")
+    z_oil = oil.z_keel - p.draft  # below the waterline
+    dry = p.hydrostatic_matrix(include_liquid_weight=False)
+    full = p.hydrostatic_matrix()
+    # the oil's WAMIT mass term -m g z_G is what a tank model adds back (docs/sloshing.md S15)
+    assert full[4, 4] - dry[4, 4] == pytest.approx(-oil.mass * 9.81 * z_oil, rel=1e-12)
+    assert dry[2, 2] == full[2, 2]
+    assert p.tank_bottom_z == pytest.approx(1.5 - p.draft)

@@ -9,11 +9,17 @@ from .fost_geometry import (
     PartMass,
     fost_mass_properties,
 )
+from .fost_tank import FostOptions, fost_hull, fost_hull_name, fost_tank, fost_tank_model
 
 __all__ = [
     "THESIS_VALUES",
     "FostGeometry",
     "FostMassProperties",
+    "FostOptions",
     "PartMass",
+    "fost_hull",
+    "fost_hull_name",
     "fost_mass_properties",
+    "fost_tank",
+    "fost_tank_model",
 ]

@@ -266,18 +266,31 @@ class FostMassProperties:
         mm[3, 3], mm[4, 4], mm[5, 5] = ixx, iyy, izz
         return mm
 
-    def hydrostatic_matrix(self) -> NDArray[np.float64]:
-        """6x6 hydrostatic-and-gravity restoring matrix of the whole (oil frozen), SI units.
+    def hydrostatic_matrix(self, *, include_liquid_weight: bool = True) -> NDArray[np.float64]:
+        """6x6 hydrostatic-and-gravity restoring matrix, SI units (N/m, N m/rad).
 
         C33 = rho g A_wp; C44 = C55 = rho g (I_wp + V z_B) - m g z_G = rho g V GM, independent
         of the reference point's height on the vertical through G because m = rho V at
-        equilibrium (Faltinsen 1990, eq. 2.111 ff.).
+        equilibrium (Faltinsen 1990, eq. 2.111 ff.). With ``include_liquid_weight=False`` the
+        oil's own weight term -m_oil g z_oil is left out of C44 and C55: a tank model
+        (``fost.CylindricalTank.restoring``, docs/sloshing.md eq. S15) supplies it with the
+        free-surface term, and the hull must not count it twice.
         """
         c = np.zeros((6, 6))
         c[2, 2] = self.c33
         c[3, 3] = self.c44
         c[4, 4] = self.c55
+        if not include_liquid_weight:
+            oil = self.part("oil")
+            weight_term = -oil.mass * self.geometry.g * (oil.z_keel - self.draft)
+            c[3, 3] -= weight_term
+            c[4, 4] -= weight_term
         return c
+
+    @property
+    def tank_bottom_z(self) -> float:
+        """Height of the oil cylinder's floor relative to the waterline (m, negative)."""
+        return self.geometry.bottom_slab - self.draft
 
     def summary(self) -> dict[str, float]:
         """Return the headline numbers as a flat dict (SI units) for tables and reports."""
