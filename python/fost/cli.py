@@ -19,6 +19,22 @@ def build_parser() -> argparse.ArgumentParser:
     sub = parser.add_subparsers(dest="command", required=True)
     info = sub.add_parser("info", help="summarise a coefficient file (WAMIT, Capytaine, AQWA)")
     info.add_argument("path")
+    # --- study (issue 6): fost demo, fost run ---
+    demo = sub.add_parser("demo", help="run the FOST study of the seed thesis and write a report")
+    demo.add_argument("--out", default="fost-demo", help="output folder (default: fost-demo)")
+    demo.add_argument("--fill", type=float, default=0.4,
+                      help="oil fill fraction (shipped hulls: 0.2, 0.4, 0.6, 0.8)")
+    demo.add_argument("--hull", default=None,
+                      help="hull coefficients for another fill (scripts/fost_hull_bem.py)")
+    demo.add_argument("--quick", action="store_true",
+                      help="reduced study: 4 periods, 15-minute seas, 2 seeds")
+    demo.add_argument("--no-progress", action="store_true", help="no progress bars")
+    run = sub.add_parser("run", help="run the same study for your structure (case.toml)")
+    run.add_argument("case", help="TOML case file (see fost.study.case)")
+    run.add_argument("--out", default=None, help="output folder (default: beside the case)")
+    run.add_argument("--quick", action="store_true", help="reduced study")
+    run.add_argument("--no-progress", action="store_true", help="no progress bars")
+    # --- (end study) ---
     return parser
 
 
@@ -36,6 +52,27 @@ def main(argv: Sequence[str] | None = None) -> int:
             return 1
         print(describe(hd))
         return 0
+    # --- study (issue 6) ---
+    if args.command in ("demo", "run"):
+        from .errors import InputError
+
+        try:
+            if args.command == "demo":
+                from .study import run_demo
+
+                path = run_demo(args.out, fill=args.fill, quick=args.quick,
+                                progress=not args.no_progress, hull=args.hull)
+            else:
+                from .study import run_case
+
+                path = run_case(args.case, args.out, quick=args.quick,
+                                progress=not args.no_progress)
+        except InputError as exc:
+            print(f"fost {args.command}: {exc}", file=sys.stderr)
+            return 1
+        print(f"report: {path}")
+        return 0
+    # --- (end study) ---
     return 2
 
 

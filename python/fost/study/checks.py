@@ -1,0 +1,165 @@
+"""The FOST model and checks sections of the demo report.
+
+The derived loading beside the thesis's numbers, and each number the thesis reports beside
+fost's, with the difference and the reason.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import Any
+
+import numpy as np
+
+from ..examples.fost_geometry import THESIS_VALUES
+from .frequency_domain import dof_index
+from .report import Report, Table
+
+__all__ = ["model_section", "run_checks"]
+
+
+def model_section(report: Report, solid: Any) -> None:
+    """Add the assumptions and the derived loading of the FOST (beside the thesis's numbers)."""
+    props = solid.fost_properties
+    opts = solid.fost_options
+    geo = props.geometry
+    report.section(
+        "The model",
+        "Geometry of the thesis's Table 3.1; everything the copy of the thesis lost is derived "
+        "here from stated assumptions (fost.examples.FostGeometry and FostOptions, each "
+        "overridable), never tuned to the thesis's identified periods.",
+    )
+    report.bullets([
+        f"Concrete density {geo.concrete_density:g} kg/m^3 (reinforced normal-weight concrete, "
+        "25 kN/m^3 in EN 1991-1-1:2002 Annex A Table A.1).",
+        f"Walls {geo.wall_external:g} m (box) and {geo.wall_internal:g} m (cylinder) from the "
+        f"slab to the roof zone; slab {geo.bottom_slab:g} m; roof zone {geo.roof_height:g} m "
+        f"high, {geo.roof_mass:.4g} kg, uniform.",
+        f"Oil {geo.oil_density:g} kg/m^3 at fill {geo.fill:g} ({geo.fill_height:.3g} m) in "
+        f"the R = {geo.tank_radius:g} m cylinder; no ballast (none needed: GM > 0 with "
+        f"{props.freeboard:.2f} m freeboard).",
+        "Draft from the equilibrium m = rho A_wp T; centre of gravity and inertia from the "
+        "parts (oil frozen for the radii of gyration).",
+        f"Hull coefficients: Capytaine {solid.hydro.attrs.get('version', '')} run at this "
+        "draft (scripts/fost_hull_bem.py), water depth 30 m.",
+        f"Moorings: four linear springs {opts.mooring_stiffness:g} N/m, pretension "
+        f"{opts.mooring_pretension:g} N, from the deck corners at the waterline along the "
+        f"diagonals (45 deg), anchors {opts.anchor_distance:g} m away; they push as well as "
+        "pull (linear springs).",
+        "Viscous damping (assumed; the thesis's values were lost): "
+        + ", ".join(f"{d} {100 * r:g} %" for d, r in zip(
+            ("surge", "sway", "heave", "roll", "pitch", "yaw"), opts.damping_ratio,
+            strict=True))
+        + " of critical (thesis eq. 4.12), the same damping coefficients in both cases.",
+        f"Sloshing: {opts.n_modes} modes per direction, modal damping "
+        f"{100 * opts.slosh_damping_ratio:g} % (assumed).",
+    ])
+    s = props.summary()
+    t = THESIS_VALUES
+    rows = [
+        ["structure mass (kg)", s["structure_mass"], "lost", ""],
+        ["oil mass (kg)", s["liquid_mass"], "", "870 kg/m^3, 5.28 m in R 16 m"],
+        ["total mass (kg)", s["mass"], "lost", ""],
+        ["draft (m)", s["draft"], "lost", "equilibrium"],
+        ["KG above keel (m)", s["KG"], "lost", ""],
+        ["GM solid (m)", s["GM_solid"], "", "KB + BM - KG"],
+        ["free-surface reduction (m)", s["free_surface_correction"], "",
+         "rho_oil I_fs / (rho V), not applied: the tank model holds it"],
+        ["radius of gyration roll (m)", s["radius_of_gyration_roll"],
+         t["radius_of_gyration_roll"], "about G, oil frozen"],
+        ["radius of gyration pitch (m)", s["radius_of_gyration_pitch"],
+         t["radius_of_gyration_pitch"], "about G, oil frozen"],
+        ["radius of gyration yaw (m)", s["radius_of_gyration_yaw"],
+         t["radius_of_gyration_yaw"], ""],
+        ["C33 (N/m)", s["C33"], "", "rho g A_wp"],
+        ["C55 solid (N m/rad)", s["C55"], "", "rho g V GM"],
+    ]
+    report.table(Table("loading", ["quantity", "fost (derived)", "thesis", "note"], rows,
+                       "Derived loading of the FOST beside the thesis's Table 3.1."))
+
+
+def _implied_inertia(period: float, stiffness: float) -> float:
+    return stiffness * (period / (2 * math.pi)) ** 2
+
+
+def run_checks(report: Report, cases: dict[str, Any], results: dict[str, Any]) -> Table:
+    """Each number the thesis reports beside fost's, with the difference and the reason."""
+    solid, filled = cases["solid"], cases.get("filled")
+    decay = results["decay"]["solid"]
+    t = THESIS_VALUES
+    props = solid.fost_properties
+    k11 = float(solid.total_stiffness[0, 0])
+    c33 = float(solid.total_stiffness[2, 2])
+    c55 = float((solid.total_stiffness + solid._tank_restoring())[4, 4])
+    rows: list[list[Any]] = []
+
+    def add(q: str, thesis: Any, value: Any, why: str) -> None:
+        try:
+            diff = f"{100 * (float(value) / float(thesis) - 1):+.1f} %"
+        except (TypeError, ValueError, ZeroDivisionError):
+            diff = ""
+        rows.append([q, thesis, value, diff, why])
+
+    i1, i3, i5 = (dof_index(solid, d) for d in ("Surge", "Heave", "Pitch"))
+    m = props.mass
+    a11 = float(solid.hydro.added_mass[0, i1, i1])
+    a33 = float(np.interp(2 * math.pi / decay["Heave"].period, solid.hydro.omega,
+                          solid.hydro.added_mass[:, i3, i3]))
+    add("surge natural period (s)", t["natural_period_surge"], decay["Surge"].period,
+        f"T = 2 pi sqrt((m + A11) / k): fost has m = {m:.3g} kg, A11(0.08 rad/s) = {a11:.3g} "
+        f"kg, k = {k11:.3g} N/m; the thesis's 47.16 s implies m + A11 = "
+        f"{_implied_inertia(t['natural_period_surge'], k11):.3g} kg, a much lighter loading.")
+    add("heave natural period (s)", t["natural_period_heave"], decay["Heave"].period,
+        f"C33 = {c33:.4g} N/m is fixed by the waterplane; the thesis's 6.75 s implies m + A33 "
+        f"= {_implied_inertia(t['natural_period_heave'], c33):.3g} kg against fost's "
+        f"{m + a33:.3g} kg. Capytaine gives 6.76 s for this box only at a draft near 3 m, "
+        "which the concrete's own weight (1.25e7 kg, a 10 m draft) rules out.")
+    add("pitch natural period (s)", t["natural_period_pitch"], decay["Pitch"].period,
+        f"With C55 = {c55:.3g} N m/rad. Capytaine gives 9.75 s near a draft of 7.5 m; the "
+        "derived loading's pitch lands close to it while heave and surge cannot: no single "
+        "draft reproduces all three thesis periods.")
+    for d, key in (("Surge", "surge"), ("Heave", "heave"), ("Pitch", "pitch")):
+        add(f"{key} damping ratio", t[f"damping_ratio_{key}"], decay[d].damping_ratio,
+            "Radiation damping at fost's natural frequency plus the assumed viscous "
+            "damping (2 % surge and pitch, 0 heave); the thesis's viscous values were lost.")
+    if filled is not None:
+        tank = filled.tanks[0][0]
+        w1 = float(tank.natural_frequencies(1)["x"][0])
+        add("first sloshing period (s)", t["first_sloshing_period"], 2 * math.pi / w1,
+            "w1^2 = g (xi_1 / R) tanh(xi_1 h / R), xi_1 = 1.8412 (the thesis rounds to 8 s).")
+    kx, ky, kz = props.radii_of_gyration
+    add("radius of gyration roll/pitch (m)", t["radius_of_gyration_pitch"], ky,
+        "From the parts about G with the oil frozen; the thesis's reference point and its "
+        "treatment of the oil are not stated.")
+    add("radius of gyration yaw (m)", t["radius_of_gyration_yaw"], kz, "From the parts.")
+    add("surge mooring stiffness (N/m)", 2e5, k11,
+        "Four 1e5 N/m springs at 45 deg: 4 k cos^2 45 = 2e5, plus the pretension's T0 / L.")
+    fd = results.get("frequency", {}).get("findings", {})
+    if fd:
+        add("filled/solid surge RAO at w1", "nearly 0", fd.get("surge_ratio_at_sloshing"),
+            "The hinge point of mode 1 stands still at w1 (docs/sloshing.md sec. 10).")
+        add("pitch resonance peaks, solid", 1, fd.get("pitch_peaks_solid"), "")
+        add("pitch resonance peaks, filled", 2, fd.get("pitch_peaks_filled"),
+            "Hull pitch and the first sloshing mode form two coupled modes.")
+        add("heave max relative difference filled/solid", "unchanged",
+            fd.get("heave_max_relative_difference"),
+            "A centred upright tank's liquid moves rigidly in heave (no linear sloshing).")
+    reg = results.get("regular", {})
+    if "solid" in reg:
+        worst = max(float(np.abs(e).max()) for e in reg["solid"]["relative"].values())
+        add("solid TD vs FD RAO, largest |diff| (all periods, DOFs)", "within 2 % (goal)",
+            worst, "Same linear body in both domains; the residual is the transient and the "
+                   "time step.")
+    if "filled" in reg:
+        worst = max(float(np.abs(e).max()) for e in reg["filled"]["relative"].values())
+        add("filled TD vs FD RAO, largest |diff|", "", worst,
+            "Causal modal tank model against the frequency-domain tank load.")
+    table = Table("checks", ["quantity", "thesis", "fost", "difference", "why"], rows,
+                  "Each number the thesis reports beside fost's.")
+    report.section("Checks against the thesis", "Differences in the natural periods follow "
+                   "from the loading: the thesis's own periods imply a much lighter structure "
+                   "than its concrete geometry weighs, and cannot all hold for this hull at "
+                   "any one draft, so fost reports its physically consistent loading instead "
+                   "of tuning to them.")
+    report.table(table)
+    return table

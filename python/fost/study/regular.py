@@ -1,0 +1,114 @@
+"""Regular-wave stage: time-domain RAOs against frequency-domain ones (thesis 4.12-4.15)."""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+
+from .config import StudyConfig
+from .frequency_domain import dof_index, scale
+from .report import Report, Table
+
+__all__ = ["run_regular"]
+
+
+def run_regular(report: Report, cases: dict[str, Any], cfg: StudyConfig,
+                progress: Any = None) -> dict[str, Any]:
+    """Regular-wave runs at ``cfg.periods`` per case; RAOs fitted over whole periods.
+
+    Uses :func:`fost.rao_time_domain` (least-squares harmonic fit over the last ``n_fit``
+    periods after ``cfg.transient`` s) and :meth:`fost.Body.rao` at the same frequencies.
+    Returns per case the periods, time-domain and frequency-domain RAOs and the largest
+    relative amplitude difference per DOF.
+    """
+    import matplotlib.pyplot as plt
+    import xarray as xr
+
+    import fost
+
+    periods = np.array(sorted(cfg.periods, reverse=True), dtype=float)  # ascending omega
+    w = 2 * np.pi / periods
+    report.section("Regular waves", f"{periods.size} regular waves of amplitude "
+                   f"{cfg.amplitude:g} m (small: the time domain keeps the mooring geometry "
+                   "exact, which a 1 m wave at the pitch resonance leaves), periods "
+                   f"{periods.min():g} to {periods.max():g} s, "
+                   f"{cfg.transient:g} s allowed for transients, RAOs fitted over the last "
+                   f"{cfg.n_fit} periods (fost.rao_time_domain), against the frequency-domain "
+                   "RAOs of the same body (thesis Figs. 4.12-4.14).")
+    out: dict[str, Any] = {}
+    rows = []
+    fig, axes = plt.subplots(len(cfg.dofs), len(cases), figsize=(5 * len(cases),
+                                                                 2.6 * len(cfg.dofs)),
+                             squeeze=False, sharex=True)
+    ds_vars = {}
+    for col, (name, body) in enumerate(cases.items()):
+        td = []
+        for p in periods:  # one call per period, for the progress bar
+            r = fost.rao_time_domain(body, [p], cfg.amplitude, cfg.heading,
+                                     transient=cfg.transient, n_fit=cfg.n_fit,
+                                     radiation=cfg.radiation)
+            td.append(r.rao[0])
+            if progress is not None:
+                progress.update(1)
+        td_rao = np.array(td)
+        fd_rao = body.rao(w, heading=cfg.heading)
+        rel = {}
+        for row, d in enumerate(cfg.dofs):
+            i = dof_index(body, d)
+            e = np.abs(td_rao[:, i]) / np.abs(fd_rao[:, i]) - 1
+            rel[d] = e
+            ax = axes[row, col]
+            wf = np.linspace(w.min(), w.max(), 400)
+            ax.plot(wf, np.abs(body.rao(wf, heading=cfg.heading)[:, i]) * scale(d), "k-",
+                    lw=1, label="frequency domain")
+            ax.plot(w, np.abs(td_rao[:, i]) * scale(d), "o", ms=4, label="time domain")
+            ax.set_title(f"{name}: {d}")
+            ax.grid(alpha=0.3)
+            rows.append([name, d, float(np.abs(e).max()), float(periods[np.argmax(np.abs(e))]),
+                         float(np.abs(np.angle(td_rao[:, i] / fd_rao[:, i])).max())])
+        axes[0, col].legend(fontsize=8)
+        axes[-1, col].set_xlabel("omega (rad/s)")
+        out[name] = {"periods": periods, "td": td_rao, "fd": fd_rao, "relative": rel}
+        ds_vars[f"td_{name}"] = (("period", "dof"), np.abs(td_rao))
+        ds_vars[f"td_phase_{name}"] = (("period", "dof"), np.angle(td_rao))
+        ds_vars[f"fd_{name}"] = (("period", "dof"), np.abs(fd_rao))
+        ds_vars[f"fd_phase_{name}"] = (("period", "dof"), np.angle(fd_rao))
+    report.figure(fig, "rao_time_vs_frequency", "Time-domain RAOs (markers) against "
+                  "frequency-domain RAOs (lines), solid and filled (m/m, deg/m).")
+    report.table(Table("rao_time_vs_frequency", ["case", "DOF", "max |TD/FD| - 1",
+                                                 "at period (s)", "max phase diff (rad)"], rows,
+                       f"Largest differences over the {periods.size} periods."))
+    per_rows = []
+    for k, p in enumerate(periods):
+        per_rows.append([p] + [float(out[n]["relative"][d][k]) for n in cases for d in cfg.dofs])
+    report.table(Table("rao_time_vs_frequency_per_period",
+                       ["period (s)"] + [f"{n} {d}" for n in cases for d in cfg.dofs], per_rows,
+                       "|TD RAO| / |FD RAO| - 1 at every period."))
+    xr.Dataset(ds_vars, coords={"period": periods, "dof": list(next(iter(
+        cases.values())).hydro.dof_names)}).to_netcdf(report.results_dir / "regular_rao.nc",
+                                                      engine="h5netcdf")
+
+    # time histories at the history period (thesis Fig. 4.15)
+    tp = cfg.history_period
+    fig, axes = plt.subplots(len(cfg.dofs) + 1, 1, figsize=(9, 2.2 * (len(cfg.dofs) + 1)),
+                             sharex=True)
+    for name, body in cases.items():
+        r = fost.rao_time_domain(body, [tp], cfg.history_amplitude, cfg.heading,
+                                 transient=cfg.transient, n_fit=cfg.n_fit,
+                                 radiation=cfg.radiation, keep_results=True)
+        res = r.results[0]
+        sel = res.time >= res.time[-1] - 10 * tp
+        for ax, d in zip(axes[1:], cfg.dofs, strict=True):
+            ax.plot(res.time[sel], res.motion[sel, dof_index(body, d)] * scale(d), label=name)
+            ax.set_ylabel(d + (" (deg)" if scale(d) != 1 else " (m)"))
+        axes[0].plot(res.time[sel], res.wave_elevation[sel], "k", lw=1)
+    axes[0].set_ylabel("wave (m)")
+    axes[1].legend(fontsize=8)
+    for ax in axes:
+        ax.grid(alpha=0.3)
+    axes[-1].set_xlabel("t (s)")
+    report.figure(fig, "regular_time_histories", f"Time histories in the regular wave of "
+                  f"period {tp:g} s, amplitude {cfg.history_amplitude:g} m, after the transient "
+                  "(thesis Fig. 4.15).")
+    return out
