@@ -31,7 +31,8 @@ def run_regular(report: Report, cases: dict[str, Any], cfg: StudyConfig,
     w = 2 * np.pi / periods
     report.section("Regular waves", f"{periods.size} regular waves of amplitude "
                    f"{cfg.amplitude:g} m (small: the time domain keeps the mooring geometry "
-                   "exact, which a 1 m wave at the pitch resonance leaves), periods "
+                   "exact, and a 1 m wave at the pitch resonance would leave the linear "
+                   "range), periods "
                    f"{periods.min():g} to {periods.max():g} s, "
                    f"{cfg.transient:g} s allowed for transients, RAOs fitted over the last "
                    f"{cfg.n_fit} periods (fost.rao_time_domain), against the frequency-domain "

@@ -16,6 +16,8 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
+import numpy as np
+
 __all__ = ["Report", "Table", "fmt"]
 
 
@@ -36,6 +38,17 @@ def fmt(value: Any, digits: int = 4) -> str:
     return f"{x:.{digits}g}"
 
 
+def _cell(value: Any) -> Any:
+    """Return a CSV cell: floats (numpy's too) at full precision, the rest as they are."""
+    if isinstance(value, bool):
+        return value
+    if isinstance(value, float | np.floating):
+        return repr(float(value))
+    if isinstance(value, np.integer):
+        return int(value)
+    return value
+
+
 @dataclass
 class Table:
     """A table: column names and rows (lists of cells)."""
@@ -51,7 +64,7 @@ class Table:
             w = csv.writer(fh)
             w.writerow(self.columns)
             for r in self.rows:
-                w.writerow([repr(c) if isinstance(c, float) else c for c in r])
+                w.writerow([_cell(c) for c in r])
 
     def html(self) -> str:
         """Render the table as HTML (numbers with 4 significant digits)."""

@@ -1,0 +1,152 @@
+"""The FOST study end to end (reduced) and a user case through ``fost run``."""
+
+from __future__ import annotations
+
+import base64
+import csv
+import re
+import textwrap
+
+import numpy as np
+import pytest
+import xarray as xr
+
+from fost.cli import main
+from fost.errors import InputError
+from fost.study import StudyConfig, load_case
+
+FIGURES = (
+    "rao_solid_filled", "added_mass_damping", "kernels_three_methods", "kramers_kronig",
+    "kernel_frequency_step_hull", "decay_tests", "rao_time_vs_frequency",
+    "regular_time_histories", "wave_spectrum_elevation", "irregular_time_histories",
+)
+TABLES = (
+    "loading", "rao_findings", "rao_table", "kernel_methods", "kramers_kronig_errors",
+    "kernel_frequency_step_hull", "decay", "rao_time_vs_frequency",
+    "rao_time_vs_frequency_per_period", "irregular_statistics", "checks",
+)
+RESULTS = ("frequency_domain_rao.nc", "decay.nc", "regular_rao.nc", "irregular_statistics.nc",
+           "irregular_solid_seed1.nc", "irregular_filled_seed1.nc")
+
+
+@pytest.fixture(scope="module")
+def demo(tmp_path_factory):
+    out = tmp_path_factory.mktemp("demo")
+    assert main(["demo", "--out", str(out), "--quick", "--no-progress"]) == 0
+    return out
+
+
+def _rows(path):
+    with path.open() as fh:
+        return list(csv.reader(fh))
+
+
+def test_every_figure_table_and_result_is_written(demo):
+    page = (demo / "report.html").read_text()
+    for name in FIGURES:
+        png = (demo / "figures" / f"{name}.png").read_bytes()
+        assert png[:8] == b"\x89PNG\r\n\x1a\n"
+        # embedded in the page, byte for byte
+        assert base64.b64encode(png).decode() in page, name
+    for name in TABLES:
+        rows = _rows(demo / "tables" / f"{name}.csv")
+        assert len(rows) >= 2, name
+    for name in RESULTS:
+        with xr.open_dataset(demo / "results" / name, engine="h5netcdf") as ds:
+            assert len(ds.data_vars) > 0
+    assert "src=\"http" not in page and "<script" not in page  # self-contained
+
+
+def test_report_states_the_findings_in_numbers(demo):
+    page = (demo / "report.html").read_text()
+    assert "DOES NOT HOLD" not in page
+    assert re.search(r"Filled surge RAO dips near the first sloshing frequency w1 = 0\.78", page)
+    assert "1 peak(s) solid" in page and "2 peak(s) filled" in page
+    assert re.search(r"Heave RAO filled vs solid: largest difference [0-9.e+-]+ %", page)
+    assert re.search(r"Solid case: time-domain RAOs of Surge, Heave, Pitch within [01]\.\d+ %",
+                     page)
+
+
+def test_tables_hold_the_numbers(demo):
+    rows = {r[0]: r for r in _rows(demo / "tables" / "rao_findings.csv")[1:]}
+    assert float(rows["surge_ratio_at_sloshing"][1]) < 0.2
+    assert float(rows["heave_max_relative_difference"][1]) < 0.05
+    per = _rows(demo / "tables" / "rao_time_vs_frequency_per_period.csv")
+    head, body = per[0], np.array(per[1:], dtype=float)
+    solid = [k for k, c in enumerate(head) if c.startswith("solid")]
+    assert np.abs(body[:, solid]).max() < 0.02
+    assert body.shape[0] == len(StudyConfig.quick().periods)
+    checks = {r[0]: r for r in _rows(demo / "tables" / "checks.csv")[1:]}
+    assert float(checks["first sloshing period (s)"][2]) == pytest.approx(8.03, abs=0.01)
+    assert float(checks["surge natural period (s)"][1]) == 47.16
+    stats = _rows(demo / "tables" / "irregular_statistics.csv")
+    assert len(stats) == 1 + 2 * 3  # solid and filled, surge heave pitch
+
+
+CASE = textwrap.dedent("""
+    title = "box from the shipped hull"
+    [hull]
+    file = "{hull}"
+    [mass]
+    mass = {mass}
+    center_of_gravity = [0.0, 0.0, {zg}]
+    radii_of_gyration = [12.0, 12.0, 15.0]
+    [damping]
+    ratio = [0.02, 0.02, 0.0, 0.02, 0.02, 0.0]
+    [[tanks]]
+    shape = "rectangle"
+    length = 20.0
+    breadth = 20.0
+    fill_height = 4.0
+    density = 870.0
+    position = [0.0, 0.0, -11.0]
+    damping_ratio = 0.01
+    [[moorings]]
+    fairlead = [17.5, 17.5, 0.0]
+    anchor = [88.2, 88.2, 0.0]
+    stiffness = 1e5
+    pretension = 1000.0
+    [[moorings]]
+    fairlead = [-17.5, -17.5, 0.0]
+    anchor = [-88.2, -88.2, 0.0]
+    stiffness = 1e5
+    pretension = 1000.0
+    [study]
+    periods = [6.0, 9.0]
+    kernel_steps = [0.05]
+    [study.decay]
+    Heave = 0.5
+    [study.irregular]
+    duration = 300.0
+    settle = 50.0
+    seeds = 1
+""")
+
+
+def test_user_case_runs_without_python(tmp_path):
+    import fost.data
+
+    case = tmp_path / "case.toml"
+    case.write_text(CASE.format(hull=fost.data.path("fost_hull.nc"), mass=1.2e7, zg=-5.0))
+    cases, cfg, title = load_case(case, quick=True)
+    assert set(cases) == {"solid", "filled"} and cfg.periods == (6.0, 9.0)
+    assert title == "box from the shipped hull"
+    m = cases["solid"].mass
+    assert m[0, 4] == pytest.approx(1.2e7 * -5.0) and m[4, 4] == pytest.approx(
+        1.2e7 * (144 + 25))
+    out = tmp_path / "out"
+    assert main(["run", str(case), "--out", str(out), "--quick", "--no-progress"]) == 0
+    page = (out / "report.html").read_text()
+    assert "rao_solid_filled" in page and "Checks against the thesis" not in page
+
+
+def test_bad_case_names_the_field(tmp_path):
+    case = tmp_path / "bad.toml"
+    case.write_text('[hull]\nfile = "x.nc"\n')
+    with pytest.raises(InputError):
+        load_case(case)
+    case.write_text(CASE.replace("seeds = 1", "seeds = 1\nbogus = 2").format(
+        hull=__import__("fost.data").data.path("fost_hull.nc"), mass=1.2e7, zg=-5.0))
+    with pytest.raises(InputError, match="study.irregular: unknown keys"):
+        load_case(case)
+    assert main(["demo", "--out", str(tmp_path / "d"), "--fill", "0.55", "--no-progress"]) == 1
