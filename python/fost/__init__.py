@@ -29,6 +29,7 @@ from .io import (
 # (end foundation)
 # --- kernels (issue 3) -----------------------------------------------------------------
 # isort: split
+from .internal import InternalKernel, heave_correction, internal_retardation
 from .kernel import (
     Kernel,
     KernelCheck,
@@ -36,6 +37,7 @@ from .kernel import (
     kramers_kronig,
     retardation,
 )
+from .statespace import PairBlock, StateSpace, fit_state_space
 
 # (end kernels)
 # --- simulator (issue 4) ---------------------------------------------------------------
@@ -88,6 +90,12 @@ __all__ = [
     "estimate_added_mass_inf",
     "kramers_kronig",
     "retardation",
+    "PairBlock",
+    "StateSpace",
+    "fit_state_space",
+    "InternalKernel",
+    "heave_correction",
+    "internal_retardation",
     # simulator
     "Body",
     "ConstantForce",
