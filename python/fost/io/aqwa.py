@@ -5,11 +5,12 @@ for the RAO tables; the coefficients are about the structure's centre of gravity
 ("WITH RESPECT TO STRUCTURE COG"), and so are :attr:`HydroData.reference_points` here.
 Headings are the direction the waves travel towards, measured from +x, as in WAMIT.
 
-AQWA prints phases as lags: a printed (amplitude ``a``, phase ``p`` deg) means
-``a cos(w t - p)``, i.e. ``X = a e^{-i p}`` in fost's ``Re[X e^{i w t}]`` convention (AQWA
-Theory Manual, section 2.1 "Wave theory": phase lag relative to the wave crest at the origin).
-This reading is verified in ``tests/test_io_aqwa.py``: RAOs that :func:`fost.rao` computes from
-the listing's own mass, stiffness, added mass, damping and forces match the RAOs it printed.
+AQWA prints phases as lags relative to the wave crest at the origin: a printed (amplitude
+``a``, phase ``p`` deg) means ``a cos(w t - p)``, i.e. ``X = a e^{-i p}`` in fost's
+``Re[X e^{i w t}]`` convention. This reading is verified in ``tests/test_io_aqwa.py`` rather
+than taken on trust: RAOs that :func:`fost.rao` computes from the listing's own mass,
+stiffness, added mass, damping and forces match the RAOs it printed (and the opposite sign
+does not), and heading-0 surge forces lead the wave by 90 degrees as WAMIT's do.
 
 Only single-structure runs are read (multi-structure listings carry coupling blocks that this
 reader does not parse; they raise :class:`~fost.ParseError`).
@@ -82,7 +83,6 @@ def _read_lis(path: Path) -> dict[str, Any]:
     stiffness: list[list[float]] | None = None
     tables: dict[str, dict[tuple[float, float], tuple[np.ndarray, int]]] = {"X": {}, "R": {}}
     heading: float | None = None
-    last_w: float | None = None
     for ln, text in enumerate(lines, 1):
         s = text.strip()
         if not s or s == "1":  # blank or Fortran page-feed carriage control
@@ -120,10 +120,11 @@ def _read_lis(path: Path) -> dict[str, Any]:
                     "R" if s.startswith("R.A.O.S-VARIATION") else None)
             heading = None
             continue
-        if "VARIATION WITH" in s or s.startswith("* * * *"):
-            if mode not in ("X", "R") or "H Y D R O D Y N A M I C" not in s:
-                mode = None if mode not in ("X", "R") else mode
-            if "VARIATION WITH" in s:
+        if "VARIATION WITH" in s:  # other tables: by direction, velocity/acceleration RAOs
+            mode = None
+            continue
+        if s.startswith("* * * *"):  # page header: a force/RAO table continues past it
+            if mode not in ("X", "R"):
                 mode = None
             continue
         tok = s.split()
@@ -173,11 +174,9 @@ def _read_lis(path: Path) -> dict[str, Any]:
             else:
                 raise ParseError(f"expected 14 or 15 numbers, found {len(v)}", file=path,
                                  line=ln, field=fld)
-            last_w = v[1]
             arr = np.array(vals).reshape(6, 2)
             tables[mode][(heading, v[1])] = (_phasor(arr[:, 0], arr[:, 1]), ln)
             continue
-    del last_w
     if not freq:
         raise ParseError("no WAVE FREQUENCIES table (truncated listing?)", file=path,
                          line=len(lines), field="omega")
@@ -196,8 +195,8 @@ def _read_lis(path: Path) -> dict[str, Any]:
         a[k], b[k] = sec["A"], sec["B"]
     missing = np.isnan(a[:, 0, 0])
     if missing.any():
-        raise ParseError(f"no added-mass table at {table[missing][0]:g} rad/s", file=path,
-                         field="added_mass")
+        raise ParseError(f"no added-mass table at {table[missing][0]:g} rad/s (truncated "
+                         "listing?)", file=path, line=len(lines), field="added_mass")
     out: dict[str, Any] = {"omega": table, "added_mass": a, "damping": b, "rho": rho, "g": g,
                            "depth": depth, "lines": lines}
     for key, name in (("X", "excitation"), ("R", "rao")):
@@ -216,13 +215,13 @@ def _read_lis(path: Path) -> dict[str, Any]:
         out[name] = x
         out["headings"] = np.deg2rad(heads)
     if mass is not None and len(inertia) == 3:
-        m = np.zeros((6, 6))
-        m[:3, :3] = np.eye(3) * mass
-        m[3:, 3:] = inertia
+        mm = np.zeros((6, 6))
+        mm[:3, :3] = np.eye(3) * mass
+        mm[3:, 3:] = inertia
         where = {(i, j): mass_line for i in range(3) for j in range(3)}
         where.update({(3 + i, 3 + j): inertia_lines[i] for i in range(3) for j in range(3)})
-        check_mass(m, where, path)
-        out["mass"] = m
+        check_mass(mm, where, path)
+        out["mass"] = mm
     if stiffness is not None and len(stiffness) == 6:
         out["hydrostatics"] = np.array(stiffness)
     out["cog"] = cog

@@ -2,9 +2,10 @@
 
 SESAM HydroD runs that use WAMIT as their solver write the same files, so they are read here too.
 
-Non-dimensionalisation (WAMIT User Manual v7, section 4.1 "Definitions of the output
-quantities"), with L = ULEN, rho the water density, g gravity, A the wave amplitude and
-``nrot`` the number of rotational indices (modes 4-6 of each body) of the entry:
+Non-dimensionalisation (WAMIT User Manual v7, chapter 4, the definitions of the output
+quantities), with L = ULEN, rho the water density, g gravity,
+A the wave amplitude and ``nrot`` the number of rotational indices (modes 4-6 of each body)
+of the entry:
 
 - added mass ``A_ij = rho L^k Abar_ij``, damping ``B_ij = rho L^k w Bbar_ij``, ``k = 3 + nrot``
   (3 translation-translation, 4 translation-rotation, 5 rotation-rotation);
@@ -232,24 +233,31 @@ def _read_hst(path: Path) -> tuple[dict[tuple[int, int], float], int]:
 
 
 def _read_mmx(path: Path) -> tuple[dict[tuple[int, int], float], dict[tuple[int, int], int]]:
-    """Mass matrix of a ``.mmx`` file: rows ``I J mass damping stiffness`` after the header.
+    """Mass matrix of a ``.mmx`` file.
 
-    The mass is nondimensionalised like the added mass (``rho L^k``), as WAMIT writes it.
+    Rows ``I J mass damping stiffness`` follow each "External force matrices:" line and its
+    column header (WAMIT manual, .mmx output). The mass is nondimensionalised like the added
+    mass (``rho L^k``), as WAMIT writes it.
     """
     fld = "mass"
     lines = read_lines(path)
     out: dict[tuple[int, int], float] = {}
     where: dict[tuple[int, int], int] = {}
+    inside = False
     for ln, text in enumerate(lines, 1):
+        if "External force matrices" in text:
+            inside = True
+            continue
         tok = text.split()
-        if len(tok) != 5 or not (tok[0].isdigit() and tok[1].isdigit()):
+        if not inside or len(tok) != 5 or not (tok[0].isdigit() and tok[1].isdigit()):
             continue
         v = numbers(text, path, ln, fld)
         i, j = int(v[0]), int(v[1])
         out[(i, j)] = v[2]
         where[(i - 1, j - 1)] = ln
     if not out:
-        raise ParseError("no 'I J mass damping stiffness' rows found", file=path, field=fld)
+        raise ParseError("no 'External force matrices' rows 'I J mass damping stiffness'",
+                         file=path, line=len(lines), field=fld)
     return out, where
 
 
@@ -265,6 +273,7 @@ class _Out:
     rho: float | None = None
     version: str = ""
     bodies: list[list[float]] | None = None
+    gdf: list[str] | None = None
     hst: dict[tuple[int, int], float] | None = None
     # per omega: {(i, j): (Abar, Bbar)}; exciting: {(beta, i): Xbar}; rao likewise
     radiation: dict[float, dict[tuple[int, int], tuple[float, float]]] | None = None
@@ -277,7 +286,7 @@ class _Out:
 def is_wamit_out(lines: list[str]) -> bool:
     """Return True when the text looks like a WAMIT ``.out`` listing."""
     head = "\n".join(lines[:40]).upper()
-    return "WAMIT" in head and any("Gravity:" in s for s in lines[:2000])
+    return "WAMIT" in head and any(s.lstrip().startswith("Gravity:") for s in lines)
 
 
 def _read_out(path: Path) -> _Out:
@@ -285,7 +294,8 @@ def _read_out(path: Path) -> _Out:
     if not is_wamit_out(lines):
         raise ParseError("not a WAMIT .out listing (no WAMIT banner and 'Gravity:' line)",
                          file=path, line=1, field="header")
-    o = _Out(bodies=[], hst={}, radiation={}, exciting={}, haskind={}, rao={}, lines={})
+    o = _Out(bodies=[], gdf=[], hst={}, radiation={}, exciting={}, haskind={}, rao={},
+             lines={})
     assert o.bodies is not None and o.hst is not None and o.radiation is not None
     assert o.exciting is not None and o.haskind is not None and o.rao is not None
     assert o.lines is not None
@@ -298,6 +308,12 @@ def _read_out(path: Path) -> _Out:
             continue
         if not o.version and (m := re.search(r"WAMIT\s+Version\s+(\S+)", text)):
             o.version = m.group(1)
+        m_gdf = re.match(r"(?:Input from Geometric Data File:|N=\s*\d+)\s+(\S+\.gdf)\b", s,
+                         re.IGNORECASE)
+        if m_gdf and w is None:
+            assert o.gdf is not None
+            o.gdf.append(Path(m_gdf.group(1)).stem)
+            continue
         if s.startswith("Gravity:"):
             m = re.search(r"Gravity:\s*(" + _FLOAT + ")", s)
             m2 = re.search(r"Length scale:\s*(" + _FLOAT + ")", s)
@@ -424,18 +440,22 @@ def _assemble_complex(omega: NDArray[np.float64], betas: list[float],
                       per: dict[float, dict[Any, complex]], n: int, path: Path | str,
                       fld: str) -> NDArray[np.complex128]:
     x = np.zeros((omega.size, len(betas), n), complex)
+    keys = np.array(sorted(per))
+    used = set()
     for m, w in enumerate(omega):
-        e = per.get(float(w))
-        if e is None:
+        # the files print periods with 6 or 7 digits: match within 1e-5 relative
+        k = int(np.argmin(np.abs(keys - w))) if keys.size else -1
+        if k < 0 or abs(keys[k] - w) > 1e-5 * w:
             raise ParseError(f"no {fld} at {w:.6g} rad/s, which the added mass lists",
                              file=path, field=fld)
-        for (beta, i), val in e.items():
+        used.add(k)
+        for (beta, i), val in per[float(keys[k])].items():
             if i > n:
                 raise ParseError(f"mode {i} beyond the {n} modes of the added mass",
                                  file=path, field=fld)
             x[m, betas.index(beta), i - 1] = val
-    if len(per) != omega.size:
-        extra = sorted(set(per) - {float(w) for w in omega})
+    if len(used) != keys.size:
+        extra = [keys[k] for k in range(keys.size) if k not in used]
         raise ParseError(f"{fld} at {extra[0]:.6g} rad/s, which the added mass lacks",
                          file=path, field=fld)
     return x
@@ -554,6 +574,10 @@ def read_wamit(
     else:
         raise ParseError("no added mass: neither a .1 file nor ADDED-MASS tables in the .out",
                          file=out_path or files[".1"], field="added_mass")
+    if n % 6 and ulen_v != 1.0:
+        # generalised modes (beyond 6 per body) have user-defined units: no ULEN scaling known
+        raise ParseError(f"{n} modes (generalised modes) with ULEN = {ulen_v}: their "
+                         "dimensional scaling is not defined here", file=rad_file, field="ULEN")
     omega = rad["omega"]
     if omega.size == 0:
         raise ParseError("no finite, non-zero frequency in the radiation data",
@@ -595,13 +619,16 @@ def read_wamit(
         check_mass(mass, where, files[".mmx"])
 
     ref = None
+    names = _names(n)
     if o is not None and o.bodies and len(o.bodies) * 6 == n:
         ref = np.array(o.bodies)
+        if o.gdf and len(o.gdf) == len(o.bodies) and len(set(o.gdf)) == len(o.gdf):
+            names = {"body_names": tuple(o.gdf)}
     try:
         return HydroData(
             **rad, excitation=excitation, headings=headings, hydrostatics=hydrostatics,
             mass=mass, rho=rho_v, g=g_v, depth=depth_v, reference_points=ref, attrs=attrs,
-            **_names(n),
+            **names,
         )
     except InputError as exc:
         raise ParseError(str(exc), file=rad_file) from None
@@ -611,7 +638,7 @@ def read_wamit_rao(path: PathArg, *, ulen: float | None = None,
                    iperout: int | None = None) -> PrintedRAO:
     """Motion RAOs that WAMIT printed: the ``.4`` file, else the ``.out`` RAO tables.
 
-    Rotations are returned in rad/m (``xi = Xibar / ULEN`` for rotations, WAMIT manual 4.1).
+    Rotations are returned in rad/m (``xi = Xibar / ULEN`` for rotations, WAMIT manual, chapter 4).
     """
     out_path, prefix = _resolve(path)
     o = _read_out(out_path) if out_path is not None else None
