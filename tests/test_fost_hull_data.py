@@ -265,3 +265,26 @@ def test_read_capytaine_reads_the_shipped_file():
     # fost's exp(+i w t): heave force in phase with the crest at low frequency
     x3 = hd.excitation[0, 0, 2]
     assert abs(np.angle(x3)) < 0.05
+
+
+@pytest.mark.parametrize("fill", [0.2, 0.4, 0.6, 0.8])
+def test_every_shipped_fill_is_at_its_equilibrium_draft(fill):
+    """The hull files of the other fills: same settings, their own draft, same physics checks
+    in brief (B_ii >= 0, A(inf) against the images, heave excitation -> rho g A_wp)."""
+    from fost.examples import fost_hull_name
+
+    path = ROOT / "python" / "fost" / "data" / fost_hull_name(fill)
+    with xr.open_dataset(path, engine="h5netcdf") as d:
+        d = d.load()
+    assert float(d.attrs["fill"]) == fill
+    assert float(d.attrs["draft"]) == pytest.approx(fost_mass_properties(fill=fill).draft,
+                                                    rel=1e-9)
+    fin = d.sel(omega=d.omega[np.isfinite(d.omega)])
+    b = fin.radiation_damping.values
+    assert all(b[:, i, i].min() >= 0 for i in range(6))
+    a_img = np.array(json.loads(d.attrs["added_mass_inf_images"]))
+    a_inf = d.added_mass.sel(omega=np.inf).values
+    np.testing.assert_allclose(np.diag(a_inf), np.diag(a_img), rtol=1e-3)
+    x = fin.excitation_force.sel(complex="re") + 1j * fin.excitation_force.sel(complex="im")
+    x3 = abs(complex(x.sel(wave_direction=0.0, influenced_dof="Heave").values[0]))
+    assert x3 / (1025 * 9.81 * 35**2) == pytest.approx(1.0, abs=0.03)

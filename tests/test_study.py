@@ -19,11 +19,12 @@ FIGURES = (
     "rao_solid_filled", "added_mass_damping", "kernels_three_methods", "kramers_kronig",
     "kernel_frequency_step_hull", "decay_tests", "rao_time_vs_frequency",
     "regular_time_histories", "wave_spectrum_elevation", "irregular_time_histories",
+    "internal_kernel",
 )
 TABLES = (
     "loading", "rao_findings", "rao_table", "kernel_methods", "kramers_kronig_errors",
     "kernel_frequency_step_hull", "decay", "rao_time_vs_frequency",
-    "rao_time_vs_frequency_per_period", "irregular_statistics", "checks",
+    "rao_time_vs_frequency_per_period", "irregular_statistics", "checks", "internal_kernel",
 )
 RESULTS = ("frequency_domain_rao.nc", "decay.nc", "regular_rao.nc", "irregular_statistics.nc",
            "irregular_solid_seed1.nc", "irregular_filled_seed1.nc")

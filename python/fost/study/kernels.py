@@ -6,6 +6,7 @@ kernel of the filled case, and the frequency-step study (thesis ch. 4.1-4.3).
 
 from __future__ import annotations
 
+import copy
 from typing import Any
 
 import numpy as np
@@ -122,52 +123,86 @@ def _step_study(report: Report, body: Any, cfg: StudyConfig, exact: Any) -> None
                        "Hull kernel error against the step."))
 
 
-def _internal(report: Report, filled: Any, cfg: StudyConfig) -> dict[str, Any] | None:
-    """Add the filled case's internal-liquid kernel from its added mass.
+def _internal(report: Report, filled: Any, cfg: StudyConfig) -> dict[str, Any]:
+    """Add the filled case's internal-liquid kernel from its added mass, and its rebuild.
 
-    Thesis eq. 2.53, Figs. 4.5, 4.6, 4.9, 4.10: fost's pole-aware transform against resampled
-    quadrature.
+    Thesis eq. 2.53, Figs. 4.5, 4.6, 4.9, 4.10. The surge added mass a11(w) of the tank (about
+    the reference point) has poles at the sloshing frequencies; :func:`fost.internal_retardation`
+    treats them as poles (closed-form terms (1/2) m_n w_n^2 cos(w_n t) sgn t) and integrates the
+    smooth remainder, against the thesis's resampled trapezoid at its steps. The rebuild inverts
+    the transform: a(w) = a_inf + sum_n m_n w_n^2 / (w_n^2 - w^2) - (2/w) int_0^T k_r(t)
+    sin(w t) dt, with k_r the kernel less its pole terms (Filon, :func:`fost.kramers_kronig`).
+    The tank's added mass is sampled every 0.001 rad/s up to 3 rad/s (none within 0.002 rad/s
+    of a pole), as a fine BEM run would give it, without its modal damping (eq. 2.53 is for an
+    undamped added mass).
     """
     import matplotlib.pyplot as plt
 
     import fost
 
-    if not hasattr(fost, "internal_retardation"):
-        report.text("Internal-liquid kernel: fost.internal_retardation is not available in "
-                    "this build, so Figs. 4.5, 4.6, 4.9 and 4.10 are not produced.")
-        return None
     tank, b = filled.tanks[0]
+    # eq. 2.53 transforms an undamped added mass: the same tank without modal damping
+    tank = copy.copy(tank)
+    tank.damping_ratio = 0.0
     ref = filled.reference_points[b]
-    w = np.linspace(0.02, 3.0, 3000)
-    a_int = tank.added_mass(w, reference_point=ref, g=filled.hydro.g)
+    i1 = dof_index(filled, "Surge")
+    poles = np.asarray(tank.natural_frequencies(tank.n_modes, g=filled.hydro.g)["x"], float)
+    w = np.linspace(0.02, 3.0, 2999)
+    w = w[np.min(np.abs(w[:, None] - poles[None, :]), axis=1) > 2e-3]  # no sample on a pole
+    a = tank.added_mass(w, reference_point=ref, g=filled.hydro.g)[:, i1, i1]
     t = np.arange(0.0, cfg.kernel_duration + 1e-9, cfg.kernel_dt)
-    k_exact = fost.internal_retardation(tank, t, reference_point=ref, g=filled.hydro.g)
-    fig, axes = plt.subplots(1, 2, figsize=(11, 3.5))
-    i1, i5 = dof_index(filled, "Surge"), dof_index(filled, "Pitch")
-    axes[0].plot(w, a_int[:, i1, i1], label="a11")
-    axes[0].set_ylim(np.percentile(a_int[:, i1, i1], [2, 98]) * np.array([1.5, 1.5]))
-    axes[0].set_xlabel("omega (rad/s)")
-    axes[0].set_title("internal added mass a11 (kg)")
-    axes[1].plot(k_exact.t, k_exact.values[:, i1, i1], "k", label="fost (poles exact)")
+    ik = fost.internal_retardation(w, a, t, poles=poles)
+    k = ik.values[:, 0, 0]
+    peak = np.abs(k).max()
     rows = []
-    peak = np.abs(k_exact.values[:, i1, i1]).max()
+    fig, axes = plt.subplots(1, 3, figsize=(14, 3.6))
+    axes[1].plot(t, k, "k", lw=2.5, label="fost (poles exact)")
     for dw in cfg.kernel_steps:
-        k = fost.internal_retardation(tank, t, reference_point=ref, g=filled.hydro.g, domega=dw)
-        axes[1].plot(k.t, k.values[:, i1, i1], lw=1, label=f"resampled dw = {dw:g}")
-        rows.append(["Surge", dw, float(np.abs(k.values[:, i1, i1]
-                                               - k_exact.values[:, i1, i1]).max() / peak)])
-    axes[1].set_title("internal kernel k11")
+        kr = fost.internal_retardation(w, a, t, poles=poles, domega=dw).values[:, 0, 0]
+        axes[1].plot(t, kr, lw=1, label=f"resampled dw = {dw:g}")
+        late = t > 5.0
+        rms = float(np.sqrt(np.mean((kr[late] - k[late]) ** 2) / np.mean(k[late] ** 2)))
+        rows.append(["Surge", dw, float(np.abs(kr - k).max() / peak), rms])
+    m_n = ik.pole_masses[:, 0, 0]
+    pole_kernel = 0.5 * np.sum(m_n[:, None] * poles[:, None] ** 2
+                               * np.cos(poles[:, None] * t[None, :]), axis=0)
+    rem = fost.Kernel(t=t, values=(2 * (k - pole_kernel))[:, None, None], settings={},
+                      error=np.zeros((1, 1)), tail=np.zeros((1, 1)),
+                      tail_exponent=np.zeros((1, 1)), active=np.ones((1, 1), bool))
+    wr = w[np.min(np.abs(w[:, None] - poles[None, :]), axis=1) > 0.02]
+    a_kk, _ = fost.kramers_kronig(rem, wr, ik.added_mass_inf)
+    a_rebuilt = a_kk[:, 0, 0] + np.sum(m_n[:, None] * poles[:, None] ** 2
+                                       / (poles[:, None] ** 2 - wr[None, :] ** 2), axis=0)
+    a_ref = tank.added_mass(wr, reference_point=ref, g=filled.hydro.g)[:, i1, i1]
+    err = float(np.abs(a_rebuilt - a_ref).max() / np.abs(a_ref).max())
+    lim = np.percentile(np.abs(a), 90) * 2
+    axes[0].plot(w, a, "k", lw=1)
+    axes[0].set_ylim(-lim, lim)
+    axes[0].set_title("internal added mass a11 (kg)")
+    axes[0].set_xlabel("omega (rad/s)")
+    axes[1].set_title("internal kernel k11 (N s/m per s)")
     axes[1].set_xlabel("t (s)")
     axes[1].legend(fontsize=8)
+    axes[2].plot(wr, a_ref, "k.", ms=2, label="tank a11")
+    axes[2].plot(wr, a_rebuilt, lw=1, label="rebuilt from k")
+    axes[2].set_ylim(-lim, lim)
+    axes[2].set_title("added mass rebuilt from the kernel")
+    axes[2].set_xlabel("omega (rad/s)")
+    axes[2].legend(fontsize=8)
     for ax in axes:
         ax.grid(alpha=0.3)
-    report.figure(fig, "internal_kernel", "Internal-liquid added mass and its kernel (thesis "
-                  "Figs. 4.5, 4.9, 4.10), fost's transform against the resampled ones.")
-    report.table(Table("internal_kernel_frequency_step", ["DOF", "domega (rad/s)",
-                                                          "max |k - k_exact| / max |k_exact|"],
-                       rows, "Internal kernel error against the step."))
-    del i5
-    return {"kernel": k_exact}
+    report.figure(fig, "internal_kernel", "Filled case: the tank's internal surge added mass "
+                  "with its sloshing poles (thesis Fig. 4.5), its kernel by fost against the "
+                  "resampled recipe at the thesis's steps (Figs. 4.9, 4.10), and the added mass "
+                  "rebuilt from the kernel (Fig. 4.6).")
+    rows.append(["Surge", "rebuilt a11 (0.02 rad/s from poles)", err, float("nan")])
+    report.table(Table("internal_kernel", ["DOF", "domega (rad/s) / check",
+                                           "max error / max |k| (or |a|)",
+                                           "rms error / rms k, t > 5 s"], rows,
+                       "Internal kernel against the resampling step (the resampled recipe "
+                       "misses the jump k(0+) = sum m_n w_n^2 / 2 that the poles' tails "
+                       "carry), and the rebuild of a11 from the kernel."))
+    return {"kernel": ik, "rebuild_error": err}
 
 
 def run_kernels(report: Report, cases: dict[str, Any], cfg: StudyConfig) -> dict[str, Any]:
@@ -180,5 +215,7 @@ def run_kernels(report: Report, cases: dict[str, Any], cfg: StudyConfig) -> dict
     kernels = _hull_kernels(report, solid, cfg)
     _kramers_kronig(report, solid, kernels["damping"])
     _step_study(report, solid, cfg, kernels["damping"])
-    internal = _internal(report, cases["filled"], cfg) if "filled" in cases else None
+    internal = None
+    if "filled" in cases and hasattr(cases["filled"].tanks[0][0], "natural_frequencies"):
+        internal = _internal(report, cases["filled"], cfg)
     return {"kernels": kernels, "internal": internal}
