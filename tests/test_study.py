@@ -60,7 +60,7 @@ def test_every_figure_table_and_result_is_written(demo):
 
 def test_report_states_the_findings_in_numbers(demo):
     page = (demo / "report.html").read_text()
-    assert "DOES NOT HOLD" not in page
+    assert "does not hold" not in page and page.count("[holds]") == 4
     assert re.search(r"Filled surge RAO dips near the first sloshing frequency w1 = 0\.78", page)
     assert "1 peak(s) solid" in page and "2 peak(s) filled" in page
     assert re.search(r"Heave RAO filled vs solid: largest difference [0-9.e+-]+ %", page)

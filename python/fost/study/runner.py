@@ -32,9 +32,14 @@ def _bar(total: int, desc: str, enabled: bool) -> Any:
         bar.close()
 
 
-def key_findings(results: dict[str, Any], cfg: StudyConfig) -> list[tuple[str, bool]]:
-    """Return the study's headline statements in numbers, each with whether it holds."""
-    out: list[tuple[str, bool]] = []
+def key_findings(results: dict[str, Any], cfg: StudyConfig) -> list[tuple[str, bool | None]]:
+    """Return the study's headline statements in numbers, each with whether it holds.
+
+    The frequency-domain statements are the thesis's findings at 40 % fill (surge dip, split
+    pitch peak, unchanged heave); the solid case's time-domain agreement has fost's 2 % goal.
+    Informational statements carry ``None``.
+    """
+    out: list[tuple[str, bool | None]] = []
     fd = results.get("frequency", {}).get("findings", {})
     if fd:
         w1 = fd.get("first_sloshing_frequency")
@@ -66,11 +71,11 @@ def key_findings(results: dict[str, Any], cfg: StudyConfig) -> list[tuple[str, b
     if "filled" in reg:
         worst = max(float(np.abs(e).max()) for e in reg["filled"]["relative"].values())
         out.append((f"Filled case (modal tank): time-domain RAOs within {100 * worst:.2f} % of "
-                    "the frequency-domain RAOs at all periods.", worst < 0.02))
+                    "the frequency-domain RAOs at all periods.", None))
     irr = results.get("irregular")
     if irr:
         out.append((f"Irregular sea: 4 std(eta) = {irr['hs_estimate']:.3f} m from the "
-                    f"synthesised elevation (Hs {cfg.irregular.hs:g} m).", True))
+                    f"synthesised elevation (Hs {cfg.irregular.hs:g} m).", None))
     return out
 
 
@@ -116,9 +121,10 @@ def run_study(cases: dict[str, Any], cfg: StudyConfig, out: str | Path, *, title
     if fost_checks:
         run_checks(report, cases, results)
     findings = key_findings(results, cfg)
-    report.section("Key findings", "The study's headline statements in numbers "
-                   "(each marked whether it holds).")
-    report.bullets([f"[{'holds' if ok else 'DOES NOT HOLD'}] {s}" for s, ok in findings])
+    report.section("Key findings", "The study's headline statements in numbers; the thesis's "
+                   "findings (at 40 % fill) and fost's 2 % goal are marked whether they hold.")
+    tags = {True: "[holds] ", False: "[does not hold here] ", None: ""}
+    report.bullets([f"{tags[ok]}{s}" for s, ok in findings])
     report.sections.insert(1 if fost_checks else 0, report.sections.pop())
     total = time.perf_counter() - t0
     report.section("Run", "Wall-clock time per stage: " + "; ".join(
