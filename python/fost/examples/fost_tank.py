@@ -258,7 +258,8 @@ def fost_tank(
     else:
         body = fost.Body(hd, mass, hydrostatics=c_hull, linear_damping=solid.linear_damping,
                          moorings=lines, tanks=(tank,))
-    body.fost_properties = props
-    body.fost_options = opts
-    body.fost_case = case
+    # attached for reports (fost.study reads them)
+    setattr(body, "fost_properties", props)  # noqa: B010
+    setattr(body, "fost_options", opts)  # noqa: B010
+    setattr(body, "fost_case", case)  # noqa: B010
     return body

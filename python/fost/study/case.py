@@ -72,10 +72,10 @@ def _mass_matrix(spec: dict[str, Any]) -> np.ndarray:
         if m.shape != (6, 6):
             raise InputError(f"mass.matrix: shape {m.shape}, expected (6, 6)")
         return m
-    m = float(_get(spec, "mass", "mass"))
+    mt = float(_get(spec, "mass", "mass"))
     xg, yg, zg = (float(c) for c in _get(spec, "center_of_gravity", "mass", (0.0, 0.0, 0.0)))
     kx, ky, kz = (float(c) for c in _get(spec, "radii_of_gyration", "mass"))
-    mg = np.diag([m, m, m, m * kx**2, m * ky**2, m * kz**2])
+    mg = np.diag([mt, mt, mt, mt * kx**2, mt * ky**2, mt * kz**2])
     # rigid transform from G to the reference point: v_G = v_O + omega x r_G
     r = np.array([xg, yg, zg])
     t = np.eye(6)
@@ -88,16 +88,18 @@ def _tank(spec: dict[str, Any], k: int) -> Any:
 
     where = f"tanks[{k}]"
     shape = _get(spec, "shape", where)
-    common = {"position": tuple(_get(spec, "position", where, (0.0, 0.0, 0.0))),
-              "damping_ratio": float(_get(spec, "damping_ratio", where, 0.0)),
-              "n_modes": int(_get(spec, "n_modes", where, 5))}
+    pos = tuple(float(c) for c in _get(spec, "position", where, (0.0, 0.0, 0.0)))
+    zeta = float(_get(spec, "damping_ratio", where, 0.0))
+    n_modes = int(_get(spec, "n_modes", where, 5))
     h, rho = float(_get(spec, "fill_height", where)), float(_get(spec, "density", where))
     if shape == "cylinder":
-        return fost.CylindricalTank(float(_get(spec, "radius", where)), h, rho, **common)
+        return fost.CylindricalTank(float(_get(spec, "radius", where)), h, rho, pos,
+                                    n_modes=n_modes, damping_ratio=zeta)
     if shape == "rectangle":
         return fost.RectangularTank(float(_get(spec, "length", where)),
-                                    float(_get(spec, "breadth", where)), h, rho,
-                                    heading=float(_get(spec, "heading", where, 0.0)), **common)
+                                    float(_get(spec, "breadth", where)), h, rho, pos,
+                                    heading=float(_get(spec, "heading", where, 0.0)),
+                                    n_modes=n_modes, damping_ratio=zeta)
     raise InputError(f"{where}.shape: 'cylinder' or 'rectangle', got {shape!r}")
 
 

@@ -31,7 +31,8 @@ def run_decay(report: Report, cases: dict[str, Any], cfg: StudyConfig,
     out: dict[str, dict[str, Any]] = {}
     rows = []
     fig, axes = plt.subplots(len(cfg.decay), 1, figsize=(9, 2.5 * len(cfg.decay)))
-    data = {}
+    motions: dict[str, Any] = {}
+    times: dict[str, Any] = {}
     for name, body in cases.items():
         out[name] = {}
         for ax, (d, x0) in zip(np.atleast_1d(axes), cfg.decay, strict=True):
@@ -44,8 +45,8 @@ def run_decay(report: Report, cases: dict[str, Any], cfg: StudyConfig,
             ax.legend()
             rows.append([name, d, x0, an.period, an.damping_ratio, an.period_fit,
                          an.damping_ratio_fit, int(an.peaks.size)])
-            data[f"{name}_{d}"] = (("time_" + f"{name}_{d}",), an.result.motion[:, i])
-            data[f"time_{name}_{d}"] = an.result.time
+            motions[f"{name}_{d}"] = ((f"time_{name}_{d}",), an.result.motion[:, i])
+            times[f"time_{name}_{d}"] = an.result.time
             if progress is not None:
                 progress.update(1)
     np.atleast_1d(axes)[-1].set_xlabel("t (s)")
@@ -54,7 +55,6 @@ def run_decay(report: Report, cases: dict[str, Any], cfg: StudyConfig,
                                  "zeta log-dec", "T_n fit (s)", "zeta fit", "peaks used"], rows,
                        "Natural periods and damping ratios from the decay tests (radiation "
                        "and viscous damping together; thesis Table 4.3)."))
-    ds = xr.Dataset({k: v for k, v in data.items() if not k.startswith("time_")},
-                    coords={k: v for k, v in data.items() if k.startswith("time_")})
+    ds = xr.Dataset(motions, coords=times)
     ds.to_netcdf(report.results_dir / "decay.nc", engine="h5netcdf")
     return out

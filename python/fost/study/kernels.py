@@ -7,7 +7,7 @@ kernel of the filled case, and the frequency-step study (thesis ch. 4.1-4.3).
 from __future__ import annotations
 
 import copy
-from typing import Any
+from typing import Any, Literal
 
 import numpy as np
 
@@ -18,7 +18,8 @@ from .report import Report, Table
 __all__ = ["run_kernels"]
 
 _PAIRS = (("Surge", "Surge"), ("Heave", "Heave"), ("Pitch", "Pitch"), ("Surge", "Pitch"))
-_METHODS = ("damping", "added_mass", "combined")
+_METHODS: tuple[Literal["damping", "added_mass", "combined"], ...] = (
+    "damping", "added_mass", "combined")
 
 
 def _pair_index(body: Any, pair: tuple[str, str]) -> tuple[int, int]:
@@ -37,7 +38,7 @@ def _hull_kernels(report: Report, body: Any, cfg: StudyConfig) -> dict[str, Any]
 
     hd = body.hydro
     t = np.arange(0.0, cfg.kernel_duration + 1e-9, cfg.kernel_dt)
-    kernels = {m: fost.retardation(hd, t, method=m) for m in _METHODS}
+    kernels: dict[str, Any] = {m: fost.retardation(hd, t, method=m) for m in _METHODS}
     fig, axes = plt.subplots(2, 2, figsize=(10, 6), sharex=True)
     rows = []
     for ax, pair in zip(axes.ravel(), _PAIRS, strict=True):
@@ -151,14 +152,14 @@ def _internal(report: Report, filled: Any, cfg: StudyConfig) -> dict[str, Any]:
     w = w[np.min(np.abs(w[:, None] - poles[None, :]), axis=1) > 2e-3]  # no sample on a pole
     a = tank.added_mass(w, reference_point=ref, g=filled.hydro.g)[:, i1, i1]
     t = np.arange(0.0, cfg.kernel_duration + 1e-9, cfg.kernel_dt)
-    ik = fost.internal_retardation(w, a, t, poles=poles)
+    ik = fost.internal_retardation(w, a, t, poles=poles.tolist())
     k = ik.values[:, 0, 0]
     peak = np.abs(k).max()
     rows = []
     fig, axes = plt.subplots(1, 3, figsize=(14, 3.6))
     axes[1].plot(t, k, "k", lw=2.5, label="fost (poles exact)")
     for dw in cfg.kernel_steps:
-        kr = fost.internal_retardation(w, a, t, poles=poles, domega=dw).values[:, 0, 0]
+        kr = fost.internal_retardation(w, a, t, poles=poles.tolist(), domega=dw).values[:, 0, 0]
         axes[1].plot(t, kr, lw=1, label=f"resampled dw = {dw:g}")
         late = t > 5.0
         rms = float(np.sqrt(np.mean((kr[late] - k[late]) ** 2) / np.mean(k[late] ** 2)))

@@ -126,11 +126,10 @@ def run_study(cases: dict[str, Any], cfg: StudyConfig, out: str | Path, *, title
     tags = {True: "[holds] ", False: "[does not hold here] ", None: ""}
     report.bullets([f"{tags[ok]}{s}" for s, ok in findings])
     report.sections.insert(1 if fost_checks else 0, report.sections.pop())
-    total = time.perf_counter() - t0
+    elapsed = time.perf_counter() - t0
     report.section("Run", "Wall-clock time per stage: " + "; ".join(
-        f"{d} {s:.1f} s" for d, s in timings) + f"; total {total:.1f} s.")
+        f"{d} {s:.1f} s" for d, s in timings) + f"; total {elapsed:.1f} s.")
     path = report.write(footer="fost study report; regenerate with the command in README.md.")
-    report.findings = findings  # type: ignore[attr-defined]
     return path
 
 
