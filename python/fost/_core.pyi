@@ -38,6 +38,7 @@ def retardation(
     tail_points: int = 5,
     zero_tol: float = 1e-8,
     resample_over_omega: bool = False,
+    omega_range: tuple[float, float] | None = None,
 ) -> tuple[
     NDArray[np.float64],
     NDArray[np.float64],
@@ -79,6 +80,7 @@ def fit_state_space(
     hankel_samples: int = 240,
     check_added_mass: bool = False,
     exclude: list[int] = ...,
+    repair_passivity: bool = True,
 ) -> tuple[
     NDArray[np.int64],
     NDArray[np.float64],
