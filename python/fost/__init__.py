@@ -41,8 +41,9 @@ from .statespace import PairBlock, StateSpace, fit_state_space
 
 # (end kernels)
 # --- simulator (issue 4) ---------------------------------------------------------------
+# isort: split
 from .body import Body, KernelLike, StateSpaceLike, TankLike
-from .mooring import ConstantForce, Connector, MooringLine, MooringStiffness
+from .mooring import Connector, ConstantForce, MooringLine, MooringStiffness
 from .postpro import DecayAnalysis, TimeDomainRAO, decay_test, rao_time_domain
 from .result import Result
 from .simulate import simulate
@@ -63,6 +64,16 @@ from .tanks import CylindricalTank, FrozenTank, RectangularTank, SloshModes, Tab
 # (end sloshing)
 
 # --- study and throughput (issues 6, 7) ------------------------------------------------
+# isort: split
+from .throughput import (
+    Extremes,
+    gumbel_extremes,
+    rayleigh_maximum,
+    read_sea_states,
+    simulate_many,
+    sweep,
+)
+
 # (end study)
 
 __all__ = [
@@ -125,4 +136,10 @@ __all__ = [
     "SloshModes",
     "TabulatedTank",
     # study
+    "Extremes",
+    "gumbel_extremes",
+    "rayleigh_maximum",
+    "read_sea_states",
+    "simulate_many",
+    "sweep",
 ]

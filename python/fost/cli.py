@@ -35,6 +35,9 @@ def build_parser() -> argparse.ArgumentParser:
     run.add_argument("--quick", action="store_true", help="reduced study")
     run.add_argument("--no-progress", action="store_true", help="no progress bars")
     # --- (end study) ---
+    from .throughput import add_sweep_parser  # issue 7
+
+    add_sweep_parser(sub)
     return parser
 
 
@@ -73,6 +76,10 @@ def main(argv: Sequence[str] | None = None) -> int:
         print(f"report: {path}")
         return 0
     # --- (end study) ---
+    if args.command == "sweep":  # issue 7
+        from .throughput import cli_sweep
+
+        return cli_sweep(args)
     return 2
 
 

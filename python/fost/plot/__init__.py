@@ -13,8 +13,14 @@ from .kernels import kramers_kronig_check as kramers_kronig_check
 from .kernels import state_space_fit as state_space_fit
 
 # (end kernels)
-
 # --- simulator (issue 4) ---
+from .simulation import (  # noqa: F401
+    plot_decay,
+    plot_rao_comparison,
+    plot_response_spectrum,
+    plot_time_history,
+)
+
 # (end simulator)
 
 # --- sloshing (issue 5) ---

@@ -10,7 +10,7 @@
 //!
 //! with S_c(k) = sum_{l=0}^{k} K(l h + c h) v_{k-l}. S_c(k) depends only on accepted velocities,
 //! so it is computed once per step (for the three values of c, i.e. the kernel resampled on the
-//! dt/2 grid); the stage's own velocity enters only through the K(0) term, so no stage is lagged
+//! dt/2 grid; S_0(k) = K(0) v_k + S_1(k - 1) exactly, so only c = 1/2 and c = 1 are convolved); the stage's own velocity enters only through the K(0) term, so no stage is lagged
 //! or frozen. The error is the trapezoid rule's, O(h^2) (e.g. Davis & Rabinowitz, *Methods of
 //! Numerical Integration*, 1984, sec. 2.1.4).
 //!
@@ -42,10 +42,12 @@ pub struct MemoryKernel {
     k0: Vec<f64>,
     /// Full taps K(l h + c_s h): [shift s][pair][lag l], l < lags.
     taps: Vec<f64>,
-    /// Near taps interleaved for one pass: [pair][lag l][shift s], l < near_len.
+    /// Near taps, oldest lag first: [shift s][pair][near_len - 1 - l], l < near_len.
     near: Vec<f64>,
-    /// Partition spectra: [pair][part q][shift s][B + 1]; part q holds lags (q+1)B .. (q+2)B.
-    spectra: Vec<Complex64>,
+    /// Partition spectra, real and imaginary parts apart (so the products vectorise):
+    /// [pair][part q][shift s][B + 1]; part q holds lags (q+1)B .. (q+2)B.
+    spectra_re: Vec<f64>,
+    spectra_im: Vec<f64>,
     fwd: Option<Arc<dyn RealToComplex<f64>>>,
     inv: Option<Arc<dyn ComplexToReal<f64>>>,
 }
@@ -61,6 +63,24 @@ impl std::fmt::Debug for MemoryKernel {
             .field("parts", &self.parts)
             .finish()
     }
+}
+
+/// Dot product with four independent accumulators (lets the compiler use SIMD and hides the
+/// floating-point add latency).
+fn dot(a: &[f64], b: &[f64]) -> f64 {
+    let (ca, cb) = (a.chunks_exact(4), b.chunks_exact(4));
+    let (ra, rb) = (ca.remainder(), cb.remainder());
+    let mut acc = [0.0; 4];
+    for (x, y) in ca.zip(cb) {
+        for q in 0..4 {
+            acc[q] += x[q] * y[q];
+        }
+    }
+    let mut s = (acc[0] + acc[1]) + (acc[2] + acc[3]);
+    for (x, y) in ra.iter().zip(rb) {
+        s += x * y;
+    }
+    s
 }
 
 /// Four-point Lagrange interpolation of a uniformly sampled series (error O(dt^4)).
@@ -185,26 +205,28 @@ impl MemoryKernel {
         };
         let parts = if lags > 2 * block { (lags - block).div_ceil(block) } else { 0 };
         let near_len = if parts > 0 { block } else { lags };
-        let mut near = vec![0.0; np * near_len * 3];
-        for p in 0..np {
-            for l in 0..near_len {
-                for s in 0..3 {
-                    near[(p * near_len + l) * 3 + s] = taps[(s * np + p) * lags + l];
+        let mut near = vec![0.0; 3 * np * near_len];
+        for s in 0..3 {
+            for p in 0..np {
+                for l in 0..near_len {
+                    near[(s * np + p) * near_len + near_len - 1 - l] = taps[(s * np + p) * lags + l];
                 }
             }
         }
-        let (mut spectra, mut fwd, mut inv) = (Vec::new(), None, None);
+        let (mut spectra_re, mut spectra_im, mut fwd, mut inv) = (Vec::new(), Vec::new(), None, None);
         if parts > 0 {
             let mut planner = RealFftPlanner::<f64>::new();
             let f = planner.plan_fft_forward(2 * block);
             let g = planner.plan_fft_inverse(2 * block);
             let nb = block + 1;
-            spectra = vec![Complex64::new(0.0, 0.0); np * parts * 3 * nb];
+            spectra_re = vec![0.0; np * parts * 3 * nb];
+            spectra_im = vec![0.0; np * parts * 3 * nb];
             let mut inp = f.make_input_vec();
             let mut out = f.make_output_vec();
             for p in 0..np {
                 for q in 0..parts {
-                    for s in 0..3 {
+                    // Shift 0 is not convolved (see `accept`).
+                    for s in 1..3 {
                         inp.iter_mut().for_each(|x| *x = 0.0);
                         for r in 0..block {
                             let l = (q + 1) * block + r;
@@ -215,14 +237,17 @@ impl MemoryKernel {
                         f.process(&mut inp, &mut out)
                             .map_err(|e| FostError::numerical("partitioned FFT", e.to_string()))?;
                         let off = ((p * parts + q) * 3 + s) * nb;
-                        spectra[off..off + nb].copy_from_slice(&out);
+                        for f in 0..nb {
+                            spectra_re[off + f] = out[f].re;
+                            spectra_im[off + f] = out[f].im;
+                        }
                     }
                 }
             }
             fwd = Some(f);
             inv = Some(g);
         }
-        Ok(MemoryKernel { n, h, pairs, lags, block, parts, near_len, k0, taps, near, spectra, fwd, inv })
+        Ok(MemoryKernel { n, h, pairs, lags, block, parts, near_len, k0, taps, near, spectra_re, spectra_im, fwd, inv })
     }
 
     /// Number of DOFs n.
@@ -246,18 +271,21 @@ impl MemoryKernel {
     pub fn start(&self) -> MemoryRun<'_> {
         let cap = (2 * self.block + 2).max(self.near_len + 1);
         let nb = self.block + 1;
-        let z = Complex64::new(0.0, 0.0);
         MemoryRun {
             k: self,
             cap,
             buf: vec![0.0; self.n * 2 * cap],
             v0: vec![0.0; self.n],
-            fdl: vec![z; self.parts.max(1) * self.n * nb],
-            acc: vec![z; 3 * self.n * nb],
+            fdl_re: vec![0.0; self.parts.max(1) * self.n * nb],
+            fdl_im: vec![0.0; self.parts.max(1) * self.n * nb],
+            acc_re: vec![0.0; 3 * self.n * nb],
+            acc_im: vec![0.0; 3 * self.n * nb],
             far: vec![0.0; 3 * self.n * self.block],
             seg: self.fwd.as_ref().map(|f| f.make_input_vec()).unwrap_or_default(),
             spec: self.fwd.as_ref().map(|f| f.make_output_vec()).unwrap_or_default(),
             base: vec![0.0; 3 * self.n],
+            ssum: vec![0.0; 3 * self.n],
+            prev: vec![0.0; self.n],
         }
     }
 }
@@ -271,14 +299,19 @@ pub struct MemoryRun<'a> {
     buf: Vec<f64>,
     v0: Vec<f64>,
     /// Frequency-domain delay line: [slot][dof][B + 1].
-    fdl: Vec<Complex64>,
-    acc: Vec<Complex64>,
+    fdl_re: Vec<f64>,
+    fdl_im: Vec<f64>,
+    acc_re: Vec<f64>,
+    acc_im: Vec<f64>,
     /// Far-lag sums of the current block: [shift][dof][r].
     far: Vec<f64>,
     seg: Vec<f64>,
     spec: Vec<Complex64>,
     /// mu at each shift without the stage term: [shift][dof].
     base: Vec<f64>,
+    ssum: Vec<f64>,
+    /// S_1 (the c = 1 sum) of the previous step.
+    prev: Vec<f64>,
 }
 
 impl MemoryRun<'_> {
@@ -309,38 +342,38 @@ impl MemoryRun<'_> {
         let np = mk.pairs.len();
         let r = k % b;
         // Far part (zero when there are no partitions).
-        let mut s_sum = [vec![0.0; n], vec![0.0; n], vec![0.0; n]];
-        if mk.parts > 0 {
-            for s in 0..3 {
-                for i in 0..n {
-                    s_sum[s][i] = self.far[(s * n + i) * b + r];
-                }
-            }
-        }
-        // Near part: direct sum over lags l < near_len.
-        let len = mk.near_len.min(k + 1);
+        let s_sum = &mut self.ssum;
+        // S_0(k) = K(0) v_k + S_1(k - 1) exactly (K(l h + h) is the c = 1 kernel at lag l - 1),
+        // so only the c = 1/2 and c = 1 sums are convolved.
+        s_sum[..n].copy_from_slice(&self.prev[..n]);
         for (p, &(i, j)) in mk.pairs.iter().enumerate() {
-            let row = &self.buf[j * 2 * cap..(j + 1) * 2 * cap];
-            let top = pos + cap;
-            let taps = &mk.near[p * mk.near_len * 3..(p * mk.near_len + len) * 3];
-            let (mut a0, mut a1, mut a2) = (0.0, 0.0, 0.0);
-            for (l, t3) in taps.chunks_exact(3).enumerate() {
-                let vv = row[top - l];
-                a0 += t3[0] * vv;
-                a1 += t3[1] * vv;
-                a2 += t3[2] * vv;
-            }
-            s_sum[0][i] += a0;
-            s_sum[1][i] += a1;
-            s_sum[2][i] += a2;
+            s_sum[i] += mk.k0[p] * v[j];
         }
+        for s in 1..3 {
+            for i in 0..n {
+                s_sum[s * n + i] = if mk.parts > 0 { self.far[(s * n + i) * b + r] } else { 0.0 };
+            }
+        }
+        // Near part: direct sum over lags l < near_len, as dot products of the taps (reversed,
+        // oldest first) with the contiguous latest velocities; four accumulators each.
+        let len = mk.near_len.min(k + 1);
+        let top = pos + cap + 1;
+        for (p, &(i, j)) in mk.pairs.iter().enumerate() {
+            let hist = &self.buf[j * 2 * cap + top - len..j * 2 * cap + top];
+            for s in 1..3 {
+                let off = (s * np + p) * mk.near_len + mk.near_len - len;
+                let taps = &mk.near[off..off + len];
+                s_sum[s * n + i] += dot(taps, hist);
+            }
+        }
+        self.prev.copy_from_slice(&s_sum[2 * n..3 * n]);
         // Trapezoid end corrections (module docs).
         let h = mk.h;
         for s in 0..3 {
             let c = s as f64 / 2.0;
             let base = &mut self.base[s * n..(s + 1) * n];
             for i in 0..n {
-                base[i] = h * s_sum[s][i];
+                base[i] = h * s_sum[s * n + i];
             }
             for (p, &(i, j)) in mk.pairs.iter().enumerate() {
                 let taps = &mk.taps[(s * np + p) * mk.lags..(s * np + p + 1) * mk.lags];
@@ -371,7 +404,6 @@ impl MemoryRun<'_> {
     fn new_block(&mut self, bi: usize) -> Result<()> {
         let mk = self.k;
         let (n, b, nb, parts) = (mk.n, mk.block, mk.block + 1, mk.parts);
-        let zero = Complex64::new(0.0, 0.0);
         self.far.iter_mut().for_each(|x| *x = 0.0);
         if bi == 0 {
             return Ok(());
@@ -388,34 +420,41 @@ impl MemoryRun<'_> {
             fwd.process(&mut self.seg, &mut self.spec)
                 .map_err(|e| FostError::numerical("partitioned FFT", e.to_string()))?;
             let off = (slot * n + d) * nb;
-            self.fdl[off..off + nb].copy_from_slice(&self.spec);
+            for f in 0..nb {
+                self.fdl_re[off + f] = self.spec[f].re;
+                self.fdl_im[off + f] = self.spec[f].im;
+            }
         }
-        self.acc.iter_mut().for_each(|x| *x = zero);
-        let np = mk.pairs.len();
+        self.acc_re.iter_mut().for_each(|x| *x = 0.0);
+        self.acc_im.iter_mut().for_each(|x| *x = 0.0);
         for (p, &(i, j)) in mk.pairs.iter().enumerate() {
             for q in 0..parts.min(bi) {
                 // Part q (lags (q+1)B..) multiplies the segment spectrum X_{bi-1-q}.
                 let xs = ((q_new - q) % parts * n + j) * nb;
-                let x = &self.fdl[xs..xs + nb];
-                for s in 0..3 {
+                let (xr, xi) = (&self.fdl_re[xs..xs + nb], &self.fdl_im[xs..xs + nb]);
+                for s in 1..3 {
                     let hs = ((p * parts + q) * 3 + s) * nb;
-                    let hh = &mk.spectra[hs..hs + nb];
-                    let a = &mut self.acc[(s * n + i) * nb..(s * n + i + 1) * nb];
+                    let (hr, hi) = (&mk.spectra_re[hs..hs + nb], &mk.spectra_im[hs..hs + nb]);
+                    let o = (s * n + i) * nb;
+                    let (ar, ai) = (&mut self.acc_re[o..o + nb], &mut self.acc_im[o..o + nb]);
                     for f in 0..nb {
-                        a[f] += x[f] * hh[f];
+                        ar[f] += xr[f] * hr[f] - xi[f] * hi[f];
+                        ai[f] += xr[f] * hi[f] + xi[f] * hr[f];
                     }
                 }
             }
         }
-        let _ = np;
         let scale = 1.0 / (2 * b) as f64;
-        for s in 0..3 {
+        for s in 1..3 {
             for i in 0..n {
-                let a = &mut self.acc[(s * n + i) * nb..(s * n + i + 1) * nb];
-                if a.iter().all(|z| *z == zero) {
+                let o = (s * n + i) * nb;
+                let (ar, ai) = (&self.acc_re[o..o + nb], &self.acc_im[o..o + nb]);
+                if ar.iter().chain(ai).all(|x| *x == 0.0) {
                     continue;
                 }
-                self.spec.copy_from_slice(a);
+                for f in 0..nb {
+                    self.spec[f] = Complex64::new(ar[f], ai[f]);
+                }
                 self.spec[0].im = 0.0;
                 self.spec[nb - 1].im = 0.0;
                 inv.process(&mut self.spec, &mut self.seg)
