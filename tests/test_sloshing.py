@@ -130,6 +130,85 @@ def _fd_richardson(length, h, omega, nx):
     return (4 * fine - coarse) / 3
 
 
+def _fd_cylinder(R, h, omega, nr, nz):
+    """Finite differences in (r, z) for the cos(theta) harmonic f(r, z) cos(theta) of the liquid
+    in an upright cylinder (unit density) forced in surge and pitch about the bottom centre:
+    f_rr + f_r / r - f / r^2 + f_zz = 0, f = 0 on the axis, f_r = 1 (surge) or z (pitch) on the
+    wall, f_z = 0 or -r on the bottom, -w^2 f + g f_z = 0 on the free surface (f = 0 for
+    w -> inf). Returns [[a11, a15], [a51, a55]] from the dynamic pressure on wall and bottom."""
+    r = np.linspace(0, R, nr + 1)
+    z = np.linspace(0, h, nz + 1)
+    dr, dz = r[1]-r[0], z[1]-z[0]
+    ii, jj = np.meshgrid(np.arange(nr + 1), np.arange(nz + 1))
+    ii, jj = ii.ravel(), jj.ravel()
+    idx = jj * (nr + 1) + ii
+    n = idx.size
+    rr = r[ii]
+    axis = ii == 0
+    top = jj == nz
+    dirichlet = axis | (top if omega is None else np.zeros(n, bool))
+    live = ~dirichlet
+    rows, cols, vals = [], [], []
+
+    def add(m, c, v):
+        rows.append(idx[m])
+        cols.append(c)
+        vals.append(v)
+
+    ri = np.where(axis, 1.0, rr)
+    add(live, idx[live], (-2/dr**2 - 2/dz**2 - 1/ri**2)[live])
+    # r neighbours
+    cu = 1 / dr**2 + 1 / (2 * ri * dr)
+    cd = 1 / dr**2 - 1 / (2 * ri * dr)
+    # at the wall the ghost f_{nr+1} = f_{nr-1} + 2 dr q: coefficient of f_{nr-1} is cu + cd
+    wall = ii == nr
+    add(live & ~wall, (jj*(nr+1)+ii+1)[live & ~wall], cu[live & ~wall])
+    add(live & ~wall, (jj*(nr+1)+ii-1)[live & ~wall], cd[live & ~wall])
+    add(live & wall, (jj*(nr+1)+ii-1)[live & wall], (cu+cd)[live & wall])
+    for dj in (-1, 1):
+        nb = jj + dj
+        nb = np.where(nb < 0, 1, np.where(nb > nz, nz - 1, nb))
+        add(live, (nb*(nr+1)+ii)[live], np.full(live.sum(), 1/dz**2))
+    if omega is not None:
+        m = live & top
+        add(m, idx[m], np.full(m.sum(), 2*omega**2/(G*dz)))
+    add(dirichlet, idx[dirichlet], np.ones(dirichlet.sum()))
+    mat = sp.csr_matrix((np.concatenate(vals), (np.concatenate(rows), np.concatenate(cols))),
+                        shape=(n, n))
+    lu = spl.splu(mat.tocsc())
+    def solve(wallq, botq):
+        b = np.zeros(n)
+        m = live & wall
+        b[idx[m]] -= 2*dr*wallq(z[jj[m]])*cu[m]
+        m = live & (jj == 0)
+        b[idx[m]] += 2*botq(rr[m])/dz
+        return lu.solve(b).reshape(nz+1, nr+1)
+    f1 = solve(lambda zz: np.ones_like(zz), lambda x: np.zeros_like(x))
+    f5 = solve(lambda zz: zz, lambda x: -x)
+
+    def force(f):
+        return np.pi * R * np.trapezoid(f[:, -1], z)
+
+    def moment(f):
+        return np.pi * (R * np.trapezoid(z * f[:, -1], z) + np.trapezoid(r**2 * f[0, :], r))
+
+    return np.array([[force(f1), force(f5)], [moment(f1), moment(f5)]])
+
+
+@pytest.mark.parametrize("omega", [0.3, 0.8, 1.6, None])
+def test_cylinder_terms_match_an_axisymmetric_finite_difference_solution(omega):
+    """The cylinder's modes (zeros of J1'), modal masses, excitation heights and rigid-lid
+    inertia (modified Bessel series) against a direct solution of its potential problem."""
+    r, h = 8.0, 5.0
+    coarse, fine = _fd_cylinder(r, h, omega, 64, 40), _fd_cylinder(r, h, omega, 128, 80)
+    fd = (4 * fine - coarse) / 3
+    a = fost.CylindricalTank(r, h, 1.0, n_modes=60).added_mass([3e3 if omega is None
+                                                                 else omega])[0]
+    ours = np.array([[a[0, 0], a[0, 4]], [a[4, 0], a[4, 4]]])
+    tol = 1e-4 if omega is None else 1e-6
+    assert np.abs(ours - fd).max() < tol * np.abs(fd).max(), (ours, fd)
+
+
 @pytest.mark.parametrize("omega", [0.3, 0.8, 1.6])
 def test_surge_and_pitch_terms_match_a_finite_difference_solution(omega):
     """Surge, pitch and their coupling (the excitation and hinge heights, the rigid-lid inertia,
@@ -364,7 +443,7 @@ def test_internal_kernel_is_the_transform_of_the_added_mass():
                                     yaw_modes=0).internal_kernel(t)[:, 0, 0]
     for ti, kc in zip(t, k_closed, strict=True):
         def f(w, ti=ti):
-            return w * (tank.added_mass([w])[0, 0, 0] - a_inf) * np.sin(w * ti)
+            return w * (tank.added_mass([w])[0, 0, 0].real - a_inf) * np.sin(w * ti)
         val = sum(quad(f, lo, hi, limit=400, points=[w1] if lo < w1 < hi else None)[0]
                   for lo, hi in ((1e-6, 0.9 * w1), (0.9 * w1, 1.1 * w1), (1.1 * w1, 60.0)))
         assert -val / np.pi == pytest.approx(kc * math.exp(-1e-3 * w1 * ti), rel=2e-2)
@@ -382,7 +461,7 @@ def test_sloshing_plots_draw():
     w = np.linspace(0.2, 2.0, 200)
     ax = plot.internal_added_mass(tank, w, pair=(4, 4))
     assert len(ax.lines) >= 2
-    ax = plot.internal_kernel(tank, np.linspace(0, 60, 300))
+    ax = plot.tank_internal_kernel(tank, np.linspace(0, 60, 300))
     assert ax.lines[0].get_ydata().size == 300
     body = _box_body(tank)
     omega = np.linspace(0.3, 1.4, 50)
@@ -392,3 +471,178 @@ def test_sloshing_plots_draw():
     ax = plot.mode_histories(res)
     assert len(ax.lines) == 4
     plt.close("all")
+
+
+def _tank_table(tank, w_max=6.0):
+    m = tank.modes()
+    w = np.linspace(0.05, w_max, 600)
+    for p in m.omega:
+        w = w[np.abs(w - p) > 1e-3]
+    return w, tank.added_mass(w), tank.impulsive_system()[0], sorted(set(m.omega.tolist()))
+
+
+def test_internal_retardation_agrees_with_the_tanks_closed_form_kernel():
+    """The kernels area's fost.internal_retardation (poles as poles, Filon remainder) and the
+    tank's own closed form are independent implementations of thesis eq. 2.53."""
+    tank = fost.CylindricalTank(16.0, 5.28, 870.0, position=(3.0, 0.0, -6.5), n_modes=3)
+    w, a, a_inf, poles = _tank_table(tank)
+    t = np.arange(0.0, 60.0, 0.05)
+    k = fost.internal_retardation(w, a, t, poles=poles, added_mass_inf=a_inf)
+    ours = tank.internal_kernel(t)
+    assert np.abs(k.values - ours).max() < 1e-7 * np.abs(ours).max()
+
+
+def test_tabulated_tank_kernel_model_and_the_frequency_step_study():
+    """Thesis model 1 on an added-mass table (as from a BEM run with internal tanks): with the
+    kernel's poles as poles the steady state equals body.rao; with the thesis's resampled
+    recipe it depends on the frequency step (thesis Figs. 4.9, 4.10), coarse steps worst."""
+    import warnings
+
+    tank = fost.CylindricalTank(16.0, 5.28, 870.0, position=(0.0, 0.0, -6.5), n_modes=3)
+    w, a, a_inf, poles = _tank_table(tank, w_max=3.0)
+    period, dt = 5.0, 0.05
+    exact = _box_body(tank).rao([2 * np.pi / period])[0]
+    t = np.arange(0.0, 100.0 + 1e-9, dt)
+
+    def steady(domega):
+        k = fost.internal_retardation(w, a, t, poles=poles, added_mass_inf=a_inf, domega=domega)
+        tab = fost.TabulatedTank(w, a, mass=tank.mass, restoring=tank.restoring(),
+                                 added_mass_inf=a_inf, kernel=k)
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore", RuntimeWarning)
+            td = fost.rao_time_domain(_box_body(tab), [period], radiation="none",
+                                      tank_model="kernel", transient=600.0, dt=dt)
+        return np.abs(td.rao[0, 0] - exact[0]) / np.abs(exact[0])
+
+    exact_poles = steady(None)
+    assert exact_poles < 1e-3
+    # The resampled kernel does not decay (undamped poles), so its truncated fold is wrong by
+    # an amount that depends on the step: the coarse step is worst, the fine ones agree with
+    # each other, and none reaches the answer of the kernel with its poles as poles.
+    errors = {dw: steady(dw) for dw in (0.05, 0.005, 0.001)}
+    assert errors[0.05] > errors[0.005] + 0.1, errors
+    assert abs(errors[0.005] - errors[0.001]) < 0.05, errors
+    assert errors[0.001] > 100 * exact_poles, errors
+
+
+def _lap1d(n: int, d: float) -> sp.lil_matrix:
+    """Second difference on n + 1 nodes, mirrored ghost nodes at both ends (Neumann data go in
+    the right-hand side)."""
+    m = sp.diags([np.ones(n), np.full(n + 1, -2.0), np.ones(n)], [-1, 0, 1],
+                 shape=(n + 1, n + 1)).tolil()
+    m[0, 1] = 2.0
+    m[n, n - 1] = 2.0
+    return m / d**2
+
+
+def _fd_yaw(length, breadth, h, omega, nx, ny, nz):
+    """3-D finite differences for the liquid of a rectangular tank yawing about its axis (unit
+    density and yaw rate): walls dphi/dn = x n_y - y n_x, bottom dphi/dz = 0, free surface
+    -w^2 phi + g phi_z = 0. Returns a66 from the dynamic pressure moment on the walls."""
+    x = np.linspace(-length / 2, length / 2, nx + 1)
+    y = np.linspace(-breadth / 2, breadth / 2, ny + 1)
+    z = np.linspace(0.0, h, nz + 1)
+    dx, dy, dz = x[1] - x[0], y[1] - y[0], z[1] - z[0]
+    dzz = _lap1d(nz, dz)
+    dzz[nz, nz] += 2 * omega**2 / (G * dz)
+    eye = sp.identity
+    mat = (sp.kron(eye(nz + 1), sp.kron(eye(ny + 1), _lap1d(nx, dx)))
+           + sp.kron(eye(nz + 1), sp.kron(_lap1d(ny, dy), eye(nx + 1)))
+           + sp.kron(dzz.tocsr(), eye((ny + 1) * (nx + 1))))
+    # Index (k (ny + 1) + j) (nx + 1) + i.
+    xi = np.tile(x, (nz + 1) * (ny + 1))
+    yj = np.tile(np.repeat(y, nx + 1), nz + 1)
+    i = np.tile(np.arange(nx + 1), (nz + 1) * (ny + 1))
+    j = np.tile(np.repeat(np.arange(ny + 1), nx + 1), nz + 1)
+    b = np.zeros(xi.size)
+    b[i == nx] += 2 * yj[i == nx] / dx   # phi_x = -y on both x-walls
+    b[i == 0] -= 2 * yj[i == 0] / dx
+    b[j == ny] -= 2 * xi[j == ny] / dy   # phi_y = x on both y-walls
+    b[j == 0] += 2 * xi[j == 0] / dy
+    phi = spl.splu(mat.tocsc()).solve(b).reshape(nz + 1, ny + 1, nx + 1)
+
+    def over_z(f):
+        return np.trapezoid(f, z, axis=0)
+
+    walls_x = np.trapezoid(over_z(-phi[:, :, -1] * y + phi[:, :, 0] * y), y)
+    walls_y = np.trapezoid(over_z(phi[:, -1, :] * x - phi[:, 0, :] * x), x)
+    return walls_x + walls_y
+
+
+@pytest.mark.parametrize("omega", [0.6, 1.5])
+def test_rectangle_yaw_matches_a_3d_finite_difference_solution(omega):
+    """Yaw: the rigid-lid inertia J66 and the (odd, odd) yaw modes against a 3-D solution."""
+    length, breadth, h = 12.0, 7.0, 4.0
+    coarse = _fd_yaw(length, breadth, h, omega, 16, 10, 6)
+    fine = _fd_yaw(length, breadth, h, omega, 32, 20, 12)
+    fd = (4 * fine - coarse) / 3
+    tank = fost.RectangularTank(length, breadth, h, 1.0, n_modes=1, yaw_modes=14)
+    assert tank.added_mass([omega])[0, 5, 5] == pytest.approx(fd, rel=5e-4)
+
+
+def test_several_tanks_per_body_and_irregular_seas_with_the_modal_model():
+    """Two tanks off the centre line (one rotated): the modal system grows by both tanks'
+    modes, the frequency domain adds both loads, an irregular run integrates the modes."""
+    fore = fost.RectangularTank(10.0, 6.0, 3.0, 870.0, position=(8.0, 0.0, -6.5), heading=0.3,
+                                n_modes=2, yaw_modes=1, damping_ratio=0.02)
+    aft = fost.CylindricalTank(5.0, 2.0, 1000.0, position=(-9.0, 2.0, -6.0), n_modes=2,
+                               damping_ratio=0.02)
+    assert set(fore.natural_frequencies()) == {"x", "y", "yaw"}
+    body = _box_body(fore)
+    hd, m, c = _box_hull(np.linspace(0.1, 3.5, 80))
+    both = fost.Body(hd, m, hydrostatics=c, linear_damping=np.diag([2e5, 2e5, 2e6, 1e8, 1e8, 1e8]),
+                     tanks=(fore, aft), added_mass_inf=hd.added_mass[0])
+    mm, _, _ = both.augmented_matrices("modal")
+    m_fore = fore.modal_system()[0].shape[0] - 6
+    m_aft = aft.modal_system()[0].shape[0] - 6
+    assert mm.shape[0] == 6 + m_fore + m_aft
+    w = np.array([0.5, 0.9])
+    single = body.rao(w)
+    assert not np.allclose(both.rao(w), single)
+    # Offsets couple heave and pitch through the liquid's rigid inertia (a35 = -m x).
+    a = aft.added_mass([0.5], reference_point=(0, 0, 0))[0]
+    assert a[2, 4] == pytest.approx(-aft.mass * -9.0, rel=1e-12)
+    # A cylinder's liquid does not turn with it in yaw about its own axis.
+    assert aft.added_mass([0.5], reference_point=(-9.0, 2.0, 0.0))[0, 5, 5] == pytest.approx(
+        0.0, abs=1e-6 * aft.mass)
+    res = fost.simulate(both, fost.Jonswap(2.0, 7.0, seed=3), 300.0, 0.05, radiation="none")
+    q = res.coordinates[:, 6:]
+    assert np.isfinite(q).all() and np.abs(q).max() > 1e-3
+
+
+def test_a_turned_rectangle_is_the_swapped_rectangle():
+    """Heading pi/2 turns L x B into B x L: loads, restoring and frozen inertia agree (checks the
+    rotation of the tank frame, including the free-surface couple and the yaw modes)."""
+    pos, ref = (5.0, -2.0, -4.0), (1.0, 0.5, 2.0)
+    turned = fost.RectangularTank(18.0, 7.0, 3.0, 900.0, position=pos, heading=np.pi / 2,
+                                  n_modes=3, yaw_modes=2)
+    swapped = fost.RectangularTank(7.0, 18.0, 3.0, 900.0, position=pos, n_modes=3, yaw_modes=2)
+    w = np.array([0.3, 0.9, 1.7])
+    a, b = turned.added_mass(w, reference_point=ref), swapped.added_mass(w, reference_point=ref)
+    assert np.abs(a - b).max() < 1e-9 * np.abs(b).max()
+    assert turned.restoring(reference_point=ref) == pytest.approx(
+        swapped.restoring(reference_point=ref), rel=1e-12, abs=1e-6)
+    assert turned.frozen().added_mass([1.0], reference_point=ref) == pytest.approx(
+        swapped.frozen().added_mass([1.0], reference_point=ref), rel=1e-12, abs=1e-6)
+    # An oblique tank couples roll and pitch through its free surface (c45 = rho g int x y).
+    oblique = fost.RectangularTank(18.0, 7.0, 3.0, 900.0, heading=0.5)
+    c = oblique.restoring()
+    ixy = (18.0 * 7.0**3 / 12 - 7.0 * 18.0**3 / 12) * np.sin(0.5) * np.cos(0.5)
+    assert c[3, 4] == pytest.approx(-900.0 * G * ixy, rel=1e-12)
+
+
+def test_a_new_fill_level_moves_the_surge_dip_with_the_same_hull_data():
+    """No new BEM data: the same HydroData with the tank at 60 % of its height instead of 40 %
+    puts the hinge-point node (and the surge dip) at the new first sloshing frequency."""
+    tank = fost.CylindricalTank(16.0, 5.28, 870.0, position=(0.0, 0.0, -6.5))
+    fuller = tank.with_fill(7.92)
+    k = 1.8411837813406593 / 16.0
+    w1 = fuller.natural_frequencies(1)["x"][0]
+    assert w1 == pytest.approx(math.sqrt(G * k * math.tanh(k * 7.92)), rel=1e-12)
+    assert w1 > tank.natural_frequencies(1)["x"][0]
+    omega = np.array([w1 * (1 - 1e-7)])
+    hd, m, c = _box_hull(np.linspace(0.3, 1.4, 60))
+    x = fost.Body(hd, m, hydrostatics=c, tanks=(fuller,), added_mass_inf=hd.added_mass[0],
+                  linear_damping=np.diag([2e5, 2e5, 2e6, 1e8, 1e8, 1e8])).rao(omega)[0]
+    z_hinge = -6.5 + fuller.modes(1).hinge_height[0]
+    assert abs(x[0] + z_hinge * x[4]) < 1e-4 * abs(x[0])

@@ -271,18 +271,6 @@ class Body:
                                           g=self.hydro.g)
         return a
 
-    # --- sloshing (issue 5): a tank's modal damping in the frequency domain ---
-    def _tank_damping(self, w: NDArray[np.float64]) -> NDArray[np.float64]:
-        b_t = np.zeros((w.size, self.n, self.n))
-        for tank, b in self.tanks:
-            damping = getattr(tank, "damping", None)
-            if damping is not None:
-                s = self._body_slice(b, "tanks")
-                b_t[:, s, s] += damping(w, reference_point=self.reference_points[b],
-                                        g=self.hydro.g)
-        return b_t
-    # --- (end sloshing) ---
-
     def _ratio_damping(self, ratio: ArrayLike | float | None) -> NDArray[np.float64]:
         n = self.n
         if ratio is None:
@@ -362,7 +350,6 @@ class Body:
         # A complex tank added mass: w^2 (a_r + i a_i) x = w^2 a_r x - i w (-w a_i) x.
         a = a + at.real
         b = b - w[:, None, None] * at.imag
-        b = b + self._tank_damping(w)  # sloshing (issue 5): modal damping of the tanks
         c = self.total_stiffness + self._tank_restoring()
         d = self.linear_damping + self.connector_linearisation[1]
         return _core.rao(np.ascontiguousarray(w), self.mass, np.ascontiguousarray(a),

@@ -169,12 +169,15 @@ class _AnalyticTank:
                             ) -> dict[str, NDArray[np.float64]]:
         """Natural sloshing frequencies (rad/s) per direction: ``{"x": ..., "y": ...}``.
 
+        Rectangular tanks with yaw modes also give ``"yaw"`` (w_ij^2 = g k tanh(k h),
+        k^2 = k_i^2 + k_j^2).
+
         w_n^2 = g k_n tanh(k_n h) (Abramson 1966, NASA SP-106, eqs. 2.16 and 6.1): k_n = xi_n / R
         with xi_n the zeros of J1' for a cylinder, k_n = (2n - 1) pi / L for a rectangle.
         """
         m = self.modes(n_modes, g=g)
         d = np.array(m.direction)
-        return {k: m.omega[d == k] for k in ("x", "y")}
+        return {k: m.omega[d == k] for k in _DIRECTIONS if (d == k).any()}
 
     def modal_masses(self, n_modes: int | None = None, *, g: float = 9.81
                      ) -> dict[str, NDArray[np.float64]]:
@@ -189,16 +192,24 @@ class _AnalyticTank:
 
     # ------------------------------------------------------------------ protocol
     def added_mass(self, omega: ArrayLike, *, reference_point: ArrayLike = (0.0, 0.0, 0.0),
-                   g: float = 9.81) -> NDArray[np.float64]:
+                   g: float = 9.81) -> NDArray[Any]:
         """Frequency-dependent liquid inertia a(w) (n_omega, 6, 6) about ``reference_point``.
 
         Poles at the sloshing frequencies (an undamped tank evaluated exactly at one raises
         :class:`~fost.errors.InputError`). The load on the hull is F = (w^2 a(w) - c) x with
         ``c = restoring()``; a(w) -> the rigid liquid mass in translation as w -> 0
-        (docs/sloshing.md eq. S16).
+        (docs/sloshing.md eq. S16). Real for an undamped tank; with a modal damping ratio it is
+        complex, a = a_r - i b / w with b = :meth:`damping` (so that w^2 a x = w^2 a_r x
+        - i w b x), as :class:`fost.Body` expects.
         """
-        return np.asarray(self._call(reference_point=reference_point, g=g, omega=omega)[
-            "added_mass"])
+        d = self._call(reference_point=reference_point, g=g, omega=omega)
+        a = np.asarray(d["added_mass"])
+        if self.damping_ratio == 0.0:
+            return a
+        w = v.frequencies(omega, "omega")
+        if w[0] <= 0.0:
+            raise InputError("omega: a damped tank's complex added mass needs w > 0")
+        return a - 1j * np.asarray(d["damping"]) / w[:, None, None]
 
     def damping(self, omega: ArrayLike, *, reference_point: ArrayLike = (0.0, 0.0, 0.0),
                 g: float = 9.81) -> NDArray[np.float64]:
@@ -468,10 +479,12 @@ class TabulatedTank:
         a_int(inf) (6, 6) for the kernel model; the table's last row by default.
     kernel
         Internal kernel k(t) for ``tank_model="kernel"``: an object with ``t`` (n_t,) = 0, dt,
-        2 dt, ... and ``values`` (n_t, 6, 6), e.g. from ``fost.internal_retardation`` (thesis
-        eq. 2.53, with its ``domega`` resampling for the thesis's frequency-step study). It is
-        folded over the wave period (images inside its own length, as the thesis's truncated
-        kernels); its time step must be the run's.
+        2 dt, ... and ``values`` (n_t, 6, 6), e.g. a :class:`fost.InternalKernel` from
+        ``fost.internal_retardation`` (thesis eq. 2.53). Its time step must be the run's. Where
+        the kernel carries its poles (``poles``, ``pole_masses``), their images over the wave
+        period are summed in closed form and only the decaying remainder is folded; a kernel
+        from the thesis's resampled recipe (``domega=``) is folded as it is, images inside its
+        own length, which is the thesis's frequency-step study.
 
     """
 
@@ -516,8 +529,20 @@ class TabulatedTank:
                              "tank_model='kernel' (e.g. from fost.internal_retardation)")
         t = v.real_array(self.kernel.t, "kernel.t", (None,))
         k = v.real_array(self.kernel.values, "kernel.values", (t.size, 6, 6))
-        return np.asarray(_core.slosh_fold_kernel(t, k, v.positive(period, "period"),
-                                                  v.positive(dt, "dt")))
+        per, h = v.positive(period, "period"), v.positive(dt, "dt")
+        settings = getattr(self.kernel, "settings", {}) or {}
+        poles = getattr(self.kernel, "poles", None)
+        if poles is None or len(poles) == 0 or settings.get("domega") is not None:
+            # A kernel without separated poles (e.g. the thesis's resampled recipe): fold it
+            # as it is, images inside its own length.
+            return np.asarray(_core.slosh_fold_kernel(t, k, per, h))
+        # Poles as poles: their images summed in closed form (eq. P2), the decaying remainder
+        # folded numerically.
+        p = [float(x) for x in poles]
+        masses = v.real_array(self.kernel.pole_masses, "kernel.pole_masses", (len(p), 6, 6))
+        remainder = k - _core.slosh_pole_kernel(p, masses, t)
+        return (np.asarray(_core.slosh_fold_kernel(t, remainder, per, h))
+                + np.asarray(_core.slosh_pole_images(p, masses, per, h)))
 
     def _check_point(self, reference_point: ArrayLike) -> None:
         p = _point(reference_point, "reference_point")

@@ -14,7 +14,7 @@ from numpy.typing import ArrayLike
 
 from ..hydro import DOF_NAMES
 
-__all__ = ["internal_added_mass", "internal_kernel", "mode_histories", "raos_solid_filled"]
+__all__ = ["internal_added_mass", "mode_histories", "raos_solid_filled", "tank_internal_kernel"]
 
 _UNITS = ("m", "m", "m", "rad", "rad", "rad")
 
@@ -41,9 +41,10 @@ def internal_added_mass(tank: Any, omega: ArrayLike, *, pair: tuple[int, int] = 
     for p in poles:
         keep &= np.abs(w / p - 1.0) > 2e-3
     i, j = pair
-    a = tank.added_mass(w[keep], reference_point=reference_point, g=g)[:, i, j]
+    a = np.real(tank.added_mass(w[keep], reference_point=reference_point, g=g)[:, i, j])
     ax.plot(w[keep], a, label=f"liquid a{i + 1}{j + 1}(w)")
-    frozen = tank.frozen().added_mass(w[:1], reference_point=reference_point, g=g)[0, i, j]
+    frozen = float(np.real(
+        tank.frozen().added_mass(w[:1], reference_point=reference_point, g=g)[0, i, j]))
     ax.axhline(frozen, ls="--", color="k", lw=0.8, label="frozen (solid)")
     for p in poles[(poles >= w.min()) & (poles <= w.max())]:
         ax.axvline(p, color="0.7", lw=0.6)
@@ -55,7 +56,7 @@ def internal_added_mass(tank: Any, omega: ArrayLike, *, pair: tuple[int, int] = 
     return ax
 
 
-def internal_kernel(tank: Any, t: ArrayLike, *, pair: tuple[int, int] = (0, 0),
+def tank_internal_kernel(tank: Any, t: ArrayLike, *, pair: tuple[int, int] = (0, 0),
                     reference_point: ArrayLike = (0.0, 0.0, 0.0), g: float = 9.81,
                     ax: Any = None) -> Any:
     """Plot the internal kernel k_ij(t) (thesis eq. 2.53, Fig. 4.5), odd in t."""
