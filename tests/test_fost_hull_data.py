@@ -54,6 +54,19 @@ def test_settings_are_recorded_and_match_the_loading(ds):
     used = np.array(json.loads(ds.attrs["prony_tolerance_used_per_omega"]))
     assert used.size == w.size and used.max() <= 1e-4
     assert used[w >= 0.2].max() <= 1e-8
+    # Delhommeau, not FinGreen3D (which returns NaN with a lid at z = 0); w = inf without lid
+    assert ds.attrs["green_function"].startswith("Delhommeau")
+    assert int(ds.attrs["omega_inf_solved_without_lid"]) == 1
+
+
+def test_heave_added_mass_grows_as_omega_goes_to_zero(ds):
+    """Finite depth: A33 grows without bound (logarithmically) as w -> 0, so the file carries no
+    A(0); over the lowest frequencies A33 rises monotonically as w falls."""
+    a33 = _finite(ds).added_mass.sel(influenced_dof="Heave", radiating_dof="Heave").values
+    assert np.all(np.diff(a33[:6]) < 0)
+    assert a33[0] > 1.5 * float(ds.added_mass.sel(omega=np.inf, influenced_dof="Heave",
+                                                  radiating_dof="Heave"))
+    assert 0.0 not in ds.omega.values
 
 
 def test_diagonal_damping_is_non_negative(ds):
