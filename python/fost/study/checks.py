@@ -112,10 +112,12 @@ def run_checks(report: Report, cases: dict[str, Any], results: dict[str, Any]) -
     add("heave natural period (s)", t["natural_period_heave"], decay["Heave"].period,
         f"C33 = {c33:.4g} N/m is fixed by the waterplane; the thesis's 6.75 s implies m + A33 "
         f"= {_implied_inertia(t['natural_period_heave'], c33):.3g} kg against fost's "
-        f"{m + a33:.3g} kg. Capytaine gives 6.76 s for this box only at a draft near 3 m, "
+        f"{m + a33:.3g} kg. Capytaine runs of this box (2 m panels, z_G = -1 m) give 6.76 s "
+        "only at a draft near 3 m, "
         "which the concrete's own weight (1.25e7 kg, a 10 m draft) rules out.")
     add("pitch natural period (s)", t["natural_period_pitch"], decay["Pitch"].period,
-        f"With C55 = {c55:.3g} N m/rad. Capytaine gives 9.75 s near a draft of 7.5 m; the "
+        f"With C55 = {c55:.3g} N m/rad. The same Capytaine runs give 9.75 s near a draft of "
+        "7.5 m; the "
         "derived loading's pitch lands close to it while heave and surge cannot: no single "
         "draft reproduces all three thesis periods.")
     for d, key in (("Surge", "surge"), ("Heave", "heave"), ("Pitch", "pitch")):
