@@ -140,8 +140,11 @@ def run_frequency_domain(report: Report, cases: dict[str, Any],
     report.figure(fig, "added_mass_damping", "Hull added mass and radiation damping (thesis "
                   "Figs. 3.9, 3.10); kg, kg m^2; N s/m, N m s.")
     if hd.drift is None:
-        report.text("Mean drift force (thesis Fig. 3.8): not in the hull data (the Capytaine "
-                    "run computes no drift coefficients), so not shown.")
+        report.text("Mean drift force (thesis Fig. 3.8): not in the hull data, so not shown, "
+                    "and the time-domain runs carry no mean drift (mean surge near 0). The "
+                    "drift depends on the motions, which differ between solid and filled, so a "
+                    "single coefficient set in the hull file would be wrong for one of them; "
+                    "the Capytaine run stores no Kochin functions to compute it per case.")
 
     findings: dict[str, Any] = {}
     if "solid" in raos and "filled" in raos:
