@@ -40,6 +40,7 @@ from .kernel import (
 from .statespace import PairBlock, StateSpace, fit_state_space
 
 # (end kernels)
+
 # --- simulator (issue 4) ---------------------------------------------------------------
 # isort: split
 from .body import Body, KernelLike, StateSpaceLike, TankLike
