@@ -49,6 +49,8 @@ pub const COMPONENTS: [&str; 9] = [
 struct Scratch {
     comp: Vec<Vec<f64>>,
     mu: Vec<f64>,
+    /// [g, y, v] (3 (n + m)): the forces other than the linear ones, then the stage state, the
+    /// input of [`System::acceleration`].
     f: Vec<f64>,
     tensions: Vec<f64>,
     ctens: Vec<f64>,
@@ -69,7 +71,7 @@ struct Ctx<'s, 'f> {
 }
 
 impl Ctx<'_, '_> {
-    /// Acceleration at one stage (and `dz`, the radiation states' rate). With `record`, every
+    /// The rate [y', y'', z'] = [v, a, dz] of the stage state (z: the radiation states). With `record`, every
     /// force component is also written to `w.comp` for the output (slow path, output times only).
     #[allow(clippy::too_many_arguments)]
     fn eval(
@@ -80,13 +82,15 @@ impl Ctx<'_, '_> {
         mem: Option<&MemoryRun>,
         loads: &mut [Box<dyn LoadRun + '_>],
         w: &mut Scratch,
-        acc: &mut [f64],
-        dz: &mut [f64],
+        rate: &mut [f64],
         record: bool,
     ) {
         let spec = &self.sys.spec;
         let (n, nn) = (spec.n, self.sys.size());
         let (y, v) = (stage.y, stage.v);
+        let (dy, rest) = rate.split_at_mut(nn);
+        let (acc, dz) = rest.split_at_mut(nn);
+        dy.copy_from_slice(&v[..nn]);
         let r = ramp(stage.t, self.ramp);
         match (&spec.radiation, mem) {
             (Radiation::Convolution(_), Some(m)) => {
@@ -101,9 +105,7 @@ impl Ctx<'_, '_> {
         for i in 0..n {
             g[i] = r * (exc[i] + self.mean[i] + spec.constant_force[i]) - w.mu[i];
         }
-        for gi in g[n..].iter_mut() {
-            *gi = 0.0;
-        }
+        g[n..nn].fill(0.0);
         let extra = !spec.springs.is_empty() || !spec.connectors.is_empty() || spec.quadratic_damping.is_some();
         if extra || record {
             for c in w.comp[5..9].iter_mut() {
@@ -138,13 +140,9 @@ impl Ctx<'_, '_> {
                 g[i] += f[i];
             }
         }
-        let acc = &mut acc[..nn];
-        acc.iter_mut().for_each(|a| *a = 0.0);
-        for (col, &s) in self.sys.cols.chunks_exact(nn).zip(g.iter().chain(&y[..nn]).chain(&v[..nn])) {
-            for (a, &c) in acc.iter_mut().zip(col) {
-                *a += c * s;
-            }
-        }
+        g[nn..2 * nn].copy_from_slice(&y[..nn]);
+        g[2 * nn..].copy_from_slice(&v[..nn]);
+        self.sys.acceleration(g, acc);
         if record {
             for i in 0..n {
                 w.comp[0][i] = r * exc[i];
@@ -208,7 +206,7 @@ pub fn run(sys: &System, forcing: &Forcing, spec: &RunSpec, cancel: &(dyn Fn() -
     let mut w = Scratch {
         comp: vec![vec![0.0; nn]; ncomp],
         mu: vec![0.0; nn],
-        f: vec![0.0; nn],
+        f: vec![0.0; 3 * nn],
         tensions: vec![0.0; s.springs.len()],
         ctens: vec![0.0; s.connectors.len()],
     };
@@ -238,15 +236,15 @@ pub fn run(sys: &System, forcing: &Forcing, spec: &RunSpec, cancel: &(dyn Fn() -
     };
     let mean = if forcing.mean_force.is_empty() { vec![0.0; n] } else { forcing.mean_force.to_vec() };
     let ev = Ctx { sys, exc, zeros: vec![0.0; n], mean, ramp: spec.ramp };
-    let (mut y, mut v) = (spec.y0.clone(), spec.v0.clone());
-    let mut z = vec![0.0; nz];
-    let (mut a1, mut a2, mut a3, mut a4) = (vec![0.0; nn], vec![0.0; nn], vec![0.0; nn], vec![0.0; nn]);
-    let (mut d1, mut d2, mut d3, mut d4) = (vec![0.0; nz], vec![0.0; nz], vec![0.0; nz], vec![0.0; nz]);
-    let (mut ys, mut zs) = (vec![0.0; nn], vec![0.0; nz]);
-    let (mut v2, mut v3, mut v4) = (vec![0.0; nn], vec![0.0; nn], vec![0.0; nn]);
+    // The whole state X = [y, v, z] (coordinates, velocities, radiation states) in one vector,
+    // so each RK4 combination is a single loop; `rates` holds its four stage rates k1 .. k4.
+    let nx = 2 * nn + nz;
+    let mut x = [&spec.y0[..], &spec.v0[..], &vec![0.0; nz][..]].concat();
+    let mut xs = vec![0.0; nx];
+    let mut rates = vec![0.0; 4 * nx];
     let zero_a = vec![0.0; nn];
     for l in loads.iter_mut() {
-        l.accepted(&Accepted { index: 0, t: 0.0, y: &y, v: &v, a_previous: &zero_a });
+        l.accepted(&Accepted { index: 0, t: 0.0, y: &x[..nn], v: &x[nn..2 * nn], a_previous: &zero_a });
     }
     for k in 0..=ns {
         if k % 2048 == 2047 && cancel() {
@@ -254,31 +252,24 @@ pub fn run(sys: &System, forcing: &Forcing, spec: &RunSpec, cancel: &(dyn Fn() -
         }
         let t = k as f64 * h;
         if let Some(m) = mem.as_mut() {
-            m.accept(k, &v)?;
+            m.accept(k, &x[nn..2 * nn])?;
         }
         // Stage 1 at t_k: the state itself (recorded at output times).
-        let st = Stage { t, step: k, fraction: 0.0, y: &y, v: &v };
+        let (y, v, z) = (&x[..nn], &x[nn..2 * nn], &x[2 * nn..]);
+        let st = Stage { t, step: k, fraction: 0.0, y, v };
         let record = k % spec.output_every == 0;
-        ev.eval(&st, 2 * k, &z, mem.as_ref(), &mut loads, &mut w, &mut a1, &mut d1, record);
+        ev.eval(&st, 2 * k, z, mem.as_ref(), &mut loads, &mut w, &mut rates[..nx], record);
         if record {
             let r = k / spec.output_every;
             out.time.push(t);
-            for i in 0..nn {
-                out.y[[r, i]] = y[i];
-                out.v[[r, i]] = v[i];
-                out.a[[r, i]] = a1[i];
+            out.y.row_mut(r).assign(&ArrayView1::from(y));
+            out.v.row_mut(r).assign(&ArrayView1::from(v));
+            out.a.row_mut(r).assign(&ArrayView1::from(&rates[nn..2 * nn]));
+            for ((_, arr), comp) in out.forces.iter_mut().zip(&w.comp) {
+                arr.row_mut(r).assign(&ArrayView1::from(&comp[..]));
             }
-            for (c, (_, arr)) in out.forces.iter_mut().enumerate() {
-                for i in 0..nn {
-                    arr[[r, i]] = w.comp[c][i];
-                }
-            }
-            for (j, tv) in w.tensions.iter().enumerate() {
-                out.tensions[[r, j]] = *tv;
-            }
-            for (j, tv) in w.ctens.iter().enumerate() {
-                out.connector_tensions[[r, j]] = *tv;
-            }
+            out.tensions.row_mut(r).assign(&ArrayView1::from(&w.tensions[..]));
+            out.connector_tensions.row_mut(r).assign(&ArrayView1::from(&w.ctens[..]));
             if !forcing.elevation.is_empty() {
                 out.elevation.push(forcing.elevation[2 * k]);
             }
@@ -286,52 +277,38 @@ pub fn run(sys: &System, forcing: &Forcing, spec: &RunSpec, cancel: &(dyn Fn() -
         if k == ns {
             break;
         }
-        // Stage 2 at t_k + h/2.
-        for i in 0..nn {
-            ys[i] = y[i] + 0.5 * h * v[i];
-            v2[i] = v[i] + 0.5 * h * a1[i];
+        // Stages 2 and 3 at t_k + h/2, stage 4 at t_k + h.
+        for (stage, fraction) in [(1, 0.5), (2, 0.5), (3, 1.0)] {
+            let (done, todo) = rates.split_at_mut(stage * nx);
+            let ch = fraction * h;
+            for ((s, &xi), &ki) in xs.iter_mut().zip(&x).zip(&done[(stage - 1) * nx..]) {
+                *s = xi + ch * ki;
+            }
+            let st = Stage { t: t + ch, step: k, fraction, y: &xs[..nn], v: &xs[nn..2 * nn] };
+            let half = 2 * k + (2.0 * fraction) as usize;
+            ev.eval(&st, half, &xs[2 * nn..], mem.as_ref(), &mut loads, &mut w, &mut todo[..nx], false);
         }
-        for i in 0..nz {
-            zs[i] = z[i] + 0.5 * h * d1[i];
+        let (k1, rest) = rates.split_at(nx);
+        let (k2, rest) = rest.split_at(nx);
+        let (k3, k4) = rest.split_at(nx);
+        for i in 0..nx {
+            x[i] += h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
         }
-        let st = Stage { t: t + 0.5 * h, step: k, fraction: 0.5, y: &ys, v: &v2 };
-        ev.eval(&st, 2 * k + 1, &zs, mem.as_ref(), &mut loads, &mut w, &mut a2, &mut d2, false);
-        // Stage 3 at t_k + h/2.
-        for i in 0..nn {
-            ys[i] = y[i] + 0.5 * h * v2[i];
-            v3[i] = v[i] + 0.5 * h * a2[i];
-        }
-        for i in 0..nz {
-            zs[i] = z[i] + 0.5 * h * d2[i];
-        }
-        let st = Stage { t: t + 0.5 * h, step: k, fraction: 0.5, y: &ys, v: &v3 };
-        ev.eval(&st, 2 * k + 1, &zs, mem.as_ref(), &mut loads, &mut w, &mut a3, &mut d3, false);
-        // Stage 4 at t_k + h.
-        for i in 0..nn {
-            ys[i] = y[i] + h * v3[i];
-            v4[i] = v[i] + h * a3[i];
-        }
-        for i in 0..nz {
-            zs[i] = z[i] + h * d3[i];
-        }
-        let st = Stage { t: t + h, step: k, fraction: 1.0, y: &ys, v: &v4 };
-        ev.eval(&st, 2 * k + 2, &zs, mem.as_ref(), &mut loads, &mut w, &mut a4, &mut d4, false);
-        for i in 0..nn {
-            y[i] += h / 6.0 * (v[i] + 2.0 * v2[i] + 2.0 * v3[i] + v4[i]);
-            v[i] += h / 6.0 * (a1[i] + 2.0 * a2[i] + 2.0 * a3[i] + a4[i]);
-        }
-        for i in 0..nz {
-            z[i] += h / 6.0 * (d1[i] + 2.0 * d2[i] + 2.0 * d3[i] + d4[i]);
-        }
-        if y.iter().chain(&v).any(|x| !x.is_finite()) {
+        if !all_finite(&x[..2 * nn]) {
             return Err(FostError::numerical(
                 "RK4",
                 format!("the state became non-finite at t = {:.6} s; dt = {h} s is too coarse for the system", t + h),
             ));
         }
         for l in loads.iter_mut() {
-            l.accepted(&Accepted { index: k + 1, t: t + h, y: &y, v: &v, a_previous: &a1 });
+            l.accepted(&Accepted { index: k + 1, t: t + h, y: &x[..nn], v: &x[nn..2 * nn], a_previous: &rates[nn..2 * nn] });
         }
     }
     Ok(out)
+}
+
+/// True when every entry is finite: x * 0 is 0 for a finite x and NaN for an infinite or NaN
+/// one, so the sum is exactly 0 only then (branch-free, unlike a short-circuiting search).
+fn all_finite(x: &[f64]) -> bool {
+    x.iter().fold(0.0, |s, &xi| s + xi * 0.0) == 0.0
 }

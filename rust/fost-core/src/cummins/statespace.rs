@@ -44,45 +44,80 @@ impl Csr {
     }
 }
 
-/// Diagonal blocks of A of size 1 or 2 (the modal form of the fit), when A has that shape.
+/// One 1x1 or 2x2 diagonal block of A (a real mode) driven by a single velocity and read out
+/// by a single force: dz_blk = A_blk z_blk + b v_input, mu_output += c . z_blk.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Mode {
+    first: usize,
+    size: usize,
+    /// [a00, a01, a10, a11] (only a00 for size 1).
+    a: [f64; 4],
+    input: usize,
+    b: [f64; 2],
+    output: usize,
+    c: [f64; 2],
+}
+
+/// The modal (SISO per block) form of a realisation, when (A, B, C) have it: the shape of the
+/// per-pair fits, where each pair's states are driven by one velocity and feed one force. Then
+/// one pass over the blocks computes both rates and forces without any sparse indexing.
 #[derive(Debug, Clone, PartialEq)]
 struct Blocks {
-    /// (first state, size, [a00, a01, a10, a11]).
-    blocks: Vec<(usize, usize, [f64; 4])>,
+    blocks: Vec<Mode>,
 }
 
 impl Blocks {
-    fn detect(a: ArrayView2<f64>) -> Option<Self> {
+    fn detect(a: ArrayView2<f64>, b: ArrayView2<f64>, c: ArrayView2<f64>) -> Option<Self> {
         let nz = a.nrows();
         let mut blocks = Vec::new();
         let mut i = 0;
         while i < nz {
             let size = if i + 1 < nz && (a[[i, i + 1]] != 0.0 || a[[i + 1, i]] != 0.0) { 2 } else { 1 };
-            for r in i..i + size {
-                for c in 0..nz {
-                    if (c < i || c >= i + size) && a[[r, c]] != 0.0 {
+            let rows = i..i + size;
+            for r in rows.clone() {
+                for col in 0..nz {
+                    if !rows.contains(&col) && a[[r, col]] != 0.0 {
                         return None;
                     }
                 }
             }
-            let m = if size == 2 {
-                [a[[i, i]], a[[i, i + 1]], a[[i + 1, i]], a[[i + 1, i + 1]]]
-            } else {
-                [a[[i, i]], 0.0, 0.0, 0.0]
+            // The single column of B and row of C this block uses (index 0 when all zero).
+            let single = |nonzero: Vec<usize>| -> Option<usize> {
+                match nonzero.as_slice() {
+                    [] => Some(0),
+                    [first, rest @ ..] if rest.iter().all(|x| x == first) => Some(*first),
+                    _ => None,
+                }
             };
-            blocks.push((i, size, m));
+            let input = single(rows.clone().flat_map(|r| (0..b.ncols()).filter(move |&j| b[[r, j]] != 0.0)).collect())?;
+            let output = single(rows.clone().flat_map(|r| (0..c.nrows()).filter(move |&o| c[[o, r]] != 0.0)).collect())?;
+            let (m, bv, cv) = if size == 2 {
+                (
+                    [a[[i, i]], a[[i, i + 1]], a[[i + 1, i]], a[[i + 1, i + 1]]],
+                    [b[[i, input]], b[[i + 1, input]]],
+                    [c[[output, i]], c[[output, i + 1]]],
+                )
+            } else {
+                ([a[[i, i]], 0.0, 0.0, 0.0], [b[[i, input]], 0.0], [c[[output, i]], 0.0])
+            };
+            blocks.push(Mode { first: i, size, a: m, input, b: bv, output, c: cv });
             i += size;
         }
         Some(Blocks { blocks })
     }
 
-    fn mul_add(&self, z: &[f64], out: &mut [f64]) {
-        for &(i, size, m) in &self.blocks {
-            if size == 2 {
-                out[i] += m[0] * z[i] + m[1] * z[i + 1];
-                out[i + 1] += m[2] * z[i] + m[3] * z[i + 1];
+    /// dz = A z + B v; mu += C z.
+    fn eval(&self, z: &[f64], v: &[f64], dz: &mut [f64], mu: &mut [f64]) {
+        for m in &self.blocks {
+            let (i, u) = (m.first, v[m.input]);
+            if m.size == 2 {
+                let (z0, z1) = (z[i], z[i + 1]);
+                dz[i] = m.a[0] * z0 + m.a[1] * z1 + m.b[0] * u;
+                dz[i + 1] = m.a[2] * z0 + m.a[3] * z1 + m.b[1] * u;
+                mu[m.output] += m.c[0] * z0 + m.c[1] * z1;
             } else {
-                out[i] += m[0] * z[i];
+                dz[i] = m.a[0] * z[i] + m.b[0] * u;
+                mu[m.output] += m.c[0] * z[i];
             }
         }
     }
@@ -117,7 +152,7 @@ impl StateSpaceRadiation {
         Ok(StateSpaceRadiation {
             n,
             nz,
-            blocks: Blocks::detect(a),
+            blocks: Blocks::detect(a, b, c),
             a: Csr::from_dense(a),
             b: Csr::from_dense(b),
             c: Csr::from_dense(c),
@@ -132,15 +167,19 @@ impl StateSpaceRadiation {
 
     /// dz = A z + B v and mu = C z + D v.
     pub fn eval(&self, z: &[f64], v: &[f64], dz: &mut [f64], mu: &mut [f64]) {
-        dz.iter_mut().for_each(|x| *x = 0.0);
+        mu[..self.n].fill(0.0);
         match &self.blocks {
-            Some(b) => b.mul_add(z, dz),
-            None => self.a.mul_add(z, dz),
+            Some(b) => b.eval(z, v, dz, &mut mu[..self.n]),
+            None => {
+                dz.fill(0.0);
+                self.a.mul_add(z, dz);
+                self.b.mul_add(&v[..self.n], dz);
+                self.c.mul_add(z, &mut mu[..self.n]);
+            }
         }
-        self.b.mul_add(&v[..self.n], dz);
-        mu[..self.n].iter_mut().for_each(|x| *x = 0.0);
-        self.c.mul_add(z, &mut mu[..self.n]);
-        self.d.mul_add(&v[..self.n], &mut mu[..self.n]);
+        if !self.d.val.is_empty() {
+            self.d.mul_add(&v[..self.n], &mut mu[..self.n]);
+        }
     }
 }
 

@@ -55,8 +55,11 @@ pub struct System {
     pub(crate) dense_d: Vec<f64>,
     pub(crate) dense_c: Vec<f64>,
     /// Columns of [M^-1 | -M^-1 C | -M^-1 D], 3 (n + m) columns of n + m: the acceleration is
-    /// a = sum_j (g_j col_j + y_j col_{nn+j} + v_j col_{2nn+j}), independent accumulations.
+    /// a = sum_j s_j col_j with s = [g, y, v] (see [`System::acceleration`]).
     pub(crate) cols: Vec<f64>,
+    /// Indices of the columns that are not all zero (e.g. free surge/sway/yaw have no restoring
+    /// column, and D is often zero): only those are accumulated.
+    pub(crate) active: Vec<usize>,
 }
 
 impl System {
@@ -128,7 +131,21 @@ impl System {
                 cols[(2 * nn + j) * nn + i] = -id[(i, j)];
             }
         }
-        Ok(System { spec, dense_d, dense_c, cols })
+        let active = (0..3 * nn).filter(|&j| cols[j * nn..(j + 1) * nn].iter().any(|&c| c != 0.0)).collect();
+        Ok(System { spec, dense_d, dense_c, cols, active })
+    }
+
+    /// acc = [M^-1 | -M^-1 C | -M^-1 D] s for s = [g, y, v] (3 (n + m)), i.e. the acceleration
+    /// M^-1 (g - C y - D v), with M^-1 C and M^-1 D formed once in [`System::new`]. Skipping
+    /// the all-zero columns changes nothing (they add exact zeros).
+    pub(crate) fn acceleration(&self, s: &[f64], acc: &mut [f64]) {
+        // A literal size lets the compiler unroll and vectorise the column update for the
+        // common one-body (6) and two-body (12) systems.
+        match self.size() {
+            6 => accumulate_columns(&self.cols, &self.active, s, acc, 6),
+            12 => accumulate_columns(&self.cols, &self.active, s, acc, 12),
+            nn => accumulate_columns(&self.cols, &self.active, s, acc, nn),
+        }
     }
 
     /// Total number of coordinates n + m.
@@ -142,5 +159,18 @@ impl System {
     /// The specification.
     pub fn spec(&self) -> &SystemSpec {
         &self.spec
+    }
+}
+
+/// acc = sum over the listed columns j of s_j col_j (columns of length nn, stored contiguously).
+#[inline(always)]
+fn accumulate_columns(cols: &[f64], active: &[usize], s: &[f64], acc: &mut [f64], nn: usize) {
+    let acc = &mut acc[..nn];
+    acc.fill(0.0);
+    for &j in active {
+        let sj = s[j];
+        for (a, &c) in acc.iter_mut().zip(&cols[j * nn..j * nn + nn]) {
+            *a += c * sj;
+        }
     }
 }
