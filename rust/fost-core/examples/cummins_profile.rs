@@ -5,6 +5,8 @@
 //!
 //! Run: cargo run --release -p fost-core --example cummins_profile -- [state_space|convolution] [steps]
 
+#![allow(clippy::print_stdout)]
+
 use fost_core::cummins::{run, Forcing, MemoryKernel, Radiation, RunSpec, StateSpaceRadiation, System, SystemSpec};
 use ndarray::{Array1, Array2, Array3};
 

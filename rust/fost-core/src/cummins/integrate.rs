@@ -74,6 +74,7 @@ impl Ctx<'_, '_> {
     /// The rate [y', y'', z'] = [v, a, dz] of the stage state (z: the radiation states). With `record`, every
     /// force component is also written to `w.comp` for the output (slow path, output times only).
     #[allow(clippy::too_many_arguments)]
+    #[inline(always)]
     fn eval(
         &self,
         stage: &Stage,
@@ -167,6 +168,25 @@ impl Ctx<'_, '_> {
 /// Integrate one run. `cancel` is polled every few thousand steps; when it returns true the run
 /// stops with [`FostError::Interrupted`].
 pub fn run(sys: &System, forcing: &Forcing, spec: &RunSpec, cancel: &(dyn Fn() -> bool + Sync)) -> Result<Output> {
+    // The stage arithmetic (inlined into `run_any`) vectorises twice as wide with AVX2, which
+    // the x86-64 baseline lacks. Same operations in the same order (no FMA contraction), so
+    // the results are identical either way.
+    #[cfg(target_arch = "x86_64")]
+    if std::arch::is_x86_feature_detected!("avx2") {
+        // SAFETY: the CPU supports AVX2, checked just above.
+        return unsafe { run_avx2(sys, forcing, spec, cancel) };
+    }
+    run_any(sys, forcing, spec, cancel)
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+unsafe fn run_avx2(sys: &System, forcing: &Forcing, spec: &RunSpec, cancel: &(dyn Fn() -> bool + Sync)) -> Result<Output> {
+    run_any(sys, forcing, spec, cancel)
+}
+
+#[inline(always)]
+fn run_any(sys: &System, forcing: &Forcing, spec: &RunSpec, cancel: &(dyn Fn() -> bool + Sync)) -> Result<Output> {
     let s = &sys.spec;
     let (n, nn, h) = (s.n, sys.size(), s.dt);
     let ns = spec.n_steps;
@@ -176,7 +196,18 @@ pub fn run(sys: &System, forcing: &Forcing, spec: &RunSpec, cancel: &(dyn Fn() -
             format!("shape {:?}, expected ({}, {n}) on the dt/2 grid", forcing.excitation.dim(), 2 * ns + 1),
         ));
     }
-    crate::validate::finite("excitation", forcing.excitation)?;
+    let exc_owned;
+    let exc = match forcing.excitation.as_slice() {
+        Some(sl) => sl,
+        None => {
+            exc_owned = forcing.excitation.iter().copied().collect::<Vec<f64>>();
+            &exc_owned[..]
+        }
+    };
+    // A branch-free scan first; the indexed search runs only to name a bad entry.
+    if !all_finite(exc) {
+        crate::validate::finite("excitation", forcing.excitation)?;
+    }
     if !forcing.elevation.is_empty() && forcing.elevation.len() != 2 * ns + 1 {
         return Err(FostError::input("elevation", format!("length {}, expected {}", forcing.elevation.len(), 2 * ns + 1)));
     }
@@ -225,14 +256,6 @@ pub fn run(sys: &System, forcing: &Forcing, spec: &RunSpec, cancel: &(dyn Fn() -
         tensions: Array2::zeros((n_out, s.springs.len())),
         connector_tensions: Array2::zeros((n_out, s.connectors.len())),
         elevation: Vec::with_capacity(if forcing.elevation.is_empty() { 0 } else { n_out }),
-    };
-    let exc_owned;
-    let exc = match forcing.excitation.as_slice() {
-        Some(sl) => sl,
-        None => {
-            exc_owned = forcing.excitation.iter().copied().collect::<Vec<f64>>();
-            &exc_owned[..]
-        }
     };
     let mean = if forcing.mean_force.is_empty() { vec![0.0; n] } else { forcing.mean_force.to_vec() };
     let ev = Ctx { sys, exc, zeros: vec![0.0; n], mean, ramp: spec.ramp };

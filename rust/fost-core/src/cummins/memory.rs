@@ -65,22 +65,27 @@ impl std::fmt::Debug for MemoryKernel {
     }
 }
 
-/// Dot product with four independent accumulators (lets the compiler use SIMD and hides the
-/// floating-point add latency).
-fn dot(a: &[f64], b: &[f64]) -> f64 {
-    let (ca, cb) = (a.chunks_exact(4), b.chunks_exact(4));
-    let (ra, rb) = (ca.remainder(), cb.remainder());
-    let mut acc = [0.0; 4];
-    for (x, y) in ca.zip(cb) {
-        for q in 0..4 {
-            acc[q] += x[q] * y[q];
+/// The dot products a . x and b . x in one pass over x (the c = 1/2 and c = 1 taps share the
+/// velocity history), each with four independent accumulators (lets the compiler use SIMD and
+/// hides the floating-point add latency).
+#[inline(always)]
+fn dot2(a: &[f64], b: &[f64], x: &[f64]) -> (f64, f64) {
+    let (ca, cb, cx) = (a.chunks_exact(4), b.chunks_exact(4), x.chunks_exact(4));
+    let (ra, rb, rx) = (ca.remainder(), cb.remainder(), cx.remainder());
+    let (mut acc_a, mut acc_b) = ([0.0; 4], [0.0; 4]);
+    for ((p, q), y) in ca.zip(cb).zip(cx) {
+        for l in 0..4 {
+            acc_a[l] += p[l] * y[l];
+            acc_b[l] += q[l] * y[l];
         }
     }
-    let mut s = (acc[0] + acc[1]) + (acc[2] + acc[3]);
-    for (x, y) in ra.iter().zip(rb) {
-        s += x * y;
+    let mut sa = (acc_a[0] + acc_a[1]) + (acc_a[2] + acc_a[3]);
+    let mut sb = (acc_b[0] + acc_b[1]) + (acc_b[2] + acc_b[3]);
+    for ((p, q), y) in ra.iter().zip(rb).zip(rx) {
+        sa += p * y;
+        sb += q * y;
     }
-    s
+    (sa, sb)
 }
 
 /// Four-point Lagrange interpolation of a uniformly sampled series (error O(dt^4)).
@@ -326,6 +331,25 @@ impl MemoryRun<'_> {
     /// Accept the velocity v_k of step point k (k = 0, 1, 2, ... in order) and compute the
     /// history part of mu for the three stage positions of the step starting at t_k.
     pub fn accept(&mut self, k: usize, v: &[f64]) -> Result<()> {
+        // The dot products and spectrum products vectorise twice as wide with AVX2 (not part of
+        // the x86-64 baseline the wheels are built for). Same operations in the same order (no
+        // FMA contraction), so the results are identical either way.
+        #[cfg(target_arch = "x86_64")]
+        if std::arch::is_x86_feature_detected!("avx2") {
+            // SAFETY: the CPU supports AVX2, checked just above.
+            return unsafe { self.accept_avx2(k, v) };
+        }
+        self.accept_any(k, v)
+    }
+
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2")]
+    unsafe fn accept_avx2(&mut self, k: usize, v: &[f64]) -> Result<()> {
+        self.accept_any(k, v)
+    }
+
+    #[inline(always)]
+    fn accept_any(&mut self, k: usize, v: &[f64]) -> Result<()> {
         let mk = self.k;
         let (n, cap, b) = (mk.n, self.cap, mk.block);
         let pos = k % cap;
@@ -360,11 +384,13 @@ impl MemoryRun<'_> {
         let top = pos + cap + 1;
         for (p, &(i, j)) in mk.pairs.iter().enumerate() {
             let hist = &self.buf[j * 2 * cap + top - len..j * 2 * cap + top];
-            for s in 1..3 {
+            let tap = |s: usize| {
                 let off = (s * np + p) * mk.near_len + mk.near_len - len;
-                let taps = &mk.near[off..off + len];
-                s_sum[s * n + i] += dot(taps, hist);
-            }
+                &mk.near[off..off + len]
+            };
+            let (half, full) = dot2(tap(1), tap(2), hist);
+            s_sum[n + i] += half;
+            s_sum[2 * n + i] += full;
         }
         self.prev.copy_from_slice(&s_sum[2 * n..3 * n]);
         // Trapezoid end corrections (module docs).
@@ -387,6 +413,7 @@ impl MemoryRun<'_> {
     }
 
     /// mu at the stage with position `shift` (0, 1, 2 for c = 0, 1/2, 1) and velocity `v`.
+    #[inline(always)]
     pub fn stage(&self, shift: usize, v: &[f64], mu: &mut [f64]) {
         let mk = self.k;
         let n = mk.n;
@@ -401,6 +428,7 @@ impl MemoryRun<'_> {
 
     /// Start block `bi` (steps bi B .. bi B + B - 1): push the spectrum of input blocks
     /// (bi - 2, bi - 1) into the delay line and compute the far-lag sums of the whole block.
+    #[inline(always)]
     fn new_block(&mut self, bi: usize) -> Result<()> {
         let mk = self.k;
         let (n, b, nb, parts) = (mk.n, mk.block, mk.block + 1, mk.parts);
@@ -432,15 +460,18 @@ impl MemoryRun<'_> {
                 // Part q (lags (q+1)B..) multiplies the segment spectrum X_{bi-1-q}.
                 let xs = ((q_new - q) % parts * n + j) * nb;
                 let (xr, xi) = (&self.fdl_re[xs..xs + nb], &self.fdl_im[xs..xs + nb]);
-                for s in 1..3 {
-                    let hs = ((p * parts + q) * 3 + s) * nb;
-                    let (hr, hi) = (&mk.spectra_re[hs..hs + nb], &mk.spectra_im[hs..hs + nb]);
-                    let o = (s * n + i) * nb;
-                    let (ar, ai) = (&mut self.acc_re[o..o + nb], &mut self.acc_im[o..o + nb]);
-                    for f in 0..nb {
-                        ar[f] += xr[f] * hr[f] - xi[f] * hi[f];
-                        ai[f] += xr[f] * hi[f] + xi[f] * hr[f];
-                    }
+                // Both convolved shifts (c = 1/2, 1) in one pass, sharing the loads of X.
+                let hs = ((p * parts + q) * 3 + 1) * nb;
+                let (h1r, h2r) = mk.spectra_re[hs..hs + 2 * nb].split_at(nb);
+                let (h1i, h2i) = mk.spectra_im[hs..hs + 2 * nb].split_at(nb);
+                let (acc1r, acc2r) = split_rows(&mut self.acc_re, n, nb, i);
+                let (acc1i, acc2i) = split_rows(&mut self.acc_im, n, nb, i);
+                for f in 0..nb {
+                    let (x_re, x_im) = (xr[f], xi[f]);
+                    acc1r[f] += x_re * h1r[f] - x_im * h1i[f];
+                    acc1i[f] += x_re * h1i[f] + x_im * h1r[f];
+                    acc2r[f] += x_re * h2r[f] - x_im * h2i[f];
+                    acc2i[f] += x_re * h2i[f] + x_im * h2r[f];
                 }
             }
         }
@@ -466,6 +497,13 @@ impl MemoryRun<'_> {
         }
         Ok(())
     }
+}
+
+/// The accumulator rows of DOF i for shifts 1 and 2 in a [shift][dof][B + 1] buffer.
+#[inline(always)]
+fn split_rows(acc: &mut [f64], n: usize, nb: usize, i: usize) -> (&mut [f64], &mut [f64]) {
+    let (first, second) = acc[n * nb..].split_at_mut(n * nb);
+    (&mut first[i * nb..(i + 1) * nb], &mut second[i * nb..(i + 1) * nb])
 }
 
 #[cfg(test)]

@@ -107,6 +107,7 @@ impl Blocks {
     }
 
     /// dz = A z + B v; mu += C z.
+    #[inline(always)]
     fn eval(&self, z: &[f64], v: &[f64], dz: &mut [f64], mu: &mut [f64]) {
         for m in &self.blocks {
             let (i, u) = (m.first, v[m.input]);
@@ -166,6 +167,7 @@ impl StateSpaceRadiation {
     }
 
     /// dz = A z + B v and mu = C z + D v.
+    #[inline(always)]
     pub fn eval(&self, z: &[f64], v: &[f64], dz: &mut [f64], mu: &mut [f64]) {
         mu[..self.n].fill(0.0);
         match &self.blocks {

@@ -138,13 +138,14 @@ impl System {
     /// acc = [M^-1 | -M^-1 C | -M^-1 D] s for s = [g, y, v] (3 (n + m)), i.e. the acceleration
     /// M^-1 (g - C y - D v), with M^-1 C and M^-1 D formed once in [`System::new`]. Skipping
     /// the all-zero columns changes nothing (they add exact zeros).
+    #[inline(always)]
     pub(crate) fn acceleration(&self, s: &[f64], acc: &mut [f64]) {
-        // A literal size lets the compiler unroll and vectorise the column update for the
-        // common one-body (6) and two-body (12) systems.
+        // Fixed sizes for the common one-body (6) and two-body (12) systems keep the
+        // accumulators in registers and unroll the column update.
         match self.size() {
-            6 => accumulate_columns(&self.cols, &self.active, s, acc, 6),
-            12 => accumulate_columns(&self.cols, &self.active, s, acc, 12),
-            nn => accumulate_columns(&self.cols, &self.active, s, acc, nn),
+            6 => accumulate_fixed::<6>(&self.cols, &self.active, s, acc),
+            12 => accumulate_fixed::<12>(&self.cols, &self.active, s, acc),
+            nn => accumulate_columns(&self.cols, &self.active, s, &mut acc[..nn]),
         }
     }
 
@@ -162,10 +163,10 @@ impl System {
     }
 }
 
-/// acc = sum over the listed columns j of s_j col_j (columns of length nn, stored contiguously).
+/// acc = sum over the listed columns j of s_j col_j (columns of length acc.len(), contiguous).
 #[inline(always)]
-fn accumulate_columns(cols: &[f64], active: &[usize], s: &[f64], acc: &mut [f64], nn: usize) {
-    let acc = &mut acc[..nn];
+fn accumulate_columns(cols: &[f64], active: &[usize], s: &[f64], acc: &mut [f64]) {
+    let nn = acc.len();
     acc.fill(0.0);
     for &j in active {
         let sj = s[j];
@@ -173,4 +174,12 @@ fn accumulate_columns(cols: &[f64], active: &[usize], s: &[f64], acc: &mut [f64]
             *a += c * sj;
         }
     }
+}
+
+/// [`accumulate_columns`] for a size known at compile time (same operations, same order).
+#[inline(always)]
+fn accumulate_fixed<const N: usize>(cols: &[f64], active: &[usize], s: &[f64], acc: &mut [f64]) {
+    let mut a = [0.0; N];
+    accumulate_columns(cols, active, s, &mut a);
+    acc[..N].copy_from_slice(&a);
 }
