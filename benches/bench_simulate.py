@@ -155,8 +155,9 @@ def main() -> None:
     agree = np.abs(chk["y"] - ref).max() / np.abs(ref).max()
     per_hour_ref = t_ref * 3600 / args.reference_seconds
     print(f"numpy reference: {t_ref:.2f} s for {args.reference_seconds:g} s simulated "
-          f"({1e6 * t_ref / n_ref:.0f} us/step) -> {per_hour_ref:.1f} s per simulated hour "
-          f"(scaled); fost convolution equals it to {agree:.1e} (relative; the reference "
+          f"({1e6 * t_ref / n_ref:.0f} us/step) -> {per_hour_ref:.1f} s per simulated hour, "
+          f"{per_hour_ref * args.hours:.1f} s per {args.hours:g} h run (scaled); fost "
+          f"convolution equals it to {agree:.1e} (relative; the reference "
           "samples the closed-form kernel at dt/2, fost interpolates the dt-sampled one)")
     for mode, (_, t_syn, t_int) in timings.items():
         per_hour = (t_syn + t_int) * 3600 / duration
