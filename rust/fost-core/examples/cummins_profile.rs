@@ -12,10 +12,10 @@ use ndarray::{Array1, Array2, Array3};
 
 /// (i, j, p, beta, gamma): K_ij(t) = p e^{-beta t} cos(gamma t).
 fn terms() -> Vec<(usize, usize, f64, f64, f64)> {
-    let diag = [(0, 2e5, 0.35, 0.9), (1, 2e5, 0.35, 0.9), (2, 6e5, 0.5, 1.2), (3, 3e7, 0.4, 1.0), (4, 3e7, 0.4, 1.0), (5, 1e6, 0.5, 1.0)];
+    let diag: [(usize, f64, f64, f64); 6] = [(0, 2e5, 0.35, 0.9), (1, 2e5, 0.35, 0.9), (2, 6e5, 0.5, 1.2), (3, 3e7, 0.4, 1.0), (4, 3e7, 0.4, 1.0), (5, 1e6, 0.5, 1.0)];
     let mut t: Vec<_> = diag.iter().map(|&(i, p, b, g)| (i, i, p, b, g)).collect();
     for (i, j) in [(0, 4), (1, 3)] {
-        let p = 0.3 * (diag[i].1 * diag[j].1 as f64).sqrt();
+        let p = 0.3 * (diag[i].1 * diag[j].1).sqrt();
         t.push((i, j, p, 0.35, 0.9));
         t.push((j, i, p, 0.35, 0.9));
     }
