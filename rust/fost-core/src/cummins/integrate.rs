@@ -49,8 +49,7 @@ pub const COMPONENTS: [&str; 9] = [
 struct Scratch {
     comp: Vec<Vec<f64>>,
     mu: Vec<f64>,
-    /// [g, y, v] (3 (n + m)): the forces other than the linear ones, then the stage state, the
-    /// input of [`System::acceleration`].
+    /// The forces g other than the linear ones (n + m), the input of [`System::acceleration`].
     f: Vec<f64>,
     tensions: Vec<f64>,
     ctens: Vec<f64>,
@@ -79,7 +78,7 @@ impl Ctx<'_, '_> {
         &self,
         stage: &Stage,
         half_index: usize,
-        z: &[f64],
+        state: &[f64],
         mem: Option<&MemoryRun>,
         loads: &mut [Box<dyn LoadRun + '_>],
         w: &mut Scratch,
@@ -88,7 +87,8 @@ impl Ctx<'_, '_> {
     ) {
         let spec = &self.sys.spec;
         let (n, nn) = (spec.n, self.sys.size());
-        let (y, v) = (stage.y, stage.v);
+        // `state` is the stage's [y, v, z]; `stage.y` and `stage.v` are its first two parts.
+        let (y, v, z) = (stage.y, stage.v, &state[2 * nn..]);
         let (dy, rest) = rate.split_at_mut(nn);
         let (acc, dz) = rest.split_at_mut(nn);
         dy.copy_from_slice(&v[..nn]);
@@ -141,9 +141,7 @@ impl Ctx<'_, '_> {
                 g[i] += f[i];
             }
         }
-        g[nn..2 * nn].copy_from_slice(&y[..nn]);
-        g[2 * nn..].copy_from_slice(&v[..nn]);
-        self.sys.acceleration(g, acc);
+        self.sys.acceleration(g, &state[..2 * nn], acc);
         if record {
             for i in 0..n {
                 w.comp[0][i] = r * exc[i];
@@ -237,7 +235,7 @@ fn run_any(sys: &System, forcing: &Forcing, spec: &RunSpec, cancel: &(dyn Fn() -
     let mut w = Scratch {
         comp: vec![vec![0.0; nn]; ncomp],
         mu: vec![0.0; nn],
-        f: vec![0.0; 3 * nn],
+        f: vec![0.0; nn],
         tensions: vec![0.0; s.springs.len()],
         ctens: vec![0.0; s.connectors.len()],
     };
@@ -278,10 +276,10 @@ fn run_any(sys: &System, forcing: &Forcing, spec: &RunSpec, cancel: &(dyn Fn() -
             m.accept(k, &x[nn..2 * nn])?;
         }
         // Stage 1 at t_k: the state itself (recorded at output times).
-        let (y, v, z) = (&x[..nn], &x[nn..2 * nn], &x[2 * nn..]);
+        let (y, v) = (&x[..nn], &x[nn..2 * nn]);
         let st = Stage { t, step: k, fraction: 0.0, y, v };
         let record = k % spec.output_every == 0;
-        ev.eval(&st, 2 * k, z, mem.as_ref(), &mut loads, &mut w, &mut rates[..nx], record);
+        ev.eval(&st, 2 * k, &x, mem.as_ref(), &mut loads, &mut w, &mut rates[..nx], record);
         if record {
             let r = k / spec.output_every;
             out.time.push(t);
@@ -309,7 +307,7 @@ fn run_any(sys: &System, forcing: &Forcing, spec: &RunSpec, cancel: &(dyn Fn() -
             }
             let st = Stage { t: t + ch, step: k, fraction, y: &xs[..nn], v: &xs[nn..2 * nn] };
             let half = 2 * k + (2.0 * fraction) as usize;
-            ev.eval(&st, half, &xs[2 * nn..], mem.as_ref(), &mut loads, &mut w, &mut todo[..nx], false);
+            ev.eval(&st, half, &xs, mem.as_ref(), &mut loads, &mut w, &mut todo[..nx], false);
         }
         let (k1, rest) = rates.split_at(nx);
         let (k2, rest) = rest.split_at(nx);

@@ -57,9 +57,11 @@ pub struct System {
     /// Columns of [M^-1 | -M^-1 C | -M^-1 D], 3 (n + m) columns of n + m: the acceleration is
     /// a = sum_j s_j col_j with s = [g, y, v] (see [`System::acceleration`]).
     pub(crate) cols: Vec<f64>,
-    /// Indices of the columns that are not all zero (e.g. free surge/sway/yaw have no restoring
-    /// column, and D is often zero): only those are accumulated.
-    pub(crate) active: Vec<usize>,
+    /// Indices j < n + m of the non-zero columns of M^-1, and j < 2 (n + m) of those of
+    /// [-M^-1 C | -M^-1 D] (e.g. free surge/sway/yaw have no restoring column, and D is often
+    /// zero): only those are accumulated.
+    pub(crate) active_force: Vec<usize>,
+    pub(crate) active_state: Vec<usize>,
 }
 
 impl System {
@@ -131,22 +133,42 @@ impl System {
                 cols[(2 * nn + j) * nn + i] = -id[(i, j)];
             }
         }
-        let active = (0..3 * nn).filter(|&j| cols[j * nn..(j + 1) * nn].iter().any(|&c| c != 0.0)).collect();
-        Ok(System { spec, dense_d, dense_c, cols, active })
+        let nonzero = |j: usize| cols[j * nn..(j + 1) * nn].iter().any(|&c| c != 0.0);
+        let active_force = (0..nn).filter(|&j| nonzero(j)).collect();
+        let active_state = (0..2 * nn).filter(|&j| nonzero(nn + j)).collect();
+        Ok(System { spec, dense_d, dense_c, cols, active_force, active_state })
     }
 
-    /// acc = [M^-1 | -M^-1 C | -M^-1 D] s for s = [g, y, v] (3 (n + m)), i.e. the acceleration
-    /// M^-1 (g - C y - D v), with M^-1 C and M^-1 D formed once in [`System::new`]. Skipping
-    /// the all-zero columns changes nothing (they add exact zeros).
+    /// acc = [M^-1 | -M^-1 C | -M^-1 D] [g, y, v], i.e. the acceleration M^-1 (g - C y - D v),
+    /// with M^-1 C and M^-1 D formed once in [`System::new`]; `state` is [y, v] (2 (n + m),
+    /// contiguous in the integrator's state vector, so it is not copied). Skipping the all-zero
+    /// columns changes nothing (they add exact zeros).
     #[inline(always)]
-    pub(crate) fn acceleration(&self, s: &[f64], acc: &mut [f64]) {
+    pub(crate) fn acceleration(&self, g: &[f64], state: &[f64], acc: &mut [f64]) {
         // Fixed sizes for the common one-body (6) and two-body (12) systems keep the
         // accumulators in registers and unroll the column update.
         match self.size() {
-            6 => accumulate_fixed::<6>(&self.cols, &self.active, s, acc),
-            12 => accumulate_fixed::<12>(&self.cols, &self.active, s, acc),
-            nn => accumulate_columns(&self.cols, &self.active, s, &mut acc[..nn]),
+            6 => self.accumulate_fixed::<6>(g, state, acc),
+            12 => self.accumulate_fixed::<12>(g, state, acc),
+            nn => self.accumulate(g, state, &mut acc[..nn]),
         }
+    }
+
+    /// [`System::acceleration`] into `acc` (n + m).
+    #[inline(always)]
+    fn accumulate(&self, g: &[f64], state: &[f64], acc: &mut [f64]) {
+        let nn = acc.len();
+        acc.fill(0.0);
+        accumulate_columns(&self.cols[..nn * nn], &self.active_force, g, acc);
+        accumulate_columns(&self.cols[nn * nn..], &self.active_state, state, acc);
+    }
+
+    /// [`System::accumulate`] for a size known at compile time (same operations, same order).
+    #[inline(always)]
+    fn accumulate_fixed<const N: usize>(&self, g: &[f64], state: &[f64], acc: &mut [f64]) {
+        let mut a = [0.0; N];
+        self.accumulate(g, state, &mut a);
+        acc[..N].copy_from_slice(&a);
     }
 
     /// Total number of coordinates n + m.
@@ -163,23 +185,14 @@ impl System {
     }
 }
 
-/// acc = sum over the listed columns j of s_j col_j (columns of length acc.len(), contiguous).
+/// acc += sum over the listed columns j of s_j col_j (columns of length acc.len(), contiguous).
 #[inline(always)]
 fn accumulate_columns(cols: &[f64], active: &[usize], s: &[f64], acc: &mut [f64]) {
     let nn = acc.len();
-    acc.fill(0.0);
     for &j in active {
         let sj = s[j];
         for (a, &c) in acc.iter_mut().zip(&cols[j * nn..j * nn + nn]) {
             *a += c * sj;
         }
     }
-}
-
-/// [`accumulate_columns`] for a size known at compile time (same operations, same order).
-#[inline(always)]
-fn accumulate_fixed<const N: usize>(cols: &[f64], active: &[usize], s: &[f64], acc: &mut [f64]) {
-    let mut a = [0.0; N];
-    accumulate_columns(cols, active, s, &mut a);
-    acc[..N].copy_from_slice(&a);
 }
