@@ -13,8 +13,11 @@ kernel) with four mooring lines, JONSWAP Hs = 3 m, Tp = 9 s, dt = 0.05 s.
    other down: the work per run does not grow with the thread count).
 2. Peak memory (the child process's maximum resident set) of ``simulate_many`` with
    ``keep="statistics"`` for 10 and for 100 runs: it must not grow with the number of runs.
+   ``--memory-output-dt`` sets the output step of these runs (default: every step, the largest
+   in-flight series; 0.5 s is a typical post-processing step).
 
 Run: python benches/bench_ensemble.py [--hours 3] [--runs 4] [--memory-runs 10 100]
+     [--memory-output-dt 0.5]
 """
 
 from __future__ import annotations
@@ -84,10 +87,10 @@ def machine_efficiency(seconds=1.0):
     return rate(2) / (2 * rate(1))
 
 
-def memory_child(runs, duration, radiation):
+def memory_child(runs, duration, radiation, output_dt):
     body = moored_hull6()
     fost.simulate_many(body, WAVE, duration, DT, seeds=runs, radiation=radiation,
-                       progress=False)
+                       output_dt=output_dt, progress=False)
     print(resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0)  # MiB (Linux: KiB)
 
 
@@ -98,10 +101,13 @@ def main():
     p.add_argument("--memory-runs", type=int, nargs="*", default=[10, 100])
     p.add_argument("--memory-hours", type=float, default=3.0)
     p.add_argument("--memory-radiation", default="state_space")
+    p.add_argument("--memory-output-dt", type=float, default=None,
+                   help="output step of the memory runs in s (default: every step)")
     p.add_argument("--memory-child", type=int, default=None, help=argparse.SUPPRESS)
     a = p.parse_args()
     if a.memory_child is not None:
-        memory_child(a.memory_child, 3600.0 * a.memory_hours, a.memory_radiation)
+        memory_child(a.memory_child, 3600.0 * a.memory_hours, a.memory_radiation,
+                     a.memory_output_dt)
         return
     duration = 3600.0 * a.hours
     body = moored_hull6()
@@ -119,13 +125,17 @@ def main():
     print(f"load average at end {os.getloadavg()[0]:.2f}; the machine's own parallel efficiency "
           f"now (SHA-256 on 1 and 2 threads): {100 * machine_efficiency():.0f} %")
     if a.memory_runs:
+        every = ("every step" if a.memory_output_dt is None
+                 else f"output every {a.memory_output_dt:g} s")
         print(f"peak memory, keep='statistics', {a.memory_radiation}, {a.memory_hours:g} h runs, "
-              f"output every step (each in-flight run holds its series until reduced):")
+              f"{every} (each in-flight run holds its series until reduced):")
         for n in a.memory_runs:
             t0 = time.perf_counter()
+            extra = ([] if a.memory_output_dt is None
+                     else ["--memory-output-dt", str(a.memory_output_dt)])
             out = subprocess.run([sys.executable, __file__, "--memory-child", str(n),
                                   "--memory-hours", str(a.memory_hours),
-                                  "--memory-radiation", a.memory_radiation],
+                                  "--memory-radiation", a.memory_radiation, *extra],
                                  check=True, capture_output=True, text=True).stdout
             print(f"  {n:>4} runs: peak RSS {float(out.split()[-1]):8.1f} MiB "
                   f"({time.perf_counter() - t0:.0f} s)")

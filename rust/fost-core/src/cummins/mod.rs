@@ -43,7 +43,6 @@
 //!    `CumminsSystem::from_system` (rust/fost-py/src/cummins.rs); `fost.Body.prepare` builds the
 //!    load-free system.
 
-pub mod ensemble;
 pub mod geometry;
 pub mod integrate;
 pub mod load;
