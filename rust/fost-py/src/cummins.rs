@@ -1,13 +1,11 @@
 //! Bindings of `fost_core::cummins`: a prepared system (`CumminsSystem`) and its `run`.
 
 use crate::convert::detached;
-use fost_core::cummins::ensemble::{self, SpectralSea};
 use fost_core::cummins::{
     mooring, run, Connector, Forcing, MemoryKernel, Output, Radiation, RunSpec, Spring, StateSpaceRadiation, System,
     SystemSpec,
 };
 use fost_core::FostError;
-use num_complex::Complex64;
 use numpy::{IntoPyArray, PyArray2, PyReadonlyArray1, PyReadonlyArray2, PyReadonlyArray3, ToPyArray};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
@@ -15,7 +13,6 @@ use std::sync::Arc;
 
 type SpringTuple = (usize, [f64; 3], [f64; 3], f64, f64, bool);
 type ConnectorTuple = (usize, [f64; 3], Option<usize>, [f64; 3], f64, f64, f64);
-type SeaTuple<'py> = (PyReadonlyArray1<'py, f64>, f64, u64, usize, usize, PyReadonlyArray2<'py, Complex64>, Vec<f64>);
 type MemoryInfo = (Vec<(usize, usize)>, usize, usize);
 type Pair<'py> = (Bound<'py, PyArray2<f64>>, Bound<'py, PyArray2<f64>>);
 
@@ -30,6 +27,15 @@ fn springs(list: Vec<SpringTuple>) -> Vec<Spring> {
             tension_only,
         })
         .collect()
+}
+
+/// The rows of an (n_body, 3) array of points (body reference points, m).
+fn points(a: &PyReadonlyArray2<'_, f64>) -> PyResult<Vec<[f64; 3]>> {
+    let a = a.as_array();
+    if a.ncols() != 3 {
+        return Err(crate::error::to_pyerr(FostError::input("origins", format!("expected (n_body, 3), got {:?}", a.shape()))));
+    }
+    Ok(a.rows().into_iter().map(|r| [r[0], r[1], r[2]]).collect())
 }
 
 fn connectors(list: Vec<ConnectorTuple>) -> Vec<Connector> {
@@ -49,7 +55,7 @@ fn connectors(list: Vec<ConnectorTuple>) -> Vec<Connector> {
 /// The prepared (immutable) system of the Cummins equation; `run` integrates one realisation.
 #[pyclass(frozen, module = "fost._core")]
 pub struct CumminsSystem {
-    // pub(crate): the ensemble bindings (issue 7) run many realisations on the same system.
+    // pub(crate): the ensemble bindings (rust/fost-py/src/ensemble.rs) run many realisations on it.
     pub(crate) inner: Arc<System>,
 }
 
@@ -129,9 +135,7 @@ impl CumminsSystem {
                 )))
             }
         };
-        let origins = origins
-            .map(|o| o.as_array().rows().into_iter().map(|r| [r[0], r[1], r[2]]).collect())
-            .unwrap_or_default();
+        let origins = origins.map(|o| points(&o)).transpose()?.unwrap_or_default();
         let spec = SystemSpec {
             n,
             mass: mass.as_array().to_owned(),
@@ -180,60 +184,6 @@ impl CumminsSystem {
         output_dict(py, out)
     }
 
-    /// Run many irregular seas in parallel (rayon, GIL released). Each sea is
-    /// (spectrum, dw, seed, k0, n_fft, transfer (K, 1 + n), mean_force). Returns a list of output
-    /// dicts, or with `statistics` a list of (motion (n + m, 5), tensions (n_lines, 5)) arrays of
-    /// (max, min, mean, std, tz).
-    #[pyo3(signature = (seas, *, n_steps, output_every, y0, v0, ramp, statistics))]
-    fn run_many<'py>(
-        &self,
-        py: Python<'py>,
-        seas: Vec<SeaTuple<'py>>,
-        n_steps: usize,
-        output_every: usize,
-        y0: Vec<f64>,
-        v0: Vec<f64>,
-        ramp: f64,
-        statistics: bool,
-    ) -> PyResult<Vec<Bound<'py, PyAny>>> {
-        let seas: Vec<SpectralSea> = seas
-            .into_iter()
-            .map(|(s, dw, seed, k0, n_fft, tr, mean)| SpectralSea {
-                spectrum: s.as_array().to_owned(),
-                dw,
-                seed,
-                k0,
-                n_fft,
-                transfer: tr.as_array().to_owned(),
-                mean_force: mean,
-            })
-            .collect();
-        let spec = RunSpec { n_steps, output_every, y0, v0, ramp };
-        let sys = self.inner.clone();
-        let dt_out = sys.spec().dt * output_every as f64;
-        let outs = detached(py, |cancel| {
-            ensemble::run_seas(&sys, &seas, &spec, statistics, dt_out, cancel).into_iter().collect::<fost_core::Result<Vec<_>>>()
-        })?;
-        let table = |s: &[fost_core::stats::Summary]| {
-            ndarray::Array2::from_shape_fn((s.len(), 5), |(i, j)| match j {
-                0 => s[i].max,
-                1 => s[i].min,
-                2 => s[i].mean,
-                3 => s[i].std,
-                _ => s[i].tz,
-            })
-        };
-        outs.into_iter()
-            .map(|o| match o {
-                ensemble::Outcome::Series(out) => Ok(output_dict(py, *out)?.into_any()),
-                ensemble::Outcome::Statistics { motion, tensions } => {
-                    let t = (table(&motion).into_pyarray(py), table(&tensions).into_pyarray(py));
-                    Ok(t.into_pyobject(py)?.into_any())
-                }
-            })
-            .collect()
-    }
-
     /// The non-zero DOF pairs of the convolution, its number of lags and partition size.
     fn memory_info(&self) -> Option<MemoryInfo> {
         match &self.inner.spec().radiation {
@@ -256,7 +206,7 @@ fn mooring_stiffness<'py>(
     origins: PyReadonlyArray2<'py, f64>,
     n: usize,
 ) -> PyResult<Bound<'py, PyArray2<f64>>> {
-    let o: Vec<[f64; 3]> = origins.as_array().rows().into_iter().map(|r| [r[0], r[1], r[2]]).collect();
+    let o = points(&origins)?;
     let s = self::springs(springs);
     if s.iter().any(|x| x.body >= o.len()) || n < 6 * o.len() {
         return Err(crate::error::to_pyerr(FostError::input("moorings", "body index out of range")));
@@ -274,7 +224,7 @@ fn connector_linearisation<'py>(
     origins: PyReadonlyArray2<'py, f64>,
     n: usize,
 ) -> PyResult<Pair<'py>> {
-    let o: Vec<[f64; 3]> = origins.as_array().rows().into_iter().map(|r| [r[0], r[1], r[2]]).collect();
+    let o = points(&origins)?;
     let c = self::connectors(connectors);
     if c.iter().any(|x| x.body_a >= o.len() || x.body_b.is_some_and(|b| b >= o.len())) || n < 6 * o.len() {
         return Err(crate::error::to_pyerr(FostError::input("connectors", "body index out of range")));
