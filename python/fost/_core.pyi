@@ -1,10 +1,49 @@
 """Type stubs of the compiled Rust extension ``fost._core`` (conversion layer only)."""
 
 from collections.abc import Callable, Sequence
-from typing import Any
+from typing import Any, final
 
 import numpy as np
 from numpy.typing import NDArray
+
+__all__ = [
+    "__version__",
+    "CumminsSystem",
+    "connector_linearisation",
+    "detect_poles",
+    "estimate_added_mass_inf",
+    "filter_record",
+    "fit_state_space",
+    "gumbel_fit",
+    "heave_correction",
+    "internal_retardation",
+    "internal_retardation_resampled",
+    "interpolate_transfer",
+    "j1_prime_zeros",
+    "jonswap",
+    "kramers_kronig",
+    "modal_assemble",
+    "modal_frequency_response",
+    "modal_impulse",
+    "mooring_stiffness",
+    "pierson_moskowitz",
+    "random_components",
+    "rao",
+    "rayleigh_estimate",
+    "retardation",
+    "run_many",
+    "slosh_fold_kernel",
+    "slosh_internal_kernel",
+    "slosh_periodic_kernel",
+    "slosh_pole_images",
+    "slosh_pole_kernel",
+    "slosh_tank",
+    "spectral_moments",
+    "summary",
+    "synthesize_direct",
+    "synthesize_grid",
+    "welch",
+]
 
 __version__: str
 
@@ -164,9 +203,10 @@ def filter_record(
 _Spring = tuple[int, Sequence[float], Sequence[float], float, float, bool]
 _Connector = tuple[int, Sequence[float], int | None, Sequence[float], float, float, float]
 
+@final
 class CumminsSystem:
-    def __init__(
-        self, *, n: int, mass: NDArray[np.float64], damping: NDArray[np.float64],
+    def __new__(
+        cls, *, n: int, mass: NDArray[np.float64], damping: NDArray[np.float64],
         stiffness: NDArray[np.float64], dt: float,
         quadratic_damping: NDArray[np.float64] | None = None,
         origins: NDArray[np.float64] | None = None, springs: list[_Spring] = ...,
@@ -176,16 +216,13 @@ class CumminsSystem:
         block: int | None = None, pair_rtol: float = 1e-8,
         ss_a: NDArray[np.float64] | None = None, ss_b: NDArray[np.float64] | None = None,
         ss_c: NDArray[np.float64] | None = None, ss_d: NDArray[np.float64] | None = None,
-    ) -> None: ...
+        periodic_kernel: NDArray[np.float64] | None = None,
+    ) -> CumminsSystem: ...
     def run(
         self, excitation: NDArray[np.float64], elevation: NDArray[np.float64],
         mean_force: NDArray[np.float64], *, n_steps: int, output_every: int,
         y0: Sequence[float], v0: Sequence[float], ramp: float,
     ) -> dict[str, Any]: ...
-    def run_many(
-        self, seas: list[tuple[Any, ...]], *, n_steps: int, output_every: int,
-        y0: Sequence[float], v0: Sequence[float], ramp: float, statistics: bool,
-    ) -> list[Any]: ...
     def memory_info(self) -> tuple[list[tuple[int, int]], int, int] | None: ...
 
 def mooring_stiffness(
@@ -198,8 +235,6 @@ def connector_linearisation(
 # (end)
 
 # --- slosh -----------------------------------------------------------------------------------
-from typing import Any as _Any  # noqa: E402
-
 def slosh_tank(
     shape: str,
     dims: list[float],
@@ -213,7 +248,7 @@ def slosh_tank(
     reference_point: list[float],
     damping_ratio: float,
     omega: NDArray[np.float64] | None = None,
-) -> dict[str, _Any]: ...
+) -> dict[str, Any]: ...
 def j1_prime_zeros(n: int) -> NDArray[np.float64]: ...
 def slosh_periodic_kernel(
     shape: str,

@@ -412,12 +412,10 @@ class Body:
     def kernel(self) -> KernelLike:
         """The retardation kernel (computed on first use with ``fost.retardation``)."""
         if self._kernel is None:
-            import fost
+            from .kernel import retardation
 
-            if not hasattr(fost, "retardation"):
-                raise InputError("kernel: pass kernel= (fost.retardation is not available)")
             t = np.arange(0.0, 60.0 + 1e-9, 0.05)
-            kern: KernelLike = fost.retardation(self.hydro, t)
+            kern: KernelLike = retardation(self.hydro, t)
             self._kernel = kern
             return kern
         return self._kernel
@@ -426,11 +424,14 @@ class Body:
     def state_space(self) -> StateSpaceLike:
         """The radiation realisation (fitted on first use with ``fost.fit_state_space``)."""
         if self._state_space is None:
-            import fost
+            from .kernel import Kernel
+            from .statespace import fit_state_space
 
-            if not hasattr(fost, "fit_state_space"):
-                raise InputError("state_space: pass state_space= (fost.fit_state_space missing)")
-            ss: StateSpaceLike = fost.fit_state_space(self.kernel)
+            kern = self.kernel
+            if not isinstance(kern, Kernel):
+                raise InputError("state_space: fost.fit_state_space fits a fost.Kernel; with "
+                                 "another kernel= pass state_space= as well")
+            ss: StateSpaceLike = fit_state_space(kern)
             self._state_space = ss
             return ss
         return self._state_space
