@@ -35,6 +35,12 @@ __all__ = [
 ]
 
 
+def _assign(obj: object, **fields: object) -> None:
+    """Set the fields of a frozen dataclass from its own ``__init__``."""
+    for name, val in fields.items():
+        object.__setattr__(obj, name, val)
+
+
 @dataclass(frozen=True, eq=False)
 class Realisation:
     """One wave realisation on the half-step grid: elevation (n_s,), force (n_s, n), mean (n,)."""
@@ -204,12 +210,9 @@ class Jonswap(_Spectral):
     def __init__(self, hs: float, tp: float, gamma: float = 3.3, heading: float = 0.0,
                  seed: int = 0, *, sigma_a: float = 0.07, sigma_b: float = 0.09,
                  omega_max: float | None = None) -> None:
-        set_ = object.__setattr__
-        for name, val in (("hs", hs), ("tp", tp), ("gamma", gamma), ("heading", heading),
-                          ("sigma_a", sigma_a), ("sigma_b", sigma_b)):
-            set_(self, name, float(val))
-        set_(self, "seed", int(seed))
-        set_(self, "omega_max", omega_max)
+        _assign(self, hs=float(hs), tp=float(tp), gamma=float(gamma), heading=float(heading),
+                sigma_a=float(sigma_a), sigma_b=float(sigma_b), seed=int(seed),
+                omega_max=omega_max)
         self.density(np.array([1.0]))
 
     def _peak(self) -> float:
@@ -230,12 +233,8 @@ class PiersonMoskowitz(_Spectral):
 
     def __init__(self, hs: float, tp: float, heading: float = 0.0, seed: int = 0, *,
                  omega_max: float | None = None) -> None:
-        set_ = object.__setattr__
-        set_(self, "hs", float(hs))
-        set_(self, "tp", float(tp))
-        set_(self, "heading", float(heading))
-        set_(self, "seed", int(seed))
-        set_(self, "omega_max", omega_max)
+        _assign(self, hs=float(hs), tp=float(tp), heading=float(heading), seed=int(seed),
+                omega_max=omega_max)
         self.density(np.array([1.0]))
 
     def _peak(self) -> float:
@@ -260,12 +259,8 @@ class WaveSpectrum(_Spectral):
         s = v.real_array(density, "density", (w.size,))
         if (s < 0).any():
             raise InputError("density: negative spectral density")
-        set_ = object.__setattr__
-        set_(self, "omega", w)
-        set_(self, "values", s)
-        set_(self, "heading", float(heading))
-        set_(self, "seed", int(seed))
-        set_(self, "omega_max", float(w[-1]))
+        _assign(self, omega=w, values=s, heading=float(heading), seed=int(seed),
+                omega_max=float(w[-1]))
 
     def _peak(self) -> float:
         assert self.omega is not None and self.values is not None
@@ -297,11 +292,7 @@ class ElevationRecord:
         e = v.real_array(elevation, "elevation", (t.size,))
         if t.size < 2 or (np.diff(t) <= 0).any():
             raise InputError("time: must be strictly increasing with at least two samples")
-        set_ = object.__setattr__
-        set_(self, "time", t)
-        set_(self, "elevation", e)
-        set_(self, "heading", float(heading))
-        set_(self, "pad", v.positive(pad, "pad"))
+        _assign(self, time=t, elevation=e, heading=float(heading), pad=v.positive(pad, "pad"))
 
     def realise(self, body: Body, *, n_samples: int, h: float) -> Realisation:
         """Elevation interpolated to the grid and the excitation filtered from it."""
