@@ -125,12 +125,7 @@ class _AnalyticTank:
         n_modes: int | None = None,
     ) -> dict[str, Any]:
         w = None if omega is None else v.frequencies(omega, "omega")
-        return _core.slosh_tank(
-            self._shape, list(self._dims), self.fill_height, self.density,
-            v.positive(g, "g"), self.n_modes if n_modes is None else int(n_modes),
-            self.yaw_modes, list(self.position), self.heading,
-            list(_point(reference_point, "reference_point")), self.damping_ratio, w,
-        )
+        return _core.slosh_tank(*self._args(reference_point, g, n_modes), self.damping_ratio, w)
 
     # ------------------------------------------------------------------ tank physics
     @property
@@ -250,11 +245,13 @@ class _AnalyticTank:
             for d, (i, j) in zip(m.direction, m.index.tolist(), strict=True))
 
     # ------------------------------------------------------------------ kernel model
-    def _args(self, reference_point: ArrayLike, g: float) -> tuple[
+    def _args(self, reference_point: ArrayLike, g: float, n_modes: int | None = None) -> tuple[
             str, list[float], float, float, float, int, int, list[float], float, list[float]]:
+        """Return the tank's leading arguments of the ``_core.slosh_*`` calls."""
         return (self._shape, list(self._dims), self.fill_height, self.density,
-                v.positive(g, "g"), self.n_modes, self.yaw_modes, list(self.position),
-                self.heading, list(_point(reference_point, "reference_point")))
+                v.positive(g, "g"), self.n_modes if n_modes is None else int(n_modes),
+                self.yaw_modes, list(self.position), self.heading,
+                list(_point(reference_point, "reference_point")))
 
     def impulsive_system(self, *, reference_point: ArrayLike = (0.0, 0.0, 0.0),
                          g: float = 9.81
