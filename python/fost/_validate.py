@@ -34,31 +34,30 @@ def _check_finite(a: np.ndarray, name: str) -> None:
         raise InputError(f"{name}: non-finite value {a[idx]} at index {idx}")
 
 
+def _finite_array(value: ArrayLike, name: str, dtype: type, shape: Shape | None) -> Any:
+    """``value`` converted to a C-contiguous ``dtype`` array, its shape and finiteness checked."""
+    try:
+        a: NDArray[Any] = np.ascontiguousarray(value, dtype=dtype)
+    except (TypeError, ValueError) as exc:
+        raise InputError(f"{name}: cannot convert to {np.dtype(dtype).name} ({exc})") from None
+    _check_shape(a, name, shape)
+    _check_finite(a, name)
+    return a
+
+
 def real_array(value: ArrayLike, name: str, shape: Shape | None = None) -> NDArray[np.float64]:
     """Return ``value`` as a finite, C-contiguous float64 array of the given shape."""
     a = np.asarray(value)
     if np.iscomplexobj(a):
         raise InputError(f"{name}: expected real values, got complex dtype {a.dtype}")
-    try:
-        a = np.ascontiguousarray(a, dtype=np.float64)
-    except (TypeError, ValueError) as exc:
-        raise InputError(f"{name}: cannot convert to float64 ({exc})") from None
-    _check_shape(a, name, shape)
-    _check_finite(a, name)
-    return a
+    return _finite_array(a, name, np.float64, shape)
 
 
 def complex_array(
     value: ArrayLike, name: str, shape: Shape | None = None
 ) -> NDArray[np.complex128]:
     """Return ``value`` as a finite, C-contiguous complex128 array of the given shape."""
-    try:
-        a = np.ascontiguousarray(value, dtype=np.complex128)
-    except (TypeError, ValueError) as exc:
-        raise InputError(f"{name}: cannot convert to complex128 ({exc})") from None
-    _check_shape(a, name, shape)
-    _check_finite(a, name)
-    return a
+    return _finite_array(value, name, np.complex128, shape)
 
 
 def frequencies(value: ArrayLike, name: str = "omega") -> NDArray[np.float64]:
