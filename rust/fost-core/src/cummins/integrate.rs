@@ -70,8 +70,9 @@ struct Ctx<'s, 'f> {
 }
 
 impl Ctx<'_, '_> {
-    /// The rate [y', y'', z'] = [v, a, dz] of the stage state (z: the radiation states). With `record`, every
-    /// force component is also written to `w.comp` for the output (slow path, output times only).
+    /// The rate [y', y'', z'] = [v, a, dz] of the stage state (z: the radiation states). With
+    /// `record`, every force component is also written to `w.comp` for the output (slow path,
+    /// output times only).
     #[allow(clippy::too_many_arguments)]
     #[inline(always)]
     fn eval(
