@@ -401,23 +401,29 @@ def test_modal_time_domain_equals_the_filled_frequency_domain():
 
 def test_kernel_model_equals_the_frequency_domain_at_steady_state():
     """Thesis model 1: impulsive inertia plus the internal kernel (eq. 2.53) as a two-sided
-    convolution over the periodic steady state; equal to body.rao within 1e-3 where it settles."""
+    convolution; its periodic steady state, found by shooting, equals body.rao within 1e-3 at
+    every period, the coupled resonances included (7-10 s: marching from rest never settles
+    there), and the run is periodic from its first step."""
     tank = fost.CylindricalTank(16.0, 5.28, 870.0, position=(0.0, 0.0, -6.5), n_modes=3)
     body = _box_body(tank)
-    periods = np.array([12.0, 5.0, 4.0])
-    td = fost.rao_time_domain(body, periods, radiation="none", tank_model="kernel",
-                              transient=600.0)
+    periods = np.array([12.0, 9.5, 8.0, 7.0, 5.0, 4.0])
+    td = fost.rao_time_domain(body, periods, radiation="none", tank_model="kernel", n_fit=1,
+                              dt=0.1, keep_results=True)
     fd = body.rao(2 * np.pi / periods)
     for dof in (0, 2, 4):
         assert np.abs(td.rao[:, dof] - fd[:, dof]).max() < 1e-3 * np.abs(fd[:, dof]).max()
+    for res, per in zip(td.results, periods, strict=True):
+        n_p = int(round(per / res.dt))
+        first, last = res.motion[:n_p + 1], res.motion[-n_p - 1:]
+        assert np.abs(last - first).max() < 1e-6 * np.abs(first).max()
 
 
-def test_kernel_model_says_when_it_has_no_steady_state():
+def test_kernel_model_takes_no_initial_state_or_ramp():
     tank = fost.CylindricalTank(16.0, 5.28, 870.0, position=(0.0, 0.0, -6.5), n_modes=3)
     body = _box_body(tank)
-    with pytest.warns(RuntimeWarning, match="no periodic steady state"):
-        fost.rao_time_domain(body, [9.5], radiation="none", tank_model="kernel",
-                             transient=150.0)
+    with pytest.raises(fost.InputError, match="periodic steady state"):
+        fost.simulate(body, fost.RegularWave(1.0, 8.0), 16.0, 0.1, radiation="none",
+                      tank_model="kernel", ramp=16.0)
 
 
 def test_kernel_model_refuses_irregular_waves():
@@ -511,7 +517,7 @@ def test_tabulated_tank_kernel_model_and_the_frequency_step_study():
         with warnings.catch_warnings():
             warnings.simplefilter("ignore", RuntimeWarning)
             td = fost.rao_time_domain(_box_body(tab), [period], radiation="none",
-                                      tank_model="kernel", transient=600.0, dt=dt)
+                                      tank_model="kernel", n_fit=1, dt=dt)
         return np.abs(td.rao[0, 0] - exact[0]) / np.abs(exact[0])
 
     exact_poles = steady(None)

@@ -32,6 +32,7 @@ __all__ = [
     "rayleigh_estimate",
     "retardation",
     "run_many",
+    "slosh_fold_causal",
     "slosh_fold_kernel",
     "slosh_internal_kernel",
     "slosh_periodic_kernel",
@@ -261,6 +262,7 @@ def slosh_periodic_kernel(
     position: list[float],
     heading: float,
     reference_point: list[float],
+    damping_ratio: float,
     period: float,
     dt: float,
 ) -> NDArray[np.float64]: ...
@@ -282,6 +284,9 @@ def slosh_pole_images(
 ) -> NDArray[np.float64]: ...
 def slosh_pole_kernel(
     poles: list[float], masses: NDArray[np.float64], t: NDArray[np.float64]
+) -> NDArray[np.float64]: ...
+def slosh_fold_causal(
+    t: NDArray[np.float64], values: NDArray[np.float64], period: float, dt: float
 ) -> NDArray[np.float64]: ...
 def slosh_fold_kernel(
     t: NDArray[np.float64], values: NDArray[np.float64], period: float, dt: float

@@ -521,7 +521,15 @@ class Body:
             )
         mm, dd, kk = self.augmented_matrices(tank_model)
         kwargs: dict[str, Any] = {}
-        if radiation == "convolution":
+        # sloshing (issue 5): the kernel model folds the radiation kernel into its periodic load.
+        periodic_model = tank_model == "kernel" and bool(self.tanks)
+        if periodic_model and radiation == "state_space":
+            raise InputError("radiation: tank_model='kernel' takes the radiation memory as the "
+                             "retardation kernel folded over the wave period: use "
+                             "radiation='convolution' or 'none'")
+        if radiation == "convolution" and periodic_model:
+            pass
+        elif radiation == "convolution":
             k = self.kernel
             kwargs.update(kernel_t=np.ascontiguousarray(k.t, dtype=float),
                           kernel_values=np.ascontiguousarray(k.values, dtype=float),
@@ -550,6 +558,16 @@ class Body:
                 if kp is None:
                     kp = np.zeros((kt.shape[0], self.n, self.n))
                 kp[:, 6 * b:6 * b + 6, 6 * b:6 * b + 6] += kt
+            if radiation == "convolution":
+                # The causal radiation memory of a periodic motion over one period (eq. P3 of
+                # fost_core::slosh::periodic), so that the whole history is one period long.
+                k = self.kernel
+                sel = (slice(None) if kernel_length is None
+                       else np.asarray(k.t) <= float(kernel_length) * (1 + 1e-12))
+                kp = kp + np.asarray(_core.slosh_fold_causal(
+                    np.ascontiguousarray(np.asarray(k.t, dtype=float)[sel]),
+                    np.ascontiguousarray(np.asarray(k.values, dtype=float)[sel]),
+                    wave_period, dt))
             kwargs["periodic_kernel"] = np.ascontiguousarray(kp)
         # --- (end sloshing)
         system = _core.CumminsSystem(

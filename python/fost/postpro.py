@@ -221,7 +221,8 @@ def rao_time_domain(
     dt
         Largest time step (s); min(0.05, T / 40) by default, reduced to divide T.
     transient
-        Time (s) allowed for the start-up transient to decay; max(20 T, 200 s) by default.
+        Time (s) allowed for the start-up transient to decay; max(20 T, 200 s) by default (0
+        for ``tank_model="kernel"``, whose runs start periodic).
     n_fit
         Number of whole periods fitted.
     radiation, tank_model
@@ -237,11 +238,14 @@ def rao_time_domain(
         d0 = min(0.05, per / 40) if dt is None else float(dt)
         steps = math.ceil(per / d0)
         h = per / steps
-        tr = max(20 * per, 200.0) if transient is None else float(transient)
+        # tank_model="kernel" runs are periodic from the start (shooting): no transient.
+        periodic = tank_model == "kernel" and bool(body.tanks)
+        tr = (0.0 if periodic else max(20 * per, 200.0)) if transient is None else float(transient)
         n_tr = math.ceil(tr / per)
         duration = (n_tr + n_fit) * steps * h
         res = simulate(body, RegularWave(amplitude, per, heading), duration, h,
-                       radiation=radiation, tank_model=tank_model, ramp=2 * per)
+                       radiation=radiation, tank_model=tank_model,
+                       ramp=None if periodic else 2 * per)
         sel = res.time >= res.time[-1] - n_fit * per - 1e-9 * per
         sel[-1] = False  # n_fit whole periods: drop the repeated end point
         out.append(fit_harmonic(res.time[sel], res.motion[sel], 2 * np.pi / per) / amplitude)

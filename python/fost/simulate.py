@@ -80,7 +80,9 @@ def simulate(
     tank_model
         ``"modal"`` (tank modes as coordinates, causal), ``"kernel"`` (the thesis's model 1:
         impulsive inertia plus the internal kernel as a two-sided convolution, regular waves
-        only) or ``"frozen"`` (rigid liquid).
+        only; the run starts from its periodic steady state, found by shooting, so it takes
+        no ``x0``, ``v0`` or ``ramp``, and the radiation kernel is folded over the period too)
+        or ``"frozen"`` (rigid liquid).
 
     Returns
     -------
@@ -104,15 +106,17 @@ def simulate(
     prep = body.prepare(dt, radiation=radiation, kernel_length=kernel_length,
                         tank_model=tank_model, wave_period=period)
     size = prep.n + prep.m
+    if period is not None and (x0 is not None or v0 is not None or ramp):
+        raise InputError("tank_model: 'kernel' runs start from their periodic steady state "
+                         "(found by shooting): no x0, v0 or ramp")
     y0 = _initial(x0, "x0", size, prep.n)
     vel0 = _initial(v0, "v0", size, prep.n)
-    exc, eta, mean, r = _forcing(body, wave, prep.n, 2 * n_steps + 1, dt / 2, ramp)
+    exc, eta, mean, r = _forcing(body, wave, prep.n, 2 * n_steps + 1, dt / 2,
+                                 0.0 if period is not None else ramp)
     out = prep.system.run(exc, eta, mean, n_steps=n_steps, output_every=every,
                           y0=y0, v0=vel0, ramp=r)
     res = _result(out, prep, dt, {"radiation": radiation, "tank_model": tank_model,
                                    "wave": repr(wave), "ramp": r})
-    if period is not None:
-        _check_periodic(res, period)  # sloshing (issue 5)
     return res
 
 
@@ -159,25 +163,3 @@ def _result(out: dict[str, Any], prep: Any, dt: float, attrs: dict[str, Any]) ->
     )
 
 
-# --- sloshing (issue 5) ---
-def _check_periodic(res: Result, period: float) -> None:
-    """Warn when a kernel-model run has not reached its periodic steady state."""
-    import warnings
-
-    step = float(res.time[1] - res.time[0]) if res.time.size > 1 else period
-    n_p = int(round(period / step))
-    if abs(n_p * step - period) > 1e-6 * period or res.time.size < 2 * n_p + 1:
-        return
-    last, prev = res.motion[-n_p:], res.motion[-2 * n_p:-n_p]
-    scale = np.abs(last).max(axis=0)
-    live = scale > 0
-    if not live.any():
-        return
-    change = float((np.abs(last - prev).max(axis=0)[live] / scale[live]).max())
-    if not np.isfinite(change) or change > 1e-3:
-        warnings.warn(
-            f"tank_model='kernel': no periodic steady state reached (the last two periods differ "
-            f"by {100 * change:.3g} %); the non-causal internal kernel has no stable transient "
-            "near coupled hull-liquid resonances: use tank_model='modal' there",
-            RuntimeWarning, stacklevel=3)
-# --- (end sloshing) ---

@@ -57,6 +57,9 @@ fn connectors(list: Vec<ConnectorTuple>) -> Vec<Connector> {
 pub struct CumminsSystem {
     // pub(crate): the ensemble bindings (rust/fost-py/src/ensemble.rs) run many realisations on it.
     pub(crate) inner: Arc<System>,
+    /// sloshing (issue 5): the periodic kernel load of tank_model="kernel", whose runs start
+    /// from their periodic steady state (fost_core::slosh::shooting).
+    periodic: Option<Arc<fost_core::slosh::periodic::PeriodicKernelLoad>>,
 }
 
 pub(crate) fn output_dict<'py>(py: Python<'py>, out: Output) -> PyResult<Bound<'py, PyDict>> {
@@ -81,7 +84,7 @@ impl CumminsSystem {
     /// extra `Load`s such as the sloshing models).
     #[allow(dead_code)]
     pub(crate) fn from_system(system: System) -> Self {
-        CumminsSystem { inner: Arc::new(system) }
+        CumminsSystem { inner: Arc::new(system), periodic: None }
     }
 }
 
@@ -136,6 +139,10 @@ impl CumminsSystem {
             }
         };
         let origins = origins.map(|o| points(&o)).transpose()?.unwrap_or_default();
+        let periodic = periodic_kernel
+            .map(|k| fost_core::slosh::periodic::PeriodicKernelLoad::new(k.as_array(), dt).map(Arc::new))
+            .transpose()
+            .map_err(crate::error::to_pyerr)?;
         let spec = SystemSpec {
             n,
             mass: mass.as_array().to_owned(),
@@ -148,17 +155,14 @@ impl CumminsSystem {
             connectors: self::connectors(connectors),
             constant_force: constant_force.map(|c| c.as_array().to_vec()).unwrap_or_else(|| vec![0.0; n]),
             // sloshing (issue 5): tank_model="kernel" adds the periodic two-sided convolution.
-            loads: match periodic_kernel {
-                Some(k) => vec![std::sync::Arc::new(
-                    fost_core::slosh::periodic::PeriodicKernelLoad::new(k.as_array(), dt)
-                        .map_err(crate::error::to_pyerr)?,
-                ) as std::sync::Arc<dyn fost_core::cummins::load::Load>],
+            loads: match &periodic {
+                Some(k) => vec![k.clone() as Arc<dyn fost_core::cummins::load::Load>],
                 None => vec![],
             },
             dt,
         };
         let inner = System::new(spec).map_err(crate::error::to_pyerr)?;
-        Ok(CumminsSystem { inner: Arc::new(inner) })
+        Ok(CumminsSystem { inner: Arc::new(inner), periodic })
     }
 
     /// Integrate one realisation; returns a dict of arrays (time, y, v, a, forces, tensions,
@@ -180,7 +184,22 @@ impl CumminsSystem {
         let forcing = Forcing { excitation: excitation.as_array(), elevation: elevation.as_array(), mean_force: &mean };
         let spec = RunSpec { n_steps, output_every, y0, v0, ramp };
         let sys = self.inner.clone();
-        let out = detached(py, |cancel| run(&sys, &forcing, &spec, cancel))?;
+        let out = match &self.periodic {
+            // sloshing (issue 5): the two-sided kernel has a periodic steady state only.
+            Some(load) => {
+                if spec.ramp != 0.0 || spec.y0.iter().chain(&spec.v0).any(|&x| x != 0.0) {
+                    return Err(crate::error::to_pyerr(FostError::input(
+                        "tank_model",
+                        "'kernel' runs start from their periodic steady state: no ramp, x0 or v0",
+                    )));
+                }
+                let load = load.clone();
+                detached(py, |cancel| {
+                    fost_core::slosh::shooting::periodic_run(&sys, &load, &forcing, n_steps, output_every, cancel)
+                })?
+            }
+            None => detached(py, |cancel| run(&sys, &forcing, &spec, cancel))?,
+        };
         output_dict(py, out)
     }
 

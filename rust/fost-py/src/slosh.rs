@@ -85,7 +85,7 @@ fn slosh_tank<'py>(
 /// The periodised internal kernel (N_P, 6, 6) of an analytic tank for wave period `period`
 /// (thesis model 1; `fost_core::slosh::periodic::analytic`).
 #[pyfunction]
-#[pyo3(signature = (shape, dims, fill_height, density, g, n_modes, yaw_modes, position, heading, reference_point, period, dt))]
+#[pyo3(signature = (shape, dims, fill_height, density, g, n_modes, yaw_modes, position, heading, reference_point, damping_ratio, period, dt))]
 fn slosh_periodic_kernel<'py>(
     py: Python<'py>,
     shape: &str,
@@ -98,6 +98,7 @@ fn slosh_periodic_kernel<'py>(
     position: [f64; 3],
     heading: f64,
     reference_point: [f64; 3],
+    damping_ratio: f64,
     period: f64,
     dt: f64,
 ) -> PyResult<Bound<'py, PyArray3<f64>>> {
@@ -105,7 +106,7 @@ fn slosh_periodic_kernel<'py>(
     let pl = Placement { position, heading, reference_point };
     let k = crate::convert::detached(py, |_| {
         let model = build(&shape, &dims, fill_height, density, g, n_modes, yaw_modes)?;
-        slosh::periodic::analytic(&model, &pl, period, dt)
+        slosh::periodic::analytic(&model, &pl, period, dt, damping_ratio)
     })?;
     Ok(k.into_pyarray(py))
 }
@@ -151,6 +152,21 @@ fn slosh_fold_kernel<'py>(
     Ok(out.into_pyarray(py))
 }
 
+/// A causal (radiation) kernel folded over the wave period for the trapezoid rule (N_P, n, n)
+/// (`fost_core::slosh::periodic::fold_causal`, eq. P3).
+#[pyfunction]
+fn slosh_fold_causal<'py>(
+    py: Python<'py>,
+    t: PyReadonlyArray1<'py, f64>,
+    values: PyReadonlyArray3<'py, f64>,
+    period: f64,
+    dt: f64,
+) -> PyResult<Bound<'py, PyArray3<f64>>> {
+    let (t, v) = (t.as_array(), values.as_array());
+    let out = crate::convert::detached(py, |_| slosh::periodic::fold_causal(t, v, period, dt))?;
+    Ok(out.into_pyarray(py))
+}
+
 /// Periodised pole terms (N_P, n, n) for poles (n_p,) and pole mass matrices (n_p, n, n).
 #[pyfunction]
 fn slosh_pole_images<'py>(
@@ -161,7 +177,7 @@ fn slosh_pole_images<'py>(
     dt: f64,
 ) -> PyResult<Bound<'py, PyArray3<f64>>> {
     let m = masses.as_array();
-    let out = crate::convert::detached(py, |_| slosh::periodic::pole_images(&poles, m, period, dt))?;
+    let out = crate::convert::detached(py, |_| slosh::periodic::pole_images(&poles, m, period, dt, 0.0))?;
     Ok(out.into_pyarray(py))
 }
 
@@ -187,6 +203,7 @@ fn j1_prime_zeros<'py>(py: Python<'py>, n: usize) -> Bound<'py, numpy::PyArray1<
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(slosh_tank, m)?)?;
     m.add_function(wrap_pyfunction!(slosh_periodic_kernel, m)?)?;
+    m.add_function(wrap_pyfunction!(slosh_fold_causal, m)?)?;
     m.add_function(wrap_pyfunction!(slosh_fold_kernel, m)?)?;
     m.add_function(wrap_pyfunction!(slosh_internal_kernel, m)?)?;
     m.add_function(wrap_pyfunction!(slosh_pole_images, m)?)?;

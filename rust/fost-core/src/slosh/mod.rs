@@ -7,6 +7,7 @@
 //! * [`modal`] assembles the modes as extra coordinates of the hull's equation of motion (the
 //!   causal model of `tank_model="modal"`) and eliminates them for the frequency domain;
 //! * [`periodic`] is the thesis's two-sided kernel convolution for periodic steady states;
+//! * [`shooting`] finds that convolution's periodic steady state directly (one-period map);
 //! * [`bessel`] provides the Bessel functions the cylinder needs.
 
 pub mod bessel;
@@ -15,6 +16,7 @@ pub mod load;
 pub mod modal;
 pub mod periodic;
 pub mod rectangle;
+pub mod shooting;
 pub mod tank;
 
 pub use load::Placement;

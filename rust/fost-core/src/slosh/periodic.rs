@@ -20,15 +20,32 @@
 //! second-order accurate.
 //!
 //! The non-causal kernel has no well-posed initial-value problem: integrated forward from rest,
-//! the transient can grow (near the coupled hull-liquid resonances it does). The steady state,
-//! where reached, is exact; `fost.simulate` checks that the last two periods agree and warns
-//! otherwise. Irregular seas and transients need the causal modal model.
+//! the transient can grow (near the coupled hull-liquid resonances it does). So the periodic
+//! steady state is computed directly by shooting ([`super::shooting`]): a run starts from a
+//! state and a previous period's velocity history ([`with_history`]). Irregular seas and
+//! transients need the causal modal model.
 
 use super::load::Placement;
 use super::tank::TankModel;
 use crate::cummins::load::{Accepted, Load, LoadContext, LoadRun, Stage};
 use crate::error::{FostError, Result};
-use ndarray::{Array3, ArrayView1, ArrayView3};
+use ndarray::{Array2, Array3, ArrayView1, ArrayView3};
+use std::cell::RefCell;
+
+thread_local! {
+    /// The previous period's hull velocities (N_P, n) for runs started on this thread inside
+    /// [`with_history`]; zero history (rest) otherwise.
+    static INITIAL: RefCell<Option<Array2<f64>>> = const { RefCell::new(None) };
+}
+
+/// Run `f` with `history` (N_P, n: the hull velocities at t = -P, .., -dt) as the velocity
+/// history before t = 0 of every [`PeriodicKernelLoad`] run started on this thread inside it.
+pub fn with_history<R>(history: Array2<f64>, f: impl FnOnce() -> R) -> R {
+    let old = INITIAL.with(|c| c.replace(Some(history)));
+    let out = f();
+    INITIAL.with(|c| *c.borrow_mut() = old);
+    out
+}
 
 /// Steps per period, requiring dt to divide P.
 pub fn steps_per_period(period: f64, dt: f64) -> Result<usize> {
@@ -47,11 +64,27 @@ pub fn steps_per_period(period: f64, dt: f64) -> Result<usize> {
 
 /// (P2) for poles `omega` (n_p,) with pole mass matrices `masses` (n_p, n, n) (the terms
 /// M_n w_n^2 / (w_n^2 - w^2) of a(w) - a_inf): the periodised kernel (N_P, n, n).
-pub fn pole_images(omega: &[f64], masses: ArrayView3<f64>, period: f64, dt: f64) -> Result<Array3<f64>> {
+///
+/// With a modal damping ratio zeta the pole term is M_n w_n^2 / (w_n^2 - w^2 + 2 i zeta w_n w)
+/// and i w (a - a_inf) is the transform of the causal h(t) = M_n w_n^2 Re[c e^{lambda t}],
+/// lambda = -zeta w_n + i w_d, w_d = w_n sqrt(1 - zeta^2), c = 1 + i zeta w_n / w_d (the
+/// velocity-to-force impulse response of a damped oscillator); its images sum to
+///
+/// k_P(s) = M_n w_n^2 Re[c e^{lambda s} / (1 - e^{lambda P})],   0 < s < P,               (P2')
+///
+/// with the trapezoid weight at s = 0 taking h(0+)/2 off: k_P[0] = M_n w_n^2 (Re[c / (1 -
+/// e^{lambda P})] - 1/2). At zeta = 0 (P2') is (P2) and k_P[0] = 0 (Re[1 / (1 - e^{i theta})]
+/// = 1/2): the two-sided undamped kernel and the causal one differ by an even cos(w_n t) term
+/// that no harmonic of P sees.
+pub fn pole_images(omega: &[f64], masses: ArrayView3<f64>, period: f64, dt: f64, zeta: f64) -> Result<Array3<f64>> {
+    use num_complex::Complex64;
     let np = steps_per_period(period, dt)?;
     let (npoles, n, n2) = masses.dim();
     if npoles != omega.len() || n != n2 {
         return Err(FostError::input("pole_masses", format!("shape {:?} for {} poles", masses.dim(), omega.len())));
+    }
+    if !(0.0..1.0).contains(&zeta) {
+        return Err(FostError::input("damping_ratio", format!("must be in [0, 1), got {zeta}")));
     }
     crate::validate::finite("pole_masses", masses)?;
     let mut out = Array3::zeros((np, n, n));
@@ -59,17 +92,29 @@ pub fn pole_images(omega: &[f64], masses: ArrayView3<f64>, period: f64, dt: f64)
         if !(wn.is_finite() && wn > 0.0) {
             return Err(FostError::input("poles", format!("must be finite and > 0, got {wn}")));
         }
-        let den = (0.5 * wn * period).sin();
-        if den.abs() < 1e-9 {
+        let wd = wn * (1.0 - zeta * zeta).sqrt();
+        let lambda = Complex64::new(-zeta * wn, wd);
+        let c = Complex64::new(1.0, zeta * wn / wd);
+        let den = Complex64::new(1.0, 0.0) - (lambda * period).exp();
+        if den.norm() < 1e-9 {
             return Err(FostError::input(
                 "period",
                 format!("a harmonic of the wave period {period} s falls on the sloshing frequency {wn} rad/s"),
             ));
         }
-        for i in 1..np {
+        for i in 0..np {
             let s = i as f64 * dt;
-            let k = -0.5 * wn * wn * (wn * (s - 0.5 * period)).sin() / den;
-            out.slice_mut(ndarray::s![i, .., ..]).scaled_add(k, &masses.slice(ndarray::s![p, .., ..]));
+            let k = if i == 0 {
+                wn * wn * ((c / den).re - 0.5)
+            } else if zeta == 0.0 {
+                // (P2), real arithmetic (exact odd symmetry about P/2).
+                -0.5 * wn * wn * (wn * (s - 0.5 * period)).sin() / (0.5 * wn * period).sin()
+            } else {
+                wn * wn * (c * (lambda * s).exp() / den).re
+            };
+            if k != 0.0 {
+                out.slice_mut(ndarray::s![i, .., ..]).scaled_add(k, &masses.slice(ndarray::s![p, .., ..]));
+            }
         }
     }
     Ok(out)
@@ -92,10 +137,11 @@ pub fn tank_poles(model: &TankModel, placement: &Placement) -> Result<(Vec<f64>,
     Ok((model.modes.iter().map(|m| m.omega).collect(), masses))
 }
 
-/// (P2) for the modes of an analytic tank, as (N_P, 6, 6) about the reference point.
-pub fn analytic(model: &TankModel, placement: &Placement, period: f64, dt: f64) -> Result<Array3<f64>> {
+/// (P2') for the modes of an analytic tank with modal damping ratio `zeta`, as (N_P, 6, 6)
+/// about the reference point.
+pub fn analytic(model: &TankModel, placement: &Placement, period: f64, dt: f64, zeta: f64) -> Result<Array3<f64>> {
     let (poles, masses) = tank_poles(model, placement)?;
-    pole_images(&poles, masses.view(), period, dt)
+    pole_images(&poles, masses.view(), period, dt, zeta)
 }
 
 /// The pole part of an internal kernel, (1/2) M_n w_n^2 cos(w_n t) sgn(t) summed (n_t, n, n)
@@ -155,18 +201,75 @@ pub fn fold(t: ArrayView1<f64>, k: ArrayView3<f64>, period: f64, dt: f64) -> Res
     Ok(out)
 }
 
+/// 4-point Lagrange interpolation of `y` (uniform step `h` from 0) at `x`, 0 beyond the end.
+fn lagrange4(y: &[f64], h: f64, x: f64) -> f64 {
+    let last = (y.len() - 1) as f64 * h;
+    if x > last * (1.0 + 1e-12) {
+        return 0.0;
+    }
+    let u = x / h;
+    let i0 = (u.floor() as isize - 1).clamp(0, y.len() as isize - 4) as usize;
+    let u = u - i0 as f64;
+    (0..4)
+        .map(|a| {
+            let w: f64 = (0..4).filter(|&b| b != a).map(|b| (u - b as f64) / (a as f64 - b as f64)).product();
+            w * y[i0 + a]
+        })
+        .sum()
+}
+
+/// Fold a causal (radiation) retardation kernel K sampled at uniform `t` from 0, values
+/// (n_t, n, n), for a motion of period P on the step dt: the trapezoid rule of
+/// int_0^T K(tau) v(t - tau) dtau on the lags L dt with v periodic gives the one-period weights
+///
+/// k_P[l] = sum_{L = l mod N_P} w_L K(L dt),   w_0 = 1/2, w_L = 1 otherwise,          (P3)
+///
+/// K interpolated by 4-point Lagrange and zero beyond its last sample (the memory integral of
+/// Cummins 1962, as `cummins::memory` takes it, for periodic steady states).
+pub fn fold_causal(t: ArrayView1<f64>, k: ArrayView3<f64>, period: f64, dt: f64) -> Result<Array3<f64>> {
+    let np = steps_per_period(period, dt)?;
+    let nt = t.len();
+    let (nk, n, n2) = k.dim();
+    if nt < 4 || nk != nt || n != n2 {
+        return Err(FostError::input("kernel", format!("values shape {:?} for {nt} times (n_t >= 4)", k.dim())));
+    }
+    crate::validate::finite("kernel", k)?;
+    let h = t[1] - t[0];
+    if h.is_nan() || h <= 0.0 || t[0].abs() > 1e-12 * h || (1..nt).any(|i| ((t[i] - t[i - 1]) - h).abs() > 1e-6 * h) {
+        return Err(FostError::input("kernel.t", "must be uniform from 0"));
+    }
+    let t_end = t[nt - 1];
+    let lags = (t_end / dt + 1e-9).floor() as usize;
+    let mut out = Array3::zeros((np, n, n));
+    for r in 0..n {
+        for c in 0..n {
+            let y: Vec<f64> = k.slice(ndarray::s![.., r, c]).to_vec();
+            if y.iter().all(|&v| v == 0.0) {
+                continue;
+            }
+            for lag in 0..=lags {
+                let w = if lag == 0 { 0.5 } else { 1.0 };
+                out[[lag % np, r, c]] += w * lagrange4(&y, h, lag as f64 * dt);
+            }
+        }
+    }
+    Ok(out)
+}
+
 /// The periodic two-sided convolution as an extra load on the hull DOFs of a run.
 #[derive(Debug, Clone)]
 pub struct PeriodicKernelLoad {
     n: usize,
+    np: usize,
     dt: f64,
-    /// (lag i, row, column, value) for the non-zero entries, lag 1..np-1.
+    /// (lag i, row, column, value) for the non-zero entries, lag 0..np-1.
     entries: Vec<(usize, usize, usize, f64)>,
 }
 
 impl PeriodicKernelLoad {
-    /// `kernel` (N_P, n, n) on the lags 0, dt, .., P - dt (the value at lag 0 is ignored: it is
-    /// the mean of the jump, zero for an odd kernel).
+    /// `kernel` (N_P, n, n) on the lags 0, dt, .., P - dt (the weight at lag 0 multiplies the
+    /// stage's own velocity: zero for the odd internal kernel, the mean of its jump; K(0)/2 plus
+    /// the images for a folded causal kernel, (P3)).
     pub fn new(kernel: ArrayView3<f64>, dt: f64) -> Result<Self> {
         crate::validate::finite("kernel", kernel)?;
         let (np, n, n2) = kernel.dim();
@@ -175,7 +278,7 @@ impl PeriodicKernelLoad {
         }
         let scale = kernel.iter().fold(0.0_f64, |m, v| m.max(v.abs()));
         let mut entries = Vec::new();
-        for i in 1..np {
+        for i in 0..np {
             for r in 0..n {
                 for c in 0..n {
                     let v = kernel[[i, r, c]];
@@ -185,7 +288,20 @@ impl PeriodicKernelLoad {
                 }
             }
         }
-        Ok(Self { n, dt, entries })
+        Ok(Self { n, np, dt, entries })
+    }
+
+    /// Steps per period N_P and hull DOFs n.
+    pub fn dims(&self) -> (usize, usize) {
+        (self.np, self.n)
+    }
+
+    /// The hull DOFs whose velocity history the load reads (columns of non-zero entries).
+    pub fn history_dofs(&self) -> Vec<usize> {
+        let mut d: Vec<usize> = self.entries.iter().filter(|e| e.0 > 0).map(|e| e.2).collect();
+        d.sort_unstable();
+        d.dedup();
+        d
     }
 }
 
@@ -193,12 +309,18 @@ struct PeriodicRun<'a> {
     load: &'a PeriodicKernelLoad,
     /// Hull velocities at the step points, by step index (all of them: runs are short).
     history: Vec<Vec<f64>>,
+    /// Velocities at steps -N_P .. -1 (N_P, n), or None (rest).
+    before: Option<Array2<f64>>,
 }
 
 impl PeriodicRun<'_> {
     fn at(&self, index: isize, j: usize) -> f64 {
         if index < 0 {
-            return 0.0;
+            let np = self.load.np as isize;
+            return match &self.before {
+                Some(h) if index >= -np => h[[(index + np) as usize, j]],
+                _ => 0.0,
+            };
         }
         self.history.get(index as usize).map_or(0.0, |v| v[j])
     }
@@ -228,7 +350,8 @@ impl LoadRun for PeriodicRun<'_> {
     fn force(&mut self, stage: &Stage, f: &mut [f64]) {
         let l = self.load;
         for &(lag, r, c, kv) in &l.entries {
-            f[r] -= l.dt * kv * self.velocity(stage.step, stage.fraction, lag, c);
+            let v = if lag == 0 { stage.v[c] } else { self.velocity(stage.step, stage.fraction, lag, c) };
+            f[r] -= l.dt * kv * v;
         }
     }
 
@@ -254,7 +377,13 @@ impl Load for PeriodicKernelLoad {
         if (ctx.dt - self.dt).abs() > 1e-12 * self.dt {
             return Err(FostError::input("kernel", format!("prepared for dt = {} s, run with {} s", self.dt, ctx.dt)));
         }
-        Ok(Box::new(PeriodicRun { load: self, history: Vec::with_capacity(ctx.n_steps + 1) }))
+        let before = INITIAL.with(|c| c.borrow().clone());
+        if let Some(h) = &before {
+            if h.dim() != (self.np, self.n) {
+                return Err(FostError::input("history", format!("shape {:?}, expected ({}, {})", h.dim(), self.np, self.n)));
+            }
+        }
+        Ok(Box::new(PeriodicRun { load: self, history: Vec::with_capacity(ctx.n_steps + 1), before }))
     }
 }
 
@@ -287,6 +416,25 @@ mod tests {
         }
     }
 
+    /// (P2') with damping: sum_l dt k_P[l] e^{-i w l dt} = i w m w_n^2 / (w_n^2 - w^2 + 2 i zeta
+    /// w_n w) at the harmonics (trapezoid rule of a kernel with a jump, O(dt^2)).
+    #[test]
+    fn damped_pole_images_have_the_damped_transform() {
+        use num_complex::Complex64;
+        let (m, wn, zeta, period, np) = (3.0, 0.8, 0.05, 7.3, 4000);
+        let dt = period / np as f64;
+        let kp = pole_images(&[wn], Array3::from_elem((1, 1, 1), m).view(), period, dt, zeta).unwrap();
+        for q in 1..4 {
+            let w = q as f64 * 2.0 * std::f64::consts::PI / period;
+            let sum: Complex64 = (0..np).map(|l| dt * kp[[l, 0, 0]] * Complex64::from_polar(1.0, -w * l as f64 * dt)).sum();
+            let expect = Complex64::new(0.0, w) * m * wn * wn / Complex64::new(wn * wn - w * w, 2.0 * zeta * wn * w);
+            assert!((sum - expect).norm() < 1e-5 * expect.norm(), "q = {q}: {sum} vs {expect}");
+        }
+        let undamped = pole_images(&[wn], Array3::from_elem((1, 1, 1), m).view(), period, dt, 1e-12).unwrap();
+        let exact = pole_images(&[wn], Array3::from_elem((1, 1, 1), m).view(), period, dt, 0.0).unwrap();
+        assert!((&undamped - &exact).iter().all(|d| d.abs() < 1e-8 * m), "zeta -> 0 is (P2)");
+    }
+
     /// Folding a decaying odd kernel equals its images summed by hand.
     #[test]
     fn fold_sums_the_images() {
@@ -306,5 +454,24 @@ mod tests {
             assert!((kp[[i, 0, 0]] - expect).abs() < 1e-12, "{} vs {expect}", kp[[i, 0, 0]]);
         }
         assert!(fold(t.view(), k.view(), 4.05, dt).is_err());
+    }
+
+    /// (P3) for K(t) = e^{-a t} (sampled coarser than dt): sum_l k_P[l] e^{i w l dt} dt equals
+    /// the trapezoid rule of int_0^inf e^{-a t} e^{i w t} dt = 1 / (a - i w) to O(dt^2).
+    #[test]
+    fn causal_fold_has_the_transform_of_the_kernel() {
+        let (a, period, dt) = (0.3, 6.0, 0.01);
+        let t = Array1::from_iter((0..2001).map(|i| i as f64 * 0.05));
+        let k = Array3::from_shape_fn((2001, 1, 1), |(i, _, _)| (-a * i as f64 * 0.05).exp());
+        let kp = fold_causal(t.view(), k.view(), period, dt).unwrap();
+        let w = 2.0 * std::f64::consts::PI / period;
+        let (mut re, mut im) = (0.0, 0.0);
+        for l in 0..kp.dim().0 {
+            re += dt * kp[[l, 0, 0]] * (w * l as f64 * dt).cos();
+            im += dt * kp[[l, 0, 0]] * (w * l as f64 * dt).sin();
+        }
+        let den = a * a + w * w;
+        assert!((re - a / den).abs() < 1e-4 * (1.0 / den.sqrt()), "{re} vs {}", a / den);
+        assert!((im - w / den).abs() < 1e-4 * (1.0 / den.sqrt()), "{im} vs {}", w / den);
     }
 }
