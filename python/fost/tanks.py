@@ -256,13 +256,15 @@ class _AnalyticTank:
     def impulsive_system(self, *, reference_point: ArrayLike = (0.0, 0.0, 0.0),
                          g: float = 9.81
                          ) -> tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64]]:
-        """Matrices (6, 6) of the kernel model: a(inf), zero damping, the complete restoring.
+        """Matrices (6, 6) of the kernel model: a(inf), b(inf), the complete restoring.
 
-        a(inf) is the impulsive inertia (the w -> inf limit of :meth:`added_mass`); the rest of
-        the liquid load is the internal kernel's convolution (:meth:`periodic_kernel`).
+        a(inf) is the impulsive inertia (the w -> inf limit of :meth:`added_mass`), b(inf) the
+        instantaneous part of the modal damping, sum_n 2 zeta w_n m_n b_n b_n^T (zero without
+        damping; ``fost_core::slosh::periodic::impulsive_damping``); the rest of the liquid load
+        is the internal kernel's convolution (:meth:`periodic_kernel`).
         """
         d = self._call(reference_point=reference_point, g=g)
-        return (np.asarray(d["impulsive_inertia"]), np.zeros((6, 6)),
+        return (np.asarray(d["impulsive_inertia"]), np.asarray(d["impulsive_damping"]),
                 np.asarray(d["restoring"]))
 
     def internal_kernel(self, t: ArrayLike, *, reference_point: ArrayLike = (0.0, 0.0, 0.0),

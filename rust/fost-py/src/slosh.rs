@@ -40,7 +40,10 @@ fn slosh_tank<'py>(
         let model = build(&shape, &dims, fill_height, density, g, n_modes, yaw_modes)?;
         let sys = slosh::system(&model, &pl, damping_ratio)?;
         let frozen = slosh::frozen(&model, &pl)?;
-        let impulsive = slosh::modal::impulsive_inertia(&model, &pl)?;
+        let impulsive = (
+            slosh::modal::impulsive_inertia(&model, &pl)?,
+            slosh::periodic::impulsive_damping(&model, &pl, damping_ratio)?,
+        );
         let freq = match &omega {
             Some(w) => Some(slosh::frequency_load(&model, &pl, damping_ratio, w.view())?),
             None => None,
@@ -74,7 +77,8 @@ fn slosh_tank<'py>(
     let ((frozen_mass, frozen_restoring), impulsive) = frozen;
     out.set_item("frozen_mass", frozen_mass.into_pyarray(py))?;
     out.set_item("frozen_restoring", frozen_restoring.into_pyarray(py))?;
-    out.set_item("impulsive_inertia", impulsive.into_pyarray(py))?;
+    out.set_item("impulsive_inertia", impulsive.0.into_pyarray(py))?;
+    out.set_item("impulsive_damping", impulsive.1.into_pyarray(py))?;
     if let Some((a, b)) = freq {
         out.set_item("added_mass", a.into_pyarray(py))?;
         out.set_item("damping", b.into_pyarray(py))?;

@@ -137,11 +137,88 @@ pub fn tank_poles(model: &TankModel, placement: &Placement) -> Result<(Vec<f64>,
     Ok((model.modes.iter().map(|m| m.omega).collect(), masses))
 }
 
-/// (P2') for the modes of an analytic tank with modal damping ratio `zeta`, as (N_P, 6, 6)
-/// about the reference point.
+/// The hull vectors (b_n, e_n) of each mode (tank acceleration at the excitation height, tilt).
+fn hull_vectors(model: &TankModel, placement: &Placement) -> Vec<(ndarray::Array1<f64>, ndarray::Array1<f64>)> {
+    model
+        .modes
+        .iter()
+        .map(|md| {
+            let (b, e) = super::modal::local_vectors(md);
+            (placement.load_to_hull(&b), placement.load_to_hull(&e))
+        })
+        .collect()
+}
+
+/// The instantaneous part of the damped liquid load, b(w -> inf) = sum_n 2 zeta w_n m_n b_n b_n^T
+/// (6, 6) (the w -> inf limit of `modal::frequency_load`'s b(w)): the kernel model's damping.
+pub fn impulsive_damping(model: &TankModel, placement: &Placement, zeta: f64) -> Result<Array2<f64>> {
+    placement.check()?;
+    let mut out = Array2::zeros((6, 6));
+    for (md, (b, _)) in model.modes.iter().zip(hull_vectors(model, placement)) {
+        for r in 0..6 {
+            for c in 0..6 {
+                out[[r, c]] += 2.0 * zeta * md.omega * md.mass * b[r] * b[c];
+            }
+        }
+    }
+    Ok(out)
+}
+
+/// The periodised internal kernel (N_P, 6, 6) of an analytic tank about the reference point.
+///
+/// Undamped: (P2) of the hinge poles. With a modal damping ratio zeta, the load of a mode on the
+/// hull is N(s) / D(s) X with s = i w, D = s^2 + p s + q (p = 2 zeta w_n, q = w_n^2) and
+/// N = m_n (g e - s^2 b)(g e - s^2 b)^T = A s^4 + B s^2 + C (eliminating u_n in `modal`, docs eq.
+/// S16). Dividing, N / D = A s^2 - A p s + (complete restoring) + (delta s - gamma) / D s X
+/// with alpha = A (2 p q - p^3) - B p, beta = C - B q - A (p^2 - q) q, delta = beta / q,
+/// gamma = alpha - beta p / q: an impulsive inertia, the damping A p ([`impulsive_damping`])
+/// and a causal velocity kernel k(t) = 2 Re[r e^{lambda t}], r = (delta lambda - gamma) / (2 i
+/// w_d), whose images sum to 2 Re[r e^{lambda s} / (1 - e^{lambda P})] (k(0+) = delta; the
+/// trapezoid weight at s = 0 takes delta / 2 off). At zeta = 0 this is (P2) (delta = m_n w_n^2
+/// d_n d_n^T, gamma = 0).
 pub fn analytic(model: &TankModel, placement: &Placement, period: f64, dt: f64, zeta: f64) -> Result<Array3<f64>> {
-    let (poles, masses) = tank_poles(model, placement)?;
-    pole_images(&poles, masses.view(), period, dt, zeta)
+    use num_complex::Complex64;
+    if zeta == 0.0 {
+        let (poles, masses) = tank_poles(model, placement)?;
+        return pole_images(&poles, masses.view(), period, dt, 0.0);
+    }
+    if !(0.0..1.0).contains(&zeta) {
+        return Err(FostError::input("damping_ratio", format!("must be in [0, 1), got {zeta}")));
+    }
+    placement.check()?;
+    let np = steps_per_period(period, dt)?;
+    let g = model.g;
+    let mut out = Array3::zeros((np, 6, 6));
+    for (md, (b, e)) in model.modes.iter().zip(hull_vectors(model, placement)) {
+        let (wn, m) = (md.omega, md.mass);
+        let (p, q) = (2.0 * zeta * wn, wn * wn);
+        let wd = wn * (1.0 - zeta * zeta).sqrt();
+        let lambda = Complex64::new(-zeta * wn, wd);
+        let den = Complex64::new(1.0, 0.0) - (lambda * period).exp();
+        for r in 0..6 {
+            for c in 0..6 {
+                let a = m * b[r] * b[c];
+                let bb = -m * g * (b[r] * e[c] + e[r] * b[c]);
+                let cc = m * g * g * e[r] * e[c];
+                let alpha = a * (2.0 * p * q - p * p * p) - bb * p;
+                let beta = cc - bb * q - a * (p * p - q) * q;
+                let (delta, gamma) = (beta / q, alpha - beta * p / q);
+                if delta == 0.0 && gamma == 0.0 {
+                    continue;
+                }
+                let res = (lambda * delta - gamma) / Complex64::new(0.0, 2.0 * wd);
+                for i in 0..np {
+                    let ek = (lambda * (i as f64 * dt)).exp() / den;
+                    let mut k = 2.0 * (res * ek).re;
+                    if i == 0 {
+                        k -= 0.5 * delta;
+                    }
+                    out[[i, r, c]] += k;
+                }
+            }
+        }
+    }
+    Ok(out)
 }
 
 /// The pole part of an internal kernel, (1/2) M_n w_n^2 cos(w_n t) sgn(t) summed (n_t, n, n)

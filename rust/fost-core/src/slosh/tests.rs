@@ -221,3 +221,32 @@ fn bad_input_is_an_error() {
     pl.heading = f64::INFINITY;
     assert!(restoring(&t, &pl).is_err());
 }
+
+/// The damped kernel model (periodic::analytic with zeta > 0, plus a(inf) and b(inf)) carries
+/// the whole damped liquid load of `frequency_load` at every harmonic of the period:
+/// sum_l dt k_P[l] e^{-i w l dt} = i w (a(w) - a_inf) + (b(w) - b_inf), to the O(dt^2) of the
+/// trapezoid rule on a kernel with a jump.
+#[test]
+fn damped_periodic_kernel_has_the_damped_liquid_load() {
+    let t = cylinder::model(16.0, 5.28, 870.0, G, 3).unwrap();
+    let pl = placement();
+    let (zeta, period, np) = (0.03, 9.1, 6000);
+    let dt = period / np as f64;
+    let kp = periodic::analytic(&t, &pl, period, dt, zeta).unwrap();
+    let a_inf = modal::impulsive_inertia(&t, &pl).unwrap();
+    let b_inf = periodic::impulsive_damping(&t, &pl, zeta).unwrap();
+    let w = Array1::from_iter((1..4).map(|q| q as f64 * 2.0 * PI / period));
+    let (a, b) = frequency_load(&t, &pl, zeta, w.view()).unwrap();
+    for (q, &wq) in w.iter().enumerate() {
+        let scale = (0..6).flat_map(|i| (0..6).map(move |j| (i, j))).fold(0.0_f64, |m, (i, j)| {
+            m.max((Complex64::new(0.0, wq) * (a[[q, i, j]] - a_inf[[i, j]]) + b[[q, i, j]] - b_inf[[i, j]]).norm())
+        });
+        for i in 0..6 {
+            for j in 0..6 {
+                let sum: Complex64 = (0..np).map(|l| dt * kp[[l, i, j]] * Complex64::from_polar(1.0, -wq * l as f64 * dt)).sum();
+                let expect = Complex64::new(0.0, wq) * (a[[q, i, j]] - a_inf[[i, j]]) + b[[q, i, j]] - b_inf[[i, j]];
+                assert!((sum - expect).norm() < 1e-5 * scale, "q = {q}, ({i}, {j}): {sum} vs {expect}");
+            }
+        }
+    }
+}
