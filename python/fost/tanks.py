@@ -285,9 +285,10 @@ class _AnalyticTank:
 
         The two-sided convolution of a P-periodic velocity with k equals a one-period causal one
         with k_P(s) = sum_j k(s + j P); for the poles the images sum in closed form
-        (``fost_core::slosh::periodic``, eq. P2; with the tank's modal damping ratio the causal
-        damped pole's images, eq. P2', so that the steady state equals ``body.rao``). ``dt``
-        must divide ``period``.
+        (``fost_core::slosh::periodic``, eq. P2; with the tank's modal damping ratio, the causal
+        decaying kernel of the damped modes, ``periodic::analytic``, with b(inf) in
+        :meth:`impulsive_system`, so that the steady state equals ``body.rao``). ``dt`` must
+        divide ``period``.
         """
         return np.asarray(_core.slosh_periodic_kernel(
             *self._args(reference_point, g), self.damping_ratio,

@@ -181,7 +181,7 @@ fn slosh_pole_images<'py>(
     dt: f64,
 ) -> PyResult<Bound<'py, PyArray3<f64>>> {
     let m = masses.as_array();
-    let out = crate::convert::detached(py, |_| slosh::periodic::pole_images(&poles, m, period, dt, 0.0))?;
+    let out = crate::convert::detached(py, |_| slosh::periodic::pole_images(&poles, m, period, dt))?;
     Ok(out.into_pyarray(py))
 }
 

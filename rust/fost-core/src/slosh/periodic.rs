@@ -63,28 +63,13 @@ pub fn steps_per_period(period: f64, dt: f64) -> Result<usize> {
 }
 
 /// (P2) for poles `omega` (n_p,) with pole mass matrices `masses` (n_p, n, n) (the terms
-/// M_n w_n^2 / (w_n^2 - w^2) of a(w) - a_inf): the periodised kernel (N_P, n, n).
-///
-/// With a modal damping ratio zeta the pole term is M_n w_n^2 / (w_n^2 - w^2 + 2 i zeta w_n w)
-/// and i w (a - a_inf) is the transform of the causal h(t) = M_n w_n^2 Re[c e^{lambda t}],
-/// lambda = -zeta w_n + i w_d, w_d = w_n sqrt(1 - zeta^2), c = 1 + i zeta w_n / w_d (the
-/// velocity-to-force impulse response of a damped oscillator); its images sum to
-///
-/// k_P(s) = M_n w_n^2 Re[c e^{lambda s} / (1 - e^{lambda P})],   0 < s < P,               (P2')
-///
-/// with the trapezoid weight at s = 0 taking h(0+)/2 off: k_P[0] = M_n w_n^2 (Re[c / (1 -
-/// e^{lambda P})] - 1/2). At zeta = 0 (P2') is (P2) and k_P[0] = 0 (Re[1 / (1 - e^{i theta})]
-/// = 1/2): the two-sided undamped kernel and the causal one differ by an even cos(w_n t) term
-/// that no harmonic of P sees.
-pub fn pole_images(omega: &[f64], masses: ArrayView3<f64>, period: f64, dt: f64, zeta: f64) -> Result<Array3<f64>> {
-    use num_complex::Complex64;
+/// M_n w_n^2 / (w_n^2 - w^2) of a(w) - a_inf): the periodised kernel (N_P, n, n), zero at lag 0
+/// (the mean of the jump of the odd kernel). Damped tanks: [`analytic`].
+pub fn pole_images(omega: &[f64], masses: ArrayView3<f64>, period: f64, dt: f64) -> Result<Array3<f64>> {
     let np = steps_per_period(period, dt)?;
     let (npoles, n, n2) = masses.dim();
     if npoles != omega.len() || n != n2 {
         return Err(FostError::input("pole_masses", format!("shape {:?} for {} poles", masses.dim(), omega.len())));
-    }
-    if !(0.0..1.0).contains(&zeta) {
-        return Err(FostError::input("damping_ratio", format!("must be in [0, 1), got {zeta}")));
     }
     crate::validate::finite("pole_masses", masses)?;
     let mut out = Array3::zeros((np, n, n));
@@ -92,29 +77,17 @@ pub fn pole_images(omega: &[f64], masses: ArrayView3<f64>, period: f64, dt: f64,
         if !(wn.is_finite() && wn > 0.0) {
             return Err(FostError::input("poles", format!("must be finite and > 0, got {wn}")));
         }
-        let wd = wn * (1.0 - zeta * zeta).sqrt();
-        let lambda = Complex64::new(-zeta * wn, wd);
-        let c = Complex64::new(1.0, zeta * wn / wd);
-        let den = Complex64::new(1.0, 0.0) - (lambda * period).exp();
-        if den.norm() < 1e-9 {
+        let den = (0.5 * wn * period).sin();
+        if den.abs() < 1e-9 {
             return Err(FostError::input(
                 "period",
                 format!("a harmonic of the wave period {period} s falls on the sloshing frequency {wn} rad/s"),
             ));
         }
-        for i in 0..np {
+        for i in 1..np {
             let s = i as f64 * dt;
-            let k = if i == 0 {
-                wn * wn * ((c / den).re - 0.5)
-            } else if zeta == 0.0 {
-                // (P2), real arithmetic (exact odd symmetry about P/2).
-                -0.5 * wn * wn * (wn * (s - 0.5 * period)).sin() / (0.5 * wn * period).sin()
-            } else {
-                wn * wn * (c * (lambda * s).exp() / den).re
-            };
-            if k != 0.0 {
-                out.slice_mut(ndarray::s![i, .., ..]).scaled_add(k, &masses.slice(ndarray::s![p, .., ..]));
-            }
+            let k = -0.5 * wn * wn * (wn * (s - 0.5 * period)).sin() / den;
+            out.slice_mut(ndarray::s![i, .., ..]).scaled_add(k, &masses.slice(ndarray::s![p, .., ..]));
         }
     }
     Ok(out)
@@ -180,7 +153,7 @@ pub fn analytic(model: &TankModel, placement: &Placement, period: f64, dt: f64, 
     use num_complex::Complex64;
     if zeta == 0.0 {
         let (poles, masses) = tank_poles(model, placement)?;
-        return pole_images(&poles, masses.view(), period, dt, 0.0);
+        return pole_images(&poles, masses.view(), period, dt);
     }
     if !(0.0..1.0).contains(&zeta) {
         return Err(FostError::input("damping_ratio", format!("must be in [0, 1), got {zeta}")));
@@ -491,25 +464,6 @@ mod tests {
             assert!(re.abs() < 1e-3 * expect.abs(), "q = {q}: real part {re}");
             assert!((im / expect - 1.0).abs() < 1e-5, "q = {q}: {im} vs {expect}");
         }
-    }
-
-    /// (P2') with damping: sum_l dt k_P[l] e^{-i w l dt} = i w m w_n^2 / (w_n^2 - w^2 + 2 i zeta
-    /// w_n w) at the harmonics (trapezoid rule of a kernel with a jump, O(dt^2)).
-    #[test]
-    fn damped_pole_images_have_the_damped_transform() {
-        use num_complex::Complex64;
-        let (m, wn, zeta, period, np) = (3.0, 0.8, 0.05, 7.3, 4000);
-        let dt = period / np as f64;
-        let kp = pole_images(&[wn], Array3::from_elem((1, 1, 1), m).view(), period, dt, zeta).unwrap();
-        for q in 1..4 {
-            let w = q as f64 * 2.0 * std::f64::consts::PI / period;
-            let sum: Complex64 = (0..np).map(|l| dt * kp[[l, 0, 0]] * Complex64::from_polar(1.0, -w * l as f64 * dt)).sum();
-            let expect = Complex64::new(0.0, w) * m * wn * wn / Complex64::new(wn * wn - w * w, 2.0 * zeta * wn * w);
-            assert!((sum - expect).norm() < 1e-5 * expect.norm(), "q = {q}: {sum} vs {expect}");
-        }
-        let undamped = pole_images(&[wn], Array3::from_elem((1, 1, 1), m).view(), period, dt, 1e-12).unwrap();
-        let exact = pole_images(&[wn], Array3::from_elem((1, 1, 1), m).view(), period, dt, 0.0).unwrap();
-        assert!((&undamped - &exact).iter().all(|d| d.abs() < 1e-8 * m), "zeta -> 0 is (P2)");
     }
 
     /// Folding a decaying odd kernel equals its images summed by hand.

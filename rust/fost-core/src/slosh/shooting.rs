@@ -173,7 +173,7 @@ mod tests {
             let np = 200;
             let dt = period / np as f64;
             let w = 2.0 * std::f64::consts::PI / period;
-            let kp = super::super::periodic::pole_images(&[wn], Array3::from_elem((1, 1, 1), mp).view(), period, dt, 0.0).unwrap();
+            let kp = super::super::periodic::pole_images(&[wn], Array3::from_elem((1, 1, 1), mp).view(), period, dt).unwrap();
             let load = Arc::new(PeriodicKernelLoad::new(kp.view(), dt).unwrap());
             let sys = System::new(SystemSpec {
                 n: 1,
