@@ -528,7 +528,7 @@ class Body:
                              "retardation kernel folded over the wave period: use "
                              "radiation='convolution' or 'none'")
         if radiation == "convolution" and periodic_model:
-            pass
+            pass  # the kernel is folded into the periodic load below
         elif radiation == "convolution":
             k = self.kernel
             kwargs.update(kernel_t=np.ascontiguousarray(k.t, dtype=float),
@@ -558,6 +558,7 @@ class Body:
                 if kp is None:
                     kp = np.zeros((kt.shape[0], self.n, self.n))
                 kp[:, 6 * b:6 * b + 6, 6 * b:6 * b + 6] += kt
+            assert kp is not None  # self.tanks is not empty
             if radiation == "convolution":
                 # The causal radiation memory of a periodic motion over one period (eq. P3 of
                 # fost_core::slosh::periodic), so that the whole history is one period long.
