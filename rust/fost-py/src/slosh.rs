@@ -40,7 +40,10 @@ fn slosh_tank<'py>(
         let model = build(&shape, &dims, fill_height, density, g, n_modes, yaw_modes)?;
         let sys = slosh::system(&model, &pl, damping_ratio)?;
         let frozen = slosh::frozen(&model, &pl)?;
-        let impulsive = slosh::modal::impulsive_inertia(&model, &pl)?;
+        let impulsive = (
+            slosh::modal::impulsive_inertia(&model, &pl)?,
+            slosh::periodic::impulsive_damping(&model, &pl, damping_ratio)?,
+        );
         let freq = match &omega {
             Some(w) => Some(slosh::frequency_load(&model, &pl, damping_ratio, w.view())?),
             None => None,
@@ -74,7 +77,8 @@ fn slosh_tank<'py>(
     let ((frozen_mass, frozen_restoring), impulsive) = frozen;
     out.set_item("frozen_mass", frozen_mass.into_pyarray(py))?;
     out.set_item("frozen_restoring", frozen_restoring.into_pyarray(py))?;
-    out.set_item("impulsive_inertia", impulsive.into_pyarray(py))?;
+    out.set_item("impulsive_inertia", impulsive.0.into_pyarray(py))?;
+    out.set_item("impulsive_damping", impulsive.1.into_pyarray(py))?;
     if let Some((a, b)) = freq {
         out.set_item("added_mass", a.into_pyarray(py))?;
         out.set_item("damping", b.into_pyarray(py))?;
@@ -85,7 +89,7 @@ fn slosh_tank<'py>(
 /// The periodised internal kernel (N_P, 6, 6) of an analytic tank for wave period `period`
 /// (thesis model 1; `fost_core::slosh::periodic::analytic`).
 #[pyfunction]
-#[pyo3(signature = (shape, dims, fill_height, density, g, n_modes, yaw_modes, position, heading, reference_point, period, dt))]
+#[pyo3(signature = (shape, dims, fill_height, density, g, n_modes, yaw_modes, position, heading, reference_point, damping_ratio, period, dt))]
 fn slosh_periodic_kernel<'py>(
     py: Python<'py>,
     shape: &str,
@@ -98,6 +102,7 @@ fn slosh_periodic_kernel<'py>(
     position: [f64; 3],
     heading: f64,
     reference_point: [f64; 3],
+    damping_ratio: f64,
     period: f64,
     dt: f64,
 ) -> PyResult<Bound<'py, PyArray3<f64>>> {
@@ -105,7 +110,7 @@ fn slosh_periodic_kernel<'py>(
     let pl = Placement { position, heading, reference_point };
     let k = crate::convert::detached(py, |_| {
         let model = build(&shape, &dims, fill_height, density, g, n_modes, yaw_modes)?;
-        slosh::periodic::analytic(&model, &pl, period, dt)
+        slosh::periodic::analytic(&model, &pl, period, dt, damping_ratio)
     })?;
     Ok(k.into_pyarray(py))
 }
@@ -151,6 +156,21 @@ fn slosh_fold_kernel<'py>(
     Ok(out.into_pyarray(py))
 }
 
+/// A causal (radiation) kernel folded over the wave period for the trapezoid rule (N_P, n, n)
+/// (`fost_core::slosh::periodic::fold_causal`, eq. P3).
+#[pyfunction]
+fn slosh_fold_causal<'py>(
+    py: Python<'py>,
+    t: PyReadonlyArray1<'py, f64>,
+    values: PyReadonlyArray3<'py, f64>,
+    period: f64,
+    dt: f64,
+) -> PyResult<Bound<'py, PyArray3<f64>>> {
+    let (t, v) = (t.as_array(), values.as_array());
+    let out = crate::convert::detached(py, |_| slosh::periodic::fold_causal(t, v, period, dt))?;
+    Ok(out.into_pyarray(py))
+}
+
 /// Periodised pole terms (N_P, n, n) for poles (n_p,) and pole mass matrices (n_p, n, n).
 #[pyfunction]
 fn slosh_pole_images<'py>(
@@ -187,6 +207,7 @@ fn j1_prime_zeros<'py>(py: Python<'py>, n: usize) -> Bound<'py, numpy::PyArray1<
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(slosh_tank, m)?)?;
     m.add_function(wrap_pyfunction!(slosh_periodic_kernel, m)?)?;
+    m.add_function(wrap_pyfunction!(slosh_fold_causal, m)?)?;
     m.add_function(wrap_pyfunction!(slosh_fold_kernel, m)?)?;
     m.add_function(wrap_pyfunction!(slosh_internal_kernel, m)?)?;
     m.add_function(wrap_pyfunction!(slosh_pole_images, m)?)?;
