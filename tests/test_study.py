@@ -77,6 +77,13 @@ def test_tables_hold_the_numbers(demo):
     solid = [k for k, c in enumerate(head) if c.startswith("solid")]
     assert np.abs(body[:, solid]).max() < 0.02
     assert body.shape[0] == len(StudyConfig.quick().periods)
+    # the thesis's model 1 (tank_model="kernel") beside the modal model, filled case only
+    worst = {(r[0], r[1]): float(r[2])
+             for r in _rows(demo / "tables" / "rao_time_vs_frequency.csv")[1:]}
+    kernel = {k: e for k, e in worst.items() if k[0] == "filled (kernel model)"}
+    assert set(d for _, d in kernel) == {"Surge", "Heave", "Pitch"}
+    assert max(kernel.values()) < 0.02
+    assert not any(k[0] == "solid (kernel model)" for k in worst)
     checks = {r[0]: r for r in _rows(demo / "tables" / "checks.csv")[1:]}
     assert float(checks["first sloshing period (s)"][2]) == pytest.approx(8.03, abs=0.01)
     assert float(checks["surge natural period (s)"][1]) == 47.16

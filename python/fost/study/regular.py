@@ -36,7 +36,10 @@ def run_regular(report: Report, cases: dict[str, Any], cfg: StudyConfig,
                    f"{periods.min():g} to {periods.max():g} s, "
                    f"{cfg.transient:g} s allowed for transients, RAOs fitted over the last "
                    f"{cfg.n_fit} periods (fost.rao_time_domain), against the frequency-domain "
-                   "RAOs of the same body (thesis Figs. 4.12-4.14).")
+                   "RAOs of the same body (thesis Figs. 4.12-4.14). The filled case is run "
+                   "with the causal modal tank model and with the thesis's model 1 (the "
+                   "internal kernel from the added mass alone, tank_model='kernel', its "
+                   "periodic steady state found by shooting, 40 steps per period).")
     out: dict[str, Any] = {}
     rows = []
     fig, axes = plt.subplots(len(cfg.dofs), len(cases), figsize=(5 * len(cases),
@@ -54,6 +57,9 @@ def run_regular(report: Report, cases: dict[str, Any], cfg: StudyConfig,
                 progress.update(1)
         td_rao = np.array(td)
         fd_rao = body.rao(w, heading=cfg.heading)
+        # The thesis's model 1 (internal kernel from the added mass alone, two-sided) beside the
+        # causal modal model: periodic steady states by shooting, 40 steps per period.
+        kn_rao = _kernel_model_raos(body, periods, cfg) if _sloshing(body) else None
         rel = {}
         for row, d in enumerate(cfg.dofs):
             i = dof_index(body, d)
@@ -63,11 +69,19 @@ def run_regular(report: Report, cases: dict[str, Any], cfg: StudyConfig,
             wf = np.linspace(w.min(), w.max(), 400)
             ax.plot(wf, np.abs(body.rao(wf, heading=cfg.heading)[:, i]) * scale(d), "k-",
                     lw=1, label="frequency domain")
-            ax.plot(w, np.abs(td_rao[:, i]) * scale(d), "o", ms=4, label="time domain")
+            ax.plot(w, np.abs(td_rao[:, i]) * scale(d), "o", ms=4,
+                    label="time domain" + (" (modal tank)" if kn_rao is not None else ""))
             ax.set_title(f"{name}: {d}")
             ax.grid(alpha=0.3)
             rows.append([name, d, float(np.abs(e).max()), float(periods[np.argmax(np.abs(e))]),
                          float(np.abs(np.angle(td_rao[:, i] / fd_rao[:, i])).max())])
+            if kn_rao is not None:
+                ek = np.abs(kn_rao[:, i]) / np.abs(fd_rao[:, i]) - 1
+                ax.plot(w, np.abs(kn_rao[:, i]) * scale(d), "x", ms=5,
+                        label="time domain (kernel model, thesis model 1)")
+                rows.append([f"{name} (kernel model)", d, float(np.abs(ek).max()),
+                             float(periods[np.argmax(np.abs(ek))]),
+                             float(np.abs(np.angle(kn_rao[:, i] / fd_rao[:, i])).max())])
         axes[0, col].legend(fontsize=8)
         axes[-1, col].set_xlabel("omega (rad/s)")
         out[name] = {"periods": periods, "td": td_rao, "fd": fd_rao, "relative": rel}
@@ -75,6 +89,9 @@ def run_regular(report: Report, cases: dict[str, Any], cfg: StudyConfig,
         ds_vars[f"td_phase_{name}"] = (("period", "dof"), np.angle(td_rao))
         ds_vars[f"fd_{name}"] = (("period", "dof"), np.abs(fd_rao))
         ds_vars[f"fd_phase_{name}"] = (("period", "dof"), np.angle(fd_rao))
+        if kn_rao is not None:
+            ds_vars[f"td_kernel_{name}"] = (("period", "dof"), np.abs(kn_rao))
+            ds_vars[f"td_kernel_phase_{name}"] = (("period", "dof"), np.angle(kn_rao))
     report.figure(fig, "rao_time_vs_frequency", "Time-domain RAOs (markers) against "
                   "frequency-domain RAOs (lines), solid and filled (m/m, deg/m).")
     report.table(Table("rao_time_vs_frequency", ["case", "DOF", "max |TD/FD| - 1",
@@ -113,3 +130,27 @@ def run_regular(report: Report, cases: dict[str, Any], cfg: StudyConfig,
                   f"period {tp:g} s, amplitude {cfg.history_amplitude:g} m, after the transient "
                   "(thesis Fig. 4.15).")
     return out
+
+
+def _sloshing(body: Any) -> bool:
+    """Return whether the body carries a tank whose liquid sloshes (not a frozen one)."""
+    import fost
+
+    return any(not isinstance(entry[0], fost.FrozenTank) for entry in body.tanks)
+
+
+def _kernel_model_raos(body: Any, periods: np.ndarray, cfg: StudyConfig) -> np.ndarray:
+    """Time-domain RAOs with ``tank_model="kernel"`` (the thesis's model 1) at every period.
+
+    The kernel model's runs start on their periodic steady state (shooting), so no transient
+    is simulated; 40 steps per period keep the shooting cheap (its cost grows with the cube of
+    the steps per period) and the trapezoid convolution within about (2 pi / 40)^2 / 12 = 0.2 %.
+    """
+    import fost
+
+    out = []
+    for p in periods:
+        r = fost.rao_time_domain(body, [p], cfg.amplitude, cfg.heading, dt=p / 40,
+                                 n_fit=cfg.n_fit, radiation="convolution", tank_model="kernel")
+        out.append(r.rao[0])
+    return np.array(out)
