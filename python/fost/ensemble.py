@@ -5,8 +5,10 @@ on the realisation that ``wave.realise`` makes for it, so an ensemble's runs equ
 ``simulate`` calls with the same waves (and seeds) bit for bit. The runs are spread over all
 cores by rayon with the GIL released; each worker realises its own wave (the FFT synthesis runs in
 Rust too), so at most one realisation and one output per thread are in memory at a time. With
-``keep="statistics"`` each run is reduced to its statistics in Rust as soon as it ends, so the
-memory held does not grow with the number of runs nor, once returned, with the duration.
+``keep="statistics"`` each run is reduced to its statistics in Rust while it integrates (a
+streaming accumulator fed at every output step, the same one ``Result.statistics()`` runs over a
+stored series), so no output series is stored: the memory held does not grow with the number of
+runs, and per run only the wave realisation (made up front) grows with the duration.
 """
 
 from __future__ import annotations

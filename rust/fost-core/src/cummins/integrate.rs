@@ -3,9 +3,10 @@
 use super::load::{Accepted, LoadContext, LoadRun, Stage};
 use super::memory::MemoryRun;
 use super::output::Output;
+use super::record::{Recorder, Sample, SeriesRecorder};
 use super::system::{Radiation, System};
 use crate::error::{FostError, Result};
-use ndarray::{Array2, ArrayView1, ArrayView2};
+use ndarray::{ArrayView1, ArrayView2};
 
 /// One wave realisation on the half-step grid t_j = j dt / 2, j = 0 .. 2 n_steps.
 #[derive(Debug, Clone, Copy)]
@@ -164,28 +165,57 @@ impl Ctx<'_, '_> {
     }
 }
 
-/// Integrate one run. `cancel` is polled every few thousand steps; when it returns true the run
-/// stops with [`FostError::Interrupted`].
+/// Integrate one run and return its whole output. `cancel` is polled every few thousand steps;
+/// when it returns true the run stops with [`FostError::Interrupted`].
 pub fn run(sys: &System, forcing: &Forcing, spec: &RunSpec, cancel: &(dyn Fn() -> bool + Sync)) -> Result<Output> {
+    let s = &sys.spec;
+    let names = COMPONENTS.iter().map(|c| c.to_string()).chain(s.loads.iter().map(|l| l.name().to_string())).collect();
+    let n_out = spec.n_steps / spec.output_every.max(1) + 1;
+    let mut rec = SeriesRecorder::new(n_out, sys.size(), names, s.springs.len(), s.connectors.len(), !forcing.elevation.is_empty());
+    run_into(sys, forcing, spec, cancel, &mut rec)?;
+    Ok(rec.out)
+}
+
+/// Integrate one run, feeding each output sample to `rec` (the one integrator behind both
+/// [`run`] and the ensemble's streaming statistics).
+pub fn run_into(
+    sys: &System,
+    forcing: &Forcing,
+    spec: &RunSpec,
+    cancel: &(dyn Fn() -> bool + Sync),
+    rec: &mut dyn Recorder,
+) -> Result<()> {
     // The stage arithmetic (inlined into `run_any`) vectorises twice as wide with AVX2, which
     // the x86-64 baseline lacks. Same operations in the same order (no FMA contraction), so
     // the results are identical either way.
     #[cfg(target_arch = "x86_64")]
     if std::arch::is_x86_feature_detected!("avx2") {
         // SAFETY: the CPU supports AVX2, checked just above.
-        return unsafe { run_avx2(sys, forcing, spec, cancel) };
+        return unsafe { run_avx2(sys, forcing, spec, cancel, rec) };
     }
-    run_any(sys, forcing, spec, cancel)
+    run_any(sys, forcing, spec, cancel, rec)
 }
 
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2")]
-unsafe fn run_avx2(sys: &System, forcing: &Forcing, spec: &RunSpec, cancel: &(dyn Fn() -> bool + Sync)) -> Result<Output> {
-    run_any(sys, forcing, spec, cancel)
+unsafe fn run_avx2(
+    sys: &System,
+    forcing: &Forcing,
+    spec: &RunSpec,
+    cancel: &(dyn Fn() -> bool + Sync),
+    rec: &mut dyn Recorder,
+) -> Result<()> {
+    run_any(sys, forcing, spec, cancel, rec)
 }
 
 #[inline(always)]
-fn run_any(sys: &System, forcing: &Forcing, spec: &RunSpec, cancel: &(dyn Fn() -> bool + Sync)) -> Result<Output> {
+fn run_any(
+    sys: &System,
+    forcing: &Forcing,
+    spec: &RunSpec,
+    cancel: &(dyn Fn() -> bool + Sync),
+    rec: &mut dyn Recorder,
+) -> Result<()> {
     let s = &sys.spec;
     let (n, nn, h) = (s.n, sys.size(), s.dt);
     let ns = spec.n_steps;
@@ -240,22 +270,6 @@ fn run_any(sys: &System, forcing: &Forcing, spec: &RunSpec, cancel: &(dyn Fn() -
         tensions: vec![0.0; s.springs.len()],
         ctens: vec![0.0; s.connectors.len()],
     };
-    let n_out = ns / spec.output_every + 1;
-    let mut out = Output {
-        time: Vec::with_capacity(n_out),
-        y: Array2::zeros((n_out, nn)),
-        v: Array2::zeros((n_out, nn)),
-        a: Array2::zeros((n_out, nn)),
-        forces: COMPONENTS
-            .iter()
-            .map(|c| c.to_string())
-            .chain(s.loads.iter().map(|l| l.name().to_string()))
-            .map(|name| (name, Array2::zeros((n_out, nn))))
-            .collect(),
-        tensions: Array2::zeros((n_out, s.springs.len())),
-        connector_tensions: Array2::zeros((n_out, s.connectors.len())),
-        elevation: Vec::with_capacity(if forcing.elevation.is_empty() { 0 } else { n_out }),
-    };
     let mean = if forcing.mean_force.is_empty() { vec![0.0; n] } else { forcing.mean_force.to_vec() };
     let ev = Ctx { sys, exc, zeros: vec![0.0; n], mean, ramp: spec.ramp };
     // The whole state X = [y, v, z] (coordinates, velocities, radiation states) in one vector,
@@ -282,19 +296,17 @@ fn run_any(sys: &System, forcing: &Forcing, spec: &RunSpec, cancel: &(dyn Fn() -
         let record = k % spec.output_every == 0;
         ev.eval(&st, 2 * k, &x, mem.as_ref(), &mut loads, &mut w, &mut rates[..nx], record);
         if record {
-            let r = k / spec.output_every;
-            out.time.push(t);
-            out.y.row_mut(r).assign(&ArrayView1::from(y));
-            out.v.row_mut(r).assign(&ArrayView1::from(v));
-            out.a.row_mut(r).assign(&ArrayView1::from(&rates[nn..2 * nn]));
-            for ((_, arr), comp) in out.forces.iter_mut().zip(&w.comp) {
-                arr.row_mut(r).assign(&ArrayView1::from(&comp[..]));
-            }
-            out.tensions.row_mut(r).assign(&ArrayView1::from(&w.tensions[..]));
-            out.connector_tensions.row_mut(r).assign(&ArrayView1::from(&w.ctens[..]));
-            if !forcing.elevation.is_empty() {
-                out.elevation.push(forcing.elevation[2 * k]);
-            }
+            rec.record(&Sample {
+                index: k / spec.output_every,
+                t,
+                y,
+                v,
+                a: &rates[nn..2 * nn],
+                forces: &w.comp,
+                tensions: &w.tensions,
+                connector_tensions: &w.ctens,
+                elevation: if forcing.elevation.is_empty() { None } else { Some(forcing.elevation[2 * k]) },
+            });
         }
         if k == ns {
             break;
@@ -326,7 +338,7 @@ fn run_any(sys: &System, forcing: &Forcing, spec: &RunSpec, cancel: &(dyn Fn() -
             l.accepted(&Accepted { index: k + 1, t: t + h, y: &x[..nn], v: &x[nn..2 * nn], a_previous: &rates[nn..2 * nn] });
         }
     }
-    Ok(out)
+    Ok(())
 }
 
 /// True when every entry is finite: x * 0 is 0 for a finite x and NaN for an infinite or NaN

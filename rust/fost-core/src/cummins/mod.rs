@@ -49,14 +49,16 @@ pub mod load;
 pub mod memory;
 pub mod mooring;
 pub mod output;
+pub mod record;
 pub mod statespace;
 pub mod system;
 
-pub use integrate::{run, Forcing, RunSpec};
+pub use integrate::{run, run_into, Forcing, RunSpec};
 pub use load::{Accepted, Load, LoadRun, Stage};
 pub use memory::MemoryKernel;
 pub use mooring::{Connector, Spring};
 pub use output::Output;
+pub use record::{Recorder, Sample, SeriesRecorder};
 pub use statespace::StateSpaceRadiation;
 pub use system::{Radiation, System, SystemSpec};
 

@@ -1,7 +1,7 @@
 //! The parallel driver: runs `0..n_runs` on rayon's threads, results in run order.
 
-use super::reduce::{reduce, RunStatistics};
-use crate::cummins::{run, Forcing, Output, RunSpec, System};
+use super::reduce::{RunStatistics, StatisticsRecorder};
+use crate::cummins::{run, run_into, Forcing, Output, RunSpec, System};
 use crate::error::{FostError, Result};
 use ndarray::{Array1, Array2};
 use rayon::prelude::*;
@@ -73,12 +73,16 @@ where
             elevation: j.elevation.view(),
             mean_force: &j.mean_force,
         };
-        let out = run(sys, &forcing, &spec, &cancelled)?;
-        drop(j);
+        // Statistics are accumulated while the run integrates: no series is stored.
         let kept = match keep {
-            Keep::Series => Kept::Series(Box::new(out)),
-            Keep::Statistics { start } => Kept::Statistics(reduce(&out, n, start, dt_out)?),
+            Keep::Series => Kept::Series(Box::new(run(sys, &forcing, &spec, &cancelled)?)),
+            Keep::Statistics { start } => {
+                let mut rec = StatisticsRecorder::new(n, start, dt_out);
+                run_into(sys, &forcing, &spec, &cancelled, &mut rec)?;
+                Kept::Statistics(rec.finish()?)
+            }
         };
+        drop(j);
         progress.done.fetch_add(1, Ordering::Relaxed);
         Ok(kept)
     };
@@ -175,6 +179,27 @@ mod tests {
                 _ => panic!("statistics expected"),
             }
         }
+    }
+
+    /// A streaming statistics run holds the same few bytes for a run 10 times longer, and equals
+    /// the reduction of the stored series bit for bit.
+    #[test]
+    fn statistics_memory_does_not_grow_with_duration() {
+        let sys = system();
+        let held = |ns: usize| {
+            let j = job(1, ns).unwrap();
+            let f = Forcing { excitation: j.excitation.view(), elevation: j.elevation.view(), mean_force: &[] };
+            let spec = RunSpec { n_steps: ns, output_every: 1, y0: vec![0.1], v0: vec![0.0], ramp: 0.0 };
+            let mut rec = StatisticsRecorder::new(1, 1.0, 0.01);
+            run_into(&sys, &f, &spec, &|| false, &mut rec).unwrap();
+            let series = run(&sys, &f, &spec, &|| false).unwrap();
+            assert_eq!(rec.finish().unwrap(), super::super::reduce(&series, 1, 1.0, 0.01).unwrap());
+            assert_eq!(rec.finish().unwrap().samples, ns + 1 - 100);
+            rec.held_bytes()
+        };
+        let (short, long) = (held(4_000), held(40_000));
+        assert_eq!(short, long);
+        assert!(short < 1024, "{short} bytes");
     }
 
     /// An error in one job is returned (not the interruption it triggers in the others).

@@ -5,11 +5,12 @@
 //! bit for bit. The runs are spread over rayon's threads ([`run_many`]); each realisation is made
 //! by the caller's closure inside the worker that runs it, so at most one realisation and one
 //! output per thread are alive at a time. With [`Keep::Statistics`] each run is reduced to its
-//! statistics ([`reduce`]) as soon as it ends and its series are dropped: the memory held does
-//! not grow with the number of runs, and what is kept does not grow with the duration.
+//! statistics while it integrates ([`StatisticsRecorder`]; no series is stored): the output's
+//! memory grows neither with the number of runs nor with the duration (the realisation, made
+//! up front on the dt/2 grid, still does).
 
 pub mod driver;
 pub mod reduce;
 
 pub use driver::{run_many, Job, Keep, Kept, Progress};
-pub use reduce::{reduce, RunStatistics};
+pub use reduce::{reduce, RunStatistics, StatisticsRecorder};

@@ -1,12 +1,13 @@
 //! One run reduced to its statistics: the per-channel summary (max, min, mean, std, zero
 //! up-crossing period) of the hull motions, their velocities (whose variance is the spectral
 //! moment m2 of the motion, for the Rayleigh estimate), the line and connector tensions and the
-//! wave elevation, with the same [`crate::stats::summary`] that `Result.statistics()` calls.
+//! wave elevation. [`StatisticsRecorder`] accumulates them while the run integrates (constant
+//! memory, whatever the duration) with the same [`Accumulator`] that [`crate::stats::summary`]
+//! (`Result.statistics()`) runs over a stored series, so both agree bit for bit.
 
-use crate::cummins::Output;
+use crate::cummins::{Output, Recorder, Sample};
 use crate::error::Result;
-use crate::stats::{summary, Summary};
-use ndarray::{s, ArrayView2};
+use crate::stats::{Accumulator, Summary};
 
 /// The statistics of one run.
 #[derive(Debug, Clone, PartialEq)]
@@ -26,23 +27,99 @@ pub struct RunStatistics {
     pub dt_out: f64,
 }
 
-fn columns(x: ArrayView2<f64>, dt: f64) -> Result<Vec<Summary>> {
-    if x.ncols() == 0 { Ok(vec![]) } else { summary(x, dt) }
+/// Streaming reduction of the samples at t >= `start` - 1e-9 s (the window of
+/// `Result.statistics(start=...)`) of a run with `n` hull DOFs, output every `dt_out` s.
+#[derive(Debug, Clone)]
+pub struct StatisticsRecorder {
+    n: usize,
+    start: f64,
+    dt_out: f64,
+    motion: Vec<Accumulator>,
+    velocity: Vec<Accumulator>,
+    tensions: Vec<Accumulator>,
+    connector_tensions: Vec<Accumulator>,
+    elevation: Option<Accumulator>,
+    samples: usize,
 }
 
-/// Reduce `out` (hull DOFs: the first `n` coordinates) over the output samples at times
-/// t >= `start` - 1e-9 s (the same window as `Result.statistics(start=...)`), spaced `dt_out`.
+impl StatisticsRecorder {
+    pub fn new(n: usize, start: f64, dt_out: f64) -> Self {
+        StatisticsRecorder {
+            n,
+            start,
+            dt_out,
+            motion: vec![],
+            velocity: vec![],
+            tensions: vec![],
+            connector_tensions: vec![],
+            elevation: None,
+            samples: 0,
+        }
+    }
+
+    /// Bytes held, which do not depend on the number of samples fed.
+    pub fn held_bytes(&self) -> usize {
+        let k = self.motion.capacity() + self.velocity.capacity() + self.tensions.capacity()
+            + self.connector_tensions.capacity();
+        std::mem::size_of::<Self>() + k * std::mem::size_of::<Accumulator>()
+    }
+
+    /// The statistics of the samples fed (an error when there were none).
+    pub fn finish(&self) -> Result<RunStatistics> {
+        let f = |a: &[Accumulator]| a.iter().map(|x| x.finish("series", self.dt_out)).collect::<Result<Vec<_>>>();
+        if self.samples == 0 {
+            return Err(crate::FostError::input("series", "is empty (no output at or after start)"));
+        }
+        Ok(RunStatistics {
+            motion: f(&self.motion)?,
+            velocity: f(&self.velocity)?,
+            tensions: f(&self.tensions)?,
+            connector_tensions: f(&self.connector_tensions)?,
+            elevation: self.elevation.map(|e| e.finish("elevation", self.dt_out)).transpose()?,
+            samples: self.samples,
+            dt_out: self.dt_out,
+        })
+    }
+}
+
+fn feed(acc: &mut Vec<Accumulator>, x: &[f64]) {
+    if acc.is_empty() {
+        *acc = vec![Accumulator::new(); x.len()];
+    }
+    acc.iter_mut().zip(x).for_each(|(a, &v)| a.push(v));
+}
+
+impl Recorder for StatisticsRecorder {
+    fn record(&mut self, s: &Sample) {
+        if s.t < self.start - 1e-9 {
+            return;
+        }
+        feed(&mut self.motion, &s.y[..self.n]);
+        feed(&mut self.velocity, &s.v[..self.n]);
+        feed(&mut self.tensions, s.tensions);
+        feed(&mut self.connector_tensions, s.connector_tensions);
+        if let Some(e) = s.elevation {
+            self.elevation.get_or_insert_with(Accumulator::new).push(e);
+        }
+        self.samples += 1;
+    }
+}
+
+/// Reduce a stored `out` the same way (hull DOFs: the first `n` coordinates).
 pub fn reduce(out: &Output, n: usize, start: f64, dt_out: f64) -> Result<RunStatistics> {
-    let k0 = out.time.iter().position(|&t| t >= start - 1e-9).unwrap_or(out.time.len());
-    let motion = columns(out.y.slice(s![k0.., ..n]), dt_out)?;
-    let velocity = columns(out.v.slice(s![k0.., ..n]), dt_out)?;
-    let tensions = columns(out.tensions.slice(s![k0.., ..]), dt_out)?;
-    let connector_tensions = columns(out.connector_tensions.slice(s![k0.., ..]), dt_out)?;
-    let elevation = if out.elevation.is_empty() {
-        None
-    } else {
-        let e = ndarray::ArrayView2::from_shape((out.elevation.len(), 1), &out.elevation).expect("column");
-        Some(summary(e.slice(s![k0.., ..]), dt_out)?[0])
-    };
-    Ok(RunStatistics { motion, velocity, tensions, connector_tensions, elevation, samples: out.time.len() - k0, dt_out })
+    let mut rec = StatisticsRecorder::new(n, start, dt_out);
+    for (k, &t) in out.time.iter().enumerate() {
+        rec.record(&Sample {
+            index: k,
+            t,
+            y: out.y.row(k).to_slice().expect("row-major"),
+            v: out.v.row(k).to_slice().expect("row-major"),
+            a: out.a.row(k).to_slice().expect("row-major"),
+            forces: &[],
+            tensions: out.tensions.row(k).to_slice().expect("row-major"),
+            connector_tensions: out.connector_tensions.row(k).to_slice().expect("row-major"),
+            elevation: out.elevation.get(k).copied(),
+        });
+    }
+    rec.finish()
 }

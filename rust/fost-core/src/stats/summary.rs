@@ -1,6 +1,7 @@
 //! Per-channel summary statistics in one pass.
 
 use crate::error::{FostError, Result};
+use super::accumulator::Accumulator;
 use ndarray::ArrayView2;
 
 /// Statistics of one channel.
@@ -11,13 +12,15 @@ pub struct Summary {
     pub mean: f64,
     /// Population standard deviation sqrt(mean((x - mean)^2)).
     pub std: f64,
-    /// Mean zero up-crossing period about the mean (s): duration / number of up-crossings
+    /// Mean zero up-crossing period about the (running) mean (s): the time between the first and
+    /// last up-crossings / (their number - 1), see [`super::Accumulator`]
     /// (NaN with fewer than two crossings).
     pub tz: f64,
 }
 
-/// Summary of each column of `x` (n_t, n_ch) sampled every `dt` seconds. Mean and variance use
-/// Welford's update (Welford 1962, Technometrics 4(3)), which is stable for long records.
+/// Summary of each column of `x` (n_t, n_ch) sampled every `dt` seconds, by the one-pass
+/// [`Accumulator`] (Welford's mean and variance, up-crossings about the running mean) that a
+/// streaming run feeds too, so both give the same numbers bit for bit.
 pub fn summary(x: ArrayView2<f64>, dt: f64) -> Result<Vec<Summary>> {
     crate::validate::finite("series", x)?;
     let (nt, nch) = x.dim();
@@ -26,30 +29,9 @@ pub fn summary(x: ArrayView2<f64>, dt: f64) -> Result<Vec<Summary>> {
     }
     let mut out = Vec::with_capacity(nch);
     for ch in 0..nch {
-        let col = x.column(ch);
-        let (mut mean, mut m2, mut mx, mut mn) = (0.0, 0.0, f64::NEG_INFINITY, f64::INFINITY);
-        for (k, &v) in col.iter().enumerate() {
-            let d = v - mean;
-            mean += d / (k + 1) as f64;
-            m2 += d * (v - mean);
-            mx = mx.max(v);
-            mn = mn.min(v);
-        }
-        let (mut first, mut last, mut count) = (None, 0usize, 0usize);
-        for k in 1..nt {
-            if col[k - 1] < mean && col[k] >= mean {
-                if first.is_none() {
-                    first = Some(k);
-                }
-                last = k;
-                count += 1;
-            }
-        }
-        let tz = match first {
-            Some(f) if count >= 2 => (last - f) as f64 * dt / (count - 1) as f64,
-            _ => f64::NAN,
-        };
-        out.push(Summary { max: mx, min: mn, mean, std: (m2 / nt as f64).sqrt(), tz });
+        let mut acc = Accumulator::new();
+        x.column(ch).iter().for_each(|&v| acc.push(v));
+        out.push(acc.finish("series", dt)?);
     }
     Ok(out)
 }

@@ -1,0 +1,73 @@
+//! What a run does with its output samples: a [`Recorder`] is fed each output step's state and
+//! forces by the integrator. [`SeriesRecorder`] stores them as an [`Output`]; the ensemble's
+//! `StatisticsRecorder` reduces them on the fly, so its memory does not grow with the duration.
+
+use super::output::Output;
+use ndarray::{Array2, ArrayView1};
+
+/// One output sample, borrowed from the integrator's scratch space.
+#[derive(Debug, Clone, Copy)]
+pub struct Sample<'a> {
+    /// Output index (0, 1, ...) and time (s).
+    pub index: usize,
+    pub t: f64,
+    /// Coordinates, velocities, accelerations (n + m).
+    pub y: &'a [f64],
+    pub v: &'a [f64],
+    pub a: &'a [f64],
+    /// Force components in the order of [`Output::forces`], each (n + m).
+    pub forces: &'a [Vec<f64>],
+    /// Mooring line and connector tensions (N).
+    pub tensions: &'a [f64],
+    pub connector_tensions: &'a [f64],
+    /// Wave elevation at the origin (m), when the forcing has one.
+    pub elevation: Option<f64>,
+}
+
+/// The consumer of a run's output samples.
+pub trait Recorder {
+    fn record(&mut self, s: &Sample);
+}
+
+/// Stores every sample: the whole [`Output`].
+#[derive(Debug)]
+pub struct SeriesRecorder {
+    pub out: Output,
+}
+
+impl SeriesRecorder {
+    /// Room for `n_out` samples of `size` coordinates, the named force components, `lines`
+    /// tensions, `connectors` connector tensions and (`elevation`) the wave elevation.
+    pub fn new(n_out: usize, size: usize, names: Vec<String>, lines: usize, connectors: usize, elevation: bool) -> Self {
+        SeriesRecorder {
+            out: Output {
+                time: Vec::with_capacity(n_out),
+                y: Array2::zeros((n_out, size)),
+                v: Array2::zeros((n_out, size)),
+                a: Array2::zeros((n_out, size)),
+                forces: names.into_iter().map(|name| (name, Array2::zeros((n_out, size)))).collect(),
+                tensions: Array2::zeros((n_out, lines)),
+                connector_tensions: Array2::zeros((n_out, connectors)),
+                elevation: Vec::with_capacity(if elevation { n_out } else { 0 }),
+            },
+        }
+    }
+}
+
+impl Recorder for SeriesRecorder {
+    fn record(&mut self, s: &Sample) {
+        let (out, r) = (&mut self.out, s.index);
+        out.time.push(s.t);
+        out.y.row_mut(r).assign(&ArrayView1::from(s.y));
+        out.v.row_mut(r).assign(&ArrayView1::from(s.v));
+        out.a.row_mut(r).assign(&ArrayView1::from(s.a));
+        for ((_, arr), comp) in out.forces.iter_mut().zip(s.forces) {
+            arr.row_mut(r).assign(&ArrayView1::from(&comp[..]));
+        }
+        out.tensions.row_mut(r).assign(&ArrayView1::from(s.tensions));
+        out.connector_tensions.row_mut(r).assign(&ArrayView1::from(s.connector_tensions));
+        if let Some(e) = s.elevation {
+            out.elevation.push(e);
+        }
+    }
+}

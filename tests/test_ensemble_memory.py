@@ -1,0 +1,39 @@
+"""keep="statistics" reduces each run while it integrates: its output memory does not grow with
+the duration (measured as the peak resident size of a fresh process)."""
+
+from __future__ import annotations
+
+import subprocess
+import sys
+from pathlib import Path
+
+_PROBE = """
+import resource, sys
+sys.path.insert(0, {tests!r})
+from ensemble_helpers import moored_hull6
+import fost
+body = moored_hull6()
+def peak(duration):
+    fost.simulate_many(body, fost.Jonswap(3.0, 9.0, seed=1), duration, 0.05, keep={keep!r},
+                       radiation="state_space", progress=False, workers=1)
+    return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
+short = peak(500.0)
+print(peak(3500.0) - short)
+"""
+
+
+def _growth(keep: str) -> int:
+    """Growth (KiB) of the peak RSS from a 500 s to a 3500 s run, output every step."""
+    code = _PROBE.format(tests=str(Path(__file__).parent), keep=keep)
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                         check=True, timeout=120)
+    return int(out.stdout.split()[-1])
+
+
+def test_statistics_memory_does_not_grow_like_the_series():
+    # 60000 more samples of y, v, a and 9 force components of 6 DOFs: 35 MB of series. What a
+    # statistics run still grows by is the wave realisation on the dt/2 grid (6.7 MB of
+    # excitation and elevation, and the synthesis' temporaries), made before the run starts.
+    series, stats = _growth("series"), _growth("statistics")
+    assert series > 30_000, series
+    assert stats < 0.6 * series, (stats, series)
