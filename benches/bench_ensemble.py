@@ -1,23 +1,27 @@
 """Benchmark: ensembles of 3-hour irregular runs (issue 7).
 
-Body: the 6-DOF closed-form hull of the tests (coupled surge-pitch and sway-roll kernels, 60 s
-kernel) with four mooring lines, JONSWAP Hs = 3 m, Tp = 9 s, dt = 0.05 s.
+Body: the FOST of the thesis, ``fost.examples.fost_tank(0.4, case)`` with the oil frozen
+(``"solid"``, 6 coordinates) and sloshing (``"filled"``, 6 hull DOFs + the tank's modal
+coordinates), its shipped hull coefficients and moorings; JONSWAP Hs = 3 m, Tp = 9 s, dt = 0.05 s.
 
 1. Runs per minute of ``fost.simulate_many(..., keep="statistics")`` on 1 and on 2 threads, in
-   convolution and state-space modes, against the reference in the same process: a Python loop
-   of single ``fost.simulate`` calls followed by ``Result.statistics()``. The parallel efficiency
+   convolution and state-space modes, for both cases, against the reference in the same
+   process: a Python loop of single ``fost.simulate`` calls followed by
+   ``Result.statistics()``. The parallel efficiency
    is (rate on 2 threads) / (2 x rate on 1 thread). Wall-clock times (the runs are parallel), so
    other load on a shared machine lowers the 2-thread numbers: the load average is printed, as is
    the efficiency the machine itself offers (a GIL-free SHA-256 loop on 1 and 2 threads), and
    so are the CPU seconds per run on 1 and 2 threads (equal when the threads do not slow each
    other down: the work per run does not grow with the thread count).
 2. Peak memory (the child process's maximum resident set) of ``simulate_many`` with
-   ``keep="statistics"`` for 10 and for 100 runs: it must not grow with the number of runs.
-   ``--memory-output-dt`` sets the output step of these runs (default: every step, the largest
-   in-flight series; 0.5 s is a typical post-processing step).
+   ``keep="statistics"`` (the filled FOST) for 10 and for 100 runs: it must not grow with the
+   number of runs. The runs are shortened (``--memory-hours``, default 0.5 h) so that 100 runs
+   fit a short bench; the statistics are accumulated while each run integrates, so only the wave
+   realisation of each in-flight run grows with the duration. ``--memory-output-dt`` sets the
+   output step (default: every step).
 
 Run: python benches/bench_ensemble.py [--hours 3] [--runs 4] [--memory-runs 10 100]
-     [--memory-output-dt 0.5]
+     [--memory-hours 0.5] [--memory-output-dt 0.5]
 """
 
 from __future__ import annotations
@@ -28,14 +32,9 @@ import resource
 import subprocess
 import sys
 import time
-from pathlib import Path
-
-import numpy as np
 
 import fost
-
-sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))
-from ensemble_helpers import moored_hull6  # noqa: E402
+import fost.examples
 
 DT = 0.05
 WAVE = fost.Jonswap(3.0, 9.0)
@@ -88,7 +87,7 @@ def machine_efficiency(seconds=1.0):
 
 
 def memory_child(runs, duration, radiation, output_dt):
-    body = moored_hull6()
+    body = fost.examples.fost_tank(0.4, "filled")
     fost.simulate_many(body, WAVE, duration, DT, seeds=runs, radiation=radiation,
                        output_dt=output_dt, progress=False)
     print(resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0)  # MiB (Linux: KiB)
@@ -99,7 +98,7 @@ def main():
     p.add_argument("--hours", type=float, default=3.0)
     p.add_argument("--runs", type=int, default=4, help="runs per throughput measurement")
     p.add_argument("--memory-runs", type=int, nargs="*", default=[10, 100])
-    p.add_argument("--memory-hours", type=float, default=3.0)
+    p.add_argument("--memory-hours", type=float, default=0.5)
     p.add_argument("--memory-radiation", default="state_space")
     p.add_argument("--memory-output-dt", type=float, default=None,
                    help="output step of the memory runs in s (default: every step)")
@@ -110,25 +109,26 @@ def main():
                      a.memory_output_dt)
         return
     duration = 3600.0 * a.hours
-    body = moored_hull6()
-    print(f"6-DOF hull, 4 lines, JONSWAP 3 m / 9 s, {a.hours:g} h runs at dt = {DT} s, "
+    print(f"FOST (fill 0.4), JONSWAP 3 m / 9 s, {a.hours:g} h runs at dt = {DT} s, "
           f"{a.runs} runs per measurement; {os.cpu_count()} cores, load average "
           f"{os.getloadavg()[0]:.2f} at start")
-    print(f"{'radiation':<13}{'loop of simulate':>18}{'1 thread':>11}{'2 threads':>11}"
+    print(f"{'case':<8}{'radiation':<13}{'loop of simulate':>18}{'1 thread':>11}{'2 threads':>11}"
           f"{'efficiency':>12}{'x loop (2 thr)':>16}{'CPU s/run 1|2 thr':>20}")
-    for radiation in ("state_space", "convolution"):
-        ref = loop_rate(body, radiation, duration, a.runs)
-        r1, c1 = rate(body, radiation, duration, a.runs, 1)
-        r2, c2 = rate(body, radiation, duration, a.runs, 2)
-        print(f"{radiation:<13}{ref:>13.1f} /min{r1:>6.1f} /min{r2:>6.1f} /min"
-              f"{100 * r2 / (2 * r1):>10.0f} %{r2 / ref:>15.2f}x{c1:>12.2f} | {c2:.2f}")
+    for case in ("solid", "filled"):
+        body = fost.examples.fost_tank(0.4, case)
+        for radiation in ("state_space", "convolution"):
+            ref = loop_rate(body, radiation, duration, a.runs)
+            r1, c1 = rate(body, radiation, duration, a.runs, 1)
+            r2, c2 = rate(body, radiation, duration, a.runs, 2)
+            print(f"{case:<8}{radiation:<13}{ref:>13.1f} /min{r1:>6.1f} /min{r2:>6.1f} /min"
+                  f"{100 * r2 / (2 * r1):>10.0f} %{r2 / ref:>15.2f}x{c1:>12.2f} | {c2:.2f}")
     print(f"load average at end {os.getloadavg()[0]:.2f}; the machine's own parallel efficiency "
           f"now (SHA-256 on 1 and 2 threads): {100 * machine_efficiency():.0f} %")
     if a.memory_runs:
         every = ("every step" if a.memory_output_dt is None
                  else f"output every {a.memory_output_dt:g} s")
-        print(f"peak memory, keep='statistics', {a.memory_radiation}, {a.memory_hours:g} h runs, "
-              f"{every} (each in-flight run holds its series until reduced):")
+        print(f"peak memory, keep='statistics', filled FOST, {a.memory_radiation}, "
+              f"{a.memory_hours:g} h runs (shortened), {every}:")
         for n in a.memory_runs:
             t0 = time.perf_counter()
             extra = ([] if a.memory_output_dt is None
@@ -139,10 +139,12 @@ def main():
                                  check=True, capture_output=True, text=True).stdout
             print(f"  {n:>4} runs: peak RSS {float(out.split()[-1]):8.1f} MiB "
                   f"({time.perf_counter() - t0:.0f} s)")
-    # Size check: what keep="series" would hold for one run (12 arrays of (n_t, 6) floats).
+    # What keep="series" would hold for one run: y, v, a and 9 force components, each
+    # (n_t, n + m) floats.
+    size = fost.examples.fost_tank(0.4, "filled").prepare(DT, radiation="state_space")
     n_t = int(round(duration / DT)) + 1
-    print(f"(one {a.hours:g} h run kept as series: {12 * 6 * 8 * n_t / 2**20:.0f} MiB; "
-          f"kept as statistics: {np.dtype(float).itemsize * 5 * (6 * 2 + 4 + 1) / 1024:.1f} KiB)")
+    print(f"(one {a.hours:g} h filled run kept as series: "
+          f"{12 * (size.n + size.m) * 8 * n_t / 2**20:.0f} MiB; as statistics: a few KiB)")
 
 
 if __name__ == "__main__":
