@@ -13,7 +13,7 @@ coordinates), its shipped hull coefficients and moorings; JONSWAP Hs = 3 m, Tp =
    the efficiency the machine itself offers (a GIL-free SHA-256 loop on 1 and 2 threads), and
    so are the CPU seconds per run on 1 and 2 threads (equal when the threads do not slow each
    other down: the work per run does not grow with the thread count).
-2. Peak memory (the child process's maximum resident set) of ``simulate_many`` with
+2. Peak memory (the child process's peak resident set, VmHWM; Linux) of ``simulate_many`` with
    ``keep="statistics"`` (the filled FOST) for 10 and for 100 runs: it must not grow with the
    number of runs. The runs are shortened (``--memory-hours``, default 0.5 h) so that 100 runs
    fit a short bench; the statistics are accumulated while each run integrates, so only the wave
@@ -28,7 +28,6 @@ from __future__ import annotations
 
 import argparse
 import os
-import resource
 import subprocess
 import sys
 import time
@@ -90,7 +89,10 @@ def memory_child(runs, duration, radiation, output_dt):
     body = fost.examples.fost_tank(0.4, "filled")
     fost.simulate_many(body, WAVE, duration, DT, seeds=runs, radiation=radiation,
                        output_dt=output_dt, progress=False)
-    print(resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0)  # MiB (Linux: KiB)
+    # VmHWM: the peak of this process's own memory map. (ru_maxrss would start from the
+    # parent's resident size, which the fork passes on, and so reported the bench's own.)
+    with open("/proc/self/status") as f:
+        print(next(int(ln.split()[1]) for ln in f if ln.startswith("VmHWM:")) / 1024.0)  # MiB
 
 
 def main():

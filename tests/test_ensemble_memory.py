@@ -1,5 +1,5 @@
 """keep="statistics" reduces each run while it integrates: its output memory does not grow with
-the duration (measured as the peak resident size of a fresh process)."""
+the duration (measured as the peak resident size, VmHWM, of a fresh process)."""
 
 from __future__ import annotations
 
@@ -7,8 +7,10 @@ import subprocess
 import sys
 from pathlib import Path
 
+import pytest
+
 _PROBE = """
-import resource, sys
+import sys
 sys.path.insert(0, {tests!r})
 from ensemble_helpers import moored_hull6
 import fost
@@ -16,7 +18,11 @@ body = moored_hull6()
 def peak(duration):
     fost.simulate_many(body, fost.Jonswap(3.0, 9.0, seed=1), duration, 0.05, keep={keep!r},
                        radiation="state_space", progress=False, workers=1)
-    return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
+    # VmHWM (KiB), the peak of this process's own memory map: ru_maxrss would start from the
+    # parent's resident size, which a fork passes on.
+    with open("/proc/self/status") as f:
+        return next(int(l.split()[1]) for l in f if l.startswith("VmHWM:"))
+peak(50.0)  # one-time costs first: imports, the system's preparation
 short = peak(500.0)
 print(peak(3500.0) - short)
 """
@@ -30,6 +36,7 @@ def _growth(keep: str) -> int:
     return int(out.stdout.split()[-1])
 
 
+@pytest.mark.skipif(not Path("/proc/self/status").exists(), reason="needs Linux /proc")
 def test_statistics_memory_does_not_grow_like_the_series():
     # 60000 more samples of y, v, a and 9 force components of 6 DOFs: 35 MB of series. What a
     # statistics run still grows by is the wave realisation on the dt/2 grid (6.7 MB of

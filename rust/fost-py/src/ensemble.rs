@@ -4,7 +4,7 @@
 //! callable `realise(i)` for its run's realisation (the same `wave.realise` that
 //! `fost.simulate` calls; it holds the GIL only for its Python glue, the synthesis itself runs in
 //! Rust without it). Signals are only seen on Python's main thread, so the main thread waits
-//! here: every 0.1 s it checks for Ctrl-C (which cancels the runs) and reports the number of
+//! here: every 0.1 s (and when the runs end) it checks for Ctrl-C (which cancels the runs) and reports the number of
 //! finished runs to the `progress` callable.
 
 use crate::cummins::{output_dict, CumminsSystem};
@@ -18,6 +18,7 @@ use numpy::{IntoPyArray, PyArray2, PyReadonlyArray1, PyReadonlyArray2};
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
 use std::sync::atomic::Ordering;
+use std::sync::mpsc::RecvTimeoutError;
 use std::sync::Mutex;
 use std::time::Duration;
 
@@ -94,7 +95,14 @@ fn run_many<'py>(
     let mut interrupt: Option<PyErr> = None;
     let result = py.detach(|| {
         std::thread::scope(|s| {
-            let worker = s.spawn(|| core_run_many(&sys, n_runs, job, &base, keep, workers, &state));
+            // The worker drops `done_tx` as it ends, which wakes the wait below at once (no
+            // 0.1 s floor on a short ensemble).
+            let (done_tx, done_rx) = std::sync::mpsc::channel::<()>();
+            let worker = s.spawn(|| {
+                let r = core_run_many(&sys, n_runs, job, &base, keep, workers, &state);
+                drop(done_tx);
+                r
+            });
             let mut reported = usize::MAX;
             loop {
                 let finished = worker.is_finished();
@@ -119,7 +127,10 @@ fn run_many<'py>(
                 if finished {
                     break;
                 }
-                std::thread::sleep(Duration::from_millis(100));
+                if done_rx.recv_timeout(Duration::from_millis(100)) == Err(RecvTimeoutError::Disconnected) {
+                    // The worker is returning: wait for it rather than poll.
+                    std::thread::yield_now();
+                }
             }
             worker.join().unwrap_or(Err(FostError::numerical("ensemble", "a worker thread panicked")))
         })
