@@ -142,6 +142,22 @@ fn slosh_internal_kernel<'py>(
     Ok(k.into_pyarray(py))
 }
 
+type Fold = fn(ndarray::ArrayView1<f64>, ndarray::ArrayView3<f64>, f64, f64) -> fost_core::Result<ndarray::Array3<f64>>;
+
+/// Shared conversion of the two folds (two-sided and causal) of `fost_core::slosh::periodic`.
+fn fold_with<'py>(
+    py: Python<'py>,
+    t: PyReadonlyArray1<'py, f64>,
+    values: PyReadonlyArray3<'py, f64>,
+    period: f64,
+    dt: f64,
+    fold: Fold,
+) -> PyResult<Bound<'py, PyArray3<f64>>> {
+    let (t, v) = (t.as_array(), values.as_array());
+    let out = crate::convert::detached(py, |_| fold(t, v, period, dt))?;
+    Ok(out.into_pyarray(py))
+}
+
 /// Fold a kernel sampled at 0, dt, 2 dt, ... into its periodic form (N_P, n, n).
 #[pyfunction]
 fn slosh_fold_kernel<'py>(
@@ -151,9 +167,7 @@ fn slosh_fold_kernel<'py>(
     period: f64,
     dt: f64,
 ) -> PyResult<Bound<'py, PyArray3<f64>>> {
-    let (t, v) = (t.as_array(), values.as_array());
-    let out = crate::convert::detached(py, |_| slosh::periodic::fold(t, v, period, dt))?;
-    Ok(out.into_pyarray(py))
+    fold_with(py, t, values, period, dt, slosh::periodic::fold)
 }
 
 /// A causal (radiation) kernel folded over the wave period for the trapezoid rule (N_P, n, n)
@@ -166,9 +180,7 @@ fn slosh_fold_causal<'py>(
     period: f64,
     dt: f64,
 ) -> PyResult<Bound<'py, PyArray3<f64>>> {
-    let (t, v) = (t.as_array(), values.as_array());
-    let out = crate::convert::detached(py, |_| slosh::periodic::fold_causal(t, v, period, dt))?;
-    Ok(out.into_pyarray(py))
+    fold_with(py, t, values, period, dt, slosh::periodic::fold_causal)
 }
 
 /// Periodised pole terms (N_P, n, n) for poles (n_p,) and pole mass matrices (n_p, n, n).

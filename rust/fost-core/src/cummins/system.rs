@@ -49,6 +49,27 @@ pub struct SystemSpec {
     pub dt: f64,
 }
 
+#[cfg(test)]
+impl SystemSpec {
+    /// A one-DOF linear oscillator with no radiation, moorings or forces (unit tests only).
+    pub(crate) fn one_dof(mass: f64, damping: f64, stiffness: f64, dt: f64) -> Self {
+        SystemSpec {
+            n: 1,
+            mass: Array2::from_elem((1, 1), mass),
+            damping: Array2::from_elem((1, 1), damping),
+            stiffness: Array2::from_elem((1, 1), stiffness),
+            quadratic_damping: None,
+            radiation: Radiation::None,
+            origins: vec![],
+            springs: vec![],
+            connectors: vec![],
+            constant_force: vec![0.0],
+            loads: vec![],
+            dt,
+        }
+    }
+}
+
 /// The prepared system: `Send + Sync`, shared by many runs.
 pub struct System {
     pub(crate) spec: SystemSpec,

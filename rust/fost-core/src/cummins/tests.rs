@@ -34,21 +34,7 @@ fn exact_ss() -> StateSpaceRadiation {
 }
 
 fn one_dof(radiation: Radiation, dt: f64, loads: Vec<Arc<dyn Load>>, k_matrix: f64) -> System {
-    System::new(SystemSpec {
-        n: 1,
-        mass: array![[100.0]],
-        damping: array![[2.0]],
-        stiffness: array![[k_matrix]],
-        quadratic_damping: None,
-        radiation,
-        origins: vec![],
-        springs: vec![],
-        connectors: vec![],
-        constant_force: vec![0.0],
-        loads,
-        dt,
-    })
-    .unwrap()
+    System::new(SystemSpec { radiation, loads, ..SystemSpec::one_dof(100.0, 2.0, k_matrix, dt) }).unwrap()
 }
 
 fn decay(sys: &System, steps: usize) -> Output {
@@ -112,21 +98,7 @@ fn load_trait_force_equals_matrix_term() {
 /// Undamped, kernel-free oscillator: RK4's solution is the exact one to O(h^4).
 #[test]
 fn harmonic_oscillator_is_fourth_order() {
-    let sys = System::new(SystemSpec {
-        n: 1,
-        mass: array![[2.0]],
-        damping: array![[0.0]],
-        stiffness: array![[8.0]],
-        quadratic_damping: None,
-        radiation: Radiation::None,
-        origins: vec![],
-        springs: vec![],
-        connectors: vec![],
-        constant_force: vec![0.0],
-        loads: vec![],
-        dt: 0.01,
-    })
-    .unwrap();
+    let sys = System::new(SystemSpec::one_dof(2.0, 0.0, 8.0, 0.01)).unwrap();
     let out = decay(&sys, 1000);
     // x = 0.5 cos 2t + 0.05 sin 2t.
     for (r, &t) in out.time.iter().enumerate() {

@@ -124,26 +124,12 @@ where
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::cummins::{Radiation, SystemSpec};
+    use crate::cummins::SystemSpec;
     use ndarray::Array2;
 
     /// A damped oscillator (1 DOF) forced by a different sine per run.
     fn system() -> System {
-        System::new(SystemSpec {
-            n: 1,
-            mass: Array2::from_elem((1, 1), 2.0),
-            damping: Array2::from_elem((1, 1), 0.3),
-            stiffness: Array2::from_elem((1, 1), 5.0),
-            quadratic_damping: None,
-            radiation: Radiation::None,
-            origins: vec![],
-            springs: vec![],
-            connectors: vec![],
-            constant_force: vec![0.0],
-            loads: vec![],
-            dt: 0.01,
-        })
-        .unwrap()
+        System::new(SystemSpec::one_dof(2.0, 0.3, 5.0, 0.01)).unwrap()
     }
 
     fn job(i: usize, ns: usize) -> Result<Job> {

@@ -159,7 +159,7 @@ fn jacobian(sh: &Shooter, st: &[f64], f: &[f64], size: f64, cancel: &(dyn Fn() -
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::cummins::{Radiation, SystemSpec};
+    use crate::cummins::SystemSpec;
     use ndarray::Array3;
     use std::sync::Arc;
 
@@ -175,21 +175,7 @@ mod tests {
             let w = 2.0 * std::f64::consts::PI / period;
             let kp = super::super::periodic::pole_images(&[wn], Array3::from_elem((1, 1, 1), mp).view(), period, dt).unwrap();
             let load = Arc::new(PeriodicKernelLoad::new(kp.view(), dt).unwrap());
-            let sys = System::new(SystemSpec {
-                n: 1,
-                mass: Array2::from_elem((1, 1), m),
-                damping: Array2::zeros((1, 1)),
-                stiffness: Array2::from_elem((1, 1), c),
-                quadratic_damping: None,
-                radiation: Radiation::None,
-                origins: vec![],
-                springs: vec![],
-                connectors: vec![],
-                constant_force: vec![0.0],
-                loads: vec![load.clone()],
-                dt,
-            })
-            .unwrap();
+            let sys = System::new(SystemSpec { loads: vec![load.clone()], ..SystemSpec::one_dof(m, 0.0, c, dt) }).unwrap();
             let ns = 3 * np;
             let exc = Array2::from_shape_fn((2 * ns + 1, 1), |(j, _)| (w * j as f64 * dt / 2.0).cos());
             let forcing = Forcing { excitation: exc.view(), elevation: ndarray::ArrayView1::from(&[] as &[f64]), mean_force: &[] };
