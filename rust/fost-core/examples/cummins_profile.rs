@@ -3,7 +3,8 @@
 //! `tests/closed_form.py::hull6` (10 closed-form kernel terms, their exact 20-state realisation),
 //! dt = 0.05 s, 60 s kernel, harmonic excitation.
 //!
-//! Run: cargo run --release -p fost-core --example cummins_profile -- [state_space|convolution] [steps]
+//! Run: cargo run --release -p fost-core --example cummins_profile -- [state_space|convolution] [steps] [repeats]
+//! [output_every]
 
 #![allow(clippy::print_stdout)]
 
@@ -75,10 +76,27 @@ fn main() {
     let exc = Array2::from_shape_fn((2 * steps + 1, n), |(k, i)| 1e5 * (1.0 + i as f64) * (0.7 * k as f64 * dt / 2.0 + 0.1 * i as f64).sin());
     let no_elevation = Array1::zeros(0);
     let forcing = Forcing { excitation: exc.view(), elevation: no_elevation.view(), mean_force: &[] };
-    let spec = RunSpec { n_steps: steps, output_every: 10, y0: vec![0.0; n], v0: vec![0.0; n], ramp: 20.0 };
-    let t0 = std::time::Instant::now();
-    let out = run(&sys, &forcing, &spec, &|| false).unwrap();
-    let el = t0.elapsed().as_secs_f64();
+    let every: usize = args.get(4).and_then(|s| s.parse().ok()).unwrap_or(10);
+    let spec = RunSpec { n_steps: steps, output_every: every, y0: vec![0.0; n], v0: vec![0.0; n], ramp: 20.0 };
+    // On-CPU time of this thread (Linux /proc/thread-self/schedstat, ns): unlike the wall
+    // clock it does not count the time other processes hold the core.
+    let cpu = || -> Option<f64> {
+        let s = std::fs::read_to_string("/proc/thread-self/schedstat").ok()?;
+        s.split_whitespace().next()?.parse::<f64>().ok().map(|ns| ns * 1e-9)
+    };
+    let repeats: usize = args.get(3).and_then(|s| s.parse().ok()).unwrap_or(1);
+    let mut best = f64::INFINITY;
+    let mut out = None;
+    for _ in 0..repeats {
+        let (t0, c0) = (std::time::Instant::now(), cpu());
+        out = Some(run(&sys, &forcing, &spec, &|| false).unwrap());
+        let el = match (c0, cpu()) {
+            (Some(a), Some(b)) => b - a,
+            _ => t0.elapsed().as_secs_f64(),
+        };
+        best = best.min(el);
+    }
+    let out = out.expect("at least one run");
     let last = out.y.row(out.y.nrows() - 1);
-    println!("{mode}: {steps} steps, {:.3} us/step, y_end = {:?}", 1e6 * el / steps as f64, last.to_vec());
+    println!("{mode}: {steps} steps, {:.3} us/step (best of {repeats}, thread CPU time), y_end = {:?}", 1e6 * best / steps as f64, last.to_vec());
 }

@@ -3,6 +3,7 @@
 use super::load::{Accepted, LoadContext, LoadRun, Stage};
 use super::memory::MemoryRun;
 use super::output::Output;
+use super::propagator::LinearStep;
 use super::record::{Recorder, Sample, SeriesRecorder};
 use super::system::{Radiation, System};
 use crate::error::{FostError, Result};
@@ -276,6 +277,10 @@ fn run_any(
     // so each RK4 combination is a single loop; `rates` holds its four stage rates k1 .. k4.
     let nx = 2 * nn + nz;
     let mut x = [&spec.y0[..], &spec.v0[..], &vec![0.0; nz][..]].concat();
+    if let Some(lin) = sys.linear.as_ref() {
+        let constant = &sys.spec.constant_force;
+        return run_linear(lin, &ev, forcing, spec, cancel, rec, &mut w, x, constant);
+    }
     let mut xs = vec![0.0; nx];
     let mut rates = vec![0.0; 4 * nx];
     let zero_a = vec![0.0; nn];
@@ -341,8 +346,93 @@ fn run_any(
     Ok(())
 }
 
+/// The time loop of a linear system: each step is one product with the closed-form RK4 step
+/// matrix (`super::propagator`); the stage rates are evaluated only at output times, for the
+/// recorded accelerations and force components.
+#[allow(clippy::too_many_arguments)]
+#[inline(always)]
+fn run_linear(
+    lin: &LinearStep,
+    ev: &Ctx,
+    forcing: &Forcing,
+    spec: &RunSpec,
+    cancel: &(dyn Fn() -> bool + Sync),
+    rec: &mut dyn Recorder,
+    w: &mut Scratch,
+    x0: Vec<f64>,
+    constant: &[f64],
+) -> Result<()> {
+    let (n, nn, h, ns) = (ev.sys.spec.n, ev.sys.size(), ev.sys.spec.dt, spec.n_steps);
+    let nx = lin.state_len();
+    debug_assert_eq!(lin.input_len(), 3 * n);
+    let mut x = x0;
+    let mut next = vec![0.0; lin.padded_len()];
+    let mut rates = vec![0.0; nx];
+    let mut no_loads: Vec<Box<dyn LoadRun + '_>> = Vec::new();
+    // The forces g_j = r(t_j) (F_exc + F_mean + F_const) of `Ctx::eval` (the radiation is in
+    // the step matrix) on the half-step grid, a block of steps at a time: step k reads rows
+    // 2k, 2k + 1, 2k + 2, contiguous.
+    const BLOCK: usize = 256;
+    let mut gbuf = vec![0.0; (2 * BLOCK + 1) * n];
+    for k in 0..=ns {
+        if k % 2048 == 2047 && cancel() {
+            return Err(FostError::Interrupted);
+        }
+        let t = k as f64 * h;
+        if k % spec.output_every == 0 {
+            let st = Stage { t, step: k, fraction: 0.0, y: &x[..nn], v: &x[nn..2 * nn] };
+            ev.eval(&st, 2 * k, &x, None, &mut no_loads, w, &mut rates, true);
+            rec.record(&Sample {
+                index: k / spec.output_every,
+                t,
+                y: &x[..nn],
+                v: &x[nn..2 * nn],
+                a: &rates[nn..2 * nn],
+                forces: &w.comp,
+                tensions: &w.tensions,
+                connector_tensions: &w.ctens,
+                elevation: if forcing.elevation.is_empty() { None } else { Some(forcing.elevation[2 * k]) },
+            });
+        }
+        if k == ns {
+            break;
+        }
+        let kb = k % BLOCK;
+        if kb == 0 {
+            let rows = 2 * BLOCK.min(ns - k) + 1;
+            for (r, g) in gbuf.chunks_exact_mut(n).take(rows).enumerate() {
+                // The stage times of `run_any`: t_k and t_k + h/2 (t_k + h is the next t_k).
+                let tj = (k + r / 2) as f64 * h + if r % 2 == 1 { 0.5 * h } else { 0.0 };
+                let rj = ramp(tj, ev.ramp);
+                let exc = if ev.exc.is_empty() { &ev.zeros[..] } else { &ev.exc[(2 * k + r) * n..(2 * k + r + 1) * n] };
+                for i in 0..n {
+                    g[i] = rj * (exc[i] + ev.mean[i] + constant[i]);
+                }
+            }
+        }
+        lin.step(&x, &gbuf[2 * kb * n..(2 * kb + 3) * n], &mut next);
+        x.copy_from_slice(&next[..nx]);
+        if !all_finite(&x[..2 * nn]) {
+            return Err(FostError::numerical(
+                "RK4",
+                format!("the state became non-finite at t = {:.6} s; dt = {h} s is too coarse for the system", t + h),
+            ));
+        }
+    }
+    Ok(())
+}
+
 /// True when every entry is finite: x * 0 is 0 for a finite x and NaN for an infinite or NaN
 /// one, so the sum is exactly 0 only then (branch-free, unlike a short-circuiting search).
 fn all_finite(x: &[f64]) -> bool {
-    x.iter().fold(0.0, |s, &xi| s + xi * 0.0) == 0.0
+    // Four partial sums: a short dependency chain.
+    let mut s = [0.0; 4];
+    let mut chunks = x.chunks_exact(4);
+    for c in &mut chunks {
+        for l in 0..4 {
+            s[l] += c[l] * 0.0;
+        }
+    }
+    let tail = chunks.remainder().iter().fold(0.0, |t, &xi| t + xi * 0.0);
+    s[0] + s[1] + s[2] + s[3] + tail == 0.0
 }

@@ -360,7 +360,7 @@ impl MemoryRun<'_> {
         if k == 0 {
             self.v0.copy_from_slice(&v[..n]);
         }
-        if mk.parts > 0 && k % b == 0 {
+        if mk.parts > 0 && k.is_multiple_of(b) {
             self.new_block(k / b)?;
         }
         let np = mk.pairs.len();

@@ -49,6 +49,7 @@ pub mod load;
 pub mod memory;
 pub mod mooring;
 pub mod output;
+mod propagator;
 pub mod record;
 pub mod statespace;
 pub mod system;

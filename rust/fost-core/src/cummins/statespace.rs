@@ -32,6 +32,17 @@ impl Csr {
         Csr { rows, start, col, val }
     }
 
+    /// Row-major dense copy (rows x cols).
+    fn dense(&self, cols: usize) -> Vec<f64> {
+        let mut out = vec![0.0; self.rows * cols];
+        for i in 0..self.rows {
+            for k in self.start[i]..self.start[i + 1] {
+                out[i * cols + self.col[k]] = self.val[k];
+            }
+        }
+        out
+    }
+
     /// out += self x.
     fn mul_add(&self, x: &[f64], out: &mut [f64]) {
         for i in 0..self.rows {
@@ -124,6 +135,16 @@ impl Blocks {
     }
 }
 
+/// Dense row-major copies of A (nz x nz), B (nz x n), C (n x nz), D (n x n).
+#[derive(Debug, Clone, PartialEq)]
+pub(crate) struct DenseRealisation {
+    pub nz: usize,
+    pub a: Vec<f64>,
+    pub b: Vec<f64>,
+    pub c: Vec<f64>,
+    pub d: Vec<f64>,
+}
+
 /// The radiation force realisation for n DOFs with nz states.
 #[derive(Debug, Clone, PartialEq)]
 pub struct StateSpaceRadiation {
@@ -164,6 +185,12 @@ impl StateSpaceRadiation {
     /// Number of DOFs and of states.
     pub fn dims(&self) -> (usize, usize) {
         (self.n, self.nz)
+    }
+
+    /// The matrices, dense (for the closed-form linear step, `super::propagator`).
+    pub(crate) fn dense(&self) -> DenseRealisation {
+        let (n, nz) = (self.n, self.nz);
+        DenseRealisation { nz, a: self.a.dense(nz), b: self.b.dense(n), c: self.c.dense(nz), d: self.d.dense(n) }
     }
 
     /// dz = A z + B v and mu = C z + D v.

@@ -4,6 +4,7 @@ use super::geometry::V3;
 use super::load::Load;
 use super::memory::MemoryKernel;
 use super::mooring::{Connector, Spring};
+use super::propagator::LinearStep;
 use super::statespace::StateSpaceRadiation;
 use crate::error::{FostError, Result};
 use nalgebra::DMatrix;
@@ -83,6 +84,8 @@ pub struct System {
     /// zero): only those are accumulated.
     pub(crate) active_force: Vec<usize>,
     pub(crate) active_state: Vec<usize>,
+    /// The RK4 step in closed form when the system is linear (see [`super::propagator`]).
+    pub(crate) linear: Option<LinearStep>,
 }
 
 impl System {
@@ -157,7 +160,9 @@ impl System {
         let nonzero = |j: usize| cols[j * nn..(j + 1) * nn].iter().any(|&c| c != 0.0);
         let active_force = (0..nn).filter(|&j| nonzero(j)).collect();
         let active_state = (0..2 * nn).filter(|&j| nonzero(nn + j)).collect();
-        Ok(System { spec, dense_d, dense_c, cols, active_force, active_state })
+        let mut sys = System { spec, dense_d, dense_c, cols, active_force, active_state, linear: None };
+        sys.linear = LinearStep::new(&sys);
+        Ok(sys)
     }
 
     /// acc = [M^-1 | -M^-1 C | -M^-1 D] [g, y, v], i.e. the acceleration M^-1 (g - C y - D v),
@@ -190,6 +195,12 @@ impl System {
         let mut a = [0.0; N];
         self.accumulate(g, state, &mut a);
         acc[..N].copy_from_slice(&a);
+    }
+
+    /// True when each RK4 step is done in closed form (a linear system; see
+    /// [`super::propagator`]), false when the four stages are evaluated.
+    pub fn is_linear(&self) -> bool {
+        self.linear.is_some()
     }
 
     /// Total number of coordinates n + m.

@@ -27,7 +27,7 @@ fn rect_mode(excitation: Excitation, n: usize, len: f64, h: f64, g: f64, m_l: f6
 /// Yaw mode (i, j) of the L x B tank; `None` when its modal inertia vanishes (i = j, L = B).
 fn yaw_mode(i: usize, j: usize, l: f64, b: f64, h: f64, g: f64, rho: f64) -> Option<Mode> {
     let (ki, kj) = ((2 * i - 1) as f64 * PI / l, (2 * j - 1) as f64 * PI / b);
-    let s = if (i + j) % 2 == 0 { 1.0 } else { -1.0 };
+    let s = if (i + j).is_multiple_of(2) { 1.0 } else { -1.0 };
     let psi = 16.0 * s * (kj * kj - ki * ki) / (l * b * ki * ki * kj * kj * (ki * ki + kj * kj));
     let kappa = (ki * ki + kj * kj).sqrt();
     let w2 = g * kappa * (kappa * h).tanh();

@@ -42,7 +42,7 @@ pub fn welch(x: ArrayView2<f64>, dt: f64, nperseg: usize) -> Result<(Array1<f64>
             }
             fwd.process(&mut buf, &mut spec).map_err(|e| FostError::numerical("welch FFT", e.to_string()))?;
             for f in 0..nf {
-                let edge = f == 0 || (nperseg % 2 == 0 && f == nf - 1);
+                let edge = f == 0 || (nperseg.is_multiple_of(2) && f == nf - 1);
                 s[[f, ch]] += spec[f].norm_sqr() * scale * if edge { 0.5 } else { 1.0 };
             }
         }

@@ -124,7 +124,7 @@ pub fn filter_record(record: ArrayView1<f64>, transfer: ArrayView2<Complex64>, n
             s2[k] = spec[k] * transfer[[k, ch]] / n_fft as f64;
         }
         s2[0].im = 0.0;
-        if n_fft % 2 == 0 {
+        if n_fft.is_multiple_of(2) {
             s2[nt - 1].im = 0.0;
         }
         inv.process(&mut s2, &mut sig).map_err(|e| FostError::numerical("record FFT", e.to_string()))?;

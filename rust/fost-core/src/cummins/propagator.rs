@@ -1,0 +1,317 @@
+//! The classical RK4 step of a *linear* system in closed form.
+//!
+//! When every force is linear in the state (no mooring springs or connectors, whose geometry is
+//! exact and so non-linear, no quadratic damping, no extra loads) and the radiation is a
+//! state-space realisation (or absent), the whole rate is X' = A X + B g(t) with
+//! X = [y, v, z] (coordinates, velocities, radiation states) and g the external hull forces.
+//! Classical RK4 applied to it,
+//!
+//!   k1 = A X + B g0,  k2 = A (X + h/2 k1) + B g½,  k3 = A (X + h/2 k2) + B g½,
+//!   k4 = A (X + h k3) + B g1,  X+ = X + h/6 (k1 + 2 k2 + 2 k3 + k4),
+//!
+//! expands exactly (collect the powers of A; e.g. Hairer, Norsett & Wanner 1993, *Solving
+//! Ordinary Differential Equations I*, sec. II.1, the stability function of RK4) into
+//!
+//!   X+ = P X + Q0 g0 + Q1 g½ + Q2 g1,
+//!   P  = I + hA + (hA)²/2 + (hA)³/6 + (hA)⁴/24,
+//!   Q0 = h/6 [I + hA + (hA)²/2 + (hA)³/4] B,
+//!   Q1 = h/6 [4 I + 2 hA + (hA)²/2] B,
+//!   Q2 = h/6 B.
+//!
+//! This is the same RK4 step (same order, same stability, same answer up to rounding), done as
+//! one dense matrix-vector product of [P | Q0 | Q1 | Q2] with [X; g0; g½; g1] instead of four
+//! stage evaluations: the product streams through registers with no data-dependent indexing.
+
+use super::system::{Radiation, System};
+
+/// Lanes per column chunk: the accumulator of one chunk fills one AVX-512 (or two AVX2)
+/// registers.
+const LANES: usize = 8;
+
+/// [P | Q0 | Q1 | Q2] of one system and step, column-major with the column length padded to a
+/// multiple of [`LANES`].
+#[derive(Debug, Clone, PartialEq)]
+pub(crate) struct LinearStep {
+    /// State size nx = 2 (n + m) + nz.
+    nx: usize,
+    /// Hull DOFs n (the length of each input g).
+    n: usize,
+    /// Padded column length (a multiple of LANES, >= nx).
+    ld: usize,
+    /// nx + 3 n columns of ld / LANES chunks each.
+    mat: Vec<[f64; LANES]>,
+    /// The columns that are not all zero (those alone are accumulated), state (j < nx) and
+    /// input columns.
+    active_state: Vec<usize>,
+    active_input: Vec<usize>,
+}
+
+impl LinearStep {
+    /// The closed-form step of `sys`, or None when the system has a non-linear force (then the
+    /// integrator evaluates the four stages).
+    pub(crate) fn new(sys: &System) -> Option<Self> {
+        let s = &sys.spec;
+        if !(s.springs.is_empty() && s.connectors.is_empty() && s.quadratic_damping.is_none() && s.loads.is_empty()) {
+            return None;
+        }
+        let (n, nn, h) = (s.n, sys.size(), s.dt);
+        let ss = match &s.radiation {
+            Radiation::StateSpace(ss) => Some(ss.dense()),
+            Radiation::None => None,
+            Radiation::Convolution(_) => return None,
+        };
+        let nz = ss.as_ref().map_or(0, |d| d.nz);
+        let nx = 2 * nn + nz;
+        // A (nx x nx) and B (nx x n), row-major, from the rates of `Ctx::eval`:
+        // y' = v; v' = M^-1 (g - C y - D v - mu); mu = Cs z + Ds v; z' = As z + Bs v.
+        let minv = |i: usize, j: usize| sys.cols[j * nn + i];
+        let mut a = vec![0.0; nx * nx];
+        let mut b = vec![0.0; nx * n];
+        for i in 0..nn {
+            a[i * nx + nn + i] = 1.0;
+            for j in 0..nn {
+                // -M^-1 C and -M^-1 D are the columns nn.. of `sys.cols`.
+                a[(nn + i) * nx + j] = sys.cols[(nn + j) * nn + i];
+                a[(nn + i) * nx + nn + j] = sys.cols[(2 * nn + j) * nn + i];
+            }
+            for j in 0..n {
+                b[(nn + i) * n + j] = minv(i, j);
+            }
+        }
+        if let Some(d) = &ss {
+            for i in 0..nn {
+                for k in 0..n {
+                    let mik = minv(i, k);
+                    if mik == 0.0 {
+                        continue;
+                    }
+                    for j in 0..nz {
+                        a[(nn + i) * nx + 2 * nn + j] -= mik * d.c[k * nz + j];
+                    }
+                    for j in 0..n {
+                        a[(nn + i) * nx + nn + j] -= mik * d.d[k * n + j];
+                    }
+                }
+            }
+            for r in 0..nz {
+                for j in 0..nz {
+                    a[(2 * nn + r) * nx + 2 * nn + j] = d.a[r * nz + j];
+                }
+                for j in 0..n {
+                    a[(2 * nn + r) * nx + nn + j] = d.b[r * n + j];
+                }
+            }
+        }
+        let ha: Vec<f64> = a.iter().map(|x| h * x).collect();
+        let eye = |c: f64| {
+            let mut m = vec![0.0; nx * nx];
+            (0..nx).for_each(|i| m[i * nx + i] = c);
+            m
+        };
+        // Horner: P = I + hA (I + hA/2 (I + hA/3 (I + hA/4))).
+        let mut p = eye(1.0);
+        for c in [4.0, 3.0, 2.0, 1.0] {
+            let t = matmul(&ha, &p, nx, nx);
+            p = eye(1.0);
+            p.iter_mut().zip(&t).for_each(|(pi, ti)| *pi += ti / c);
+        }
+        // S0 = I + hA (I + hA/2 (I + hA/2)), S1 = 4 I + hA (2 I + hA/2): the brackets of Q0, Q1.
+        let poly = |coef: &[f64]| {
+            // sum_k coef[k] (hA)^k by Horner with the coefficients given highest power last.
+            let mut m = eye(coef[coef.len() - 1]);
+            for &c in coef.iter().rev().skip(1) {
+                let t = matmul(&ha, &m, nx, nx);
+                m = eye(c);
+                m.iter_mut().zip(&t).for_each(|(mi, ti)| *mi += ti);
+            }
+            m
+        };
+        let s0 = poly(&[1.0, 1.0, 0.5, 0.25]);
+        let s1 = poly(&[4.0, 2.0, 0.5]);
+        let q0 = matmul(&s0, &b, nx, n);
+        let q1 = matmul(&s1, &b, nx, n);
+        let ld = nx.div_ceil(LANES) * LANES;
+        let ncol = nx + 3 * n;
+        let mut mat = vec![0.0; ld * ncol];
+        for i in 0..nx {
+            for j in 0..nx {
+                mat[j * ld + i] = p[i * nx + j];
+            }
+            for j in 0..n {
+                mat[(nx + j) * ld + i] = h / 6.0 * q0[i * n + j];
+                mat[(nx + n + j) * ld + i] = h / 6.0 * q1[i * n + j];
+                mat[(nx + 2 * n + j) * ld + i] = h / 6.0 * b[i * n + j];
+            }
+        }
+        let active: Vec<usize> = (0..ncol).filter(|&j| mat[j * ld..(j + 1) * ld].iter().any(|&x| x != 0.0)).collect();
+        let (active_state, active_input) = active.iter().partition(|&&j| j < nx);
+        let mat = mat.chunks_exact(LANES).map(|c| <[f64; LANES]>::try_from(c).expect("LANES entries")).collect();
+        Some(LinearStep { nx, n, ld, mat, active_state, active_input })
+    }
+
+    /// Length 3 n of the input g = [g0; g½; g1] of [`LinearStep::step`].
+    pub(crate) fn input_len(&self) -> usize {
+        3 * self.n
+    }
+
+    /// State size nx (the length of X).
+    pub(crate) fn state_len(&self) -> usize {
+        self.nx
+    }
+
+    /// Padded length of the output of [`LinearStep::step`].
+    pub(crate) fn padded_len(&self) -> usize {
+        self.ld
+    }
+
+    /// out[..ld] = P x + [Q0 | Q1 | Q2] g with g = [g0; g½; g1] (3 n, see the module docs).
+    #[inline(always)]
+    pub(crate) fn step(&self, x: &[f64], g: &[f64], out: &mut [f64]) {
+        // A register-resident accumulator for the sizes of one and two bodies with their
+        // radiation states (up to 128 states); larger systems accumulate in memory.
+        macro_rules! fixed {
+            ($($c:literal)*) => {
+                match self.ld / LANES {
+                    $($c => return self.step_fixed::<$c>(x, g, out),)*
+                    _ => {}
+                }
+            };
+        }
+        fixed!(1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16);
+        let nc = self.ld / LANES;
+        let out = &mut out[..self.ld];
+        out.fill(0.0);
+        let mut madd = |j: usize, s: f64| {
+            for (o, c) in out.chunks_exact_mut(LANES).zip(&self.mat[j * nc..(j + 1) * nc]) {
+                for l in 0..LANES {
+                    o[l] += c[l] * s;
+                }
+            }
+        };
+        self.active_state.iter().for_each(|&j| madd(j, x[j]));
+        self.active_input.iter().for_each(|&j| madd(j, g[j - self.nx]));
+    }
+
+    #[inline(always)]
+    fn column<const C: usize>(&self, j: usize) -> &[[f64; LANES]; C] {
+        self.mat[j * C..(j + 1) * C].try_into().expect("C chunks per column")
+    }
+
+    #[inline(always)]
+    fn step_fixed<const C: usize>(&self, x: &[f64], g: &[f64], out: &mut [f64]) {
+        #[cfg(target_arch = "x86_64")]
+        if std::arch::is_x86_feature_detected!("avx512f") && std::arch::is_x86_feature_detected!("fma") {
+            // SAFETY: the CPU supports AVX-512F and FMA, checked just above.
+            return unsafe { self.step_avx512::<C>(x, g, out) };
+        }
+        #[cfg(target_arch = "x86_64")]
+        if std::arch::is_x86_feature_detected!("avx") {
+            // SAFETY: the CPU supports AVX, checked just above.
+            return unsafe { self.step_avx::<C>(x, g, out) };
+        }
+        let mut acc = [[0.0; LANES]; C];
+        let mut madd = |j: usize, s: f64| {
+            for (a, c) in acc.iter_mut().zip(self.column::<C>(j)) {
+                for l in 0..LANES {
+                    a[l] += c[l] * s;
+                }
+            }
+        };
+        self.active_state.iter().for_each(|&j| madd(j, x[j]));
+        self.active_input.iter().for_each(|&j| madd(j, g[j - self.nx]));
+        for (o, a) in out.chunks_exact_mut(LANES).zip(&acc) {
+            o.copy_from_slice(a);
+        }
+    }
+
+    /// [`LinearStep::step_fixed`] with the accumulators in AVX-512 registers, in three
+    /// independent sets (even and odd state columns, input columns) so that the additions of
+    /// successive columns do not wait on each other, and fused multiply-adds; the sets are
+    /// summed in a fixed order at the end. The result differs from the AVX and portable loops
+    /// (one chain, separate multiply and add) by rounding only.
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx512f,fma")]
+    unsafe fn step_avx512<const C: usize>(&self, x: &[f64], g: &[f64], out: &mut [f64]) {
+        use std::arch::x86_64::{__m512d, _mm512_add_pd, _mm512_fmadd_pd, _mm512_loadu_pd, _mm512_set1_pd, _mm512_setzero_pd, _mm512_storeu_pd};
+        #[inline(always)]
+        fn madd<const C: usize>(acc: &mut [__m512d; C], col: &[[f64; LANES]; C], s: f64) {
+            // SAFETY: AVX-512F is enabled in the only caller; each chunk holds 8 doubles.
+            unsafe {
+                let s = _mm512_set1_pd(s);
+                for (a, c) in acc.iter_mut().zip(col) {
+                    *a = _mm512_fmadd_pd(_mm512_loadu_pd(c.as_ptr()), s, *a);
+                }
+            }
+        }
+        let [mut a0, mut a1, mut a2] = [[_mm512_setzero_pd(); C]; 3];
+        let mut pairs = self.active_state.chunks_exact(2);
+        for p in &mut pairs {
+            madd(&mut a0, self.column(p[0]), x[p[0]]);
+            madd(&mut a1, self.column(p[1]), x[p[1]]);
+        }
+        for &j in pairs.remainder() {
+            madd(&mut a0, self.column(j), x[j]);
+        }
+        for &j in &self.active_input {
+            madd(&mut a2, self.column(j), g[j - self.nx]);
+        }
+        for (k, o) in out.chunks_exact_mut(LANES).take(C).enumerate() {
+            let sum = _mm512_add_pd(_mm512_add_pd(a0[k], a1[k]), a2[k]);
+            // SAFETY: each output chunk holds 8 doubles.
+            unsafe { _mm512_storeu_pd(o.as_mut_ptr(), sum) };
+        }
+    }
+
+    /// [`LinearStep::step_fixed`] with the accumulators in AVX registers (the compiler keeps
+    /// the portable version's accumulator in memory). Separate multiply and add in the same
+    /// order as the portable loop, so both give identical results.
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx")]
+    unsafe fn step_avx<const C: usize>(&self, x: &[f64], g: &[f64], out: &mut [f64]) {
+        use std::arch::x86_64::{__m256d, _mm256_add_pd, _mm256_loadu_pd, _mm256_mul_pd, _mm256_set1_pd, _mm256_setzero_pd, _mm256_storeu_pd};
+        #[inline(always)]
+        fn madd<const C: usize>(acc: &mut [[__m256d; 2]; C], col: &[[f64; LANES]; C], s: f64) {
+            // SAFETY: AVX is enabled in the only caller; each chunk holds 8 doubles (two
+            // unaligned 4-lane loads).
+            unsafe {
+                let s = _mm256_set1_pd(s);
+                for (a, c) in acc.iter_mut().zip(col) {
+                    let (lo, hi) = (_mm256_loadu_pd(c.as_ptr()), _mm256_loadu_pd(c.as_ptr().add(4)));
+                    a[0] = _mm256_add_pd(a[0], _mm256_mul_pd(lo, s));
+                    a[1] = _mm256_add_pd(a[1], _mm256_mul_pd(hi, s));
+                }
+            }
+        }
+        let mut acc: [[__m256d; 2]; C] = [[_mm256_setzero_pd(); 2]; C];
+        for &j in &self.active_state {
+            madd(&mut acc, self.column(j), x[j]);
+        }
+        for &j in &self.active_input {
+            madd(&mut acc, self.column(j), g[j - self.nx]);
+        }
+        for (o, a) in out.chunks_exact_mut(LANES).zip(&acc) {
+            // SAFETY: each output chunk holds 8 doubles.
+            unsafe {
+                _mm256_storeu_pd(o.as_mut_ptr(), a[0]);
+                _mm256_storeu_pd(o.as_mut_ptr().add(4), a[1]);
+            }
+        }
+    }
+}
+
+/// Row-major (r x k) times (k x c) with k = r (square left factor).
+fn matmul(l: &[f64], r: &[f64], k: usize, c: usize) -> Vec<f64> {
+    let rows = l.len() / k;
+    let mut out = vec![0.0; rows * c];
+    for i in 0..rows {
+        for m in 0..k {
+            let lim = l[i * k + m];
+            if lim != 0.0 {
+                for j in 0..c {
+                    out[i * c + j] += lim * r[m * c + j];
+                }
+            }
+        }
+    }
+    out
+}
