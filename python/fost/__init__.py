@@ -47,6 +47,7 @@ from .body import Body, KernelLike, StateSpaceLike, TankLike
 from .mooring import Connector, ConstantForce, MooringLine, MooringStiffness
 from .postpro import DecayAnalysis, TimeDomainRAO, decay_test, rao_time_domain
 from .result import Result
+from .rigid import MassProperties, gravity_corrected_hydrostatics
 from .simulate import simulate
 from .waves import (
     ElevationRecord,
@@ -119,6 +120,7 @@ __all__ = [
     "ElevationRecord",
     "Jonswap",
     "KernelLike",
+    "MassProperties",
     "MooringLine",
     "MooringStiffness",
     "PiersonMoskowitz",
@@ -130,6 +132,7 @@ __all__ = [
     "TimeDomainRAO",
     "WaveSpectrum",
     "decay_test",
+    "gravity_corrected_hydrostatics",
     "rao_time_domain",
     "simulate",
     # sloshing

@@ -31,6 +31,7 @@ from . import _validate as v
 from .errors import InputError
 from .hydro import HydroData
 from .mooring import Connector, MooringItem, MooringLine, split_moorings
+from .rigid import MassProperties, gravity_corrected_hydrostatics
 
 __all__ = ["Body", "KernelLike", "StateSpaceLike", "TankLike"]
 
@@ -136,9 +137,16 @@ class Body:
     hydro
         Frequency-domain coefficients (n DOFs, 6 per body).
     mass
-        Rigid-body mass matrix (n, n); defaults to ``hydro.mass``.
+        Rigid-body mass matrix (n, n) about the reference points; defaults to ``hydro.mass``.
+        Or one :class:`~fost.MassProperties` per body (mass, centre of gravity relative to the
+        body's reference point, inertia about G): the mass matrix is then built with its
+        ``m z_G`` coupling terms (:meth:`MassProperties.matrix`), and the default
+        hydrostatics get the gravity terms of these centres of gravity in place of those the
+        data were computed with (:func:`fost.gravity_corrected_hydrostatics`).
     hydrostatics
-        Hydrostatic restoring C (n, n); defaults to ``hydro.hydrostatics``.
+        Hydrostatic + gravity restoring C (n, n) about the reference points, used as given;
+        defaults to ``hydro.hydrostatics`` (gravity-corrected when ``mass`` is a sequence of
+        :class:`~fost.MassProperties`).
     linear_damping
         Additional linear (viscous) damping D1 (n, n) in N s/m, N m s.
     quadratic_damping
@@ -175,7 +183,7 @@ class Body:
     def __init__(
         self,
         hydro: HydroData,
-        mass: ArrayLike | None = None,
+        mass: ArrayLike | Sequence[MassProperties] | None = None,
         *,
         hydrostatics: ArrayLike | None = None,
         linear_damping: ArrayLike | None = None,
@@ -198,8 +206,23 @@ class Body:
         m = hydro.mass if mass is None else mass
         if m is None:
             raise InputError("mass: not given and the HydroData carries none")
+        props = (tuple(m) if isinstance(m, Sequence) and len(m) > 0
+                 and all(isinstance(p, MassProperties) for p in m) else None)
+        #: One MassProperties per body when ``mass`` was given that way, else None.
+        self.mass_properties: tuple[MassProperties, ...] | None = props
+        if props is not None:
+            if len(props) != hydro.n_bodies or n != 6 * hydro.n_bodies:
+                raise InputError(f"mass: {len(props)} MassProperties for {hydro.n_bodies} "
+                                 "bodies of 6 DOFs")
+            big = np.zeros((n, n))
+            for k, p in enumerate(props):
+                big[6 * k:6 * k + 6, 6 * k:6 * k + 6] = p.matrix()
+            m = big
         self.mass = v.mass_matrix(m, "mass", n)
-        c = hydro.hydrostatics if hydrostatics is None else hydrostatics
+        if hydrostatics is None and props is not None:
+            c = gravity_corrected_hydrostatics(hydro, props)
+        else:
+            c = hydro.hydrostatics if hydrostatics is None else hydrostatics
         if c is None:
             raise InputError("hydrostatics: not given and the HydroData carries none")
         self.hydrostatics = v.real_array(c, "hydrostatics", (n, n))

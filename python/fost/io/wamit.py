@@ -281,6 +281,10 @@ class _Out:
     haskind: dict[float, dict[tuple[float, int], complex]] | None = None
     rao: dict[float, dict[tuple[float, int], complex]] | None = None
     lines: dict[float, int] | None = None
+    # per body, as printed under BODY PARAMETERS (body axes): displaced volume (VOLX) and the
+    # centre of gravity the hydrostatic restoring was computed with (from VCG)
+    volumes: list[float] | None = None
+    cogs: list[list[float]] | None = None
 
 
 def is_wamit_out(lines: list[str]) -> bool:
@@ -295,7 +299,7 @@ def _read_out(path: Path) -> _Out:
         raise ParseError("not a WAMIT .out listing (no WAMIT banner and 'Gravity:' line)",
                          file=path, line=1, field="header")
     o = _Out(bodies=[], gdf=[], hst={}, radiation={}, exciting={}, haskind={}, rao={},
-             lines={})
+             lines={}, volumes=[], cogs=[])
     assert o.bodies is not None and o.hst is not None and o.radiation is not None
     assert o.exciting is not None and o.haskind is not None and o.rao is not None
     assert o.lines is not None
@@ -334,6 +338,18 @@ def _read_out(path: Path) -> _Out:
         if s.startswith("XBODY ="):
             v = re.findall(r"[XYZ]BODY =\s*(" + _FLOAT + ")", s)
             o.bodies.append([float(x) for x in v[:3]])
+            continue
+        if s.startswith("Volumes (VOLX,VOLY,VOLZ):") and w is None:
+            assert o.volumes is not None
+            o.volumes.append(numbers(s.split(":", 1)[1], path, ln, "volume")[0])
+            continue
+        if s.startswith("Center of Gravity") and w is None:
+            assert o.cogs is not None
+            vals = numbers(s.split(":", 1)[1], path, ln, "center_of_gravity")
+            if len(vals) != 3:
+                raise ParseError("expected Xg, Yg, Zg", file=path, line=ln,
+                                 field="center_of_gravity")
+            o.cogs.append(vals)
             continue
         if s.startswith("C(3,3),C(3,4),C(3,5):") or s.startswith("C(4,4),C(4,5),C(4,6):") \
                 or s.startswith("C(5,5),C(5,6):"):
@@ -622,6 +638,14 @@ def read_wamit(
     names = _names(n)
     if o is not None and o.bodies and len(o.bodies) * 6 == n:
         ref = np.array(o.bodies)
+        if (hydrostatics is not None and ulen_v == 1.0 and o.volumes and o.cogs
+                and len(o.volumes) == len(o.cogs) == len(o.bodies)):
+            # WAMIT's restoring holds the weight m = rho V at the printed G (body axes, i.e.
+            # relative to XBODY; WAMIT User Manual v7, sec. 3.1): rows (m, x_G, y_G, z_G), for
+            # fost.gravity_corrected_hydrostatics. Only with ULEN = 1, where the listing's
+            # lengths and volumes are metres and m^3 whichever way WAMIT scales them.
+            attrs["hydrostatics_weight"] = [
+                [rho_v * vol, *cog] for vol, cog in zip(o.volumes, o.cogs, strict=True)]
         if o.gdf and len(o.gdf) == len(o.bodies) and len(set(o.gdf)) == len(o.gdf):
             names = {"body_names": tuple(o.gdf)}
     try:
