@@ -69,7 +69,7 @@ def test_gravity_restoring_is_the_linearised_moment_of_the_weight() -> None:
         np.testing.assert_allclose(p.gravity_restoring(g), c, rtol=0, atol=1e-8 * scale)
 
 
-def test_body_corrects_wamit_hydrostatics_for_the_centre_of_gravity() -> None:
+def test_body_corrects_wamit_hydrostatics_for_the_centre_of_gravity(tmp_path) -> None:
     """The hemisphere's WAMIT run used VCG = 0 (G at XBODY): a G 1.5 m lower adds m g 1.5."""
     hd = fost.read_wamit(fost.data.path("sphere.out"), rho=1000.0)
     (m_w, xg, yg, zg), = hd.attrs["hydrostatics_weight"]
@@ -89,6 +89,10 @@ def test_body_corrects_wamit_hydrostatics_for_the_centre_of_gravity() -> None:
     # An explicit hydrostatics= is taken as the complete restoring.
     c = np.diag([0, 0, 1.0, 2.0, 2.0, 0])
     np.testing.assert_array_equal(fost.Body(hd, [p], hydrostatics=c).hydrostatics, c)
+    # The recorded weight survives fost's NetCDF round trip.
+    back = fost.HydroData.from_netcdf(hd.to_netcdf(tmp_path / "sphere.nc"))
+    np.testing.assert_allclose(fost.Body(back, [p]).hydrostatics, body.hydrostatics,
+                               rtol=1e-12, atol=0)
 
 
 def test_mass_properties_validation() -> None:
@@ -110,3 +114,9 @@ def test_mass_properties_validation() -> None:
     with pytest.raises(fost.InputError, match="hydrostatics_weight"):
         fost.Body(bare, [p])
     assert fost.Body(bare, [p], hydrostatics=hd.hydrostatics).mass[0, 0] == 1e5
+    two = fost.HydroData(omega=hd.omega, added_mass=hd.added_mass, damping=hd.damping,
+                         excitation=hd.excitation, headings=hd.headings,
+                         hydrostatics=hd.hydrostatics, rho=hd.rho, g=hd.g,
+                         attrs={"hydrostatics_weight": [[1.0, 0, 0, 0]] * 2})
+    with pytest.raises(fost.InputError, match="2 bodies recorded for 1"):
+        fost.Body(two, [p])

@@ -270,7 +270,7 @@ def test_rm3_heave_matches_wecsim_regular_wave_regression(rm3, body):
     with guide springs; heave decouples from surge and pitch (axisymmetric bodies on one axis:
     the BEM couplings are noise, below 1 % of the diagonal). The regression run ignores the
     float-spar blocks of A and B (WEC-Sim's body-to-body interaction off): its heave equals fost's
-    block-diagonal model within 1 % and miss the coupled one by 4 % (float) and 30 % (spar).
+    block-diagonal model within 1 % and misses the coupled one by 4 % (float) and 30 % (spar).
     """
     import scipy.io
     from conftest import SHARED

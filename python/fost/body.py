@@ -203,26 +203,27 @@ class Body:
         self.hydro = hydro
         n = hydro.n_dof
         self.n = n
-        m = hydro.mass if mass is None else mass
-        if m is None:
-            raise InputError("mass: not given and the HydroData carries none")
-        props = (tuple(m) if isinstance(m, Sequence) and len(m) > 0
-                 and all(isinstance(p, MassProperties) for p in m) else None)
-        #: One MassProperties per body when ``mass`` was given that way, else None.
-        self.mass_properties: tuple[MassProperties, ...] | None = props
-        if props is not None:
+        props: tuple[MassProperties, ...] | None = None
+        if (isinstance(mass, Sequence) and len(mass) > 0
+                and all(isinstance(p, MassProperties) for p in mass)):
+            props = tuple(p for p in mass if isinstance(p, MassProperties))
             if len(props) != hydro.n_bodies or n != 6 * hydro.n_bodies:
                 raise InputError(f"mass: {len(props)} MassProperties for {hydro.n_bodies} "
                                  "bodies of 6 DOFs")
-            big = np.zeros((n, n))
+            blocks = np.zeros((n, n))
             for k, p in enumerate(props):
-                big[6 * k:6 * k + 6, 6 * k:6 * k + 6] = p.matrix()
-            m = big
+                blocks[6 * k:6 * k + 6, 6 * k:6 * k + 6] = p.matrix()
+            m: Any = blocks
+        else:
+            m = hydro.mass if mass is None else mass
+            if m is None:
+                raise InputError("mass: not given and the HydroData carries none")
+        #: One MassProperties per body when ``mass`` was given that way, else None.
+        self.mass_properties = props
         self.mass = v.mass_matrix(m, "mass", n)
+        c: Any = hydro.hydrostatics if hydrostatics is None else hydrostatics
         if hydrostatics is None and props is not None:
             c = gravity_corrected_hydrostatics(hydro, props)
-        else:
-            c = hydro.hydrostatics if hydrostatics is None else hydrostatics
         if c is None:
             raise InputError("hydrostatics: not given and the HydroData carries none")
         self.hydrostatics = v.real_array(c, "hydrostatics", (n, n))

@@ -29,6 +29,7 @@ changes ``C44``, ``C55``, ``C46``, ``C56`` by the difference of the gravity term
 
 from __future__ import annotations
 
+import json
 from collections.abc import Sequence
 from dataclasses import dataclass
 
@@ -156,8 +157,15 @@ def gravity_corrected_hydrostatics(
             "gravity terms of the given centres of gravity cannot be applied; pass "
             "hydrostatics= the complete restoring (buoyancy part + "
             "MassProperties.gravity_restoring(g))")
-    w = v.real_array(hydro.attrs[HYDROSTATICS_WEIGHT], f"attrs[{HYDROSTATICS_WEIGHT!r}]",
-                     (nb, 4))
+    raw = hydro.attrs[HYDROSTATICS_WEIGHT]
+    if isinstance(raw, str):  # HydroData.to_netcdf stores non-scalar attrs as JSON
+        raw = json.loads(raw)
+    w = v.real_array(raw, f"attrs[{HYDROSTATICS_WEIGHT!r}]", (None, 4))
+    if w.shape[0] != nb:
+        raise InputError(
+            f"attrs[{HYDROSTATICS_WEIGHT!r}]: {w.shape[0]} bodies recorded for {nb} in the data "
+            "(a subset, e.g. from sel_dofs, keeps the attrs of the whole run); pass "
+            "hydrostatics= the complete restoring")
     c = np.array(hydro.hydrostatics, dtype=float, copy=True)
     for k, b in enumerate(bodies):
         s = slice(6 * k, 6 * k + 6)
