@@ -140,7 +140,7 @@ def test_rm3_restoring_about_each_reference_point_is_stable(rm3, body):
         c44 = RHO * G * (I_WP[k] + vol * Z_B[k]) - p.mass * G * z_g
         for i in (3, 4):
             assert abs(c[s + i, s + i] / c44 - 1) < 5e-3, (k, i, c[s + i, s + i], c44)
-            assert c[s + i, s + i] > 0.05 * c44  # statically stable in roll and pitch
+            assert c[s + i, s + i] > 0  # statically stable in roll and pitch
         # metacentric height GM = C44 / (rho g V) > 0: float 10.1 m, spar 5.76 m
         gm = c[s + 3, s + 3] / (RHO * G * vol)
         assert gm > 5.0, (k, gm)
@@ -153,8 +153,9 @@ def test_rm3_restoring_about_each_reference_point_is_stable(rm3, body):
     # The mass matrix is the two bodies' blocks; the hydrodynamic coupling is in A, B.
     assert np.abs(body.mass[:6, 6:]).max() == 0
     assert np.abs(rm3.added_mass_inf[:6, 6:]).max() > 0.1 * rm3.added_mass_inf[2, 2]
+    # The tested wave periods span the natural periods (3.9 s ... 37.4 s).
     periods = body.natural_periods()
-    assert periods.min() < PERIODS.min() * 1.5 and periods.max() < PERIODS.max()
+    assert PERIODS.min() < periods.min() and periods.max() < PERIODS.max()
 
 
 # ---------------------------------------------------------------------------- (a) RAOs

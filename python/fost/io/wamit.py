@@ -547,7 +547,10 @@ def read_wamit(
     HydroData
         Added mass, damping, diffraction (else Haskind) excitation, hydrostatics; A(0) and
         A(inf) where the run has the zero/infinite-period rows. ``attrs['rao']`` is not set:
-        printed RAOs are read by :func:`read_wamit_rao`.
+        printed RAOs are read by :func:`read_wamit_rao`. ``attrs['hydrostatics_weight']``
+        (from the ``.out``, ULEN = 1): per body ``[m, x_G, y_G, z_G]``, the weight
+        ``m = rho V`` at the centre of gravity (VCG, relative to XBODY) that WAMIT's restoring
+        contains, for :func:`fost.gravity_corrected_hydrostatics`.
 
     """
     out_path, prefix = _resolve(path)
