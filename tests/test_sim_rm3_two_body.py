@@ -271,22 +271,32 @@ def test_rm3_heave_matches_wecsim_regular_wave_regression(rm3, body):
     with guide springs; heave decouples from surge and pitch (axisymmetric bodies on one axis:
     the BEM couplings are noise, below 1 % of the diagonal). The regression run ignores the
     float-spar blocks of A and B (WEC-Sim's body-to-body interaction off): its heave equals fost's
-    block-diagonal model within 1 % and misses the coupled one by 4 % (float) and 30 % (spar).
+    block-diagonal model within 1 % and 0.01 rad (0.3 % and 0.9 %, 0.003 rad found) and misses
+    the coupled one by 4 % (float) and 30 % (spar).
     """
     import scipy.io
     from conftest import SHARED
 
     mat = scipy.io.loadmat(SHARED / "wecsim" / "regression_tests" / "regular_org.mat",
                            squeeze_me=True, struct_as_record=False)
-    amp = []
+    w = 2 * np.pi / 8.0
+    wecsim = []
     for bd in mat["output"].bodies:
-        tail = bd.position[bd.time >= bd.time[-1] - 16.0]  # the last two periods, steady
-        amp.append(0.5 * (tail[:, 2].max() - tail[:, 2].min()))
-    wecsim = np.array(amp) / 1.25  # heave RAO (m/m): float, spar
+        # the last two periods (steady: the ramp ends at 100 s), fitted as Re[X e^{iwt}] + c;
+        # WEC-Sim's wave is eta = (H / 2) cos(w t) at the origin, as fost's RegularWave (the
+        # phases found agree to 0.003 rad).
+        sel = bd.time >= bd.time[-1] - 16.0 - 1e-9
+        sel[-1] = False
+        t, z = bd.time[sel], bd.position[sel, 2]
+        fit = np.linalg.lstsq(np.c_[np.cos(w * t), -np.sin(w * t), np.ones_like(t)], z,
+                              rcond=None)[0]
+        wecsim.append((fit[0] + 1j * fit[1]) / 1.25)  # heave RAO (m/m): float, spar
+    ws = np.array(wecsim)
     uncoupled = _system(_block_diagonal(rm3))  # its own (block-diagonal) kernel
     td = fost.rao_time_domain(uncoupled, [8.0], AMPLITUDE, dt=0.025)
     fd = uncoupled.rao(td.omega)
-    for rao in (np.abs(td.rao[0, [2, 8]]), np.abs(fd[0, [2, 8]])):
-        assert np.abs(rao / wecsim - 1).max() < 1e-2, (rao, wecsim)
+    for rao in (td.rao[0, [2, 8]], fd[0, [2, 8]]):
+        assert np.abs(np.abs(rao / ws) - 1).max() < 1e-2, (rao, ws)
+        assert np.abs(np.angle(rao / ws)).max() < 1e-2, (rao, ws)
     coupled = np.abs(body.rao(td.omega)[0, [2, 8]])
-    assert (coupled / wecsim - 1).min() > 0.03, (coupled, wecsim)
+    assert (coupled / np.abs(ws) - 1).min() > 0.03, (coupled, ws)
