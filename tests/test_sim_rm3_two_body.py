@@ -25,9 +25,12 @@ FLOAT_CG_Z, SPAR_CG_Z = -0.72, -21.29
 FLOAT_INERTIA = (20_907_301.0, 21_306_090.66, 37_085_481.11)
 SPAR_INERTIA = (94_419_614.57, 94_407_091.24, 28_542_224.82)
 PTO_DAMPING = 1.2e6  # N s/m, WEC-Sim RM3's translational PTO
-# The PTO's bearing keeps the float on the spar's axis (a rigid constraint in WEC-Sim); here two
-# horizontal springs between the float's reference point and the spar at the same height.
-GUIDE_STIFFNESS = 1e6  # N/m
+# The PTO's bearing keeps the float on the spar's axis (a rigid constraint in WEC-Sim); here four
+# horizontal springs, 10 m long, from the float's reference point to the spar at the same height
+# on +-x and +-y: 1e6 N/m in surge and sway. Symmetric, so that the second-order pull of a
+# one-sided spring (stretch dx^2 / 2L in sway) cancels and head waves excite no sway.
+GUIDE_STIFFNESS = 0.5e6  # N/m each
+GUIDE_ARM = 10.0  # m
 SPAR_MOORING = np.diag([1e5, 1e5, 0.0, 0.0, 0.0, 1e7])  # N/m, N m/rad: surge, sway, yaw
 # Printed in rm3.out (BODY PARAMETERS, body axes, i.e. relative to XBODY): centres of buoyancy.
 Z_B = (-0.572734, 5.686012)
@@ -65,11 +68,12 @@ def _mass_properties(hd: fost.HydroData) -> list[fost.MassProperties]:
 
 
 def _connectors(hd: fost.HydroData) -> list[fost.Connector]:
-    """PTO between the reference points (a vertical line, 20.57 m) and the two guide springs."""
+    """PTO between the reference points (a vertical line, 20.57 m), then the guide springs."""
     h = hd.reference_points[0, 2] - hd.reference_points[1, 2]  # float above spar reference
-    return [fost.Connector(0, (0, 0, 0), 1, (0, 0, 0), stiffness=0.0, damping=PTO_DAMPING),
-            fost.Connector(0, (0, 0, 0), 1, (10.0, 0, h), stiffness=GUIDE_STIFFNESS),
-            fost.Connector(0, (0, 0, 0), 1, (0, 10.0, h), stiffness=GUIDE_STIFFNESS)]
+    a = GUIDE_ARM
+    return [fost.Connector(0, (0, 0, 0), 1, (0, 0, 0), stiffness=0.0, damping=PTO_DAMPING)] + [
+        fost.Connector(0, (0, 0, 0), 1, p, stiffness=GUIDE_STIFFNESS)
+        for p in ((a, 0, h), (-a, 0, h), (0, a, h), (0, -a, h))]
 
 
 def _system(hd: fost.HydroData, kernel=None) -> fost.Body:
@@ -256,9 +260,11 @@ def test_rm3_connector_loads_follow_the_spring_damper_law(body):
     np.testing.assert_allclose(res.forces["connector"], total, rtol=0,
                                atol=1e-9 * np.abs(total).max())
     # The PTO in heave: -c (v_float - v_spar) on the float, to the line's tilt (relative surge
-    # over 20.57 m, here below 3 %).
+    # over 20.57 m: 1 % here).
     linear = -PTO_DAMPING * (v[:, 2] - v[:, 8])
-    assert np.abs(line_force[0][:, 2] - linear).max() < 0.05 * np.abs(linear).max()
+    assert np.abs(line_force[0][:, 2] - linear).max() < 0.02 * np.abs(linear).max()
+    # Symmetric guides: no sway, roll or yaw in head waves, even with the exact geometry.
+    assert np.abs(x[:, [1, 3, 5, 7, 9, 11]]).max() < 1e-3
 
 
 # ---------------------------------------------------------------------------- (d) WEC-Sim
