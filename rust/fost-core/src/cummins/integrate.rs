@@ -364,14 +364,16 @@ fn run_linear(
 ) -> Result<()> {
     let (n, nn, h, ns) = (ev.sys.spec.n, ev.sys.size(), ev.sys.spec.dt, spec.n_steps);
     let nx = lin.state_len();
-    debug_assert_eq!(lin.input_len(), 3 * n);
+    debug_assert_eq!(lin.input_len(), 2 * n);
+    // x: the shifted state X~ = X - Q2 g0 of `super::propagator`; xr: X at output times.
     let mut x = x0;
+    let mut xr = vec![0.0; nx];
     let mut next = vec![0.0; lin.padded_len()];
     let mut rates = vec![0.0; nx];
     let mut no_loads: Vec<Box<dyn LoadRun + '_>> = Vec::new();
     // The forces g_j = r(t_j) (F_exc + F_mean + F_const) of `Ctx::eval` (the radiation is in
     // the step matrix) on the half-step grid, a block of steps at a time: step k reads rows
-    // 2k, 2k + 1, 2k + 2, contiguous.
+    // 2k and 2k + 1, contiguous.
     const BLOCK: usize = 256;
     let mut gbuf = vec![0.0; (2 * BLOCK + 1) * n];
     for k in 0..=ns {
@@ -379,14 +381,32 @@ fn run_linear(
             return Err(FostError::Interrupted);
         }
         let t = k as f64 * h;
+        let kb = k % BLOCK;
+        if kb == 0 {
+            let rows = 2 * BLOCK.min(ns - k) + 1;
+            for (r, g) in gbuf.chunks_exact_mut(n).take(rows).enumerate() {
+                // The stage times of `run_any`: t_k and t_k + h/2.
+                let tj = (k + r / 2) as f64 * h + if r % 2 == 1 { 0.5 * h } else { 0.0 };
+                let rj = ramp(tj, ev.ramp);
+                let exc = if ev.exc.is_empty() { &ev.zeros[..] } else { &ev.exc[(2 * k + r) * n..(2 * k + r + 1) * n] };
+                for i in 0..n {
+                    g[i] = rj * (exc[i] + ev.mean[i] + constant[i]);
+                }
+            }
+            if k == 0 {
+                lin.shift(&mut x, &gbuf[..n], -1.0);
+            }
+        }
         if k % spec.output_every == 0 {
-            let st = Stage { t, step: k, fraction: 0.0, y: &x[..nn], v: &x[nn..2 * nn] };
-            ev.eval(&st, 2 * k, &x, None, &mut no_loads, w, &mut rates, true);
+            xr.copy_from_slice(&x);
+            lin.shift(&mut xr, &gbuf[2 * kb * n..(2 * kb + 1) * n], 1.0);
+            let st = Stage { t, step: k, fraction: 0.0, y: &xr[..nn], v: &xr[nn..2 * nn] };
+            ev.eval(&st, 2 * k, &xr, None, &mut no_loads, w, &mut rates, true);
             rec.record(&Sample {
                 index: k / spec.output_every,
                 t,
-                y: &x[..nn],
-                v: &x[nn..2 * nn],
+                y: &xr[..nn],
+                v: &xr[nn..2 * nn],
                 a: &rates[nn..2 * nn],
                 forces: &w.comp,
                 tensions: &w.tensions,
@@ -397,20 +417,7 @@ fn run_linear(
         if k == ns {
             break;
         }
-        let kb = k % BLOCK;
-        if kb == 0 {
-            let rows = 2 * BLOCK.min(ns - k) + 1;
-            for (r, g) in gbuf.chunks_exact_mut(n).take(rows).enumerate() {
-                // The stage times of `run_any`: t_k and t_k + h/2 (t_k + h is the next t_k).
-                let tj = (k + r / 2) as f64 * h + if r % 2 == 1 { 0.5 * h } else { 0.0 };
-                let rj = ramp(tj, ev.ramp);
-                let exc = if ev.exc.is_empty() { &ev.zeros[..] } else { &ev.exc[(2 * k + r) * n..(2 * k + r + 1) * n] };
-                for i in 0..n {
-                    g[i] = rj * (exc[i] + ev.mean[i] + constant[i]);
-                }
-            }
-        }
-        lin.step(&x, &gbuf[2 * kb * n..(2 * kb + 3) * n], &mut next);
+        lin.step(&x, &gbuf[2 * kb * n..(2 * kb + 2) * n], &mut next);
         x.copy_from_slice(&next[..nx]);
         if !all_finite(&x[..2 * nn]) {
             return Err(FostError::numerical(

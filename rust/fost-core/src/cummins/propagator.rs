@@ -18,9 +18,15 @@
 //!   Q1 = h/6 [4 I + 2 hA + (hA)²/2] B,
 //!   Q2 = h/6 B.
 //!
-//! This is the same RK4 step (same order, same stability, same answer up to rounding), done as
-//! one dense matrix-vector product of [P | Q0 | Q1 | Q2] with [X; g0; g½; g1] instead of four
+//! This is the same RK4 step (same order, same stability, same answer up to rounding). The
+//! integrator carries the shifted state X~ = X - Q2 g0 (g0 the force at the step's start), for
+//! which the step reads
+//!
+//!   X~+ = P X~ + (P Q2 + Q0) g0 + Q1 g½,
+//!
+//! one dense matrix-vector product of [P | P Q2 + Q0 | Q1] with [X~; g0; g½] instead of four
 //! stage evaluations: the product streams through registers with no data-dependent indexing.
+//! X = X~ + Q2 g0 is formed only at output times.
 
 use super::system::{Radiation, System};
 
@@ -28,8 +34,8 @@ use super::system::{Radiation, System};
 /// registers.
 const LANES: usize = 8;
 
-/// [P | Q0 | Q1 | Q2] of one system and step, column-major with the column length padded to a
-/// multiple of [`LANES`].
+/// [P | P Q2 + Q0 | Q1] of one system and step, column-major with the column length padded to
+/// a multiple of [`LANES`], and Q2.
 #[derive(Debug, Clone, PartialEq)]
 pub(crate) struct LinearStep {
     /// State size nx = 2 (n + m) + nz.
@@ -38,8 +44,10 @@ pub(crate) struct LinearStep {
     n: usize,
     /// Padded column length (a multiple of LANES, >= nx).
     ld: usize,
-    /// nx + 3 n columns of ld / LANES chunks each.
+    /// nx + 2 n columns of ld / LANES chunks each.
     mat: Vec<[f64; LANES]>,
+    /// Q2 = h/6 B, row-major nx x n.
+    q2: Vec<f64>,
     /// The columns that are not all zero (those alone are accumulated), state (j < nx) and
     /// input columns.
     active_state: Vec<usize>,
@@ -130,28 +138,38 @@ impl LinearStep {
         let s1 = poly(&[4.0, 2.0, 0.5]);
         let q0 = matmul(&s0, &b, nx, n);
         let q1 = matmul(&s1, &b, nx, n);
+        let q2: Vec<f64> = b.iter().map(|x| h / 6.0 * x).collect();
+        let pq2 = matmul(&p, &q2, nx, n);
         let ld = nx.div_ceil(LANES) * LANES;
-        let ncol = nx + 3 * n;
+        let ncol = nx + 2 * n;
         let mut mat = vec![0.0; ld * ncol];
         for i in 0..nx {
             for j in 0..nx {
                 mat[j * ld + i] = p[i * nx + j];
             }
             for j in 0..n {
-                mat[(nx + j) * ld + i] = h / 6.0 * q0[i * n + j];
+                mat[(nx + j) * ld + i] = pq2[i * n + j] + h / 6.0 * q0[i * n + j];
                 mat[(nx + n + j) * ld + i] = h / 6.0 * q1[i * n + j];
-                mat[(nx + 2 * n + j) * ld + i] = h / 6.0 * b[i * n + j];
             }
         }
         let active: Vec<usize> = (0..ncol).filter(|&j| mat[j * ld..(j + 1) * ld].iter().any(|&x| x != 0.0)).collect();
         let (active_state, active_input) = active.iter().partition(|&&j| j < nx);
         let mat = mat.chunks_exact(LANES).map(|c| <[f64; LANES]>::try_from(c).expect("LANES entries")).collect();
-        Some(LinearStep { nx, n, ld, mat, active_state, active_input })
+        Some(LinearStep { nx, n, ld, mat, q2, active_state, active_input })
     }
 
-    /// Length 3 n of the input g = [g0; g½; g1] of [`LinearStep::step`].
+    /// x += sign Q2 g0: from the state X to the shifted state X~ (sign -1) and back (+1).
+    pub(crate) fn shift(&self, x: &mut [f64], g0: &[f64], sign: f64) {
+        for (i, xi) in x.iter_mut().enumerate().take(self.nx) {
+            let row = &self.q2[i * self.n..(i + 1) * self.n];
+            let s: f64 = row.iter().zip(g0).map(|(q, g)| q * g).sum();
+            *xi += sign * s;
+        }
+    }
+
+    /// Length 2 n of the input g = [g0; g½] of [`LinearStep::step`].
     pub(crate) fn input_len(&self) -> usize {
-        3 * self.n
+        2 * self.n
     }
 
     /// State size nx (the length of X).
@@ -164,7 +182,8 @@ impl LinearStep {
         self.ld
     }
 
-    /// out[..ld] = P x + [Q0 | Q1 | Q2] g with g = [g0; g½; g1] (3 n, see the module docs).
+    /// out[..ld] = P x + [P Q2 + Q0 | Q1] g for the shifted state x and g = [g0; g½] (2 n, see
+    /// the module docs).
     #[inline(always)]
     pub(crate) fn step(&self, x: &[f64], g: &[f64], out: &mut [f64]) {
         // A register-resident accumulator for the sizes of one and two bodies with their
@@ -242,6 +261,21 @@ impl LinearStep {
                     *a = _mm512_fmadd_pd(_mm512_loadu_pd(c.as_ptr()), s, *a);
                 }
             }
+        }
+        if C > 8 {
+            // Three sets of C > 8 registers would spill (32 zmm registers): one set.
+            let mut a = [_mm512_setzero_pd(); C];
+            for &j in &self.active_state {
+                madd(&mut a, self.column(j), x[j]);
+            }
+            for &j in &self.active_input {
+                madd(&mut a, self.column(j), g[j - self.nx]);
+            }
+            for (k, o) in out.chunks_exact_mut(LANES).take(C).enumerate() {
+                // SAFETY: each output chunk holds 8 doubles.
+                unsafe { _mm512_storeu_pd(o.as_mut_ptr(), a[k]) };
+            }
+            return;
         }
         let [mut a0, mut a1, mut a2] = [[_mm512_setzero_pd(); C]; 3];
         let mut pairs = self.active_state.chunks_exact(2);

@@ -108,12 +108,9 @@ fn harmonic_oscillator_is_fourth_order() {
     }
 }
 
-/// A coupled 6-DOF system with a state-space radiation (coupled blocks and a D term), free
-/// surge (a double zero eigenvalue), ramp, mean and constant forces and an arbitrary
-/// excitation: the closed-form RK4 step (`propagator`) gives the stage-by-stage RK4 answer to
-/// rounding (1e-12 of each series' largest value), in every output series.
-#[test]
-fn closed_form_linear_step_equals_stage_evaluation() {
+/// A coupled 6-DOF system with a state-space radiation of `modes` 2x2 modes (driven and read by
+/// varying DOF pairs) plus one real pole and a D term, and free surge (a double zero eigenvalue).
+fn coupled_linear_system(modes: usize, dt: f64) -> System {
     let n = 6;
     let f = |i: usize, j: usize, s: f64| ((i * 7 + j * 3) as f64 * s).sin();
     let mass = Array2::from_shape_fn((n, n), |(i, j)| if i == j { 1e3 * (1.0 + i as f64) } else { 20.0 * f(i.min(j), i.max(j), 0.7) });
@@ -121,28 +118,27 @@ fn closed_form_linear_step_equals_stage_evaluation() {
     let mut stiffness = Array2::from_shape_fn((n, n), |(i, j)| if i == j { 4e3 * (1.0 + j as f64) } else { 100.0 * f(i.min(j), i.max(j), 2.1) });
     stiffness.row_mut(0).fill(0.0);
     stiffness.column_mut(0).fill(0.0);
-    // Three 2x2 modes: (0 <- 0), (2 <- 4) and (4 <- 2), and one real pole (1 <- 1).
-    let nz = 7;
+    let nz = 2 * modes + 1;
     let mut a = Array2::zeros((nz, nz));
     let mut b = Array2::zeros((nz, n));
     let mut c = Array2::zeros((n, nz));
-    for (m, (out, inp)) in [(0usize, 0usize), (2, 4), (4, 2)].into_iter().enumerate() {
-        let (s, w) = (0.2 + 0.1 * m as f64, 0.8 + 0.3 * m as f64);
+    for m in 0..modes {
+        let (out, inp) = ((m * 2) % n, (m * 5 + 1) % n);
+        let (s, w) = (0.2 + 0.1 * (m % 3) as f64, 0.8 + 0.3 * (m % 4) as f64);
         a[[2 * m, 2 * m]] = -s;
         a[[2 * m, 2 * m + 1]] = -w;
         a[[2 * m + 1, 2 * m]] = w;
         a[[2 * m + 1, 2 * m + 1]] = -s;
         b[[2 * m, inp]] = 1.0;
-        c[[out, 2 * m]] = 300.0 * (1.0 + m as f64);
-        c[[out, 2 * m + 1]] = 40.0;
+        c[[out, 2 * m]] = 300.0 * (1.0 + (m % 3) as f64) / modes as f64;
+        c[[out, 2 * m + 1]] = 40.0 / modes as f64;
     }
-    a[[6, 6]] = -0.5;
-    b[[6, 1]] = 1.0;
-    c[[1, 6]] = 200.0;
+    a[[nz - 1, nz - 1]] = -0.5;
+    b[[nz - 1, 1]] = 1.0;
+    c[[1, nz - 1]] = 200.0;
     let d = Array2::from_shape_fn((n, n), |(i, j)| if i == j { 3.0 } else { 0.0 });
     let ss = StateSpaceRadiation::new(a.view(), b.view(), c.view(), d.view()).unwrap();
-    let dt = 0.05;
-    let spec = SystemSpec {
+    System::new(SystemSpec {
         n,
         mass,
         damping,
@@ -155,31 +151,43 @@ fn closed_form_linear_step_equals_stage_evaluation() {
         constant_force: vec![10.0, 0.0, -20.0, 0.0, 5.0, 0.0],
         loads: vec![],
         dt,
-    };
-    let closed = System::new(spec).unwrap();
-    assert!(closed.is_linear());
-    let steps = 4000;
-    let exc = Array2::from_shape_fn((2 * steps + 1, n), |(j, i)| 1e3 * (0.37 * j as f64 * dt * (1.0 + 0.2 * i as f64)).sin());
-    let mean = [1.0, 2.0, 3.0, 4.0, 5.0, 6.0];
-    let forcing = Forcing { excitation: exc.view(), elevation: ndarray::ArrayView1::from(&[]), mean_force: &mean };
-    let rs = RunSpec { n_steps: steps, output_every: 3, y0: vec![0.1, 0.0, -0.2, 0.01, 0.0, 0.02], v0: vec![0.0, 0.1, 0.0, 0.0, 0.01, 0.0], ramp: 10.0 };
-    let fast = run(&closed, &forcing, &rs, &|| false).unwrap();
-    let mut staged = closed;
-    staged.linear = None;
-    let slow = run(&staged, &forcing, &rs, &|| false).unwrap();
-    let close = |x: &Array2<f64>, y: &Array2<f64>, what: &str| {
-        let scale = y.iter().fold(0.0_f64, |m, v| m.max(v.abs()));
-        let diff = x.iter().zip(y.iter()).fold(0.0_f64, |m, (p, q)| m.max((p - q).abs()));
-        assert!(diff <= 1e-12 * scale.max(1e-300), "{what}: {diff:e} of {scale:e}");
-    };
-    close(&fast.y, &slow.y, "y");
-    close(&fast.v, &slow.v, "v");
-    close(&fast.a, &slow.a, "a");
-    for ((name, p), (_, q)) in fast.forces.iter().zip(&slow.forces) {
-        close(p, q, name);
+    })
+    .unwrap()
+}
+
+/// The closed-form RK4 step (`propagator`) gives the stage-by-stage RK4 answer to rounding
+/// (1e-12 of each series' largest value) in every output series, with ramp, mean and constant
+/// forces and an arbitrary excitation, for state sizes that take each code path of the product
+/// (register sets of 3, 9 and 17 chunks of 8, i.e. 3 sets, 1 set, memory accumulation).
+#[test]
+fn closed_form_linear_step_equals_stage_evaluation() {
+    let (n, dt) = (6, 0.05);
+    for modes in [3, 24, 60] {
+        let closed = coupled_linear_system(modes, dt);
+        assert!(closed.is_linear());
+        let steps = 2000;
+        let exc = Array2::from_shape_fn((2 * steps + 1, n), |(j, i)| 1e3 * (0.37 * j as f64 * dt * (1.0 + 0.2 * i as f64)).sin());
+        let mean = [1.0, 2.0, 3.0, 4.0, 5.0, 6.0];
+        let forcing = Forcing { excitation: exc.view(), elevation: ndarray::ArrayView1::from(&[]), mean_force: &mean };
+        let rs = RunSpec { n_steps: steps, output_every: 3, y0: vec![0.1, 0.0, -0.2, 0.01, 0.0, 0.02], v0: vec![0.0, 0.1, 0.0, 0.0, 0.01, 0.0], ramp: 10.0 };
+        let fast = run(&closed, &forcing, &rs, &|| false).unwrap();
+        let mut staged = closed;
+        staged.linear = None;
+        let slow = run(&staged, &forcing, &rs, &|| false).unwrap();
+        let close = |x: &Array2<f64>, y: &Array2<f64>, what: &str| {
+            let scale = y.iter().fold(0.0_f64, |m, v| m.max(v.abs()));
+            let diff = x.iter().zip(y.iter()).fold(0.0_f64, |m, (p, q)| m.max((p - q).abs()));
+            assert!(diff <= 1e-12 * scale.max(1e-300), "{modes} modes, {what}: {diff:e} of {scale:e}");
+        };
+        close(&fast.y, &slow.y, "y");
+        close(&fast.v, &slow.v, "v");
+        close(&fast.a, &slow.a, "a");
+        for ((name, p), (_, q)) in fast.forces.iter().zip(&slow.forces) {
+            close(p, q, name);
+        }
+        // The run moved (the comparison is not between two zero series).
+        assert!(fast.y.iter().any(|v| v.abs() > 1e-2));
     }
-    // Sanity: the run moved (the comparison is not between two zero series).
-    assert!(fast.y.iter().any(|v| v.abs() > 1e-2));
 }
 
 /// Non-linear forces take the stage-by-stage path.
