@@ -203,6 +203,13 @@ impl CumminsSystem {
         output_dict(py, out)
     }
 
+    /// True when each RK4 step is one product with the closed-form step matrix (a linear
+    /// system: no springs, connectors, quadratic damping or extra loads; state-space or no
+    /// radiation), false when the four stages are evaluated.
+    fn is_linear(&self) -> bool {
+        self.inner.is_linear()
+    }
+
     /// The non-zero DOF pairs of the convolution, its number of lags and partition size.
     fn memory_info(&self) -> Option<MemoryInfo> {
         match &self.inner.spec().radiation {

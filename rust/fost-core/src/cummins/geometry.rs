@@ -10,21 +10,48 @@
 /// 3-vector.
 pub type V3 = [f64; 3];
 
-/// Rotation matrix R = Rz(psi) Ry(theta) Rx(phi) applied to `p`.
-pub fn rotate(phi: f64, theta: f64, psi: f64, p: V3) -> V3 {
+/// 3 x 3 matrix, rows.
+pub type M3 = [[f64; 3]; 3];
+
+/// Rotation matrix R = Rz(psi) Ry(theta) Rx(phi).
+pub fn rotation(phi: f64, theta: f64, psi: f64) -> M3 {
     let (sf, cf) = phi.sin_cos();
     let (st, ct) = theta.sin_cos();
     let (sp, cp) = psi.sin_cos();
-    let r = [
+    [
         [cp * ct, cp * st * sf - sp * cf, cp * st * cf + sp * sf],
         [sp * ct, sp * st * sf + cp * cf, sp * st * cf - cp * sf],
         [-st, ct * sf, ct * cf],
-    ];
+    ]
+}
+
+/// R p.
+pub fn apply(r: &M3, p: V3) -> V3 {
     [
         r[0][0] * p[0] + r[0][1] * p[1] + r[0][2] * p[2],
         r[1][0] * p[0] + r[1][1] * p[1] + r[1][2] * p[2],
         r[2][0] * p[0] + r[2][1] * p[1] + r[2][2] * p[2],
     ]
+}
+
+/// Rotation matrix R = Rz(psi) Ry(theta) Rx(phi) applied to `p`.
+pub fn rotate(phi: f64, theta: f64, psi: f64, p: V3) -> V3 {
+    apply(&rotation(phi, theta, psi), p)
+}
+
+/// The rotation of each body (6 coordinates per body in `x`), formed once per stage and shared
+/// by all the points on that body.
+pub fn body_rotations(x: &[f64], out: &mut [M3]) {
+    for (b, r) in out.iter_mut().enumerate() {
+        *r = rotation(x[6 * b + 3], x[6 * b + 4], x[6 * b + 5]);
+    }
+}
+
+/// [`body_rotations`] of every body in the hull coordinates `x` (6 per body), allocated.
+pub fn rotations(x: &[f64]) -> Vec<M3> {
+    let mut r = vec![[[0.0; 3]; 3]; x.len() / 6];
+    body_rotations(x, &mut r);
+    r
 }
 
 /// Cross product a x b.
@@ -33,9 +60,10 @@ pub fn cross(a: V3, b: V3) -> V3 {
 }
 
 /// Position, arm (R p) and velocity of the body-fixed point `p` (relative to the reference
-/// point `origin`) of a body with coordinates `x6` and velocities `v6`.
-pub fn point(origin: V3, x6: &[f64], v6: &[f64], p: V3) -> (V3, V3, V3) {
-    let arm = rotate(x6[3], x6[4], x6[5], p);
+/// point `origin`) of a body with coordinates `x6`, velocities `v6` and rotation `r` (that of
+/// `x6`, see [`rotation`]).
+pub fn point(origin: V3, r: &M3, x6: &[f64], v6: &[f64], p: V3) -> (V3, V3, V3) {
+    let arm = apply(r, p);
     let pos = [origin[0] + x6[0] + arm[0], origin[1] + x6[1] + arm[1], origin[2] + x6[2] + arm[2]];
     let w = cross([v6[3], v6[4], v6[5]], arm);
     let vel = [v6[0] + w[0], v6[1] + w[1], v6[2] + w[2]];

@@ -1,5 +1,6 @@
 //! The classical RK4 step of the Cummins equation (module docs of `cummins`).
 
+use super::geometry::{body_rotations, M3};
 use super::load::{Accepted, LoadContext, LoadRun, Stage};
 use super::memory::MemoryRun;
 use super::output::Output;
@@ -55,6 +56,8 @@ struct Scratch {
     f: Vec<f64>,
     tensions: Vec<f64>,
     ctens: Vec<f64>,
+    /// Each body's rotation at the stage (for the points of springs and connectors).
+    rot: Vec<M3>,
 }
 
 fn ramp(t: f64, tr: f64) -> f64 {
@@ -124,11 +127,15 @@ impl Ctx<'_, '_> {
                     w.comp[5][i] = -s;
                 }
             }
+            if !(spec.springs.is_empty() && spec.connectors.is_empty()) {
+                // One rotation per body and stage, shared by its points.
+                body_rotations(y, &mut w.rot);
+            }
             for (k, s) in spec.springs.iter().enumerate() {
-                w.tensions[k] = s.apply(&spec.origins, y, &mut w.comp[7]);
+                w.tensions[k] = s.apply(&spec.origins, &w.rot, y, &mut w.comp[7]);
             }
             for (k, c) in spec.connectors.iter().enumerate() {
-                w.ctens[k] = c.apply(&spec.origins, y, v, &mut w.comp[8]);
+                w.ctens[k] = c.apply(&spec.origins, &w.rot, y, v, &mut w.comp[8]);
             }
             for c in [5, 7, 8] {
                 for i in 0..n {
@@ -270,6 +277,7 @@ fn run_any(
         f: vec![0.0; nn],
         tensions: vec![0.0; s.springs.len()],
         ctens: vec![0.0; s.connectors.len()],
+        rot: vec![[[0.0; 3]; 3]; s.origins.len()],
     };
     let mean = if forcing.mean_force.is_empty() { vec![0.0; n] } else { forcing.mean_force.to_vec() };
     let ev = Ctx { sys, exc, zeros: vec![0.0; n], mean, ramp: spec.ramp };

@@ -8,7 +8,7 @@
 //! current line between the points, so they are exact for finite motions
 //! (the rotation of body points is exact, see [`super::geometry`]).
 
-use super::geometry::{add_point_force, point, V3};
+use super::geometry::{add_point_force, point, rotations, M3, V3};
 
 /// A linear mooring line from a fairlead on a body to an anchor.
 #[derive(Debug, Clone, PartialEq)]
@@ -49,18 +49,20 @@ fn dist(a: V3, b: V3) -> (f64, V3) {
 }
 
 impl Spring {
-    /// Tension (N) and add the line's generalised force on its body to `g` (n entries).
-    pub fn apply(&self, origins: &[V3], x: &[f64], g: &mut [f64]) -> f64 {
+    /// Tension (N) and add the line's generalised force on its body to `g` (n entries); `rots`
+    /// holds each body's rotation at `x` ([`super::geometry::body_rotations`]).
+    pub fn apply(&self, origins: &[V3], rots: &[M3], x: &[f64], g: &mut [f64]) -> f64 {
         let b = 6 * self.body;
         let zero = [0.0; 6];
-        let (pos, arm, _) = point(origins[self.body], &x[b..b + 6], &zero, self.fairlead);
+        let (pos, arm, _) = point(origins[self.body], &rots[self.body], &x[b..b + 6], &zero, self.fairlead);
         let (l, d) = dist(pos, self.anchor);
         let mut t = self.stiffness * (l - self.rest_length);
         if self.tension_only && t < 0.0 {
             t = 0.0;
         }
         if l > 0.0 {
-            let f = [t * d[0] / l, t * d[1] / l, t * d[2] / l];
+            let tl = t / l;
+            let f = [tl * d[0], tl * d[1], tl * d[2]];
             add_point_force(&mut g[b..b + 6], arm, f);
         }
         t
@@ -75,19 +77,21 @@ impl Spring {
 }
 
 impl Connector {
-    /// Tension (N) and add the connector's generalised forces on both bodies to `g`.
-    pub fn apply(&self, origins: &[V3], x: &[f64], v: &[f64], g: &mut [f64]) -> f64 {
+    /// Tension (N) and add the connector's generalised forces on both bodies to `g`; `rots` as
+    /// in [`Spring::apply`].
+    pub fn apply(&self, origins: &[V3], rots: &[M3], x: &[f64], v: &[f64], g: &mut [f64]) -> f64 {
         let a = 6 * self.body_a;
-        let (pa, arm_a, va) = point(origins[self.body_a], &x[a..a + 6], &v[a..a + 6], self.point_a);
+        let (pa, arm_a, va) = point(origins[self.body_a], &rots[self.body_a], &x[a..a + 6], &v[a..a + 6], self.point_a);
         let (pb, arm_b, vb) = match self.body_b {
-            Some(bb) => point(origins[bb], &x[6 * bb..6 * bb + 6], &v[6 * bb..6 * bb + 6], self.point_b),
+            Some(bb) => point(origins[bb], &rots[bb], &x[6 * bb..6 * bb + 6], &v[6 * bb..6 * bb + 6], self.point_b),
             None => (self.point_b, [0.0; 3], [0.0; 3]),
         };
         let (l, d) = dist(pa, pb);
         if l <= 0.0 {
             return 0.0;
         }
-        let e = [d[0] / l, d[1] / l, d[2] / l];
+        let il = 1.0 / l;
+        let e = [d[0] * il, d[1] * il, d[2] * il];
         let rate = e[0] * (vb[0] - va[0]) + e[1] * (vb[1] - va[1]) + e[2] * (vb[2] - va[2]);
         let t = self.stiffness * (l - self.rest_length) + self.damping * rate;
         let f = [t * e[0], t * e[1], t * e[2]];
@@ -100,10 +104,10 @@ impl Connector {
 
     /// Distance between the two points with the bodies at their reference positions.
     pub fn initial_length(&self, origins: &[V3]) -> f64 {
-        let z = [0.0; 6];
-        let (pa, _, _) = point(origins[self.body_a], &z, &z, self.point_a);
+        let (z, eye) = ([0.0; 6], [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]);
+        let (pa, _, _) = point(origins[self.body_a], &eye, &z, &z, self.point_a);
         let pb = match self.body_b {
-            Some(bb) => point(origins[bb], &z, &z, self.point_b).0,
+            Some(bb) => point(origins[bb], &eye, &z, &z, self.point_b).0,
             None => self.point_b,
         };
         dist(pa, pb).0
@@ -126,12 +130,14 @@ pub fn linear_stiffness(springs: &[Spring], origins: &[V3], n: usize) -> Vec<f64
         gp.iter_mut().for_each(|g| *g = 0.0);
         gm.iter_mut().for_each(|g| *g = 0.0);
         x[j] = hj;
+        let r = rotations(&x);
         for s in springs {
-            s.apply(origins, &x, &mut gp);
+            s.apply(origins, &r, &x, &mut gp);
         }
         x[j] = -hj;
+        let r = rotations(&x);
         for s in springs {
-            s.apply(origins, &x, &mut gm);
+            s.apply(origins, &r, &x, &mut gm);
         }
         x[j] = 0.0;
         for i in 0..n {
@@ -156,8 +162,9 @@ pub fn connector_linearisation(connectors: &[Connector], origins: &[V3], n: usiz
             let mut eval = |sign: f64, g: &mut Vec<f64>| {
                 g.iter_mut().for_each(|e| *e = 0.0);
                 if by_velocity { v[j] = sign * hj } else { x[j] = sign * hj }
+                let r = rotations(&x);
                 for c in connectors {
-                    c.apply(origins, &x, &v, g);
+                    c.apply(origins, &r, &x, &v, g);
                 }
                 x[j] = 0.0;
                 v[j] = 0.0;
@@ -190,7 +197,7 @@ mod tests {
         };
         let o = [[0.0; 3]];
         let mut g = vec![0.0; 6];
-        let t = s.apply(&o, &[0.0; 6], &mut g);
+        let t = s.apply(&o, &rotations(&[0.0; 6]), &[0.0; 6], &mut g);
         assert!((t - t0).abs() < 1e-9 && (g[0] - t0).abs() < 1e-9);
         let km = linear_stiffness(&[s], &o, 6);
         assert!((km[0] - k).abs() < 1e-4 * k, "{}", km[0]);
@@ -215,7 +222,7 @@ mod tests {
         let mut v = vec![0.0; 12];
         v[2] = -0.1;
         let mut g = vec![0.0; 12];
-        let t = c.apply(&o, &x, &v, &mut g);
+        let t = c.apply(&o, &rotations(&x), &x, &v, &mut g);
         // Length 2.5, stretch 1.5, rate +0.1 (points separate).
         assert!((t - (15.0 + 0.2)).abs() < 1e-12);
         assert!((g[2] - t).abs() < 1e-12 && (g[8] + t).abs() < 1e-12);
