@@ -25,6 +25,13 @@
 //! * [`Radiation::StateSpace`]: z' = A z + B v, mu = C z + D v, the states integrated in the same
 //!   RK4 step as the body (see [`statespace`]).
 //!
+//! # Linear systems
+//! When no force is non-linear (no mooring springs or connectors, whose geometry is exact, no
+//! quadratic damping, no extra loads) and the radiation is a state-space realisation or absent,
+//! the RK4 step is done in closed form: one product with the step matrix built from the RK4
+//! stability polynomial of hA (see [`propagator`]), the same method to rounding
+//! ([`System::is_linear`] tells which path a system takes).
+//!
 //! # Extension points (used by the sloshing work, issue 5)
 //! 1. **Augmented generalised coordinates.** The system's coordinates are
 //!    `y = [x (n hull DOFs, 6 per body), q (m extra coordinates)]`. The mass, linear damping and
