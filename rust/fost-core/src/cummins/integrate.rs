@@ -372,26 +372,35 @@ fn run_linear(
 ) -> Result<()> {
     let (n, nn, h, ns) = (ev.sys.spec.n, ev.sys.size(), ev.sys.spec.dt, spec.n_steps);
     let nx = lin.state_len();
-    debug_assert_eq!(lin.input_len(), 2 * n);
+    debug_assert_eq!(lin.n(), n);
+    // Between output times, m steps at once (their exact composition, `super::propagator`).
+    let composed = lin.composed(spec.output_every);
+    let m = composed.as_ref().map_or(1, |c| c.0);
     // x: the shifted state X~ = X - Q2 g0 of `super::propagator`; xr: X at output times.
     let mut x = x0;
     let mut xr = vec![0.0; nx];
-    let mut next = vec![0.0; lin.padded_len()];
+    let mut next = vec![0.0; lin.single().padded_len()];
     let mut rates = vec![0.0; nx];
     let mut no_loads: Vec<Box<dyn LoadRun + '_>> = Vec::new();
     // The forces g_j = r(t_j) (F_exc + F_mean + F_const) of `Ctx::eval` (the radiation is in
-    // the step matrix) on the half-step grid, a block of steps at a time: step k reads rows
-    // 2k and 2k + 1, contiguous.
-    const BLOCK: usize = 256;
-    let mut gbuf = vec![0.0; (2 * BLOCK + 1) * n];
-    for k in 0..=ns {
-        if k % 2048 == 2047 && cancel() {
-            return Err(FostError::Interrupted);
+    // the step matrix) on the half-step grid, a block of steps at a time (a multiple of m, so
+    // that no composed step straddles two blocks): step k reads rows 2k and 2k + 1, m steps
+    // rows 2k .. 2k + 2m, contiguous.
+    let block = 256_usize.div_ceil(m) * m;
+    let mut gbuf = vec![0.0; (2 * block + 1) * n];
+    let mut k = 0;
+    let mut polled = 0;
+    loop {
+        if k >= polled + 2048 {
+            polled = k;
+            if cancel() {
+                return Err(FostError::Interrupted);
+            }
         }
         let t = k as f64 * h;
-        let kb = k % BLOCK;
+        let kb = k % block;
         if kb == 0 {
-            let rows = 2 * BLOCK.min(ns - k) + 1;
+            let rows = 2 * block.min(ns - k) + 1;
             for (r, g) in gbuf.chunks_exact_mut(n).take(rows).enumerate() {
                 // The stage times of `run_any`: t_k and t_k + h/2.
                 let tj = (k + r / 2) as f64 * h + if r % 2 == 1 { 0.5 * h } else { 0.0 };
@@ -425,12 +434,23 @@ fn run_linear(
         if k == ns {
             break;
         }
-        lin.step(&x, &gbuf[2 * kb * n..(2 * kb + 2) * n], &mut next);
+        // k is a multiple of m whenever the previous steps were composed ones.
+        let steps = match &composed {
+            Some((m, prod)) if k % m == 0 && k + m <= ns => {
+                prod.apply(&x, &gbuf[2 * kb * n..(2 * kb + 2 * m) * n], &mut next);
+                *m
+            }
+            _ => {
+                lin.single().apply(&x, &gbuf[2 * kb * n..(2 * kb + 2) * n], &mut next);
+                1
+            }
+        };
         x.copy_from_slice(&next[..nx]);
+        k += steps;
         if !all_finite(&x[..2 * nn]) {
             return Err(FostError::numerical(
                 "RK4",
-                format!("the state became non-finite at t = {:.6} s; dt = {h} s is too coarse for the system", t + h),
+                format!("the state became non-finite by t = {:.6} s; dt = {h} s is too coarse for the system", k as f64 * h),
             ));
         }
     }

@@ -26,7 +26,13 @@
 //!
 //! one dense matrix-vector product of [P | P Q2 + Q0 | Q1] with [X~; g0; g½] instead of four
 //! stage evaluations: the product streams through registers with no data-dependent indexing.
-//! X = X~ + Q2 g0 is formed only at output times.
+//! X = X~ + Q2 g0 is formed only at output times. Between output times the integrator may take
+//! m steps at once with the exact composition of m such steps,
+//!
+//!   X~(k+m) = P^m X~(k) + sum_{i<m} P^(m-1-i) G [g0; g½](k+i),   G = [P Q2 + Q0 | Q1],
+//!
+//! whose inputs are consecutive rows of the half-step force table, so m steps cost one product
+//! with nx + 2 m n columns instead of m products with nx + 2 n columns.
 
 use super::system::{Radiation, System};
 
@@ -34,24 +40,25 @@ use super::system::{Radiation, System};
 /// registers.
 const LANES: usize = 8;
 
-/// [P | P Q2 + Q0 | Q1] of one system and step, column-major with the column length padded to
-/// a multiple of [`LANES`], and Q2.
+/// Largest number of steps composed into one product (the matrix has nx + 2 m n columns).
+const MAX_STEPS: usize = 16;
+
+/// The closed-form RK4 step of a linear system (module docs): the one-step product, an
+/// optional m-step product, and Q2 for the state shift.
 #[derive(Debug, Clone, PartialEq)]
 pub(crate) struct LinearStep {
     /// State size nx = 2 (n + m) + nz.
     nx: usize,
-    /// Hull DOFs n (the length of each input g).
+    /// Hull DOFs n (the length of each force g).
     n: usize,
-    /// Padded column length (a multiple of LANES, >= nx).
-    ld: usize,
-    /// nx + 2 n columns of ld / LANES chunks each.
-    mat: Vec<[f64; LANES]>,
+    /// [P | G]: one step.
+    single: Product,
+    /// The m-step composition for output every `output_every` steps, built on demand by
+    /// [`LinearStep::composed`].
+    p: Vec<f64>,
+    g: Vec<f64>,
     /// Q2 = h/6 B, row-major nx x n.
     q2: Vec<f64>,
-    /// The columns that are not all zero (those alone are accumulated), state (j < nx) and
-    /// input columns.
-    active_state: Vec<usize>,
-    active_input: Vec<usize>,
 }
 
 impl LinearStep {
@@ -111,51 +118,53 @@ impl LinearStep {
             }
         }
         let ha: Vec<f64> = a.iter().map(|x| h * x).collect();
-        let eye = |c: f64| {
-            let mut m = vec![0.0; nx * nx];
-            (0..nx).for_each(|i| m[i * nx + i] = c);
-            m
-        };
-        // Horner: P = I + hA (I + hA/2 (I + hA/3 (I + hA/4))).
-        let mut p = eye(1.0);
-        for c in [4.0, 3.0, 2.0, 1.0] {
-            let t = matmul(&ha, &p, nx, nx);
-            p = eye(1.0);
-            p.iter_mut().zip(&t).for_each(|(pi, ti)| *pi += ti / c);
-        }
-        // S0 = I + hA (I + hA/2 (I + hA/2)), S1 = 4 I + hA (2 I + hA/2): the brackets of Q0, Q1.
+        // sum_k coef[k] (hA)^k by Horner.
         let poly = |coef: &[f64]| {
-            // sum_k coef[k] (hA)^k by Horner with the coefficients given highest power last.
-            let mut m = eye(coef[coef.len() - 1]);
+            let mut m = eye(nx, coef[coef.len() - 1]);
             for &c in coef.iter().rev().skip(1) {
                 let t = matmul(&ha, &m, nx, nx);
-                m = eye(c);
+                m = eye(nx, c);
                 m.iter_mut().zip(&t).for_each(|(mi, ti)| *mi += ti);
             }
             m
         };
+        let p = poly(&[1.0, 1.0, 0.5, 1.0 / 6.0, 1.0 / 24.0]);
         let s0 = poly(&[1.0, 1.0, 0.5, 0.25]);
         let s1 = poly(&[4.0, 2.0, 0.5]);
         let q0 = matmul(&s0, &b, nx, n);
         let q1 = matmul(&s1, &b, nx, n);
         let q2: Vec<f64> = b.iter().map(|x| h / 6.0 * x).collect();
         let pq2 = matmul(&p, &q2, nx, n);
-        let ld = nx.div_ceil(LANES) * LANES;
-        let ncol = nx + 2 * n;
-        let mut mat = vec![0.0; ld * ncol];
+        // G = [P Q2 + Q0 | Q1] (nx x 2n, row-major).
+        let mut g = vec![0.0; nx * 2 * n];
         for i in 0..nx {
-            for j in 0..nx {
-                mat[j * ld + i] = p[i * nx + j];
-            }
             for j in 0..n {
-                mat[(nx + j) * ld + i] = pq2[i * n + j] + h / 6.0 * q0[i * n + j];
-                mat[(nx + n + j) * ld + i] = h / 6.0 * q1[i * n + j];
+                g[i * 2 * n + j] = pq2[i * n + j] + h / 6.0 * q0[i * n + j];
+                g[i * 2 * n + n + j] = h / 6.0 * q1[i * n + j];
             }
         }
-        let active: Vec<usize> = (0..ncol).filter(|&j| mat[j * ld..(j + 1) * ld].iter().any(|&x| x != 0.0)).collect();
-        let (active_state, active_input) = active.iter().partition(|&&j| j < nx);
-        let mat = mat.chunks_exact(LANES).map(|c| <[f64; LANES]>::try_from(c).expect("LANES entries")).collect();
-        Some(LinearStep { nx, n, ld, mat, q2, active_state, active_input })
+        let single = Product::new(nx, &[&p, &g], &[nx, 2 * n]);
+        Some(LinearStep { nx, n, single, p, g, q2 })
+    }
+
+    /// The m-step product for output every `every` steps: m the largest divisor of `every` up
+    /// to [`MAX_STEPS`]; None when that is 1.
+    pub(crate) fn composed(&self, every: usize) -> Option<(usize, Product)> {
+        let m = (2..=MAX_STEPS.min(every)).rev().find(|m| every % m == 0)?;
+        let (nx, n2) = (self.nx, 2 * self.n);
+        // Blocks [P^m | P^(m-1) G | ... | P G | G], built from the right.
+        let mut blocks: Vec<Vec<f64>> = Vec::with_capacity(m + 1);
+        let mut pk = eye(nx, 1.0);
+        for _ in 0..m {
+            blocks.push(matmul(&pk, &self.g, nx, n2));
+            pk = matmul(&self.p, &pk, nx, nx);
+        }
+        blocks.reverse();
+        let mut parts: Vec<&[f64]> = vec![&pk];
+        parts.extend(blocks.iter().map(|b| &b[..]));
+        let mut widths = vec![nx];
+        widths.extend(std::iter::repeat_n(n2, m));
+        Some((m, Product::new(nx, &parts, &widths)))
     }
 
     /// x += sign Q2 g0: from the state X to the shifted state X~ (sign -1) and back (+1).
@@ -167,31 +176,71 @@ impl LinearStep {
         }
     }
 
-    /// Length 2 n of the input g = [g0; g½] of [`LinearStep::step`].
-    pub(crate) fn input_len(&self) -> usize {
-        2 * self.n
-    }
-
     /// State size nx (the length of X).
     pub(crate) fn state_len(&self) -> usize {
         self.nx
     }
 
-    /// Padded length of the output of [`LinearStep::step`].
+    /// Hull DOFs n.
+    pub(crate) fn n(&self) -> usize {
+        self.n
+    }
+
+    /// The one-step product: out = P x + G [g0; g½].
+    pub(crate) fn single(&self) -> &Product {
+        &self.single
+    }
+}
+
+/// out = M_x x + M_g g for a state x (nx) and inputs g: the matrix column-major with the column
+/// length padded to a multiple of [`LANES`], only its non-zero columns accumulated.
+#[derive(Debug, Clone, PartialEq)]
+pub(crate) struct Product {
+    nx: usize,
+    /// Padded column length (a multiple of LANES, >= nx).
+    ld: usize,
+    /// Columns of ld / LANES chunks each: the nx state columns, then the input columns.
+    mat: Vec<[f64; LANES]>,
+    /// Non-zero state columns (j < nx) and input columns (j >= nx).
+    active_state: Vec<usize>,
+    active_input: Vec<usize>,
+}
+
+impl Product {
+    /// From row-major blocks of nx rows and the given widths, side by side.
+    fn new(nx: usize, blocks: &[&[f64]], widths: &[usize]) -> Self {
+        let ld = nx.div_ceil(LANES) * LANES;
+        let ncol: usize = widths.iter().sum();
+        let mut mat = vec![0.0; ld * ncol];
+        let mut first = 0;
+        for (blk, &w) in blocks.iter().zip(widths) {
+            for i in 0..nx {
+                for j in 0..w {
+                    mat[(first + j) * ld + i] = blk[i * w + j];
+                }
+            }
+            first += w;
+        }
+        let active: Vec<usize> = (0..ncol).filter(|&j| mat[j * ld..(j + 1) * ld].iter().any(|&x| x != 0.0)).collect();
+        let (active_state, active_input) = active.iter().partition(|&&j| j < nx);
+        let mat = mat.chunks_exact(LANES).map(|c| <[f64; LANES]>::try_from(c).expect("LANES entries")).collect();
+        Product { nx, ld, mat, active_state, active_input }
+    }
+
+    /// Padded length of the output of [`Product::apply`].
     pub(crate) fn padded_len(&self) -> usize {
         self.ld
     }
 
-    /// out[..ld] = P x + [P Q2 + Q0 | Q1] g for the shifted state x and g = [g0; g½] (2 n, see
-    /// the module docs).
+    /// out[..ld] = M_x x + M_g g.
     #[inline(always)]
-    pub(crate) fn step(&self, x: &[f64], g: &[f64], out: &mut [f64]) {
+    pub(crate) fn apply(&self, x: &[f64], g: &[f64], out: &mut [f64]) {
         // A register-resident accumulator for the sizes of one and two bodies with their
         // radiation states (up to 128 states); larger systems accumulate in memory.
         macro_rules! fixed {
             ($($c:literal)*) => {
                 match self.ld / LANES {
-                    $($c => return self.step_fixed::<$c>(x, g, out),)*
+                    $($c => return self.apply_fixed::<$c>(x, g, out),)*
                     _ => {}
                 }
             };
@@ -217,16 +266,24 @@ impl LinearStep {
     }
 
     #[inline(always)]
-    fn step_fixed<const C: usize>(&self, x: &[f64], g: &[f64], out: &mut [f64]) {
+    fn apply_fixed<const C: usize>(&self, x: &[f64], g: &[f64], out: &mut [f64]) {
         #[cfg(target_arch = "x86_64")]
         if std::arch::is_x86_feature_detected!("avx512f") && std::arch::is_x86_feature_detected!("fma") {
             // SAFETY: the CPU supports AVX-512F and FMA, checked just above.
-            return unsafe { self.step_avx512::<C>(x, g, out) };
+            unsafe {
+                // Independent accumulator sets shorten the chains of dependent additions; as
+                // many as the 32 registers hold (2 H C <= 16 leaves room for the operands).
+                return match C {
+                    1 | 2 => self.apply_avx512::<C, 4>(x, g, out),
+                    3 | 4 => self.apply_avx512::<C, 2>(x, g, out),
+                    _ => self.apply_avx512::<C, 1>(x, g, out),
+                };
+            }
         }
         #[cfg(target_arch = "x86_64")]
         if std::arch::is_x86_feature_detected!("avx") {
             // SAFETY: the CPU supports AVX, checked just above.
-            return unsafe { self.step_avx::<C>(x, g, out) };
+            return unsafe { self.apply_avx::<C>(x, g, out) };
         }
         let mut acc = [[0.0; LANES]; C];
         let mut madd = |j: usize, s: f64| {
@@ -243,18 +300,19 @@ impl LinearStep {
         }
     }
 
-    /// [`LinearStep::step_fixed`] with the accumulators in AVX-512 registers, in three
-    /// independent sets (even and odd state columns, input columns) so that the additions of
-    /// successive columns do not wait on each other, and fused multiply-adds; the sets are
+    /// [`Product::apply_fixed`] with the accumulators in AVX-512 registers: H sets for the
+    /// state columns and H for the input columns, each column going to the next set in turn,
+    /// so that successive additions do not wait on each other; fused multiply-adds; the sets
     /// summed in a fixed order at the end. The result differs from the AVX and portable loops
     /// (one chain, separate multiply and add) by rounding only.
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx512f,fma")]
-    unsafe fn step_avx512<const C: usize>(&self, x: &[f64], g: &[f64], out: &mut [f64]) {
+    unsafe fn apply_avx512<const C: usize, const H: usize>(&self, x: &[f64], g: &[f64], out: &mut [f64]) {
         use std::arch::x86_64::{__m512d, _mm512_add_pd, _mm512_fmadd_pd, _mm512_loadu_pd, _mm512_set1_pd, _mm512_setzero_pd, _mm512_storeu_pd};
         #[inline(always)]
         fn madd<const C: usize>(acc: &mut [__m512d; C], col: &[[f64; LANES]; C], s: f64) {
-            // SAFETY: AVX-512F is enabled in the only caller; each chunk holds 8 doubles.
+            // SAFETY: AVX-512F and FMA are enabled in the only caller; each chunk holds 8
+            // doubles.
             unsafe {
                 let s = _mm512_set1_pd(s);
                 for (a, c) in acc.iter_mut().zip(col) {
@@ -262,46 +320,45 @@ impl LinearStep {
                 }
             }
         }
-        if C > 8 {
-            // Three sets of C > 8 registers would spill (32 zmm registers): one set.
-            let mut a = [_mm512_setzero_pd(); C];
-            for &j in &self.active_state {
-                madd(&mut a, self.column(j), x[j]);
+        let mut st = [[_mm512_setzero_pd(); C]; H];
+        let mut inp = [[_mm512_setzero_pd(); C]; H];
+        let mut groups = self.active_state.chunks_exact(H);
+        for grp in &mut groups {
+            for (set, &j) in st.iter_mut().zip(grp) {
+                madd(set, self.column(j), x[j]);
             }
-            for &j in &self.active_input {
-                madd(&mut a, self.column(j), g[j - self.nx]);
+        }
+        for (set, &j) in st.iter_mut().zip(groups.remainder()) {
+            madd(set, self.column(j), x[j]);
+        }
+        let mut groups = self.active_input.chunks_exact(H);
+        for grp in &mut groups {
+            for (set, &j) in inp.iter_mut().zip(grp) {
+                madd(set, self.column(j), g[j - self.nx]);
             }
-            for (k, o) in out.chunks_exact_mut(LANES).take(C).enumerate() {
-                // SAFETY: each output chunk holds 8 doubles.
-                unsafe { _mm512_storeu_pd(o.as_mut_ptr(), a[k]) };
-            }
-            return;
         }
-        let [mut a0, mut a1, mut a2] = [[_mm512_setzero_pd(); C]; 3];
-        let mut pairs = self.active_state.chunks_exact(2);
-        for p in &mut pairs {
-            madd(&mut a0, self.column(p[0]), x[p[0]]);
-            madd(&mut a1, self.column(p[1]), x[p[1]]);
-        }
-        for &j in pairs.remainder() {
-            madd(&mut a0, self.column(j), x[j]);
-        }
-        for &j in &self.active_input {
-            madd(&mut a2, self.column(j), g[j - self.nx]);
+        for (set, &j) in inp.iter_mut().zip(groups.remainder()) {
+            madd(set, self.column(j), g[j - self.nx]);
         }
         for (k, o) in out.chunks_exact_mut(LANES).take(C).enumerate() {
-            let sum = _mm512_add_pd(_mm512_add_pd(a0[k], a1[k]), a2[k]);
+            let mut sum = st[0][k];
+            for set in &st[1..] {
+                sum = _mm512_add_pd(sum, set[k]);
+            }
+            for set in &inp {
+                sum = _mm512_add_pd(sum, set[k]);
+            }
             // SAFETY: each output chunk holds 8 doubles.
             unsafe { _mm512_storeu_pd(o.as_mut_ptr(), sum) };
         }
     }
 
-    /// [`LinearStep::step_fixed`] with the accumulators in AVX registers (the compiler keeps
-    /// the portable version's accumulator in memory). Separate multiply and add in the same
-    /// order as the portable loop, so both give identical results.
+    /// [`Product::apply_fixed`] with the accumulators in AVX registers (the compiler keeps the
+    /// portable version's accumulator in memory). Separate multiply and add in the same order
+    /// as the portable loop, so both give identical results.
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx")]
-    unsafe fn step_avx<const C: usize>(&self, x: &[f64], g: &[f64], out: &mut [f64]) {
+    unsafe fn apply_avx<const C: usize>(&self, x: &[f64], g: &[f64], out: &mut [f64]) {
         use std::arch::x86_64::{__m256d, _mm256_add_pd, _mm256_loadu_pd, _mm256_mul_pd, _mm256_set1_pd, _mm256_setzero_pd, _mm256_storeu_pd};
         #[inline(always)]
         fn madd<const C: usize>(acc: &mut [[__m256d; 2]; C], col: &[[f64; LANES]; C], s: f64) {
@@ -333,7 +390,14 @@ impl LinearStep {
     }
 }
 
-/// Row-major (r x k) times (k x c) with k = r (square left factor).
+/// c I (n x n, row-major).
+fn eye(n: usize, c: f64) -> Vec<f64> {
+    let mut m = vec![0.0; n * n];
+    (0..n).for_each(|i| m[i * n + i] = c);
+    m
+}
+
+/// Row-major (r x k) times (k x c).
 fn matmul(l: &[f64], r: &[f64], k: usize, c: usize) -> Vec<f64> {
     let rows = l.len() / k;
     let mut out = vec![0.0; rows * c];

@@ -54,18 +54,31 @@ impl SeriesRecorder {
     }
 }
 
+/// Row r of a standard-layout array := src (a plain slice copy: this runs at every output step).
+#[inline]
+fn put(arr: &mut Array2<f64>, r: usize, src: &[f64]) {
+    let w = arr.ncols();
+    if w == 0 {
+        return;
+    }
+    match arr.as_slice_mut() {
+        Some(flat) => flat[r * w..(r + 1) * w].copy_from_slice(src),
+        None => arr.row_mut(r).assign(&ArrayView1::from(src)),
+    }
+}
+
 impl Recorder for SeriesRecorder {
     fn record(&mut self, s: &Sample) {
         let (out, r) = (&mut self.out, s.index);
         out.time.push(s.t);
-        out.y.row_mut(r).assign(&ArrayView1::from(s.y));
-        out.v.row_mut(r).assign(&ArrayView1::from(s.v));
-        out.a.row_mut(r).assign(&ArrayView1::from(s.a));
+        put(&mut out.y, r, s.y);
+        put(&mut out.v, r, s.v);
+        put(&mut out.a, r, s.a);
         for ((_, arr), comp) in out.forces.iter_mut().zip(s.forces) {
-            arr.row_mut(r).assign(&ArrayView1::from(&comp[..]));
+            put(arr, r, comp);
         }
-        out.tensions.row_mut(r).assign(&ArrayView1::from(s.tensions));
-        out.connector_tensions.row_mut(r).assign(&ArrayView1::from(s.connector_tensions));
+        put(&mut out.tensions, r, s.tensions);
+        put(&mut out.connector_tensions, r, s.connector_tensions);
         if let Some(e) = s.elevation {
             out.elevation.push(e);
         }

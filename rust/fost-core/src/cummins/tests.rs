@@ -158,18 +158,20 @@ fn coupled_linear_system(modes: usize, dt: f64) -> System {
 /// The closed-form RK4 step (`propagator`) gives the stage-by-stage RK4 answer to rounding
 /// (1e-12 of each series' largest value) in every output series, with ramp, mean and constant
 /// forces and an arbitrary excitation, for state sizes that take each code path of the product
-/// (register sets of 3, 9 and 17 chunks of 8, i.e. 3 sets, 1 set, memory accumulation).
+/// (3, 9 and 17 chunks of 8: several register sets, one set, memory accumulation) and output
+/// intervals that take one step at a time (1, 17) or compose 3, 7, 10 or 16 steps (3, 7, 10,
+/// 32), with a run length that is not a multiple of the composed steps.
 #[test]
 fn closed_form_linear_step_equals_stage_evaluation() {
     let (n, dt) = (6, 0.05);
-    for modes in [3, 24, 60] {
+    for (modes, every) in [(3, 3), (3, 1), (3, 10), (3, 7), (3, 32), (3, 17), (24, 10), (60, 10), (60, 1)] {
         let closed = coupled_linear_system(modes, dt);
         assert!(closed.is_linear());
         let steps = 2000;
         let exc = Array2::from_shape_fn((2 * steps + 1, n), |(j, i)| 1e3 * (0.37 * j as f64 * dt * (1.0 + 0.2 * i as f64)).sin());
         let mean = [1.0, 2.0, 3.0, 4.0, 5.0, 6.0];
         let forcing = Forcing { excitation: exc.view(), elevation: ndarray::ArrayView1::from(&[]), mean_force: &mean };
-        let rs = RunSpec { n_steps: steps, output_every: 3, y0: vec![0.1, 0.0, -0.2, 0.01, 0.0, 0.02], v0: vec![0.0, 0.1, 0.0, 0.0, 0.01, 0.0], ramp: 10.0 };
+        let rs = RunSpec { n_steps: steps, output_every: every, y0: vec![0.1, 0.0, -0.2, 0.01, 0.0, 0.02], v0: vec![0.0, 0.1, 0.0, 0.0, 0.01, 0.0], ramp: 10.0 };
         let fast = run(&closed, &forcing, &rs, &|| false).unwrap();
         let mut staged = closed;
         staged.linear = None;
@@ -177,7 +179,7 @@ fn closed_form_linear_step_equals_stage_evaluation() {
         let close = |x: &Array2<f64>, y: &Array2<f64>, what: &str| {
             let scale = y.iter().fold(0.0_f64, |m, v| m.max(v.abs()));
             let diff = x.iter().zip(y.iter()).fold(0.0_f64, |m, (p, q)| m.max((p - q).abs()));
-            assert!(diff <= 1e-12 * scale.max(1e-300), "{modes} modes, {what}: {diff:e} of {scale:e}");
+            assert!(diff <= 1e-12 * scale.max(1e-300), "{modes} modes, every {every}, {what}: {diff:e} of {scale:e}");
         };
         close(&fast.y, &slow.y, "y");
         close(&fast.v, &slow.v, "v");
