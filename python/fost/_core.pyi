@@ -41,8 +41,10 @@ __all__ = [
     "slosh_tank",
     "spectral_moments",
     "summary",
+    "synthesis_threads",
     "synthesize_direct",
     "synthesize_grid",
+    "synthesize_grid_split",
     "welch",
 ]
 
@@ -188,8 +190,13 @@ def interpolate_transfer(
 ) -> NDArray[np.complex128]: ...
 def synthesize_grid(
     c: NDArray[np.complex128], k0: int, transfer: NDArray[np.complex128], n_fft: int,
-    n_samples: int,
+    n_samples: int, *, threads: int | None = None,
 ) -> NDArray[np.float64]: ...
+def synthesize_grid_split(
+    c: NDArray[np.complex128], k0: int, transfer: NDArray[np.complex128], n_fft: int,
+    n_samples: int, *, split: int, threads: int | None = None,
+) -> tuple[NDArray[np.float64], NDArray[np.float64]]: ...
+def synthesis_threads(threads: int | None = None) -> int: ...
 def synthesize_direct(
     omega: NDArray[np.float64], c: NDArray[np.complex128], transfer: NDArray[np.complex128],
     h: float, n_samples: int,

@@ -2,10 +2,14 @@
 
 Each wave realises, for a body, the wave elevation at the origin and the excitation force on the
 half-step grid ``t_j = j h`` (h = dt / 2) that the RK4 integrator needs, plus the mean drift
-force where the data give drift coefficients. Irregular seas are synthesised by one inverse FFT
-per channel on the frequency grid ``w_k = k dw``, ``dw = 2 pi / (N h)`` with ``N h`` at least the
-simulated duration, so the realisation does not repeat within the run (the random phases come
-from ChaCha20 seeded with ``seed``, identical on every platform).
+force where the data give drift coefficients. Irregular seas are synthesised by inverse FFT on
+the frequency grid ``w_k = k dw``, ``dw = 2 pi / (N h)`` with ``N h`` at least the simulated
+duration, so the realisation does not repeat within the run (the random phases come from
+ChaCha20 seeded with ``seed``, identical on every platform). The components are band-limited
+(up to 6 w_p, a few per cent of the N / 2 bins), so the core evaluates the length-N transform
+as L short ones of length N / L (polyphase, ``rust/fost-core/src/waves/polyphase.rs``), on
+rayon's threads, channels with zero excitation skipped; the numbers equal the single FFT's to
+rounding.
 """
 
 from __future__ import annotations
@@ -174,8 +178,9 @@ class _Spectral:
         """Synthesise elevation and excitation by inverse FFT (module docs)."""
         s, dw, seed, k0, n_fft, tr, mean = self.sea(body, n_samples=n_samples, h=h)
         c = _core.random_components(s, dw, seed)
-        out = _core.synthesize_grid(c, k0, tr, n_fft, n_samples)
-        return Realisation(h, out[:, 0].copy(), np.ascontiguousarray(out[:, 1:]), mean)
+        # Elevation and forces come back as separate contiguous arrays (no copies here).
+        eta, force = _core.synthesize_grid_split(c, k0, tr, n_fft, n_samples, split=1)
+        return Realisation(h, eta.reshape(-1), force, mean)
 
 
 @dataclass(frozen=True)

@@ -35,11 +35,48 @@ fn interpolate_transfer<'py>(py: Python<'py>, omega: PyReadonlyArray1<'py, f64>,
     Ok(waves::interpolate_transfer(omega.as_array(), x.as_array(), w.as_array()).map_err(err)?.into_pyarray(py))
 }
 
-/// Re sum_k c_k T(w_k) e^{i w_k t_j} on the FFT grid w_k = (k0 + k) 2 pi / (n_fft h).
+fn grid_options(threads: Option<usize>) -> waves::GridOptions {
+    waves::GridOptions { threads, ..Default::default() }
+}
+
+/// Re sum_k c_k T(w_k) e^{i w_k t_j} on the FFT grid w_k = (k0 + k) 2 pi / (n_fft h), by
+/// polyphase inverse FFTs; `threads`: None for rayon's pool (serial inside a rayon worker).
 #[pyfunction]
-fn synthesize_grid<'py>(py: Python<'py>, c: PyReadonlyArray1<'py, Complex64>, k0: usize, transfer: PyReadonlyArray2<'py, Complex64>, n_fft: usize, n_samples: usize) -> PyResult<Bound<'py, PyArray2<f64>>> {
+#[pyo3(signature = (c, k0, transfer, n_fft, n_samples, *, threads=None))]
+fn synthesize_grid<'py>(py: Python<'py>, c: PyReadonlyArray1<'py, Complex64>, k0: usize, transfer: PyReadonlyArray2<'py, Complex64>, n_fft: usize, n_samples: usize, threads: Option<usize>) -> PyResult<Bound<'py, PyArray2<f64>>> {
     let (c, t) = (c.as_array(), transfer.as_array());
-    Ok(detached(py, |_| waves::synthesize_grid(c, k0, t, n_fft, n_samples))?.into_pyarray(py))
+    let nch = t.ncols();
+    let mut out = detached(py, |_| waves::synthesize_grid_blocks(c, k0, t, n_fft, n_samples, &[nch], grid_options(threads)))?;
+    Ok(out.pop().expect("one block").into_pyarray(py))
+}
+
+type Pair<'py> = (Bound<'py, PyArray2<f64>>, Bound<'py, PyArray2<f64>>);
+
+/// As `synthesize_grid`, the first `split` channels and the others as two contiguous arrays.
+#[pyfunction]
+#[pyo3(signature = (c, k0, transfer, n_fft, n_samples, *, split, threads=None))]
+fn synthesize_grid_split<'py>(
+    py: Python<'py>,
+    c: PyReadonlyArray1<'py, Complex64>,
+    k0: usize,
+    transfer: PyReadonlyArray2<'py, Complex64>,
+    n_fft: usize,
+    n_samples: usize,
+    split: usize,
+    threads: Option<usize>,
+) -> PyResult<Pair<'py>> {
+    let (c, t) = (c.as_array(), transfer.as_array());
+    let widths = [split, t.ncols().saturating_sub(split)];
+    let mut out = detached(py, |_| waves::synthesize_grid_blocks(c, k0, t, n_fft, n_samples, &widths, grid_options(threads)))?;
+    let rest = out.pop().expect("two blocks").into_pyarray(py);
+    Ok((out.pop().expect("two blocks").into_pyarray(py), rest))
+}
+
+/// Threads the synthesis uses for `threads` (None: rayon's global pool).
+#[pyfunction]
+#[pyo3(signature = (threads=None))]
+fn synthesis_threads(threads: Option<usize>) -> usize {
+    waves::grid_threads(threads)
 }
 
 /// Re sum_k c_k T(w_k) e^{i w_k t_j} at t_j = j h by direct summation.
@@ -62,6 +99,8 @@ pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(random_components, m)?)?;
     m.add_function(wrap_pyfunction!(interpolate_transfer, m)?)?;
     m.add_function(wrap_pyfunction!(synthesize_grid, m)?)?;
+    m.add_function(wrap_pyfunction!(synthesize_grid_split, m)?)?;
+    m.add_function(wrap_pyfunction!(synthesis_threads, m)?)?;
     m.add_function(wrap_pyfunction!(synthesize_direct, m)?)?;
     m.add_function(wrap_pyfunction!(filter_record, m)?)
 }

@@ -1,6 +1,7 @@
-//! Time series of wave components on a uniform grid: inverse real FFT on the FFT frequency grid,
-//! a direct sum of cosines for a few off-grid components (regular waves), and the linear filtering
-//! of a given elevation record by a transfer function.
+//! Time series of wave components on a uniform grid: a direct sum of cosines for a few off-grid
+//! components (regular waves), the interpolation of transfer functions to the components, and the
+//! linear filtering of a given elevation record by a transfer function. Components on the FFT
+//! grid are synthesised in `polyphase`.
 
 use crate::error::{FostError, Result};
 use ndarray::{Array2, ArrayView1, ArrayView2};
@@ -32,41 +33,6 @@ pub fn interpolate_transfer(omega: ArrayView1<f64>, x: ArrayView2<Complex64>, w:
         let f = (wk - w0) / (w1 - w0);
         for i in 0..n {
             out[[k, i]] = x[[j - 1, i]] * (1.0 - f) + x[[j, i]] * f;
-        }
-    }
-    Ok(out)
-}
-
-/// Re sum_k c_k T_i(w_k) e^{i w_k t_j} for w_k = (k0 + k) dw, dw = 2 pi / (n_fft h), at
-/// t_j = j h, j < n_samples, by one inverse real FFT per channel. `transfer` (K, n_ch); the
-/// result is (n_samples, n_ch). Requires k0 + K <= n_fft / 2 and n_samples <= n_fft.
-pub fn synthesize_grid(c: ArrayView1<Complex64>, k0: usize, transfer: ArrayView2<Complex64>, n_fft: usize, n_samples: usize) -> Result<Array2<f64>> {
-    let nk = c.len();
-    let (nt, nch) = transfer.dim();
-    if nt != nk {
-        return Err(FostError::input("transfer", format!("{nt} rows for {nk} components")));
-    }
-    if k0 + nk > n_fft / 2 || n_samples > n_fft || n_fft < 2 {
-        return Err(FostError::input(
-            "n_fft",
-            format!("{n_fft} too small for components {k0}..{} and {n_samples} samples", k0 + nk),
-        ));
-    }
-    let mut planner = RealFftPlanner::<f64>::new();
-    let inv = planner.plan_fft_inverse(n_fft);
-    let mut spec = inv.make_input_vec();
-    let mut sig = inv.make_output_vec();
-    let mut out = Array2::zeros((n_samples, nch));
-    for ch in 0..nch {
-        spec.iter_mut().for_each(|z| *z = Complex64::new(0.0, 0.0));
-        for k in 0..nk {
-            let z = c[k] * transfer[[k, ch]];
-            // Re sum c e^{i w t} = sum over the Hermitian spectrum of c/2 (the DC term is real).
-            spec[k0 + k] = if k0 + k == 0 { Complex64::new(z.re, 0.0) } else { z * 0.5 };
-        }
-        inv.process(&mut spec, &mut sig).map_err(|e| FostError::numerical("wave synthesis FFT", e.to_string()))?;
-        for j in 0..n_samples {
-            out[[j, ch]] = sig[j];
         }
     }
     Ok(out)
@@ -138,6 +104,7 @@ pub fn filter_record(record: ArrayView1<f64>, transfer: ArrayView2<Complex64>, n
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::waves::synthesize_grid;
     use ndarray::{array, Array1};
 
     /// FFT synthesis equals the direct sum of cosines on the grid.

@@ -1,0 +1,91 @@
+//! A fixed workload for timing the wave synthesis: the 3-hour sea of `benches/bench_simulate.py`
+//! (n_fft = 437400, bins 1..7290, 7 channels of which 3 are zero) for several phase counts L
+//! and thread counts; best of `reps` wall times.
+//!
+//! Run: cargo run --release -p fost-core --example synthesis_profile -- [reps]
+
+#![allow(clippy::print_stdout)]
+
+use fost_core::waves::{group_len, phase_count, synthesize_grid_blocks, GridOptions};
+use ndarray::{Array1, Array2};
+use num_complex::Complex64;
+use std::time::Instant;
+
+fn main() {
+    if std::env::var("PIECES").is_ok() {
+        return pieces();
+    }
+    let reps: usize = std::env::args().nth(1).and_then(|s| s.parse().ok()).unwrap_or(10);
+    let (n_fft, ns, k0, nk, nch) = (437_400, 432_001, 1, 7289, 7);
+    let c = Array1::from_iter((0..nk).map(|k| Complex64::from_polar(1e-2, 0.7 * k as f64)));
+    let t = Array2::from_shape_fn((nk, nch), |(k, ch)| if ch % 2 == 0 && ch > 0 { Complex64::new(0.0, 0.0) } else { Complex64::from_polar(1.0 + ch as f64, 1e-3 * k as f64) });
+    let auto = phase_count(n_fft, k0 + nk);
+    let arg = |i: usize| std::env::args().nth(i).and_then(|s| s.parse::<usize>().ok());
+    let one = arg(2).map(|l| (l, arg(3).unwrap_or(1), arg(4)));
+    let configs = [(1, 1, None), (3, 1, None), (9, 1, None), (auto, 1, Some(1)), (auto, 1, Some(3)), (auto, 1, Some(6)), (auto, 1, Some(10)), (auto, 1, None), (auto, 1, Some(30)), (54, 1, None), (1, 2, None), (auto, 2, Some(5)), (auto, 2, None)];
+    let configs = match one {
+        Some(c) => vec![c],
+        None => {
+            fill_floor(reps, ns, nch);
+            configs.to_vec()
+        }
+    };
+    for (l, threads, group) in configs {
+        let opts = GridOptions { phases: Some(l), threads: Some(threads), group };
+        let mut best = f64::INFINITY;
+        for _ in 0..reps {
+            let t0 = Instant::now();
+            let out = synthesize_grid_blocks(c.view(), k0, t.view(), n_fft, ns, &[1, nch - 1], opts).unwrap();
+            best = best.min(t0.elapsed().as_secs_f64());
+            std::hint::black_box(out);
+        }
+        let g = group.unwrap_or_else(|| group_len(l, n_fft / l, 4, threads));
+        println!("L {l:4} (P {:6}) threads {threads} group {g:3}: {:6.2} ms", n_fft / l, 1e3 * best);
+    }
+}
+
+/// The floor: allocating the output blocks and writing each value once.
+fn fill_floor(reps: usize, ns: usize, nch: usize) {
+    let mut best = f64::INFINITY;
+    for _ in 0..reps {
+        let t0 = Instant::now();
+        let mut a = Array2::<f64>::zeros((ns, 1));
+        let mut b = Array2::<f64>::zeros((ns, nch - 1));
+        a.iter_mut().for_each(|v| *v = 1.0);
+        b.iter_mut().for_each(|v| *v = 1.0);
+        best = best.min(t0.elapsed().as_secs_f64());
+        std::hint::black_box((a, b));
+    }
+    println!("allocate and fill the output: {:6.2} ms", 1e3 * best);
+}
+
+#[allow(dead_code)]
+fn pieces() {
+    use realfft::RealFftPlanner;
+    let (p, l, nk, nch) = (14580usize, 30usize, 7289usize, 4usize);
+    let plan = RealFftPlanner::<f64>::new().plan_fft_inverse(p);
+    let mut spec = plan.make_input_vec();
+    let mut scratch = plan.make_scratch_vec();
+    let mut out = vec![0.0; p];
+    let half: Vec<Complex64> = (0..nk * nch).map(|k| Complex64::from_polar(1.0, k as f64)).collect();
+    let tw: Vec<Complex64> = (0..nk).map(|k| Complex64::from_polar(1.0, 0.1 * k as f64)).collect();
+    for _ in 0..3 {
+        let t0 = Instant::now();
+        for _ in 0..l * nch {
+            spec.iter_mut().for_each(|z| *z = Complex64::new(0.0, 0.0));
+            plan.process_with_scratch(&mut spec, &mut out, &mut scratch).unwrap();
+        }
+        let t_fft = t0.elapsed();
+        let t0 = Instant::now();
+        for _ in 0..l {
+            for ch in 0..nch {
+                for (k, (h, t)) in half[ch * nk..(ch + 1) * nk].iter().zip(&tw).enumerate() {
+                    spec[k + 1] = h * t;
+                }
+                std::hint::black_box(&spec);
+            }
+        }
+        let t_tw = t0.elapsed();
+        println!("FFTs {t_fft:?}, twiddle products {t_tw:?}");
+    }
+}
