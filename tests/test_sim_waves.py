@@ -33,6 +33,27 @@ def test_same_seed_same_sea(body):
     assert np.allclose(phases, np.angle(fost._core.random_components(np.ones(3), 1.0, 11)))
 
 
+def test_polyphase_synthesis_equals_one_inverse_fft(body):
+    """The sea (3 h at dt/2 = 0.05 s, sway/roll/yaw zero in head seas) equals one numpy
+    inverse real FFT of n_fft per channel to 1e-12, the same for 1 and 2 threads and split."""
+    wave = fost.Jonswap(3.0, 9.0, seed=5)
+    n_samples, h = 2 * 108000 + 1, 0.05
+    s, dw, seed, k0, n_fft, tr, _ = wave.sea(body, n_samples=n_samples, h=h)
+    c = fost._core.random_components(s, dw, seed)
+    spec = np.zeros((n_fft // 2 + 1, tr.shape[1]), complex)
+    spec[k0:k0 + s.size] = 0.5 * c[:, None] * tr
+    ref = np.fft.irfft(spec, n_fft, axis=0)[:n_samples] * n_fft
+    one = fost._core.synthesize_grid(c, k0, tr, n_fft, n_samples, threads=1)
+    assert np.abs(one - ref).max() < 1e-12 * np.abs(ref).max()
+    assert not one[:, [2, 4, 6]].any() and np.abs(one[:, [1, 3, 5]]).max(axis=0).min() > 0
+    assert np.array_equal(one, fost._core.synthesize_grid(c, k0, tr, n_fft, n_samples, threads=2))
+    r = wave.realise(body, n_samples=n_samples, h=h)
+    assert np.array_equal(r.elevation, one[:, 0]) and np.array_equal(r.force, one[:, 1:])
+    assert r.elevation.flags.c_contiguous and r.force.flags.c_contiguous
+    with pytest.raises(fost.InputError, match="split"):
+        fost._core.synthesize_grid_split(c, k0, tr, n_fft, n_samples, split=8)
+
+
 @pytest.mark.parametrize("wave", [fost.Jonswap(3.0, 9.0, gamma=3.3, seed=1),
                                   fost.Jonswap(2.0, 12.0, gamma=1.0, seed=2),
                                   fost.PiersonMoskowitz(4.0, 10.0, seed=3)])

@@ -59,33 +59,26 @@ fn fill_floor(reps: usize, ns: usize, nch: usize) {
     println!("allocate and fill the output: {:6.2} ms", 1e3 * best);
 }
 
-#[allow(dead_code)]
+/// The inverse real FFTs alone: N / P transforms of each candidate length P (per channel).
 fn pieces() {
     use realfft::RealFftPlanner;
-    let (p, l, nk, nch) = (14580usize, 30usize, 7289usize, 4usize);
-    let plan = RealFftPlanner::<f64>::new().plan_fft_inverse(p);
-    let mut spec = plan.make_input_vec();
-    let mut scratch = plan.make_scratch_vec();
-    let mut out = vec![0.0; p];
-    let half: Vec<Complex64> = (0..nk * nch).map(|k| Complex64::from_polar(1.0, k as f64)).collect();
-    let tw: Vec<Complex64> = (0..nk).map(|k| Complex64::from_polar(1.0, 0.1 * k as f64)).collect();
-    for _ in 0..3 {
-        let t0 = Instant::now();
-        for _ in 0..l * nch {
-            spec.iter_mut().for_each(|z| *z = Complex64::new(0.0, 0.0));
-            plan.process_with_scratch(&mut spec, &mut out, &mut scratch).unwrap();
-        }
-        let t_fft = t0.elapsed();
-        let t0 = Instant::now();
-        for _ in 0..l {
-            for ch in 0..nch {
-                for (k, (h, t)) in half[ch * nk..(ch + 1) * nk].iter().zip(&tw).enumerate() {
-                    spec[k + 1] = h * t;
-                }
-                std::hint::black_box(&spec);
+    let n = 437_400;
+    for p in [14580, 16200, 17496, 21870, 24300, 29160, 43740, 48600, 72900, 145800, 437400] {
+        let plan = RealFftPlanner::<f64>::new().plan_fft_inverse(p);
+        let mut spec = plan.make_input_vec();
+        let mut scratch = plan.make_scratch_vec();
+        let mut out = vec![0.0; p];
+        let mut best = f64::INFINITY;
+        for _ in 0..20 {
+            let t0 = Instant::now();
+            for _ in 0..n / p {
+                spec.iter_mut().enumerate().for_each(|(k, z)| *z = Complex64::new(k as f64, 1.0));
+                spec[0].im = 0.0;
+                spec[p / 2].im = 0.0;
+                plan.process_with_scratch(&mut spec, &mut out, &mut scratch).unwrap();
             }
+            best = best.min(t0.elapsed().as_secs_f64());
         }
-        let t_tw = t0.elapsed();
-        println!("FFTs {t_fft:?}, twiddle products {t_tw:?}");
+        println!("P {p:6}: {:.3} ms per channel", 1e3 * best);
     }
 }

@@ -18,7 +18,7 @@ use ndarray::{Array2, ArrayView1, ArrayView2};
 use num_complex::Complex64;
 use rayon::prelude::*;
 use realfft::{ComplexToReal, RealFftPlanner};
-use std::sync::Arc;
+use std::sync::{Arc, LazyLock, Mutex};
 
 /// Smallest FFT size per phase worth its per-phase overhead (plan call, strided writes).
 const MIN_PHASE_LEN: usize = 2048;
@@ -153,7 +153,7 @@ pub fn synthesize_grid_blocks(
         half: &half,
         blocks: &blocks,
         twiddles: Twiddles::new(n_fft),
-        plan: RealFftPlanner::<f64>::new().plan_fft_inverse(p),
+        plan: inverse_plan(p),
     };
     let groups = l.div_ceil(glen);
     if threads == 1 {
@@ -173,6 +173,12 @@ pub fn synthesize_grid_blocks(
     }
     // SAFETY: the phases r < L wrote every row n = L q + r < n_samples of every block in full.
     Ok(uninit.into_iter().map(|a| unsafe { a.assume_init() }).collect())
+}
+
+/// The inverse real FFT of length `p`, planned once per process (the planner keeps its plans).
+fn inverse_plan(p: usize) -> Arc<dyn ComplexToReal<f64>> {
+    static PLANNER: LazyLock<Mutex<RealFftPlanner<f64>>> = LazyLock::new(|| Mutex::new(RealFftPlanner::new()));
+    PLANNER.lock().unwrap_or_else(|e| e.into_inner()).plan_fft_inverse(p)
 }
 
 /// One output block: row-major, `width` columns; column `col` takes the value `src[col]` of a
