@@ -5,7 +5,9 @@ trapezoid rule over a 60 s kernel (1200 lags, kernel resampled on the dt/2 grid,
 every stage with the stage's own velocity), 6 DOF, all 36 pairs, one matrix-vector product per
 stage. It is timed on a shorter run and scaled to a simulated hour (said in the output).
 fost: a 3-hour JONSWAP run in convolution and state-space modes, with the cost of each stage
-(kernel, synthesis, integration) reported separately.
+(kernel, synthesis, integration) reported separately; the synthesis also split into its
+components + phases (spectrum, transfer interpolation, ChaCha20 phases) and its FFTs (polyphase
+inverse FFTs on rayon's threads: process CPU and wall time, and on one thread).
 
 Times are process CPU times (time.process_time: the Rust core runs in the calling thread), so
 that other load on a shared machine does not distort the ratios.
@@ -113,6 +115,7 @@ def main() -> None:
 
     wave = fost.Jonswap(3.0, 9.0, seed=1)
     n_steps = int(round(duration / DT))
+    synthesis_report(body, wave, 2 * n_steps + 1, DT / 2, args.hours)
     timings = {}
     results = {}
     for mode in ("convolution", "state_space"):
@@ -166,6 +169,34 @@ def main() -> None:
               f"{per_hour_ref / (t_int * 3600 / duration):7.0f}x (integration only)")
     print(f"(kernel construction of the closed-form test kernel: {1e3 * t_k:.1f} ms)")
     rm3_float(duration, per_hour_ref)
+
+
+def synthesis_report(body, wave, n_samples: int, h: float, hours: float) -> None:
+    """The synthesis split into components + phases and FFTs (best of 3, process CPU; wall too)."""
+    def best(f):
+        cpu, wall = np.inf, np.inf
+        for _ in range(3):
+            w0, t0 = time.perf_counter(), time.process_time()
+            out = f()
+            cpu, wall = min(cpu, time.process_time() - t0), min(wall, time.perf_counter() - w0)
+        return 1e3 * cpu, 1e3 * wall, out
+
+    def components():
+        s, dw, seed, k0, n_fft, tr, _ = wave.sea(body, n_samples=n_samples, h=h)
+        return fost._core.random_components(s, dw, seed), k0, n_fft, tr
+
+    t_c, _, (c, k0, n_fft, tr) = best(components)
+    t_f, w_f, _ = best(lambda: fost._core.synthesize_grid_split(c, k0, tr, n_fft, n_samples,
+                                                                 split=1))
+    t_1, _, _ = best(lambda: fost._core.synthesize_grid_split(c, k0, tr, n_fft, n_samples,
+                                                               split=1, threads=1))
+    t_r, w_r, _ = best(lambda: wave.realise(body, n_samples=n_samples, h=h))
+    zero = int((~tr.any(axis=0)).sum())
+    print(f"synthesis {hours:g} h ({n_samples} samples, {c.size} components of n_fft = {n_fft}, "
+          f"{tr.shape[1]} channels of which {zero} zero): components + phases {t_c:.1f} ms, "
+          f"FFTs {t_f:.1f} ms CPU / {w_f:.1f} ms wall on {fost._core.synthesis_threads()} "
+          f"threads ({t_1:.1f} ms on 1 thread); realise in all {t_r:.1f} ms CPU / "
+          f"{w_r:.1f} ms wall (best of 3)")
 
 
 def rm3_float(duration: float, per_hour_ref: float) -> None:

@@ -3,7 +3,7 @@
 use crate::convert::detached;
 use fost_core::waves;
 use num_complex::Complex64;
-use numpy::{IntoPyArray, PyArray1, PyArray2, PyReadonlyArray1, PyReadonlyArray2};
+use numpy::{IntoPyArray, PyArray1, PyArray2, PyArrayMethods, PyReadonlyArray1, PyReadonlyArray2};
 use pyo3::prelude::*;
 
 fn err(e: fost_core::FostError) -> PyErr {
@@ -35,8 +35,32 @@ fn interpolate_transfer<'py>(py: Python<'py>, omega: PyReadonlyArray1<'py, f64>,
     Ok(waves::interpolate_transfer(omega.as_array(), x.as_array(), w.as_array()).map_err(err)?.into_pyarray(py))
 }
 
-fn grid_options(threads: Option<usize>) -> waves::GridOptions {
-    waves::GridOptions { threads, ..Default::default() }
+/// Row-major (n_samples, width) arrays from numpy's allocator (which asks for huge pages for
+/// large arrays: far fewer page faults than fresh small pages), filled by the core.
+fn synthesize_into<'py>(
+    py: Python<'py>,
+    c: PyReadonlyArray1<'py, Complex64>,
+    k0: usize,
+    transfer: PyReadonlyArray2<'py, Complex64>,
+    n_fft: usize,
+    n_samples: usize,
+    widths: &[usize],
+    threads: Option<usize>,
+) -> PyResult<Vec<Bound<'py, PyArray2<f64>>>> {
+    let (c, t) = (c.as_array(), transfer.as_array());
+    if widths.iter().sum::<usize>() != t.ncols() {
+        return Err(err(fost_core::FostError::input("split", format!("blocks of {widths:?} columns for {} channels", t.ncols()))));
+    }
+    // SAFETY: uninitialised, but `synthesize_grid_into` writes every element or fails, and on
+    // failure the arrays are dropped unread.
+    let arrays: Vec<_> = widths.iter().map(|&w| unsafe { PyArray2::<f64>::new(py, [n_samples, w], false) }).collect();
+    {
+        let mut rw: Vec<_> = arrays.iter().map(|a| a.readwrite()).collect();
+        let mut views: Vec<_> = rw.iter_mut().map(|a| a.as_array_mut()).collect();
+        let opts = waves::GridOptions { threads, ..Default::default() };
+        detached(py, |_| waves::synthesize_grid_into(c, k0, t, n_fft, &mut views, opts))?;
+    }
+    Ok(arrays)
 }
 
 /// Re sum_k c_k T(w_k) e^{i w_k t_j} on the FFT grid w_k = (k0 + k) 2 pi / (n_fft h), by
@@ -44,10 +68,9 @@ fn grid_options(threads: Option<usize>) -> waves::GridOptions {
 #[pyfunction]
 #[pyo3(signature = (c, k0, transfer, n_fft, n_samples, *, threads=None))]
 fn synthesize_grid<'py>(py: Python<'py>, c: PyReadonlyArray1<'py, Complex64>, k0: usize, transfer: PyReadonlyArray2<'py, Complex64>, n_fft: usize, n_samples: usize, threads: Option<usize>) -> PyResult<Bound<'py, PyArray2<f64>>> {
-    let (c, t) = (c.as_array(), transfer.as_array());
-    let nch = t.ncols();
-    let mut out = detached(py, |_| waves::synthesize_grid_blocks(c, k0, t, n_fft, n_samples, &[nch], grid_options(threads)))?;
-    Ok(out.pop().expect("one block").into_pyarray(py))
+    let nch = transfer.as_array().ncols();
+    let mut out = synthesize_into(py, c, k0, transfer, n_fft, n_samples, &[nch], threads)?;
+    Ok(out.pop().expect("one block"))
 }
 
 type Pair<'py> = (Bound<'py, PyArray2<f64>>, Bound<'py, PyArray2<f64>>);
@@ -65,11 +88,10 @@ fn synthesize_grid_split<'py>(
     split: usize,
     threads: Option<usize>,
 ) -> PyResult<Pair<'py>> {
-    let (c, t) = (c.as_array(), transfer.as_array());
-    let widths = [split, t.ncols().saturating_sub(split)];
-    let mut out = detached(py, |_| waves::synthesize_grid_blocks(c, k0, t, n_fft, n_samples, &widths, grid_options(threads)))?;
-    let rest = out.pop().expect("two blocks").into_pyarray(py);
-    Ok((out.pop().expect("two blocks").into_pyarray(py), rest))
+    let widths = [split, transfer.as_array().ncols().saturating_sub(split)];
+    let mut out = synthesize_into(py, c, k0, transfer, n_fft, n_samples, &widths, threads)?;
+    let rest = out.pop().expect("two blocks");
+    Ok((out.pop().expect("two blocks"), rest))
 }
 
 /// Threads the synthesis uses for `threads` (None: rayon's global pool).

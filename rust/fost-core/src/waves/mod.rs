@@ -15,5 +15,5 @@ pub mod synthesis;
 
 pub use phases::random_components;
 pub use spectrum::{jonswap, pierson_moskowitz};
-pub use polyphase::{grid_threads, group_len, phase_count, synthesize_grid, synthesize_grid_blocks, GridOptions};
+pub use polyphase::{grid_threads, group_len, phase_count, synthesize_grid, synthesize_grid_blocks, synthesize_grid_into, GridOptions};
 pub use synthesis::{filter_record, interpolate_transfer, synthesize_direct};

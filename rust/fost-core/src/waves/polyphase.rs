@@ -14,7 +14,7 @@
 //! thread count; channels whose c_k T_k are all zero are exact zeros without any FFT.
 
 use crate::error::{FostError, Result};
-use ndarray::{Array2, ArrayView1, ArrayView2};
+use ndarray::{Array2, ArrayView1, ArrayView2, ArrayViewMut2};
 use num_complex::Complex64;
 use rayon::prelude::*;
 use realfft::{ComplexToReal, RealFftPlanner};
@@ -90,8 +90,18 @@ pub fn synthesize_grid_blocks(
     widths: &[usize],
     opts: GridOptions,
 ) -> Result<Vec<Array2<f64>>> {
+    let mut blocks: Vec<Array2<f64>> = widths.iter().map(|&w| Array2::zeros((n_samples, w))).collect();
+    let mut views: Vec<ArrayViewMut2<f64>> = blocks.iter_mut().map(|b| b.view_mut()).collect();
+    synthesize_grid_into(c, k0, transfer, n_fft, &mut views, opts)?;
+    Ok(blocks)
+}
+
+/// As [`synthesize_grid_blocks`], into given row-major blocks (n_samples, width) whose widths
+/// sum to n_ch (e.g. arrays allocated by the caller's allocator); every element is written.
+pub fn synthesize_grid_into(c: ArrayView1<Complex64>, k0: usize, transfer: ArrayView2<Complex64>, n_fft: usize, out: &mut [ArrayViewMut2<f64>], opts: GridOptions) -> Result<()> {
     let nk = c.len();
     let (nt, nch) = transfer.dim();
+    let n_samples = out.first().map_or(0, |b| b.nrows());
     if nt != nk {
         return Err(FostError::input("transfer", format!("{nt} rows for {nk} components")));
     }
@@ -101,8 +111,9 @@ pub fn synthesize_grid_blocks(
             format!("{n_fft} too small for components {k0}..{} and {n_samples} samples", k0 + nk),
         ));
     }
-    if widths.iter().sum::<usize>() != nch {
-        return Err(FostError::input("split", format!("blocks of {widths:?} columns for {nch} channels")));
+    let widths: Vec<usize> = out.iter().map(|b| b.ncols()).collect();
+    if widths.iter().sum::<usize>() != nch || out.iter().any(|b| b.nrows() != n_samples || !b.is_standard_layout()) {
+        return Err(FostError::input("split", format!("row-major blocks of {widths:?} columns for {nch} channels")));
     }
     let l = opts.phases.unwrap_or_else(|| phase_count(n_fft, k0 + nk));
     if l == 0 || n_fft % l != 0 || n_fft / l < 2 {
@@ -127,17 +138,17 @@ pub fn synthesize_grid_blocks(
     }
     let active = half.len() / nk.max(1);
     if active == 0 || n_samples == 0 {
-        return Ok(widths.iter().map(|&w| Array2::zeros((n_samples, w))).collect());
+        out.iter_mut().for_each(|b| b.fill(0.0));
+        return Ok(());
     }
-    let mut uninit: Vec<_> = widths.iter().map(|&w| Array2::<f64>::uninit((n_samples, w))).collect();
     let mut first = 0;
-    let blocks: Vec<Block> = uninit
+    let blocks: Vec<Block> = out
         .iter_mut()
-        .zip(widths)
-        .map(|(a, &w)| {
-            let b = Block { ptr: a.as_mut_ptr().cast::<f64>(), width: w, src: src[first..first + w].iter().map(|s| s.unwrap_or(active)).collect() };
+        .map(|b| {
+            let w = b.ncols();
+            let blk = Block { ptr: b.as_mut_ptr(), width: w, src: src[first..first + w].iter().map(|s| s.unwrap_or(active)).collect() };
             first += w;
-            b
+            blk
         })
         .collect();
     let p = n_fft / l;
@@ -158,21 +169,19 @@ pub fn synthesize_grid_blocks(
     let groups = l.div_ceil(glen);
     if threads == 1 {
         let mut buf = ev.buffers();
-        (0..groups).try_for_each(|g| ev.group(&mut buf, g))?;
+        (0..groups).try_for_each(|g| ev.group(&mut buf, g))
     } else {
         let run = || (0..groups).into_par_iter().try_for_each_init(|| ev.buffers(), |buf, g| ev.group(buf, g));
         if opts.threads.is_none() {
-            run()?;
+            run()
         } else {
             let pool = rayon::ThreadPoolBuilder::new()
                 .num_threads(threads)
                 .build()
                 .map_err(|e| FostError::numerical("synthesis thread pool", e.to_string()))?;
-            pool.install(run)?;
+            pool.install(run)
         }
     }
-    // SAFETY: the phases r < L wrote every row n = L q + r < n_samples of every block in full.
-    Ok(uninit.into_iter().map(|a| unsafe { a.assume_init() }).collect())
 }
 
 /// The inverse real FFT of length `p`, planned once per process (the planner keeps its plans).
@@ -189,8 +198,9 @@ struct Block {
     src: Vec<usize>,
 }
 
-// SAFETY: the blocks outlive every task, and phase r writes only the rows n = L q + r, so
-// distinct phases (on any threads) write disjoint rows; nothing reads them meanwhile.
+// SAFETY: the blocks (borrowed mutably by `synthesize_grid_into`) outlive every task, and
+// phase r writes only the rows n = L q + r, so distinct phases (on any threads) write disjoint
+// rows; nothing reads them meanwhile.
 unsafe impl Send for Block {}
 unsafe impl Sync for Block {}
 
@@ -456,6 +466,18 @@ mod tests {
         assert_eq!(parts[0], whole.slice(ndarray::s![.., 0..1]));
         assert_eq!(parts[1], whole.slice(ndarray::s![.., 1..3]));
         assert_eq!(parts[2], whole.slice(ndarray::s![.., 3..6]));
+        // Into given blocks: every element written (NaN before), row-major blocks required.
+        let mut a = Array2::from_elem((190, 2), f64::NAN);
+        let mut b = Array2::from_elem((190, 4), f64::NAN);
+        synthesize_grid_into(c.view(), 2, t.view(), 200, &mut [a.view_mut(), b.view_mut()], opts).unwrap();
+        assert_eq!(a, whole.slice(ndarray::s![.., 0..2]));
+        assert_eq!(b, whole.slice(ndarray::s![.., 2..6]));
+        let zero = Array2::zeros((20, 6));
+        let mut z = Array2::from_elem((190, 6), f64::NAN);
+        synthesize_grid_into(c.view(), 2, zero.view(), 200, &mut [z.view_mut()], opts).unwrap();
+        assert!(z.iter().all(|&v| v == 0.0));
+        let mut f = Array2::<f64>::zeros((6, 190));
+        assert!(synthesize_grid_into(c.view(), 2, t.view(), 200, &mut [f.view_mut().reversed_axes()], opts).is_err());
         let bad = |w: &[usize], o: GridOptions| synthesize_grid_blocks(c.view(), 2, t.view(), 200, 190, w, o).is_err();
         assert!(bad(&[1, 2], GridOptions::default()));
         assert!(bad(&[6], GridOptions { phases: Some(3), ..GridOptions::default() }));
