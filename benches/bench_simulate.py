@@ -172,10 +172,13 @@ def main() -> None:
 
 
 def synthesis_report(body, wave, n_samples: int, h: float, hours: float) -> None:
-    """The synthesis split into components + phases and FFTs (best of 3, process CPU; wall too)."""
+    """The synthesis split into components + phases and FFTs (process CPU and wall time, each
+    the best of 5 after one untimed call: the first call of a process also pays for the thread
+    pool, the FFT plans and fresh pages)."""
     def best(f):
+        f()
         cpu, wall = np.inf, np.inf
-        for _ in range(3):
+        for _ in range(5):
             w0, t0 = time.perf_counter(), time.process_time()
             out = f()
             cpu, wall = min(cpu, time.process_time() - t0), min(wall, time.perf_counter() - w0)
@@ -196,7 +199,7 @@ def synthesis_report(body, wave, n_samples: int, h: float, hours: float) -> None
           f"{tr.shape[1]} channels of which {zero} zero): components + phases {t_c:.1f} ms, "
           f"FFTs {t_f:.1f} ms CPU / {w_f:.1f} ms wall on {fost._core.synthesis_threads()} "
           f"threads ({t_1:.1f} ms on 1 thread); realise in all {t_r:.1f} ms CPU / "
-          f"{w_r:.1f} ms wall (best of 3)")
+          f"{w_r:.1f} ms wall (best of 5)")
 
 
 def rm3_float(duration: float, per_hour_ref: float) -> None:

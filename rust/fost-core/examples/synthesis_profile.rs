@@ -33,12 +33,16 @@ fn main() {
     for (l, threads, group) in configs {
         let opts = GridOptions { phases: Some(l), threads: Some(threads), group };
         let mut best = f64::INFINITY;
+        // The previous result is kept while the next is made, as a caller holding its sea
+        // would: the output is fresh memory each time, not the blocks just freed.
+        let mut kept = None;
         for _ in 0..reps {
             let t0 = Instant::now();
             let out = synthesize_grid_blocks(c.view(), k0, t.view(), n_fft, ns, &[1, nch - 1], opts).unwrap();
             best = best.min(t0.elapsed().as_secs_f64());
-            std::hint::black_box(out);
+            kept = Some(std::hint::black_box(out));
         }
+        drop(kept);
         let g = group.unwrap_or_else(|| group_len(l, n_fft / l, 4, threads));
         println!("L {l:4} (P {:6}) threads {threads} group {g:3}: {:6.2} ms", n_fft / l, 1e3 * best);
     }

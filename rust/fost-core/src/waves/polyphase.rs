@@ -498,5 +498,10 @@ mod tests {
         assert_eq!(group_len(30, 14580, 4, 1), 17);
         assert_eq!(group_len(30, 14580, 4, 2), 15);
         assert_eq!(group_len(27, 1 << 20, 7, 1), 1);
+        // On a rayon worker (an ensemble's run) the synthesis is serial; outside, the pool's.
+        let pool = rayon::ThreadPoolBuilder::new().num_threads(2).build().unwrap();
+        assert_eq!(pool.install(|| grid_threads(None)), 1);
+        assert_eq!(grid_threads(None), rayon::current_num_threads());
+        assert_eq!(grid_threads(Some(3)), 3);
     }
 }
