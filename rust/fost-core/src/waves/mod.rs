@@ -3,9 +3,9 @@
 //!
 //! A sea state is a sum of components eta(t) = Re sum_k c_k e^{i w_k t}, c_k = a_k e^{i phi_k},
 //! a_k = sqrt(2 S(w_k) dw) (e.g. Faltinsen 1990, eq. 2.63 and sec. 2.4). On the grid
-//! w_k = k dw with dw = 2 pi / (N h), the sum at t_j = j h is an inverse real FFT of length N (evaluated as L of length N / L, as the
-//! components are band-limited: `polyphase`), and
-//! the series repeats only after N h >= the simulated duration. The excitation force of DOF i is
+//! w_k = k dw with dw = 2 pi / (N h), the sum at t_j = j h is an inverse real FFT of length N
+//! (evaluated as L of length N / L, as the components are band-limited: `polyphase`), and the
+//! series repeats only after N h >= the simulated duration. The excitation force of DOF i is
 //! the same sum with c_k X_i(w_k) (WAMIT convention F = Re[a X e^{i w t}]).
 
 pub mod phases;
