@@ -1,8 +1,10 @@
 //! A fixed workload for timing the wave synthesis: the 3-hour sea of `benches/bench_simulate.py`
-//! (n_fft = 437400, bins 1..7290, 7 channels of which 3 are zero) for several phase counts L
-//! and thread counts; best of `reps` wall times.
+//! (n_fft = 437400, bins 1..=7289, 7 channels of which 3 are zero) for several phase counts L,
+//! thread counts and group lengths; best of `reps` wall times (on a shared machine, compare
+//! with `/usr/bin/time` user times or `valgrind --tool=cachegrind` instruction counts too).
 //!
-//! Run: cargo run --release -p fost-core --example synthesis_profile -- [reps]
+//! Run: cargo run --release -p fost-core --example synthesis_profile -- [reps [L [threads [group]]]]
+//! (one configuration when L is given); `PIECES=1` times the FFTs alone for candidate lengths.
 
 #![allow(clippy::print_stdout)]
 

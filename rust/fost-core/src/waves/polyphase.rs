@@ -23,7 +23,7 @@ use std::sync::{Arc, LazyLock, Mutex};
 /// Smallest FFT size per phase worth its per-phase overhead (plan call, strided writes).
 const MIN_PHASE_LEN: usize = 2048;
 
-/// How `synthesize_grid_blocks` evaluates: `phases` L (a divisor of n_fft; None: [`phase_count`]);
+/// How `synthesize_grid_into` evaluates: `phases` L (a divisor of n_fft; None: [`phase_count`]);
 /// `threads` (None: rayon's global pool, or serially when already on a rayon worker, as in an
 /// ensemble whose runs are the parallel work; Some(1): serially; Some(n): a pool of n); `group`,
 /// the consecutive phases per task (None: [`group_len`]). None of them changes the numbers
@@ -56,8 +56,9 @@ pub fn group_len(l: usize, p: usize, channels: usize, threads: usize) -> usize {
     by_size.min(l.div_ceil(threads.max(1)))
 }
 
-/// Bytes of phase series held per task (about half this machine's L2 of 2 MiB per core is too
-/// few for long runs of rows; measured in examples/synthesis_profile.rs).
+/// Bytes of phase series held per task: for the 3-hour sea (P = 14 580, 4 channels) runs of 17
+/// rows; from 8 to 30 phases per task the times were within the noise, 4 was 15 % slower
+/// (examples/synthesis_profile.rs).
 const GROUP_BYTES: usize = 8 << 20;
 
 /// Threads that `synthesize_grid_blocks` uses for `threads` (see [`GridOptions`]).
