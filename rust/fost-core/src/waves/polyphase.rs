@@ -43,7 +43,7 @@ pub struct GridOptions {
 pub fn phase_count(n_fft: usize, k_end: usize) -> usize {
     let p_min = (2 * k_end).max(MIN_PHASE_LEN);
     // The smallest divisor P >= p_min, from the divisor pairs (d, n_fft / d), d <= sqrt(n_fft).
-    let pairs = (1..).take_while(|d| d * d <= n_fft).filter(|d| n_fft % d == 0);
+    let pairs = (1..).take_while(|d| d * d <= n_fft).filter(|&d| n_fft.is_multiple_of(d));
     pairs.flat_map(|d| [d, n_fft / d]).filter(|&p| p >= p_min).min().map_or(1, |p| n_fft / p)
 }
 
@@ -117,7 +117,7 @@ pub fn synthesize_grid_into(c: ArrayView1<Complex64>, k0: usize, transfer: Array
         return Err(FostError::input("split", format!("row-major blocks of {widths:?} columns for {nch} channels")));
     }
     let l = opts.phases.unwrap_or_else(|| phase_count(n_fft, k0 + nk));
-    if l == 0 || n_fft % l != 0 || n_fft / l < 2 {
+    if l == 0 || !n_fft.is_multiple_of(l) || n_fft / l < 2 {
         return Err(FostError::input("phases", format!("{l} does not divide n_fft = {n_fft} into phases of 2 or more")));
     }
     let threads = grid_threads(opts.threads);
