@@ -35,8 +35,9 @@ fn interpolate_transfer<'py>(py: Python<'py>, omega: PyReadonlyArray1<'py, f64>,
     Ok(waves::interpolate_transfer(omega.as_array(), x.as_array(), w.as_array()).map_err(err)?.into_pyarray(py))
 }
 
-/// Row-major (n_samples, width) arrays from numpy's allocator (which asks for huge pages for
-/// large arrays: far fewer page faults than fresh small pages), filled by the core.
+/// Row-major (n_samples, width) arrays from numpy's allocator, filled by the core: in the bench
+/// about 800 page faults per 3-hour sea instead of 3000 to 5000 with arrays the core allocated
+/// (numpy asks for huge pages and keeps freed blocks; each fault costs microseconds here).
 fn synthesize_into<'py>(
     py: Python<'py>,
     c: PyReadonlyArray1<'py, Complex64>,
