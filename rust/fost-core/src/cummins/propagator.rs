@@ -150,7 +150,7 @@ impl LinearStep {
     /// The m-step product for output every `every` steps: m the largest divisor of `every` up
     /// to [`MAX_STEPS`]; None when that is 1.
     pub(crate) fn composed(&self, every: usize) -> Option<(usize, Product)> {
-        let m = (2..=MAX_STEPS.min(every)).rev().find(|m| every % m == 0)?;
+        let m = (2..=MAX_STEPS.min(every)).rev().find(|m| every.is_multiple_of(*m))?;
         let (nx, n2) = (self.nx, 2 * self.n);
         // Blocks [P^m | P^(m-1) G | ... | P G | G], built from the right.
         let mut blocks: Vec<Vec<f64>> = Vec::with_capacity(m + 1);
