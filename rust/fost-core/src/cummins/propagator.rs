@@ -57,8 +57,10 @@ pub(crate) struct LinearStep {
     /// [`LinearStep::composed`].
     p: Vec<f64>,
     g: Vec<f64>,
-    /// Q2 = h/6 B, row-major nx x n.
-    q2: Vec<f64>,
+    /// The velocity rows (nn .. 2 nn) of Q2 = h/6 B, its only non-zero rows: nn x n, row-major.
+    q2v: Vec<f64>,
+    /// nn = n + m, the first velocity row.
+    nn: usize,
 }
 
 impl LinearStep {
@@ -144,7 +146,9 @@ impl LinearStep {
             }
         }
         let single = Product::new(nx, &[&p, &g], &[nx, 2 * n]);
-        Some(LinearStep { nx, n, single, p, g, q2 })
+        let q2v = q2[nn * n..2 * nn * n].to_vec();
+        debug_assert!(q2.iter().enumerate().all(|(k, &q)| q == 0.0 || (nn * n..2 * nn * n).contains(&k)));
+        Some(LinearStep { nx, n, single, p, g, q2v, nn })
     }
 
     /// The m-step product for output every `every` steps: m the largest divisor of `every` up
@@ -169,9 +173,12 @@ impl LinearStep {
 
     /// x += sign Q2 g0: from the state X to the shifted state X~ (sign -1) and back (+1).
     pub(crate) fn shift(&self, x: &mut [f64], g0: &[f64], sign: f64) {
-        for (i, xi) in x.iter_mut().enumerate().take(self.nx) {
-            let row = &self.q2[i * self.n..(i + 1) * self.n];
-            let s: f64 = row.iter().zip(g0).map(|(q, g)| q * g).sum();
+        let n = self.n;
+        for (xi, row) in x[self.nn..2 * self.nn].iter_mut().zip(self.q2v.chunks_exact(n)) {
+            let mut s = 0.0;
+            for j in 0..n {
+                s += row[j] * g0[j];
+            }
             *xi += sign * s;
         }
     }

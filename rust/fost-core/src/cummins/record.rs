@@ -35,6 +35,33 @@ pub struct SeriesRecorder {
     pub out: Output,
 }
 
+/// A zeroed (rows, cols) array whose buffer the kernel is asked to back with transparent huge
+/// pages (Linux `madvise(MADV_HUGEPAGE)`, advisory): a run's output of several MB is written
+/// once, in order, and with 4 KiB pages each page costs a fault of a few microseconds on first
+/// write, a sizeable part of a fast run's time.
+fn zeros_huge(rows: usize, cols: usize) -> Array2<f64> {
+    let v = vec![0.0_f64; rows * cols];
+    #[cfg(target_os = "linux")]
+    advise_huge_pages(&v);
+    Array2::from_shape_vec((rows, cols), v).expect("rows * cols entries")
+}
+
+#[cfg(target_os = "linux")]
+fn advise_huge_pages(v: &[f64]) {
+    const HUGE: usize = 2 << 20;
+    let start = v.as_ptr() as usize;
+    let end = start + std::mem::size_of_val(v);
+    let (a, b) = (start.next_multiple_of(HUGE), end / HUGE * HUGE);
+    if b > a {
+        // SAFETY: [a, b) lies inside the live allocation of `v`; MADV_HUGEPAGE only changes
+        // how the kernel backs it, never its contents. The call is advisory: an error (no THP
+        // support) leaves ordinary pages, so its result is ignored.
+        unsafe {
+            libc::madvise(a as *mut libc::c_void, b - a, libc::MADV_HUGEPAGE);
+        }
+    }
+}
+
 impl SeriesRecorder {
     /// Room for `n_out` samples of `size` coordinates, the named force components, `lines`
     /// tensions, `connectors` connector tensions and (`elevation`) the wave elevation.
@@ -42,10 +69,10 @@ impl SeriesRecorder {
         SeriesRecorder {
             out: Output {
                 time: Vec::with_capacity(n_out),
-                y: Array2::zeros((n_out, size)),
-                v: Array2::zeros((n_out, size)),
-                a: Array2::zeros((n_out, size)),
-                forces: names.into_iter().map(|name| (name, Array2::zeros((n_out, size)))).collect(),
+                y: zeros_huge(n_out, size),
+                v: zeros_huge(n_out, size),
+                a: zeros_huge(n_out, size),
+                forces: names.into_iter().map(|name| (name, zeros_huge(n_out, size))).collect(),
                 tensions: Array2::zeros((n_out, lines)),
                 connector_tensions: Array2::zeros((n_out, connectors)),
                 elevation: Vec::with_capacity(if elevation { n_out } else { 0 }),
