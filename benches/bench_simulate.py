@@ -118,26 +118,43 @@ def main() -> None:
     synthesis_report(body, wave, 2 * n_steps + 1, DT / 2, args.hours)
     timings = {}
     results = {}
-    for mode in ("convolution", "state_space"):
+    # The thesis's four geometrically exact springs (1e5 N/m, 1000 N pretension): non-linear,
+    # so both modes evaluate the four RK4 stages (the linear body above takes the closed-form
+    # step in state-space mode).
+    lines = [fost.MooringLine(fairlead=(17.5 * c, 17.5 * s, -5.0), anchor=(80 * c, 80 * s, -30.0),
+                              stiffness=1e5, pretension=1000.0)
+             for c, s in ((1, 0), (0, 1), (-1, 0), (0, -1))]
+    moored = fost.Body(hd, kernel=kern, state_space=ss, moorings=lines)
+    cases = [("convolution", body), ("state_space", body), ("convolution", moored),
+             ("state_space", moored)]
+    for mode, b in cases:
         t0 = time.process_time()
-        prep = body.prepare(DT, radiation=mode)
+        prep = b.prepare(DT, radiation=mode)
         t_prep = time.process_time() - t0
-        t0 = time.process_time()
-        real_w = wave.realise(body, n_samples=2 * n_steps + 1, h=DT / 2)
-        t_syn = time.process_time() - t0
-        t0 = time.process_time()
-        out = prep.system.run(real_w.force, real_w.elevation, real_w.mean_force,
-                              n_steps=n_steps, output_every=10, y0=[0.0] * 6, v0=[0.0] * 6,
-                              ramp=20.0)
-        t_int = time.process_time() - t0
-        timings[mode] = (t_prep, t_syn, t_int)
-        results[mode] = out["y"]
+        # Best of 3 (process CPU): the machine is shared.
+        t_syn = t_wall = t_int = float("inf")
+        for _ in range(3):
+            t0, w0 = time.process_time(), time.perf_counter()
+            real_w = wave.realise(b, n_samples=2 * n_steps + 1, h=DT / 2)
+            t_syn = min(t_syn, time.process_time() - t0)
+            t_wall = min(t_wall, time.perf_counter() - w0)
+            t0 = time.process_time()
+            out = prep.system.run(real_w.force, real_w.elevation, real_w.mean_force,
+                                  n_steps=n_steps, output_every=10, y0=[0.0] * 6,
+                                  v0=[0.0] * 6, ramp=20.0)
+            t_int = min(t_int, time.process_time() - t0)
+            del real_w
+        path = "closed-form linear step" if prep.system.is_linear() else "four RK4 stages"
+        key = mode if b is body else f"{mode} + 4 lines"
+        timings[key] = (t_prep, t_syn, t_int, t_wall)
+        if b is body:
+            results[mode] = out["y"]
         info = prep.system.memory_info()
         extra = "" if info is None else (f", {len(info[0])} pairs, {info[1]} lags, "
                                          f"block {info[2]}")
-        print(f"fost {mode:12s} {args.hours:g} h: prepare {1e3 * t_prep:7.1f} ms, synthesis "
-              f"{1e3 * t_syn:7.1f} ms, integration {1e3 * t_int:7.1f} ms"
-              f" ({1e6 * t_int / n_steps:.2f} us/step{extra})")
+        print(f"fost {key:24s} {args.hours:g} h: prepare {1e3 * t_prep:7.1f} ms, synthesis "
+              f"{1e3 * t_syn:7.1f} ms CPU ({1e3 * t_wall:.1f} ms wall), integration "
+              f"{1e3 * t_int:7.1f} ms ({1e6 * t_int / n_steps:.3f} us/step, {path}{extra})")
     diff = np.abs(results["convolution"] - results["state_space"]).max(0) / results[
         "state_space"].std(0).clip(1e-30)
     print("state space vs convolution, max |diff| / std per DOF (surge, heave, pitch): "
@@ -162,11 +179,13 @@ def main() -> None:
           f"{per_hour_ref * args.hours:.1f} s per {args.hours:g} h run (scaled); fost "
           f"convolution equals it to {agree:.1e} (relative; the reference "
           "samples the closed-form kernel at dt/2, fost interpolates the dt-sampled one)")
-    for mode, (_, t_syn, t_int) in timings.items():
-        per_hour = (t_syn + t_int) * 3600 / duration
-        print(f"ratio numpy / fost {mode:12s}: {per_hour_ref / per_hour:7.0f}x per run "
-              f"(synthesis + integration; preparation, once per body and dt, not counted), "
-              f"{per_hour_ref / (t_int * 3600 / duration):7.0f}x (integration only)")
+    for key, (_, t_syn, t_int, t_wall) in timings.items():
+        ratio = per_hour_ref * duration / 3600
+        print(f"ratio numpy / fost {key:24s}: {ratio / (t_syn + t_int):6.0f}x per run "
+              f"(synthesis CPU + integration), {ratio / (t_wall + t_int):6.0f}x (synthesis "
+              f"wall on {fost._core.synthesis_threads()} threads + integration), "
+              f"{ratio / t_int:6.0f}x integration only; preparation (once per body and dt) "
+              "not counted")
     print(f"(kernel construction of the closed-form test kernel: {1e3 * t_k:.1f} ms)")
     rm3_float(duration, per_hour_ref)
 

@@ -4,11 +4,11 @@
 //! dt = 0.05 s, 60 s kernel, harmonic excitation.
 //!
 //! Run: cargo run --release -p fost-core --example cummins_profile -- [state_space|convolution] [steps] [repeats]
-//! [output_every]
+//! [output_every] [lines: add the thesis's four mooring springs]
 
 #![allow(clippy::print_stdout)]
 
-use fost_core::cummins::{run, Forcing, MemoryKernel, Radiation, RunSpec, StateSpaceRadiation, System, SystemSpec};
+use fost_core::cummins::{run, Forcing, MemoryKernel, Radiation, RunSpec, Spring, StateSpaceRadiation, System, SystemSpec};
 use ndarray::{Array1, Array2, Array3};
 
 /// (i, j, p, beta, gamma): K_ij(t) = p e^{-beta t} cos(gamma t).
@@ -66,7 +66,19 @@ fn main() {
         quadratic_damping: None,
         radiation,
         origins: vec![[0.0; 3]],
-        springs: vec![],
+        springs: if args.get(5).map(String::as_str) == Some("lines") {
+            // The thesis's four lines: 1e5 N/m, 1000 N pretension (geometrically exact).
+            [(1.0, 0.0), (0.0, 1.0), (-1.0, 0.0), (0.0, -1.0)]
+                .iter()
+                .map(|&(c, s)| {
+                    let (f, a): ([f64; 3], [f64; 3]) = ([17.5 * c, 17.5 * s, -5.0], [80.0 * c, 80.0 * s, -30.0]);
+                    let l = ((a[0] - f[0]) * (a[0] - f[0]) + (a[1] - f[1]) * (a[1] - f[1]) + (a[2] - f[2]) * (a[2] - f[2])).sqrt();
+                    Spring { body: 0, fairlead: f, anchor: a, stiffness: 1e5, rest_length: l - 1000.0 / 1e5, tension_only: true }
+                })
+                .collect()
+        } else {
+            vec![]
+        },
         connectors: vec![],
         constant_force: vec![0.0; n],
         loads: vec![],
