@@ -8,7 +8,7 @@
 //! current line between the points, so they are exact for finite motions
 //! (the rotation of body points is exact, see [`super::geometry`]).
 
-use super::geometry::{add_point_force, point, rotations, M3, V3};
+use super::geometry::{add_point_force, apply, point, rotations, M3, V3};
 
 /// A linear mooring line from a fairlead on a body to an anchor.
 #[derive(Debug, Clone, PartialEq)]
@@ -53,8 +53,10 @@ impl Spring {
     /// holds each body's rotation at `x` ([`super::geometry::body_rotations`]).
     pub fn apply(&self, origins: &[V3], rots: &[M3], x: &[f64], g: &mut [f64]) -> f64 {
         let b = 6 * self.body;
-        let zero = [0.0; 6];
-        let (pos, arm, _) = point(origins[self.body], &rots[self.body], &x[b..b + 6], &zero, self.fairlead);
+        // The fairlead's position only (a spring needs no point velocity).
+        let (o, x6) = (origins[self.body], &x[b..b + 6]);
+        let arm = apply(&rots[self.body], self.fairlead);
+        let pos = [o[0] + x6[0] + arm[0], o[1] + x6[1] + arm[1], o[2] + x6[2] + arm[2]];
         let (l, d) = dist(pos, self.anchor);
         let mut t = self.stiffness * (l - self.rest_length);
         if self.tension_only && t < 0.0 {
