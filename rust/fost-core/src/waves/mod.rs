@@ -6,13 +6,17 @@
 //! w_k = k dw with dw = 2 pi / (N h), the sum at t_j = j h is an inverse real FFT of length N
 //! (evaluated as L of length N / L, as the components are band-limited: `polyphase`), and the
 //! series repeats only after N h >= the simulated duration. The excitation force of DOF i is
-//! the same sum with c_k X_i(w_k) (WAMIT convention F = Re[a X e^{i w t}]).
+//! the same sum with c_k X_i(w_k) (WAMIT convention F = Re[a X e^{i w t}]). A run that must not
+//! hold its whole realisation fills it a time chunk at a time instead (`chunked`, a chirp-z
+//! transform per chunk).
 
+pub mod chunked;
 pub mod phases;
 pub mod polyphase;
 pub mod spectrum;
 pub mod synthesis;
 
+pub use chunked::{fast_len, ChunkedSynthesis};
 pub use phases::random_components;
 pub use spectrum::{jonswap, pierson_moskowitz};
 pub use polyphase::{grid_threads, group_len, phase_count, synthesize_grid, synthesize_grid_blocks, synthesize_grid_into, GridOptions};

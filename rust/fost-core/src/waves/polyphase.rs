@@ -206,7 +206,7 @@ unsafe impl Send for Block {}
 unsafe impl Sync for Block {}
 
 /// e^{2 pi i j / n} for j < n from two tables (j = 1024 a + b): one product, a few ulp.
-struct Twiddles {
+pub(crate) struct Twiddles {
     lo: Vec<Complex64>,
     hi: Vec<Complex64>,
 }
@@ -217,14 +217,14 @@ const LO_BITS: u32 = 10;
 const TILE: usize = 8;
 
 impl Twiddles {
-    fn new(n: usize) -> Self {
+    pub(crate) fn new(n: usize) -> Self {
         let f = std::f64::consts::TAU / n as f64;
         let lo = (0..1usize << LO_BITS).map(|j| Complex64::from_polar(1.0, f * j as f64)).collect();
         let hi = (0..=n >> LO_BITS).map(|j| Complex64::from_polar(1.0, f * (j << LO_BITS) as f64)).collect();
         Self { lo, hi }
     }
 
-    fn at(&self, j: usize) -> Complex64 {
+    pub(crate) fn at(&self, j: usize) -> Complex64 {
         self.hi[j >> LO_BITS] * self.lo[j & ((1 << LO_BITS) - 1)]
     }
 }
