@@ -181,7 +181,7 @@ impl CumminsSystem {
         ramp: f64,
     ) -> PyResult<Bound<'py, PyDict>> {
         let mean = mean_force.as_array().to_vec();
-        let forcing = Forcing { excitation: excitation.as_array(), elevation: elevation.as_array(), mean_force: &mean };
+        let forcing = Forcing { excitation: excitation.as_array(), elevation: elevation.as_array(), mean_force: &mean, source: None };
         let spec = RunSpec { n_steps, output_every, y0, v0, ramp };
         let sys = self.inner.clone();
         let out = match &self.periodic {

@@ -6,19 +6,37 @@ use super::memory::MemoryRun;
 use super::output::Output;
 use super::propagator::LinearStep;
 use super::record::{Recorder, Sample, SeriesRecorder};
+use super::source::{ForcingSource, Rows};
 use super::system::{Radiation, System};
 use crate::error::{FostError, Result};
 use ndarray::{ArrayView1, ArrayView2};
 
-/// One wave realisation on the half-step grid t_j = j dt / 2, j = 0 .. 2 n_steps.
+/// One wave realisation on the half-step grid t_j = j dt / 2, j = 0 .. 2 n_steps: tables, or
+/// a source that makes their rows a chunk at a time as the run reads them.
 #[derive(Debug, Clone, Copy)]
 pub struct Forcing<'a> {
-    /// Excitation force (2 n_steps + 1, n) in N, N m; (0, n): none (calm water).
+    /// Excitation force (2 n_steps + 1, n) in N, N m; (0, n): none (calm water, or `source`).
     pub excitation: ArrayView2<'a, f64>,
     /// Wave elevation (2 n_steps + 1,) in m, or empty.
     pub elevation: ArrayView1<'a, f64>,
     /// Mean (drift) force (n), ramped like the excitation; empty for none.
     pub mean_force: &'a [f64],
+    /// The excitation and elevation made on demand instead of the tables (which are then
+    /// empty); the run holds one window of its rows (`super::source`).
+    pub source: Option<&'a dyn ForcingSource>,
+}
+
+impl<'a> Forcing<'a> {
+    /// Forcing from tables (excitation (2 n_steps + 1, n) or (0, n), elevation or empty).
+    pub fn table(excitation: ArrayView2<'a, f64>, elevation: ArrayView1<'a, f64>, mean_force: &'a [f64]) -> Self {
+        Self { excitation, elevation, mean_force, source: None }
+    }
+
+    /// Forcing streamed from `source` for `n` DOFs.
+    pub fn streamed(source: &'a dyn ForcingSource, n: usize, mean_force: &'a [f64]) -> Self {
+        let empty = ArrayView2::from_shape((0, n), &[]).expect("empty view");
+        Self { excitation: empty, elevation: ArrayView1::from(&[]), mean_force, source: Some(source) }
+    }
 }
 
 /// Settings of one run.
@@ -35,6 +53,10 @@ pub struct RunSpec {
     /// excitation, mean and constant forces (0: none).
     pub ramp: f64,
 }
+
+/// Steps per block of forces in the closed-form linear loop (rounded up to a multiple of its
+/// composed steps).
+const LINEAR_BLOCK: usize = 256;
 
 /// Names of the built-in force components, in output order.
 pub const COMPONENTS: [&str; 9] = [
@@ -64,26 +86,23 @@ fn ramp(t: f64, tr: f64) -> f64 {
     if tr > 0.0 && t < tr { 0.5 * (1.0 - (std::f64::consts::PI * t / tr).cos()) } else { 1.0 }
 }
 
-struct Ctx<'s, 'f> {
+struct Ctx<'s> {
     sys: &'s System,
-    /// Excitation, row-major (2 n_steps + 1) x n; empty: none.
-    exc: &'f [f64],
-    zeros: Vec<f64>,
     /// Mean (drift) force, zero when none (n).
     mean: Vec<f64>,
     ramp: f64,
 }
 
-impl Ctx<'_, '_> {
+impl Ctx<'_> {
     /// The rate [y', y'', z'] = [v, a, dz] of the stage state (z: the radiation states). With
     /// `record`, every force component is also written to `w.comp` for the output (slow path,
-    /// output times only).
+    /// output times only). `exc`: the excitation at the stage time (n).
     #[allow(clippy::too_many_arguments)]
     #[inline(always)]
     fn eval(
         &self,
         stage: &Stage,
-        half_index: usize,
+        exc: &[f64],
         state: &[f64],
         mem: Option<&MemoryRun>,
         loads: &mut [Box<dyn LoadRun + '_>],
@@ -107,7 +126,6 @@ impl Ctx<'_, '_> {
             _ => {}
         }
         // Non-linear and external forces g (the linear part is applied through M^-1 below).
-        let exc = if self.exc.is_empty() { &self.zeros[..] } else { &self.exc[half_index * n..(half_index + 1) * n] };
         let g = &mut w.f;
         for i in 0..n {
             g[i] = r * (exc[i] + self.mean[i] + spec.constant_force[i]) - w.mu[i];
@@ -179,7 +197,8 @@ pub fn run(sys: &System, forcing: &Forcing, spec: &RunSpec, cancel: &(dyn Fn() -
     let s = &sys.spec;
     let names = COMPONENTS.iter().map(|c| c.to_string()).chain(s.loads.iter().map(|l| l.name().to_string())).collect();
     let n_out = spec.n_steps / spec.output_every.max(1) + 1;
-    let mut rec = SeriesRecorder::new(n_out, sys.size(), names, s.springs.len(), s.connectors.len(), !forcing.elevation.is_empty());
+    let elevation = forcing.source.map_or(!forcing.elevation.is_empty(), |src| src.has_elevation());
+    let mut rec = SeriesRecorder::new(n_out, sys.size(), names, s.springs.len(), s.connectors.len(), elevation);
     run_into(sys, forcing, spec, cancel, &mut rec)?;
     Ok(rec.out)
 }
@@ -280,14 +299,16 @@ fn run_any(
         rot: vec![[[0.0; 3]; 3]; s.origins.len()],
     };
     let mean = if forcing.mean_force.is_empty() { vec![0.0; n] } else { forcing.mean_force.to_vec() };
-    let ev = Ctx { sys, exc, zeros: vec![0.0; n], mean, ramp: spec.ramp };
+    let ev = Ctx { sys, mean, ramp: spec.ramp };
+    // The linear loop reads up to LINEAR_BLOCK + 2 m + 1 rows at once (m <= 16 composed steps).
+    let mut rows = Rows::new(forcing, exc, n, 2 * ns + 1, 2 * (LINEAR_BLOCK + 16) + 1)?;
     // The whole state X = [y, v, z] (coordinates, velocities, radiation states) in one vector,
     // so each RK4 combination is a single loop; `rates` holds its four stage rates k1 .. k4.
     let nx = 2 * nn + nz;
     let mut x = [&spec.y0[..], &spec.v0[..], &vec![0.0; nz][..]].concat();
     if let Some(lin) = sys.linear.as_ref() {
         let constant = &sys.spec.constant_force;
-        return run_linear(lin, &ev, forcing, spec, cancel, rec, &mut w, x, constant);
+        return run_linear(lin, &ev, &mut rows, spec, cancel, rec, &mut w, x, constant);
     }
     let mut xs = vec![0.0; nx];
     let mut rates = vec![0.0; 4 * nx];
@@ -303,11 +324,12 @@ fn run_any(
         if let Some(m) = mem.as_mut() {
             m.accept(k, &x[nn..2 * nn])?;
         }
+        rows.ensure(2 * k, 3)?;
         // Stage 1 at t_k: the state itself (recorded at output times).
         let (y, v) = (&x[..nn], &x[nn..2 * nn]);
         let st = Stage { t, step: k, fraction: 0.0, y, v };
         let record = k % spec.output_every == 0;
-        ev.eval(&st, 2 * k, &x, mem.as_ref(), &mut loads, &mut w, &mut rates[..nx], record);
+        ev.eval(&st, rows.exc(2 * k), &x, mem.as_ref(), &mut loads, &mut w, &mut rates[..nx], record);
         if record {
             rec.record(&Sample {
                 index: k / spec.output_every,
@@ -318,7 +340,7 @@ fn run_any(
                 forces: &w.comp,
                 tensions: &w.tensions,
                 connector_tensions: &w.ctens,
-                elevation: if forcing.elevation.is_empty() { None } else { Some(forcing.elevation[2 * k]) },
+                elevation: rows.eta(2 * k),
             });
         }
         if k == ns {
@@ -333,7 +355,7 @@ fn run_any(
             }
             let st = Stage { t: t + ch, step: k, fraction, y: &xs[..nn], v: &xs[nn..2 * nn] };
             let half = 2 * k + (2.0 * fraction) as usize;
-            ev.eval(&st, half, &xs, mem.as_ref(), &mut loads, &mut w, &mut todo[..nx], false);
+            ev.eval(&st, rows.exc(half), &xs, mem.as_ref(), &mut loads, &mut w, &mut todo[..nx], false);
         }
         let (k1, rest) = rates.split_at(nx);
         let (k2, rest) = rest.split_at(nx);
@@ -362,7 +384,7 @@ fn run_any(
 fn run_linear(
     lin: &LinearStep,
     ev: &Ctx,
-    forcing: &Forcing,
+    rows: &mut Rows,
     spec: &RunSpec,
     cancel: &(dyn Fn() -> bool + Sync),
     rec: &mut dyn Recorder,
@@ -386,7 +408,7 @@ fn run_linear(
     // the step matrix) on the half-step grid, a block of steps at a time (a multiple of m, so
     // that no composed step straddles two blocks): step k reads rows 2k and 2k + 1, m steps
     // rows 2k .. 2k + 2m, contiguous.
-    let block = 256_usize.div_ceil(m) * m;
+    let block = LINEAR_BLOCK.div_ceil(m) * m;
     let mut gbuf = vec![0.0; (2 * block + 1) * n];
     let mut k = 0;
     let mut polled = 0;
@@ -400,12 +422,13 @@ fn run_linear(
         let t = k as f64 * h;
         let kb = k % block;
         if kb == 0 {
-            let rows = 2 * block.min(ns - k) + 1;
-            for (r, g) in gbuf.chunks_exact_mut(n).take(rows).enumerate() {
+            let count = 2 * block.min(ns - k) + 1;
+            rows.ensure(2 * k, count)?;
+            for (r, g) in gbuf.chunks_exact_mut(n).take(count).enumerate() {
                 // The stage times of `run_any`: t_k and t_k + h/2.
                 let tj = (k + r / 2) as f64 * h + if r % 2 == 1 { 0.5 * h } else { 0.0 };
                 let rj = ramp(tj, ev.ramp);
-                let exc = if ev.exc.is_empty() { &ev.zeros[..] } else { &ev.exc[(2 * k + r) * n..(2 * k + r + 1) * n] };
+                let exc = rows.exc(2 * k + r);
                 for i in 0..n {
                     g[i] = rj * (exc[i] + ev.mean[i] + constant[i]);
                 }
@@ -418,7 +441,7 @@ fn run_linear(
             xr.copy_from_slice(&x);
             lin.shift(&mut xr, &gbuf[2 * kb * n..(2 * kb + 1) * n], 1.0);
             let st = Stage { t, step: k, fraction: 0.0, y: &xr[..nn], v: &xr[nn..2 * nn] };
-            ev.eval(&st, 2 * k, &xr, None, &mut no_loads, w, &mut rates, true);
+            ev.eval(&st, rows.exc(2 * k), &xr, None, &mut no_loads, w, &mut rates, true);
             rec.record(&Sample {
                 index: k / spec.output_every,
                 t,
@@ -428,7 +451,7 @@ fn run_linear(
                 forces: &w.comp,
                 tensions: &w.tensions,
                 connector_tensions: &w.ctens,
-                elevation: if forcing.elevation.is_empty() { None } else { Some(forcing.elevation[2 * k]) },
+                elevation: rows.eta(2 * k),
             });
         }
         if k == ns {
@@ -459,7 +482,7 @@ fn run_linear(
 
 /// True when every entry is finite: x * 0 is 0 for a finite x and NaN for an infinite or NaN
 /// one, so the sum is exactly 0 only then (branch-free, unlike a short-circuiting search).
-fn all_finite(x: &[f64]) -> bool {
+pub(crate) fn all_finite(x: &[f64]) -> bool {
     // Four partial sums: a short dependency chain.
     let mut s = [0.0; 4];
     let mut chunks = x.chunks_exact(4);

@@ -58,6 +58,7 @@ pub mod mooring;
 pub mod output;
 mod propagator;
 pub mod record;
+pub mod source;
 pub mod statespace;
 pub mod system;
 
@@ -67,6 +68,7 @@ pub use memory::MemoryKernel;
 pub use mooring::{Connector, Spring};
 pub use output::Output;
 pub use record::{Recorder, Sample, SeriesRecorder};
+pub use source::{ForcingSource, SeaSource};
 pub use statespace::StateSpaceRadiation;
 pub use system::{Radiation, System, SystemSpec};
 

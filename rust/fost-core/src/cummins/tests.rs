@@ -39,7 +39,7 @@ fn one_dof(radiation: Radiation, dt: f64, loads: Vec<Arc<dyn Load>>, k_matrix: f
 
 fn decay(sys: &System, steps: usize) -> Output {
     let exc = Array2::zeros((2 * steps + 1, 1));
-    let forcing = Forcing { excitation: exc.view(), elevation: ndarray::ArrayView1::from(&[]), mean_force: &[] };
+    let forcing = Forcing { excitation: exc.view(), elevation: ndarray::ArrayView1::from(&[]), mean_force: &[], source: None };
     let spec = RunSpec { n_steps: steps, output_every: 1, y0: vec![0.5], v0: vec![0.1], ramp: 0.0 };
     run(sys, &forcing, &spec, &|| false).unwrap()
 }
@@ -170,7 +170,7 @@ fn closed_form_linear_step_equals_stage_evaluation() {
         let steps = 2000;
         let exc = Array2::from_shape_fn((2 * steps + 1, n), |(j, i)| 1e3 * (0.37 * j as f64 * dt * (1.0 + 0.2 * i as f64)).sin());
         let mean = [1.0, 2.0, 3.0, 4.0, 5.0, 6.0];
-        let forcing = Forcing { excitation: exc.view(), elevation: ndarray::ArrayView1::from(&[]), mean_force: &mean };
+        let forcing = Forcing { excitation: exc.view(), elevation: ndarray::ArrayView1::from(&[]), mean_force: &mean, source: None };
         let rs = RunSpec { n_steps: steps, output_every: every, y0: vec![0.1, 0.0, -0.2, 0.01, 0.0, 0.02], v0: vec![0.0, 0.1, 0.0, 0.0, 0.01, 0.0], ramp: 10.0 };
         let fast = run(&closed, &forcing, &rs, &|| false).unwrap();
         let mut staged = closed;
@@ -202,4 +202,101 @@ fn nonlinear_systems_evaluate_the_stages() {
     let mk = MemoryKernel::new(t.view(), v.view(), 0.1, None, Some(16), 1e-12).unwrap();
     assert!(!one_dof(Radiation::Convolution(mk), 0.1, vec![], 1.0).is_linear());
     assert!(one_dof(Radiation::StateSpace(exact_ss()), 0.1, vec![], 1.0).is_linear());
+}
+
+/// A source that copies rows of tables `chunk` at a time (the streamed path on known numbers).
+#[derive(Debug)]
+struct TableSource {
+    exc: Array2<f64>,
+    eta: Array1<f64>,
+    chunk: usize,
+}
+
+impl ForcingSource for TableSource {
+    fn chunk(&self) -> usize {
+        self.chunk
+    }
+    fn has_elevation(&self) -> bool {
+        !self.eta.is_empty()
+    }
+    fn fill(&self, j0: usize, rows: usize, exc: &mut [f64], eta: &mut [f64]) -> crate::Result<()> {
+        assert!(rows <= self.chunk && j0 + rows <= self.exc.nrows());
+        exc.copy_from_slice(self.exc.slice(ndarray::s![j0..j0 + rows, ..]).as_slice().unwrap());
+        if !eta.is_empty() {
+            eta.copy_from_slice(self.eta.slice(ndarray::s![j0..j0 + rows]).as_slice().unwrap());
+        }
+        Ok(())
+    }
+}
+
+/// The four-stage (`run_any`) and closed-form (`run_linear`) loops give the same output, bit
+/// for bit, whether the excitation and elevation come from tables or from a source filling
+/// chunks of 1, 7, 600 or all rows (windows refilled mid-block, at block ends, never).
+#[test]
+fn streamed_forcing_equals_the_tables_bit_for_bit() {
+    let (n, dt, steps) = (6, 0.05, 1500);
+    let exc = Array2::from_shape_fn((2 * steps + 1, n), |(j, i)| 1e3 * (0.37 * j as f64 * dt * (1.0 + 0.2 * i as f64)).sin());
+    let eta = Array1::from_shape_fn(2 * steps + 1, |j| (0.41 * j as f64 * dt).cos());
+    let mean = [1.0, 2.0, 3.0, 4.0, 5.0, 6.0];
+    let closed = coupled_linear_system(3, dt);
+    let mut staged = coupled_linear_system(3, dt);
+    staged.linear = None;
+    for (sys, every) in [(&closed, 10), (&closed, 1), (&closed, 7), (&staged, 1), (&staged, 3)] {
+        let rs = RunSpec { n_steps: steps, output_every: every, y0: vec![0.1, 0.0, -0.2, 0.01, 0.0, 0.02], v0: vec![0.0; 6], ramp: 10.0 };
+        let table = run(sys, &Forcing::table(exc.view(), eta.view(), &mean), &rs, &|| false).unwrap();
+        assert_eq!(table.elevation.len(), table.time.len());
+        for chunk in [1, 7, 600, 2 * steps + 1] {
+            let src = TableSource { exc: exc.clone(), eta: eta.clone(), chunk };
+            let streamed = run(sys, &Forcing::streamed(&src, n, &mean), &rs, &|| false).unwrap();
+            assert_eq!(streamed, table, "every {every}, chunk {chunk}");
+        }
+        // Without an elevation, none is recorded.
+        let src = TableSource { exc: exc.clone(), eta: Array1::zeros(0), chunk: 100 };
+        assert!(run(sys, &Forcing::streamed(&src, n, &mean), &rs, &|| false).unwrap().elevation.is_empty());
+    }
+    // A streamed forcing takes no tables; a non-finite row is an error.
+    let src = TableSource { exc: exc.clone(), eta: eta.clone(), chunk: 100 };
+    let both = Forcing { source: Some(&src), ..Forcing::table(exc.view(), eta.view(), &mean) };
+    let rs = RunSpec { n_steps: steps, output_every: 1, y0: vec![0.0; 6], v0: vec![0.0; 6], ramp: 0.0 };
+    assert!(run(&closed, &both, &rs, &|| false).is_err());
+    let mut bad = exc.clone();
+    bad[[2001, 3]] = f64::NAN;
+    let src = TableSource { exc: bad, eta: eta.clone(), chunk: 100 };
+    assert!(matches!(run(&staged, &Forcing::streamed(&src, n, &mean), &rs, &|| false), Err(crate::FostError::Numerical { .. })));
+}
+
+/// A spectral sea streamed by the chunked synthesis equals the run on the polyphase tables to
+/// 1e-12 of each series' largest value, on both loops.
+#[test]
+fn streamed_sea_equals_the_synthesised_tables() {
+    let (n, dt, steps, n_fft, k0, nk) = (6, 0.05, 2000, 4050, 1, 300);
+    let mut s = 12345u64;
+    let mut u = || {
+        s = s.wrapping_mul(6_364_136_223_846_793_005).wrapping_add(1_442_695_040_888_963_407);
+        (s >> 11) as f64 / (1u64 << 53) as f64 - 0.5
+    };
+    let c = Array1::from_iter((0..nk).map(|_| num_complex::Complex64::new(u(), u())));
+    let tr = Array2::from_shape_fn((nk, n + 1), |(_, ch)| if ch == 0 { 1.0.into() } else { num_complex::Complex64::new(1e3 * u(), 1e3 * u()) });
+    let grid = crate::waves::synthesize_grid(c.view(), k0, tr.view(), n_fft, 2 * steps + 1).unwrap();
+    let (eta, exc) = (grid.column(0).to_owned(), grid.slice(ndarray::s![.., 1..]).to_owned());
+    let closed = coupled_linear_system(3, dt);
+    let mut staged = coupled_linear_system(3, dt);
+    staged.linear = None;
+    for (sys, every, chunk) in [(&closed, 10, None), (&closed, 3, Some(333)), (&staged, 1, Some(700))] {
+        let rs = RunSpec { n_steps: steps, output_every: every, y0: vec![0.0; 6], v0: vec![0.0; 6], ramp: 10.0 };
+        let table = run(sys, &Forcing::table(exc.view(), eta.view(), &[]), &rs, &|| false).unwrap();
+        let src = SeaSource { synth: crate::waves::ChunkedSynthesis::new(c.view(), k0, tr.view(), n_fft, chunk).unwrap() };
+        let streamed = run(sys, &Forcing::streamed(&src, n, &[]), &rs, &|| false).unwrap();
+        let close = |x: ndarray::ArrayView2<f64>, y: ndarray::ArrayView2<f64>, what: &str| {
+            let scale = y.iter().fold(0.0_f64, |m, v| m.max(v.abs()));
+            let diff = x.iter().zip(y.iter()).fold(0.0_f64, |m, (p, q)| m.max((p - q).abs()));
+            assert!(scale > 0.0 && diff <= 1e-12 * scale, "every {every}, {what}: {diff:e} of {scale:e}");
+        };
+        close(streamed.y.view(), table.y.view(), "y");
+        close(streamed.v.view(), table.v.view(), "v");
+        close(streamed.a.view(), table.a.view(), "a");
+        close(streamed.forces[0].1.view(), table.forces[0].1.view(), "excitation");
+        let el = |o: &Output| Array2::from_shape_vec((o.elevation.len(), 1), o.elevation.clone()).unwrap();
+        close(el(&streamed).view(), el(&table).view(), "elevation");
+    }
 }

@@ -72,6 +72,7 @@ where
             excitation: j.excitation.view(),
             elevation: j.elevation.view(),
             mean_force: &j.mean_force,
+            source: None,
         };
         // Statistics are accumulated while the run integrates: no series is stored.
         let kept = match keep {
@@ -151,7 +152,7 @@ mod tests {
         let stats = run_many(&sys, 7, |i| job(i, ns), &base, Keep::Statistics { start: 5.0 }, None, &Progress::default()).unwrap();
         for i in 0..7 {
             let j = job(i, ns).unwrap();
-            let f = Forcing { excitation: j.excitation.view(), elevation: j.elevation.view(), mean_force: &[] };
+            let f = Forcing { excitation: j.excitation.view(), elevation: j.elevation.view(), mean_force: &[], source: None };
             let single = run(&sys, &f, &RunSpec { ramp: j.ramp, ..base.clone() }, &|| false).unwrap();
             assert_eq!(series[i], Kept::Series(Box::new(single.clone())));
             let k0 = single.time.iter().position(|&t| t >= 5.0 - 1e-9).unwrap();
@@ -174,7 +175,7 @@ mod tests {
         let sys = system();
         let held = |ns: usize| {
             let j = job(1, ns).unwrap();
-            let f = Forcing { excitation: j.excitation.view(), elevation: j.elevation.view(), mean_force: &[] };
+            let f = Forcing { excitation: j.excitation.view(), elevation: j.elevation.view(), mean_force: &[], source: None };
             let spec = RunSpec { n_steps: ns, output_every: 1, y0: vec![0.1], v0: vec![0.0], ramp: 0.0 };
             let mut rec = StatisticsRecorder::new(1, 1.0, 0.01);
             run_into(&sys, &f, &spec, &|| false, &mut rec).unwrap();
