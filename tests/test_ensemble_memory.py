@@ -38,9 +38,8 @@ def _growth(keep: str) -> int:
 
 @pytest.mark.skipif(not Path("/proc/self/status").exists(), reason="needs Linux /proc")
 def test_statistics_memory_does_not_grow_like_the_series():
-    # 60000 more samples of y, v, a and 9 force components of 6 DOFs: 35 MB of series. What a
-    # statistics run still grows by is the wave realisation on the dt/2 grid (6.7 MB of
-    # excitation and elevation, and the synthesis' temporaries), made before the run starts.
+    # 60000 more samples of y, v, a and 9 force components of 6 DOFs: 35 MB of series. A
+    # statistics run of a spectral sea streams its forcing (tests/test_ensemble_stream.py).
     series, stats = _growth("series"), _growth("statistics")
     assert series > 30_000, series
     assert stats < 0.6 * series, (stats, series)

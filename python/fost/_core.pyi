@@ -8,6 +8,7 @@ from numpy.typing import NDArray
 
 __all__ = [
     "__version__",
+    "ChunkedSea",
     "CumminsSystem",
     "connector_linearisation",
     "detect_poles",
@@ -204,6 +205,17 @@ def synthesize_direct(
 def filter_record(
     record: NDArray[np.float64], transfer: NDArray[np.complex128], n_fft: int, n_samples: int
 ) -> NDArray[np.float64]: ...
+@final
+class ChunkedSea:
+    def __new__(
+        cls, c: NDArray[np.complex128], k0: int, transfer: NDArray[np.complex128], n_fft: int,
+        *, chunk: int | None = None,
+    ) -> ChunkedSea: ...
+    @property
+    def chunk(self) -> int: ...
+    @property
+    def held_bytes(self) -> int: ...
+    def fill(self, j0: int, rows: int) -> NDArray[np.float64]: ...
 
 # (end)
 
@@ -229,7 +241,7 @@ class CumminsSystem:
     def run(
         self, excitation: NDArray[np.float64], elevation: NDArray[np.float64],
         mean_force: NDArray[np.float64], *, n_steps: int, output_every: int,
-        y0: Sequence[float], v0: Sequence[float], ramp: float,
+        y0: Sequence[float], v0: Sequence[float], ramp: float, sea: ChunkedSea | None = None,
     ) -> dict[str, Any]: ...
     def is_linear(self) -> bool: ...
     def memory_info(self) -> tuple[list[tuple[int, int]], int, int] | None: ...
@@ -314,7 +326,7 @@ def welch(
 def run_many(
     system: CumminsSystem,
     realise: Callable[[int], tuple[NDArray[np.float64], NDArray[np.float64],
-                                   NDArray[np.float64], float]],
+                                   NDArray[np.float64], float, ChunkedSea | None]],
     n_runs: int,
     *,
     n_steps: int,

@@ -1,14 +1,15 @@
 """Many runs of one body in parallel: :func:`simulate_many` (issue 7).
 
 Every run is the Rust function that :func:`fost.simulate` calls, on the same prepared system and
-on the realisation that ``wave.realise`` makes for it, so an ensemble's runs equal single
-``simulate`` calls with the same waves (and seeds) bit for bit. The runs are spread over all
-cores by rayon with the GIL released; each worker realises its own wave (the FFT synthesis runs in
-Rust too), so at most one realisation and one output per thread are in memory at a time. With
+on the same wave, so an ensemble's runs equal single ``simulate`` calls with the same waves (and
+seeds) bit for bit. The runs are spread over all cores by rayon with the GIL released; each
+worker makes its own wave: a spectral sea is synthesised in Rust a time chunk at a time as the run
+reads it (``wave.stream``), regular waves and records as tables (``wave.realise``). With
 ``keep="statistics"`` each run is reduced to its statistics in Rust while it integrates (a
 streaming accumulator fed at every output step, the same one ``Result.statistics()`` runs over a
-stored series), so no output series is stored: the memory held does not grow with the number of
-runs, and per run only the wave realisation (made up front) grows with the duration.
+stored series), so no output series is stored: for spectral seas a run's memory is its
+components, one chunk of forcing and the statistics, growing neither with the number of runs nor
+with the duration.
 """
 
 from __future__ import annotations

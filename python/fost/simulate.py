@@ -111,10 +111,10 @@ def simulate(
                          "(found by shooting): no x0, v0 or ramp")
     y0 = _initial(x0, "x0", size, prep.n)
     vel0 = _initial(v0, "v0", size, prep.n)
-    exc, eta, mean, r = _forcing(body, wave, prep.n, 2 * n_steps + 1, dt / 2,
-                                 0.0 if period is not None else ramp)
+    exc, eta, mean, r, sea = _forcing(body, wave, prep.n, 2 * n_steps + 1, dt / 2,
+                                      0.0 if period is not None else ramp)
     out = prep.system.run(exc, eta, mean, n_steps=n_steps, output_every=every,
-                          y0=y0, v0=vel0, ramp=r)
+                          y0=y0, v0=vel0, ramp=r, sea=sea)
     res = _result(out, prep, dt, {"radiation": radiation, "tank_model": tank_model,
                                    "wave": repr(wave), "ramp": r})
     return res
@@ -132,15 +132,25 @@ def _steps(duration: float, dt: float, output_dt: float | None) -> tuple[int, in
 
 
 def _forcing(body: Body, wave: Wave | None, n: int, n_samples: int, h: float,
-             ramp: float | None) -> tuple[Any, Any, Any, float]:
-    """Return one run's excitation, elevation, mean force (contiguous) and ramp duration.
+             ramp: float | None) -> tuple[Any, Any, Any, float, Any]:
+    """Return one run's excitation, elevation, mean force (contiguous), ramp duration and sea.
 
-    Shared with ``simulate_many`` so that its runs equal ``simulate``'s bit for bit.
+    A spectral sea comes as a ``fost._core.ChunkedSea`` that the run fills a time chunk at a
+    time (empty tables), so that its memory does not grow with the duration; regular waves and
+    records as tables (sea None). Shared with ``simulate_many`` so that its runs equal
+    ``simulate``'s bit for bit.
     """
+    from .waves import _Spectral
+
+    sea = None
     if wave is None:
         # Calm water: no excitation series at all.
         exc, eta, mean = np.zeros((0, n)), np.zeros(0), np.zeros(n)
         default_ramp = 0.0
+    elif isinstance(wave, _Spectral):
+        sea, mean = wave.stream(body, n_samples=n_samples, h=h)
+        exc, eta = np.zeros((0, n)), np.zeros(0)
+        default_ramp = 20.0
     else:
         real = wave.realise(body, n_samples=n_samples, h=h)
         exc, eta, mean = real.force, real.elevation, real.mean_force
@@ -148,7 +158,8 @@ def _forcing(body: Body, wave: Wave | None, n: int, n_samples: int, h: float,
     r = default_ramp if ramp is None else float(ramp)
     if body.constant_force.any() and ramp is None:
         r = max(r, 20.0)
-    return (np.ascontiguousarray(exc), np.ascontiguousarray(eta), np.ascontiguousarray(mean), r)
+    return (np.ascontiguousarray(exc), np.ascontiguousarray(eta), np.ascontiguousarray(mean), r,
+            sea)
 
 
 def _result(out: dict[str, Any], prep: Any, dt: float, attrs: dict[str, Any]) -> Result:

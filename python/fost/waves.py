@@ -9,7 +9,10 @@ ChaCha20 seeded with ``seed``, identical on every platform). The components are 
 (up to 6 w_p, a few per cent of the N / 2 bins), so the core evaluates the length-N transform
 as L short ones of length N / L (polyphase, ``rust/fost-core/src/waves/polyphase.rs``), on
 rayon's threads, channels with zero excitation skipped; the numbers equal the single FFT's to
-rounding.
+rounding. A run need not hold that table: :meth:`_Spectral.stream` gives the same sea as a
+``fost._core.ChunkedSea``, which the integrator fills a time chunk at a time as it reads it (a
+chirp-z transform per chunk, ``rust/fost-core/src/waves/chunked.rs``; equal to the table to
+rounding), so a run's memory does not grow with its duration.
 """
 
 from __future__ import annotations
@@ -173,6 +176,17 @@ class _Spectral:
             a2 = 2 * s * dw * inside
             mean = np.array([np.sum(a2 * np.interp(w, om, d)) for d in drift.T])
         return (s, dw, int(self.seed), 1, n_fft, tr, mean)
+
+    def stream(self, body: Body, *, n_samples: int, h: float,
+               chunk: int | None = None) -> tuple[_core.ChunkedSea, NDArray[np.float64]]:
+        """Return the sea as chunks made on demand, and its mean (drift) force (n,).
+
+        The ``ChunkedSea`` fills any rows of the elevation (channel 0) and excitation
+        (channels 1..n) on the grid t_j = j h; they equal :meth:`realise`'s to rounding.
+        """
+        s, dw, seed, k0, n_fft, tr, mean = self.sea(body, n_samples=n_samples, h=h)
+        c = _core.random_components(s, dw, seed)
+        return _core.ChunkedSea(c, k0, tr, n_fft, chunk=chunk), mean
 
     def realise(self, body: Body, *, n_samples: int, h: float) -> Realisation:
         """Synthesise elevation and excitation by inverse FFT (module docs)."""

@@ -167,7 +167,7 @@ impl CumminsSystem {
 
     /// Integrate one realisation; returns a dict of arrays (time, y, v, a, forces, tensions,
     /// connector_tensions, elevation).
-    #[pyo3(signature = (excitation, elevation, mean_force, *, n_steps, output_every, y0, v0, ramp))]
+    #[pyo3(signature = (excitation, elevation, mean_force, *, n_steps, output_every, y0, v0, ramp, sea=None))]
     fn run<'py>(
         &self,
         py: Python<'py>,
@@ -179,9 +179,12 @@ impl CumminsSystem {
         y0: Vec<f64>,
         v0: Vec<f64>,
         ramp: f64,
+        sea: Option<PyRef<'py, crate::waves::ChunkedSea>>,
     ) -> PyResult<Bound<'py, PyDict>> {
         let mean = mean_force.as_array().to_vec();
-        let forcing = Forcing { excitation: excitation.as_array(), elevation: elevation.as_array(), mean_force: &mean, source: None };
+        let source = sea.map(|s| s.inner.clone());
+        let mut forcing = Forcing::table(excitation.as_array(), elevation.as_array(), &mean);
+        forcing.source = source.as_deref().map(|s| s as &dyn fost_core::cummins::ForcingSource);
         let spec = RunSpec { n_steps, output_every, y0, v0, ramp };
         let sys = self.inner.clone();
         let out = match &self.periodic {

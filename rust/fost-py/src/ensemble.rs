@@ -22,6 +22,14 @@ use std::sync::mpsc::RecvTimeoutError;
 use std::sync::Mutex;
 use std::time::Duration;
 
+type Realised<'py> = (
+    PyReadonlyArray2<'py, f64>,
+    PyReadonlyArray1<'py, f64>,
+    PyReadonlyArray1<'py, f64>,
+    f64,
+    Option<PyRef<'py, crate::waves::ChunkedSea>>,
+);
+
 fn rows(stats: &[Summary]) -> impl Iterator<Item = [f64; 5]> + '_ {
     stats.iter().map(|s| [s.max, s.min, s.mean, s.std, s.tz])
 }
@@ -41,7 +49,8 @@ fn stack<'py>(py: Python<'py>, per_run: Vec<&[Summary]>) -> Bound<'py, numpy::Py
 }
 
 /// Run `n_runs` realisations of one system in parallel. `realise(i)` returns
-/// (excitation (2 n_steps + 1, n), elevation (2 n_steps + 1,), mean_force (n,), ramp).
+/// (excitation (2 n_steps + 1, n), elevation (2 n_steps + 1,), mean_force (n,), ramp, sea):
+/// `sea` a `ChunkedSea` streamed instead of the (then empty) tables, or None.
 /// keep="series": a list of output dicts (as `CumminsSystem.run`); keep="statistics": a dict of
 /// (n_runs, k, 5) arrays of (max, min, mean, std, tz): motion, velocity, tensions,
 /// connector_tensions, and elevation (n_runs, 5) (NaN without one), samples (n_runs,).
@@ -76,11 +85,11 @@ fn run_many<'py>(
     let job = |i: usize| -> fost_core::Result<Job> {
         Python::attach(|py| {
             let got = realise.bind(py).call1((i,)).and_then(|r| {
-                let (e, el, m, ramp): (PyReadonlyArray2<f64>, PyReadonlyArray1<f64>, PyReadonlyArray1<f64>, f64) =
-                    r.extract()?;
+                let (e, el, m, ramp, sea): Realised = r.extract()?;
                 Ok(Job {
                     excitation: e.as_array().to_owned(),
                     elevation: el.as_array().to_owned(),
+                    source: sea.map(|s| s.inner.clone() as std::sync::Arc<dyn fost_core::cummins::ForcingSource + Send>),
                     mean_force: m.as_array().to_vec(),
                     ramp,
                 })

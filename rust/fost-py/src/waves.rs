@@ -5,6 +5,7 @@ use fost_core::waves;
 use num_complex::Complex64;
 use numpy::{IntoPyArray, PyArray1, PyArray2, PyArrayMethods, PyReadonlyArray1, PyReadonlyArray2};
 use pyo3::prelude::*;
+use std::sync::Arc;
 
 fn err(e: fost_core::FostError) -> PyErr {
     crate::error::to_pyerr(e)
@@ -116,7 +117,57 @@ fn filter_record<'py>(py: Python<'py>, record: PyReadonlyArray1<'py, f64>, trans
     Ok(detached(py, |_| waves::filter_record(r, t, n_fft, n_samples))?.into_pyarray(py))
 }
 
+/// A spectral sea made a time chunk at a time (`fost_core::waves::ChunkedSynthesis`): channel 0
+/// the elevation, channels 1.. the excitation. Passed to `CumminsSystem.run(sea=...)` and
+/// returned by `run_many`'s `realise`, so that a run holds O(K + chunk) numbers.
+#[pyclass(frozen, module = "fost._core")]
+pub struct ChunkedSea {
+    pub inner: Arc<fost_core::cummins::SeaSource>,
+}
+
+#[pymethods]
+impl ChunkedSea {
+    #[new]
+    #[pyo3(signature = (c, k0, transfer, n_fft, *, chunk=None))]
+    fn new(c: PyReadonlyArray1<'_, Complex64>, k0: usize, transfer: PyReadonlyArray2<'_, Complex64>, n_fft: usize, chunk: Option<usize>) -> PyResult<Self> {
+        let synth = waves::ChunkedSynthesis::new(c.as_array(), k0, transfer.as_array(), n_fft, chunk).map_err(err)?;
+        Ok(Self { inner: Arc::new(fost_core::cummins::SeaSource { synth }) })
+    }
+
+    /// Rows filled per chunk.
+    #[getter]
+    fn chunk(&self) -> usize {
+        self.inner.synth.chunk()
+    }
+
+    /// Bytes of components, chirps and transform held.
+    #[getter]
+    fn held_bytes(&self) -> usize {
+        8 * self.inner.synth.held_len()
+    }
+
+    /// Rows [j0, j0 + rows) of every channel (rows, n_ch), in chunks.
+    fn fill<'py>(&self, py: Python<'py>, j0: usize, rows: usize) -> PyResult<Bound<'py, PyArray2<f64>>> {
+        let syn = &self.inner.synth;
+        let out = detached(py, |_| {
+            let mut out = ndarray::Array2::zeros((rows, syn.channels()));
+            let mut j = 0;
+            while j < rows {
+                let r = syn.chunk().min(rows - j);
+                let mut part = out.slice_mut(ndarray::s![j..j + r, ..]);
+                let mut block = ndarray::Array2::zeros((r, syn.channels()));
+                syn.fill_into(j0 + j, &mut [block.view_mut()])?;
+                part.assign(&block);
+                j += r;
+            }
+            Ok(out)
+        })?;
+        Ok(out.into_pyarray(py))
+    }
+}
+
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add_class::<ChunkedSea>()?;
     m.add_function(wrap_pyfunction!(jonswap, m)?)?;
     m.add_function(wrap_pyfunction!(pierson_moskowitz, m)?)?;
     m.add_function(wrap_pyfunction!(random_components, m)?)?;

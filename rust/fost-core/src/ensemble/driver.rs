@@ -1,19 +1,24 @@
 //! The parallel driver: runs `0..n_runs` on rayon's threads, results in run order.
 
 use super::reduce::{RunStatistics, StatisticsRecorder};
-use crate::cummins::{run, run_into, Forcing, Output, RunSpec, System};
+use crate::cummins::{run, run_into, Forcing, ForcingSource, Output, RunSpec, System};
 use crate::error::{FostError, Result};
 use ndarray::{Array1, Array2};
 use rayon::prelude::*;
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
+use std::sync::Arc;
 
-/// One run's wave realisation on the half-step grid and its start-up ramp, made by the caller.
+/// One run's wave realisation on the half-step grid and its start-up ramp, made by the caller:
+/// tables, or a source that makes their rows as the run reads them (a spectral sea, so that a
+/// run holds O(components + chunk) numbers whatever its duration).
 #[derive(Debug, Clone)]
 pub struct Job {
-    /// Excitation (2 n_steps + 1, n).
+    /// Excitation (2 n_steps + 1, n), or (0, n) (calm water, or `source`).
     pub excitation: Array2<f64>,
     /// Wave elevation (2 n_steps + 1,) or empty.
     pub elevation: Array1<f64>,
+    /// The excitation and elevation streamed instead of the tables.
+    pub source: Option<Arc<dyn ForcingSource + Send>>,
     /// Mean (drift) force (n) or empty.
     pub mean_force: Vec<f64>,
     /// Ramp duration (s), overriding the base [`RunSpec`]'s.
@@ -68,11 +73,9 @@ where
         }
         let j = job(i)?;
         let spec = RunSpec { ramp: j.ramp, ..base.clone() };
-        let forcing = Forcing {
-            excitation: j.excitation.view(),
-            elevation: j.elevation.view(),
-            mean_force: &j.mean_force,
-            source: None,
+        let forcing = match &j.source {
+            Some(src) => Forcing::streamed(&**src, n, &j.mean_force),
+            None => Forcing::table(j.excitation.view(), j.elevation.view(), &j.mean_force),
         };
         // Statistics are accumulated while the run integrates: no series is stored.
         let kept = match keep {
@@ -136,7 +139,7 @@ mod tests {
     fn job(i: usize, ns: usize) -> Result<Job> {
         let w = 1.0 + 0.1 * i as f64;
         let exc = Array2::from_shape_fn((2 * ns + 1, 1), |(j, _)| (w * j as f64 * 0.005).sin());
-        Ok(Job { excitation: exc, elevation: Array1::zeros(0), mean_force: vec![], ramp: i as f64 })
+        Ok(Job { excitation: exc, elevation: Array1::zeros(0), source: None, mean_force: vec![], ramp: i as f64 })
     }
 
     /// Parallel runs equal serial single runs bit for bit, in order, and the statistics equal
@@ -187,6 +190,49 @@ mod tests {
         let (short, long) = (held(4_000), held(40_000));
         assert_eq!(short, long);
         assert!(short < 1024, "{short} bytes");
+    }
+
+    /// Streamed spectral seas (the chunked synthesis, one 12-row window of forcing per run,
+    /// whatever the duration) give the statistics of the runs on the synthesised tables to
+    /// 1e-12 of each value's scale.
+    #[test]
+    fn streamed_seas_equal_the_tables() {
+        use crate::cummins::SeaSource;
+        use crate::waves::{synthesize_grid, ChunkedSynthesis};
+        use num_complex::Complex64;
+        let sys = system();
+        let (ns, n_fft, nk) = (3000, 6075, 400);
+        let sea = |i: usize| {
+            let c = ndarray::Array1::from_shape_fn(nk, |k| Complex64::from_polar(0.01, (k * k + 7 * i) as f64));
+            let t = Array2::from_shape_fn((nk, 2), |(k, ch)| if ch == 0 { 1.0.into() } else { Complex64::new(1.0, 0.1 * k as f64) });
+            (c, t)
+        };
+        let table = |i: usize| {
+            let (c, t) = sea(i);
+            let g = synthesize_grid(c.view(), 1, t.view(), n_fft, 2 * ns + 1)?;
+            Ok(Job { excitation: g.slice(ndarray::s![.., 1..]).to_owned(), elevation: g.column(0).to_owned(), source: None, mean_force: vec![], ramp: 5.0 })
+        };
+        let streamed = |i: usize| {
+            let (c, t) = sea(i);
+            let src = SeaSource { synth: ChunkedSynthesis::new(c.view(), 1, t.view(), n_fft, Some(12))? };
+            Ok(Job { excitation: Array2::zeros((0, 1)), elevation: Array1::zeros(0), source: Some(Arc::new(src)), mean_force: vec![], ramp: 5.0 })
+        };
+        let base = RunSpec { n_steps: ns, output_every: 2, y0: vec![0.0], v0: vec![0.0], ramp: 0.0 };
+        let keep = Keep::Statistics { start: 5.0 };
+        let a = run_many(&sys, 3, table, &base, keep, Some(2), &Progress::default()).unwrap();
+        let b = run_many(&sys, 3, streamed, &base, keep, Some(2), &Progress::default()).unwrap();
+        for (a, b) in a.iter().zip(&b) {
+            let (Kept::Statistics(a), Kept::Statistics(b)) = (a, b) else { panic!("statistics expected") };
+            let (ea, eb) = (a.elevation.unwrap(), b.elevation.unwrap());
+            for (x, y) in [(a.motion[0], b.motion[0]), (a.velocity[0], b.velocity[0]), (ea, eb)] {
+                let scale = x.max.abs().max(x.min.abs());
+                for (p, q) in [(x.max, y.max), (x.min, y.min), (x.mean, y.mean), (x.std, y.std)] {
+                    assert!(scale > 0.0 && (p - q).abs() <= 1e-12 * scale, "{p} {q}");
+                }
+                assert!((x.tz - y.tz).abs() <= 1e-9 * x.tz, "{} {}", x.tz, y.tz);
+            }
+            assert_eq!(a.samples, b.samples);
+        }
     }
 
     /// An error in one job is returned (not the interruption it triggers in the others).
