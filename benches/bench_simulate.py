@@ -144,6 +144,15 @@ def main() -> None:
                                   v0=[0.0] * 6, ramp=20.0)
             t_int = min(t_int, time.process_time() - t0)
             del real_w
+        # The same run streamed (what fost.simulate does for a spectral sea): the chunked
+        # synthesis inside the run, serial, one chunk of forcing held.
+        t_str = float("inf")
+        for _ in range(3):
+            t0 = time.process_time()
+            sea, mean = wave.stream(b, n_samples=2 * n_steps + 1, h=DT / 2)
+            prep.system.run(np.zeros((0, 6)), np.zeros(0), mean, n_steps=n_steps,
+                            output_every=10, y0=[0.0] * 6, v0=[0.0] * 6, ramp=20.0, sea=sea)
+            t_str = min(t_str, time.process_time() - t0)
         path = "closed-form linear step" if prep.system.is_linear() else "four RK4 stages"
         key = mode if b is body else f"{mode} + 4 lines"
         timings[key] = (t_prep, t_syn, t_int, t_wall)
@@ -154,7 +163,8 @@ def main() -> None:
                                          f"block {info[2]}")
         print(f"fost {key:24s} {args.hours:g} h: prepare {1e3 * t_prep:7.1f} ms, synthesis "
               f"{1e3 * t_syn:7.1f} ms CPU ({1e3 * t_wall:.1f} ms wall), integration "
-              f"{1e3 * t_int:7.1f} ms ({1e6 * t_int / n_steps:.3f} us/step, {path}{extra})")
+              f"{1e3 * t_int:7.1f} ms ({1e6 * t_int / n_steps:.3f} us/step, {path}{extra}); "
+              f"streamed (synthesis in the run) {1e3 * t_str:7.1f} ms CPU in all")
     diff = np.abs(results["convolution"] - results["state_space"]).max(0) / results[
         "state_space"].std(0).clip(1e-30)
     print("state space vs convolution, max |diff| / std per DOF (surge, heave, pitch): "
@@ -213,12 +223,16 @@ def synthesis_report(body, wave, n_samples: int, h: float, hours: float) -> None
     t_1, _, _ = best(lambda: fost._core.synthesize_grid_split(c, k0, tr, n_fft, n_samples,
                                                                split=1, threads=1))
     t_r, w_r, _ = best(lambda: wave.realise(body, n_samples=n_samples, h=h))
+    t_ch, w_ch, _ = best(lambda: fost._core.ChunkedSea(c, k0, tr, n_fft).fill(0, n_samples))
+    sea = fost._core.ChunkedSea(c, k0, tr, n_fft)
     zero = int((~tr.any(axis=0)).sum())
     print(f"synthesis {hours:g} h ({n_samples} samples, {c.size} components of n_fft = {n_fft}, "
           f"{tr.shape[1]} channels of which {zero} zero): components + phases {t_c:.1f} ms, "
           f"FFTs {t_f:.1f} ms CPU / {w_f:.1f} ms wall on {fost._core.synthesis_threads()} "
           f"threads ({t_1:.1f} ms on 1 thread); realise in all {t_r:.1f} ms CPU / "
-          f"{w_r:.1f} ms wall (best of 5)")
+          f"{w_r:.1f} ms wall (best of 5); chunked (streamed runs: chirp-z per chunk of "
+          f"{sea.chunk} rows, serial, {sea.held_bytes / 2**20:.2f} MiB held) {t_ch:.1f} ms CPU "
+          f"/ {w_ch:.1f} ms wall for all rows")
 
 
 def rm3_float(duration: float, per_hour_ref: float) -> None:
