@@ -45,7 +45,7 @@ impl ForcingSource for SeaSource {
 
 enum Supply<'a> {
     Table { exc: &'a [f64], eta: ArrayView1<'a, f64> },
-    Stream { src: &'a dyn ForcingSource, exc: Vec<f64>, eta: Vec<f64>, start: usize, len: usize },
+    Stream { src: &'a dyn ForcingSource, exc: Vec<f64>, eta: Vec<f64>, start: usize, len: usize, cap: usize },
 }
 
 /// The rows the integrator reads: those of the tables, or a window of a source's rows (one
@@ -74,7 +74,7 @@ impl<'a> Rows<'a> {
                 }
                 let cap = src.chunk().max(min_rows).min(total);
                 let eta = vec![0.0; if src.has_elevation() { cap } else { 0 }];
-                Supply::Stream { src, exc: vec![0.0; cap * n], eta, start: 0, len: 0 }
+                Supply::Stream { src, exc: vec![0.0; cap * n], eta, start: 0, len: 0, cap }
             }
         };
         Ok(Self { n, total, zeros: vec![0.0; n], supply })
@@ -83,12 +83,15 @@ impl<'a> Rows<'a> {
     /// Make rows [j, j + count) readable (clipped to the total).
     pub(crate) fn ensure(&mut self, j: usize, count: usize) -> Result<()> {
         let n = self.n;
-        let Supply::Stream { src, exc, eta, start, len } = &mut self.supply else { return Ok(()) };
+        let Supply::Stream { src, exc, eta, start, len, cap } = &mut self.supply else { return Ok(()) };
+        let cap = *cap;
         let end = (j + count).min(self.total);
         if j >= *start && end <= *start + *len {
             return Ok(());
         }
-        let cap = exc.len() / n.max(1);
+        if end - j > cap {
+            return Err(FostError::input("rows", format!("{} rows asked at once, the window holds {cap}", end - j)));
+        }
         let rows = cap.min(self.total - j);
         let el = src.has_elevation();
         let mut done = 0;

@@ -6,8 +6,10 @@
 //! by the caller's closure inside the worker that runs it, so at most one realisation and one
 //! output per thread are alive at a time. With [`Keep::Statistics`] each run is reduced to its
 //! statistics while it integrates ([`StatisticsRecorder`]; no series is stored): the output's
-//! memory grows neither with the number of runs nor with the duration (the realisation, made
-//! up front on the dt/2 grid, still does).
+//! memory grows neither with the number of runs nor with the duration. A job's forcing is a
+//! table on the dt/2 grid or a [`crate::cummins::ForcingSource`] (a spectral sea synthesised a
+//! chunk at a time as the run reads it, `crate::waves::chunked`), whose memory is that of its
+//! components and one chunk.
 
 pub mod driver;
 pub mod reduce;
