@@ -23,6 +23,7 @@ use super::polyphase::Twiddles;
 use crate::error::{FostError, Result};
 use ndarray::{ArrayView1, ArrayView2, ArrayViewMut2};
 use num_complex::Complex64;
+use rayon::prelude::*;
 use rustfft::{Fft, FftPlanner};
 use std::sync::Arc;
 
@@ -162,7 +163,8 @@ impl ChunkedSynthesis {
 
     /// Rows [j0, j0 + rows) of every channel into row-major blocks (rows, width) whose widths
     /// sum to n_ch (rows <= [`Self::chunk`]); every element is written, a zero channel as
-    /// exact zeros.
+    /// exact zeros. The active channels run on rayon's threads, or serially on a rayon worker
+    /// (an ensemble's run), with the same numbers.
     pub fn fill_into(&self, j0: usize, out: &mut [ArrayViewMut2<f64>]) -> Result<()> {
         let rows = out.first().map_or(0, |b| b.nrows());
         let widths: Vec<usize> = out.iter().map(|b| b.ncols()).collect();
@@ -172,7 +174,7 @@ impl ChunkedSynthesis {
         if rows > self.chunk {
             return Err(FostError::input("rows", format!("{rows} rows, at most {} per fill", self.chunk)));
         }
-        let (nk, n, zero) = (self.nk, self.n_fft as u64, Complex64::new(0.0, 0.0));
+        let (nk, n) = (self.nk, self.n_fft as u64);
         // W^{(k0 + k) j0} = e^{2 pi i 2 ((k0 + k) j0 mod N) / (2N)}, the exponent stepped by
         // j0 mod N in integers.
         let step = j0 as u64 % n;
@@ -185,34 +187,48 @@ impl ChunkedSynthesis {
                 e -= n;
             }
         }
-        let mut buf = vec![zero; self.m];
-        let mut scratch = vec![zero; self.fwd.get_inplace_scratch_len().max(self.inv.get_inplace_scratch_len())];
+        // Each active channel's rows (on rayon's threads unless already on a worker, as in an
+        // ensemble; the same numbers either way), then written into the blocks' columns.
+        let series: Vec<Vec<f64>> = if super::grid_threads(None) > 1 && self.active() > 1 {
+            (0..self.active()).into_par_iter().map(|a| self.series(a, &shift, rows)).collect()
+        } else {
+            (0..self.active()).map(|a| self.series(a, &shift, rows)).collect()
+        };
         let mut ch = 0;
         for block in out.iter_mut() {
             let width = block.ncols();
             let flat = block.as_slice_mut().expect("row-major, checked");
             for col in 0..width {
-                let Some(a) = self.src[ch] else {
-                    flat.iter_mut().skip(col).step_by(width).for_each(|x| *x = 0.0);
-                    ch += 1;
-                    continue;
-                };
-                for ((b, p), s) in buf.iter_mut().zip(&self.pre[a * nk..(a + 1) * nk]).zip(&shift) {
-                    *b = p * s;
-                }
-                buf[nk..].fill(zero);
-                self.fwd.process_with_scratch(&mut buf, &mut scratch);
-                for (b, k) in buf.iter_mut().zip(&self.kernel) {
-                    *b *= k;
-                }
-                self.inv.process_with_scratch(&mut buf, &mut scratch);
-                for ((x, b), w) in flat.iter_mut().skip(col).step_by(width).zip(&buf).zip(&self.chirp_out) {
-                    *x = b.re * w.re - b.im * w.im;
+                let column = flat.iter_mut().skip(col).step_by(width);
+                match self.src[ch] {
+                    None => column.for_each(|x| *x = 0.0),
+                    Some(a) => column.zip(&series[a]).for_each(|(x, &v)| *x = v),
                 }
                 ch += 1;
             }
         }
         Ok(())
+    }
+
+    fn active(&self) -> usize {
+        self.pre.len() / self.nk.max(1)
+    }
+
+    /// Rows q < `rows` of active channel `a`: Re[W^{k0 q} W^{q^2/2} (a * b)_q], the convolution
+    /// of a_k = c_k T_k W^{k^2/2} W^{(k0 + k) j0} (`shift`) with the chirp, by FFT.
+    fn series(&self, a: usize, shift: &[Complex64], rows: usize) -> Vec<f64> {
+        let (nk, zero) = (self.nk, Complex64::new(0.0, 0.0));
+        let mut buf = vec![zero; self.m];
+        let mut scratch = vec![zero; self.fwd.get_inplace_scratch_len().max(self.inv.get_inplace_scratch_len())];
+        for ((b, p), s) in buf.iter_mut().zip(&self.pre[a * nk..(a + 1) * nk]).zip(shift) {
+            *b = p * s;
+        }
+        self.fwd.process_with_scratch(&mut buf, &mut scratch);
+        for (b, k) in buf.iter_mut().zip(&self.kernel) {
+            *b *= k;
+        }
+        self.inv.process_with_scratch(&mut buf, &mut scratch);
+        buf[..rows].iter().zip(&self.chirp_out).map(|(b, w)| b.re * w.re - b.im * w.im).collect()
     }
 }
 
@@ -297,6 +313,9 @@ mod tests {
         // A chunk starting at an arbitrary row equals the same rows of the full series.
         let mid = chunked(&syn, 300_001, 5000);
         assert!(max_rel(mid.view(), full.slice(s![300_001..305_001, ..])) < 1e-12);
+        // Serial (on a rayon worker) and on the pool's threads: the same numbers.
+        let pool = rayon::ThreadPoolBuilder::new().num_threads(2).build().unwrap();
+        assert_eq!(pool.install(|| chunked(&syn, 100_000, 50_000)), chunked(&syn, 100_000, 50_000));
     }
 
     #[test]
