@@ -52,11 +52,13 @@ def _growth(table: bool) -> int:
 @pytest.mark.skipif(not Path("/proc/self/status").exists(), reason="needs Linux /proc")
 def test_streamed_run_memory_does_not_grow_with_the_duration():
     # 3 more hours of realisation on the dt/2 grid (elevation and 6 forces, 432000 rows) are
-    # 24 MB; streamed, what grows is the 21900 more components' amplitudes and transfer
-    # functions (2.5 MB as complex K x 7) and the sea's set-up arrays in Python.
+    # 24 MB (50 MB measured with the synthesis' temporaries); streamed, what grows is O(K):
+    # the 21900 more components' transfer functions (2.5 MB as complex K x 7), their products
+    # held by the synthesis (1.4 MB for 4 active channels) and the sea's set-up arrays in
+    # Python (2.7 to 5.1 MB measured in all).
     table, streamed = _growth(True), _growth(False)
-    assert table > 20_000, table
-    assert streamed < 5_000, (streamed, table)
+    assert table > 30_000, table
+    assert streamed < 8_000, (streamed, table)
 
 
 def test_streamed_statistics_equal_the_tables():
