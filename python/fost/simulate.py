@@ -58,7 +58,9 @@ def simulate(
         The body (or bodies), with moorings, connectors, tanks.
     wave
         :class:`~fost.RegularWave`, :class:`~fost.Jonswap`, :class:`~fost.PiersonMoskowitz`,
-        :class:`~fost.WaveSpectrum`, :class:`~fost.ElevationRecord`, or None.
+        :class:`~fost.WaveSpectrum`, :class:`~fost.ElevationRecord`, or None. Spectral seas
+        are synthesised a time chunk at a time while the run reads them (``wave.stream``), so
+        the forcing's memory does not grow with the duration; the others are tables.
     duration
         Simulated time (s).
     dt
