@@ -146,16 +146,17 @@ def main() -> None:
             del real_w
         # The same run streamed (what fost.simulate does for a spectral sea): the chunked
         # synthesis inside the run, serial, one chunk of forcing held.
-        t_str = float("inf")
+        t_str = t_str_wall = float("inf")
         for _ in range(3):
-            t0 = time.process_time()
+            t0, w0 = time.process_time(), time.perf_counter()
             sea, mean = wave.stream(b, n_samples=2 * n_steps + 1, h=DT / 2)
             prep.system.run(np.zeros((0, 6)), np.zeros(0), mean, n_steps=n_steps,
                             output_every=10, y0=[0.0] * 6, v0=[0.0] * 6, ramp=20.0, sea=sea)
             t_str = min(t_str, time.process_time() - t0)
+            t_str_wall = min(t_str_wall, time.perf_counter() - w0)
         path = "closed-form linear step" if prep.system.is_linear() else "four RK4 stages"
         key = mode if b is body else f"{mode} + 4 lines"
-        timings[key] = (t_prep, t_syn, t_int, t_wall)
+        timings[key] = (t_prep, t_syn, t_int, t_wall, t_str, t_str_wall)
         if b is body:
             results[mode] = out["y"]
         info = prep.system.memory_info()
@@ -164,7 +165,8 @@ def main() -> None:
         print(f"fost {key:24s} {args.hours:g} h: prepare {1e3 * t_prep:7.1f} ms, synthesis "
               f"{1e3 * t_syn:7.1f} ms CPU ({1e3 * t_wall:.1f} ms wall), integration "
               f"{1e3 * t_int:7.1f} ms ({1e6 * t_int / n_steps:.3f} us/step, {path}{extra}); "
-              f"streamed (synthesis in the run) {1e3 * t_str:7.1f} ms CPU in all")
+              f"streamed (synthesis in the run) {1e3 * t_str:7.1f} ms CPU, "
+              f"{1e3 * t_str_wall:.1f} ms wall in all")
     diff = np.abs(results["convolution"] - results["state_space"]).max(0) / results[
         "state_space"].std(0).clip(1e-30)
     print("state space vs convolution, max |diff| / std per DOF (surge, heave, pitch): "
@@ -189,13 +191,14 @@ def main() -> None:
           f"{per_hour_ref * args.hours:.1f} s per {args.hours:g} h run (scaled); fost "
           f"convolution equals it to {agree:.1e} (relative; the reference "
           "samples the closed-form kernel at dt/2, fost interpolates the dt-sampled one)")
-    for key, (_, t_syn, t_int, t_wall) in timings.items():
+    for key, (_, t_syn, t_int, t_wall, t_str, t_str_wall) in timings.items():
         ratio = per_hour_ref * duration / 3600
-        print(f"ratio numpy / fost {key:24s}: {ratio / (t_syn + t_int):6.0f}x per run "
-              f"(synthesis CPU + integration), {ratio / (t_wall + t_int):6.0f}x (synthesis "
-              f"wall on {fost._core.synthesis_threads()} threads + integration), "
-              f"{ratio / t_int:6.0f}x integration only; preparation (once per body and dt) "
-              "not counted")
+        print(f"ratio numpy / fost {key:24s}: {ratio / t_int:6.0f}x integration only; per run "
+              f"with a table {ratio / (t_syn + t_int):6.0f}x (synthesis CPU + integration), "
+              f"{ratio / (t_wall + t_int):6.0f}x (synthesis wall on "
+              f"{fost._core.synthesis_threads()} threads); streamed (fost.simulate) "
+              f"{ratio / t_str:6.0f}x CPU, {ratio / t_str_wall:6.0f}x wall; preparation (once "
+              "per body and dt) not counted")
     print(f"(kernel construction of the closed-form test kernel: {1e3 * t_k:.1f} ms)")
     rm3_float(duration, per_hour_ref)
 

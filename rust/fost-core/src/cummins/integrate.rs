@@ -331,17 +331,7 @@ fn run_any(
         let record = k % spec.output_every == 0;
         ev.eval(&st, rows.exc(2 * k), &x, mem.as_ref(), &mut loads, &mut w, &mut rates[..nx], record);
         if record {
-            rec.record(&Sample {
-                index: k / spec.output_every,
-                t,
-                y,
-                v,
-                a: &rates[nn..2 * nn],
-                forces: &w.comp,
-                tensions: &w.tensions,
-                connector_tensions: &w.ctens,
-                elevation: rows.eta(2 * k),
-            });
+            rec.record(&sample(k / spec.output_every, t, y, v, &rates[nn..2 * nn], &w, rows.eta(2 * k)));
         }
         if k == ns {
             break;
@@ -442,17 +432,7 @@ fn run_linear(
             lin.shift(&mut xr, &gbuf[2 * kb * n..(2 * kb + 1) * n], 1.0);
             let st = Stage { t, step: k, fraction: 0.0, y: &xr[..nn], v: &xr[nn..2 * nn] };
             ev.eval(&st, rows.exc(2 * k), &xr, None, &mut no_loads, w, &mut rates, true);
-            rec.record(&Sample {
-                index: k / spec.output_every,
-                t,
-                y: &xr[..nn],
-                v: &xr[nn..2 * nn],
-                a: &rates[nn..2 * nn],
-                forces: &w.comp,
-                tensions: &w.tensions,
-                connector_tensions: &w.ctens,
-                elevation: rows.eta(2 * k),
-            });
+            rec.record(&sample(k / spec.output_every, t, &xr[..nn], &xr[nn..2 * nn], &rates[nn..2 * nn], w, rows.eta(2 * k)));
         }
         if k == ns {
             break;
@@ -478,6 +458,12 @@ fn run_linear(
         }
     }
     Ok(())
+}
+
+/// The output sample `index` at time t: state, acceleration, and the forces and tensions the
+/// stage evaluation left in `w`.
+fn sample<'a>(index: usize, t: f64, y: &'a [f64], v: &'a [f64], a: &'a [f64], w: &'a Scratch, elevation: Option<f64>) -> Sample<'a> {
+    Sample { index, t, y, v, a, forces: &w.comp, tensions: &w.tensions, connector_tensions: &w.ctens, elevation }
 }
 
 /// True when every entry is finite: x * 0 is 0 for a finite x and NaN for an infinite or NaN

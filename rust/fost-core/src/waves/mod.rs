@@ -15,6 +15,8 @@ pub mod phases;
 pub mod polyphase;
 pub mod spectrum;
 pub mod synthesis;
+#[cfg(test)]
+mod test_cases;
 
 pub use chunked::{fast_len, ChunkedSynthesis};
 pub use phases::random_components;

@@ -394,17 +394,11 @@ mod tests {
         out
     }
 
-    /// Deterministic pseudo-random components and transfers (a fixed LCG), with the channels
-    /// listed in `zero` identically zero.
+    use crate::waves::test_cases::case as seeded_case;
+
+    /// `test_cases::case` with this module's fixed seed.
     fn case(nk: usize, nch: usize, zero: &[usize]) -> (Array1<Complex64>, Array2<Complex64>) {
-        let mut s = 0x2545_f491_4f6c_dd1du64;
-        let mut u = || {
-            s = s.wrapping_mul(6_364_136_223_846_793_005).wrapping_add(1_442_695_040_888_963_407);
-            (s >> 11) as f64 / (1u64 << 53) as f64 - 0.5
-        };
-        let c = Array1::from_iter((0..nk).map(|_| Complex64::new(u(), u())));
-        let t = Array2::from_shape_fn((nk, nch), |(_, ch)| if zero.contains(&ch) { Complex64::new(0.0, 0.0) } else { Complex64::new(u(), u()) });
-        (c, t)
+        seeded_case(nk, nch, zero, 0x2545_f491_4f6c_dd1d)
     }
 
     fn max_rel(a: &Array2<f64>, b: &Array2<f64>) -> f64 {
