@@ -438,7 +438,7 @@ fn run_linear(
             break;
         }
         // k is a multiple of m whenever the previous steps were composed ones.
-        let steps = match &composed {
+        let steps = match composed.as_deref() {
             Some((m, prod)) if k % m == 0 && k + m <= ns => {
                 prod.apply(&x, &gbuf[2 * kb * n..(2 * kb + 2 * m) * n], &mut next);
                 *m

@@ -35,6 +35,7 @@
 //! with nx + 2 m n columns instead of m products with nx + 2 n columns.
 
 use super::system::{Radiation, System};
+use std::sync::{Arc, Mutex};
 
 /// Lanes per column chunk: the accumulator of one chunk fills one AVX-512 (or two AVX2)
 /// registers.
@@ -45,7 +46,7 @@ const MAX_STEPS: usize = 16;
 
 /// The closed-form RK4 step of a linear system (module docs): the one-step product, an
 /// optional m-step product, and Q2 for the state shift.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug)]
 pub(crate) struct LinearStep {
     /// State size nx = 2 (n + m) + nz.
     nx: usize,
@@ -61,7 +62,13 @@ pub(crate) struct LinearStep {
     q2v: Vec<f64>,
     /// nn = n + m, the first velocity row.
     nn: usize,
+    /// The m-step products made so far, by output interval: built once per prepared system
+    /// and interval, shared by all its runs (an ensemble's included).
+    composed: Mutex<Vec<(usize, Option<Arc<Composed>>)>>,
 }
+
+/// m and the m-step product [P^m | P^(m-1) G | ... | G].
+pub(crate) type Composed = (usize, Product);
 
 impl LinearStep {
     /// The closed-form step of `sys`, or None when the system has a non-linear force (then the
@@ -148,12 +155,25 @@ impl LinearStep {
         let single = Product::new(nx, &[&p, &g], &[nx, 2 * n]);
         let q2v = q2[nn * n..2 * nn * n].to_vec();
         debug_assert!(q2.iter().enumerate().all(|(k, &q)| q == 0.0 || (nn * n..2 * nn * n).contains(&k)));
-        Some(LinearStep { nx, n, single, p, g, q2v, nn })
+        Some(LinearStep { nx, n, single, p, g, q2v, nn, composed: Mutex::new(Vec::new()) })
     }
 
     /// The m-step product for output every `every` steps: m the largest divisor of `every` up
-    /// to [`MAX_STEPS`]; None when that is 1.
-    pub(crate) fn composed(&self, every: usize) -> Option<(usize, Product)> {
+    /// to [`MAX_STEPS`]; None when that is 1. Made on the first request for `every`, then
+    /// shared.
+    pub(crate) fn composed(&self, every: usize) -> Option<Arc<Composed>> {
+        // A poisoned lock only means another run panicked while building: the cache stays
+        // valid (entries are pushed whole), so take it anyway.
+        let mut cache = self.composed.lock().unwrap_or_else(|e| e.into_inner());
+        if let Some((_, c)) = cache.iter().find(|(e, _)| *e == every) {
+            return c.clone();
+        }
+        let c = self.build_composed(every).map(Arc::new);
+        cache.push((every, c.clone()));
+        c
+    }
+
+    fn build_composed(&self, every: usize) -> Option<Composed> {
         let m = (2..=MAX_STEPS.min(every)).rev().find(|m| every.is_multiple_of(*m))?;
         let (nx, n2) = (self.nx, 2 * self.n);
         // Blocks [P^m | P^(m-1) G | ... | P G | G], built from the right.

@@ -300,3 +300,16 @@ fn streamed_sea_equals_the_synthesised_tables() {
         close(el(&streamed).view(), el(&table).view(), "elevation");
     }
 }
+
+/// The m-step product is built once per system and output interval and shared by later runs;
+/// an interval of 1 (or a prime above 16) composes nothing.
+#[test]
+fn composed_steps_are_built_once_per_interval() {
+    let sys = coupled_linear_system(3, 0.05);
+    let lin = sys.linear.as_ref().unwrap();
+    let (a, b) = (lin.composed(10).unwrap(), lin.composed(10).unwrap());
+    assert!(std::sync::Arc::ptr_eq(&a, &b));
+    assert_eq!(a.0, 10);
+    assert_eq!(lin.composed(32).unwrap().0, 16);
+    assert!(lin.composed(1).is_none() && lin.composed(17).is_none());
+}
