@@ -1,18 +1,18 @@
 """The shipped FOST hull coefficients (python/fost/data/fost_hull.nc) against physics, and the
-helpers of scripts/fost_hull_bem.py that produced them (skipped without capytaine)."""
+Capytaine helpers that produced them (fost._bem_pitfalls, which scripts/fost_hull_bem.py calls
+through fost.bem; skipped without capytaine)."""
 
 from __future__ import annotations
 
-import importlib.util
 import json
 import math
-import sys
 from pathlib import Path
 
 import numpy as np
 import pytest
 import xarray as xr
 
+from fost.errors import NumericalError
 from fost.examples import fost_mass_properties
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -165,13 +165,9 @@ def test_hydrostatics_and_mass_are_the_derived_loading(ds):
 @pytest.fixture(scope="module")
 def bem():
     pytest.importorskip("capytaine")
-    spec = importlib.util.spec_from_file_location(
-        "fost_hull_bem", ROOT / "scripts" / "fost_hull_bem.py"
-    )
-    mod = importlib.util.module_from_spec(spec)
-    sys.modules["fost_hull_bem"] = mod
-    spec.loader.exec_module(mod)
     import capytaine as cpt
+
+    import fost._bem_pitfalls as mod
 
     cpt.set_logging("ERROR")
     return mod
@@ -181,9 +177,6 @@ def test_dispersion_and_grid(bem):
     w = bem.omega_at_kh(0.5, 30.0)
     k = 0.5 / 30.0
     assert w**2 == pytest.approx(9.81 * k * math.tanh(0.5), rel=1e-12)
-    assert bem.box_resolution(35.0, 12.9, 1.5) == (24, 9)
-    grid = bem.frequency_grid(90, 0.08, 3.0)
-    assert grid.size == 90 and np.all(np.diff(grid) > 0)
 
 
 def test_image_series_satisfies_both_boundary_conditions(bem):
@@ -213,7 +206,18 @@ def test_tight_prony_is_seeded_tight_and_restored(bem):
         r1 = gf.find_best_exponential_decomposition(2.0)
     with bem.TightProny() as p2:
         r2 = gf.find_best_exponential_decomposition(2.0)
-    np.testing.assert_array_equal(r1, r2)
+    # The fit is not bitwise reproducible (the same tolerance and number of exponentials, but
+    # amplitudes up to 28 % apart between calls in one process, single-threaded BLAS too: the
+    # decomposition is ill-conditioned and numpy's SIMD sums vary in the last bit); the fitted
+    # function, which is what the Green function uses, agrees far inside the fit tolerance.
+    x = np.linspace(-0.1, 20.0, 2001)
+
+    def fitted(r):
+        lamda, a = r
+        return (a[None, :] * np.exp(np.outer(x, lamda))).sum(axis=1)
+
+    f1, f2 = fitted(r1), fitted(r2)
+    assert np.abs(f1 - f2).max() < 1e-6 * np.abs(f1).max()  # measured: 3e-8
     assert p1.used == p2.used and p1.used[0][0] <= 1e-10
     assert (dh.find_best_exponential_decomposition, pd.RNG) == before
     with pytest.raises(NotImplementedError):  # Capytaine refuses kh <= 0.1
@@ -227,7 +231,13 @@ def test_small_box_solve_clears_cache_and_images_agree(bem):
     import capytaine as cpt
     from capytaine.tools.block_circulant_matrices import NestedBlockCirculantMatrix
 
-    mesh = bem.wetted_box_mesh(10.0, 4.0, 2.5)
+    mesh = cpt.mesh_parallelepiped(
+        size=(10.0, 10.0, 4.0),
+        center=(0.0, 0.0, -2.0),
+        resolution=(4, 4, 2),
+        missing_sides={"top"},
+        reflection_symmetry=True,
+    )
     body = cpt.FloatingBody(
         mesh=mesh,
         lid_mesh=mesh.generate_lid(z=0.0),
@@ -262,7 +272,7 @@ def test_damping_clip_notes_small_and_refuses_large(bem):
         {"radiation_damping": (("omega", "influenced_dof", "radiating_dof"), b)},
         coords={"omega": w, "influenced_dof": list(DOFS), "radiating_dof": list(DOFS)},
     )
-    notes = bem._damping_clip(d, 0.01)
+    notes = bem.clip_negative_damping(d, 0.01)
     assert notes == [{"dof": "Heave", "omega": 3.0, "value": -0.01, "fraction_of_peak": 0.002}]
     assert (
         float(d.radiation_damping.sel(omega=3.0, influenced_dof="Heave", radiating_dof="Heave"))
@@ -271,8 +281,8 @@ def test_damping_clip_notes_small_and_refuses_large(bem):
     d.radiation_damping.loc[
         {"omega": 2.0, "influenced_dof": "Heave", "radiating_dof": "Heave"}
     ] = -1.0
-    with pytest.raises(RuntimeError, match="not clipping"):
-        bem._damping_clip(d, 0.01)
+    with pytest.raises(NumericalError, match="not clipping"):
+        bem.clip_negative_damping(d, 0.01)
 
 
 def test_read_capytaine_reads_the_shipped_file():

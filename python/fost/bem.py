@@ -459,6 +459,13 @@ def solve(
     if headings.size == 0 or not np.isfinite(headings).all():
         raise InputError(f"headings_deg: give at least one finite heading, got {headings_deg!r}")
     theta = kochin_theta(int(n_theta))
+    if radii_of_gyration is not None:
+        k = np.asarray(radii_of_gyration, dtype=float).ravel()
+        if k.shape != (3,) or not (np.isfinite(k).all() and (k > 0).all()):
+            raise InputError(
+                "radii_of_gyration: three positive radii (roll, pitch, yaw) in m, "
+                f"got {radii_of_gyration!r}"
+            )
     t_start = time.perf_counter()
     with _quiet_capytaine():
         geo = _geometry(cpt, hull, panel, name)
@@ -663,11 +670,7 @@ def _mass_matrix(
 ) -> tuple[NDArray[np.float64], str]:
     """6 x 6 mass matrix about the origin (Fossen 2011, eq. 3.44 via fost.MassProperties)."""
     if radii is not None:
-        k = np.asarray(radii, dtype=float).ravel()
-        if k.shape != (3,) or not (np.isfinite(k).all() and (k > 0).all()):
-            raise InputError(
-                f"radii_of_gyration: three positive radii (roll, pitch, yaw) in m, got {radii!r}"
-            )
+        k = np.asarray(radii, dtype=float).ravel()  # checked by solve
         inertia = mass * k**2
         source = f"radii of gyration {', '.join(f'{x:g}' for x in k)} m about G (given)"
     elif radii_uniform is not None:

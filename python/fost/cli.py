@@ -3,7 +3,7 @@
 ``fost info FILE`` summarises a coefficient file; ``fost demo`` runs the FOST study of the seed
 thesis and writes a report; ``fost case --template`` prints a commented case file and
 ``fost run case.toml`` runs the same study for your structure; ``fost sweep`` gives statistics
-over a table of sea states.
+over a table of sea states; ``fost bem`` computes a hull's coefficients with Capytaine.
 """
 
 from __future__ import annotations
@@ -25,6 +25,7 @@ fost: time-domain motion of floating structures with sloshing tanks.
   fost case --template        print a commented case file for your own structure
   fost run case.toml          the same study for your structure (hull file, mass, tanks, lines)
   fost sweep TABLE --body F   statistics over a table of sea states and seeds
+  fost bem --box L B T ...    your hull's coefficients with Capytaine (box, cylinder, mesh)
 
 Each command's own help: fost COMMAND --help. Documentation: README.md."""
 
@@ -91,9 +92,11 @@ def build_parser() -> argparse.ArgumentParser:
     run.add_argument("--out", default=None, help="output folder (default: beside the case)")
     run.add_argument("--quick", action="store_true", help="reduced study")
     run.add_argument("--no-progress", action="store_true", help="no progress bars")
+    from .bem_cli import add_bem_parser
     from .sweep import add_sweep_parser
 
     add_sweep_parser(sub)
+    add_bem_parser(sub)
     sub.choices["sweep"].description = (
         "Run a sea-state table (a list of Hs, Tp, ... or a scatter diagram) over several "
         "seeds for the body a Python file defines, and write the statistics per case and "
@@ -149,6 +152,10 @@ def main(argv: Sequence[str] | None = None) -> int:
         from .sweep import cli_sweep
 
         return cli_sweep(args)
+    if args.command == "bem":
+        from .bem_cli import cli_bem
+
+        return cli_bem(args)
     return 2
 
 
