@@ -10,6 +10,7 @@ from closed_form import hull6, kernel
 
 import fost
 import fost.data
+import fost.examples
 
 
 @pytest.fixture(scope="module")
@@ -81,5 +82,12 @@ def test_study_warnings_print_above_the_bars_and_are_recorded(capsys):
 
 
 def test_rao_time_domain_shows_progress(body, capsys):
+    """The bar counts periods and says which single (Rust) run is going on: its period and
+    steps, or for tank_model="kernel" the shooting and its steps per period."""
     fost.rao_time_domain(body, [8.0, 9.0], transient=50.0, n_fit=2, progress=True)
-    assert "rao_time_domain" in capsys.readouterr().err
+    err = capsys.readouterr().err
+    assert "rao_time_domain" in err and "2/2" in err
+    assert "T = 8 s: 1440 steps" in err  # (7 transient + 2 fitted periods) x 160 steps
+    filled = fost.examples.fost_tank(0.4, "filled")
+    fost.rao_time_domain(filled, [8.0], 0.05, dt=0.2, tank_model="kernel", n_fit=1, progress=True)
+    assert "T = 8 s: shooting, 40 steps per period" in capsys.readouterr().err

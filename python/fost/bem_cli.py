@@ -114,8 +114,24 @@ def add_bem_parser(sub: Any) -> None:
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
 
 
+def _show_warning(
+    message: Warning | str,
+    category: type[Warning],
+    filename: str,
+    lineno: int,
+    file: Any = None,
+    line: str | None = None,
+) -> None:
+    """Print a warning as ``warning: Category: message``, above the progress bar."""
+    from tqdm import tqdm
+
+    tqdm.write(f"warning: {category.__name__}: {message}", file=sys.stderr)
+
+
 def cli_bem(args: argparse.Namespace) -> int:
     """Run ``fost bem`` from parsed arguments; return the exit status."""
+    import warnings
+
     from . import bem
     from .errors import FostError
 
@@ -126,22 +142,24 @@ def cli_bem(args: argparse.Namespace) -> int:
     else:
         hull = bem.MeshFile(args.mesh)
     try:
-        ds = bem.solve(
-            hull,
-            cog_z=args.cog_z,
-            panel=args.panel,
-            depth=args.depth,
-            rho=args.rho,
-            g=args.g,
-            omega_min=args.omega_min,
-            omega_max=args.omega_max,
-            n_omega=args.n_omega,
-            headings_deg=args.headings,
-            radii_of_gyration=args.radii,
-            lid=not args.no_lid,
-            n_theta=args.n_theta,
-            progress=not args.no_progress,
-        )
+        with warnings.catch_warnings():
+            warnings.showwarning = _show_warning
+            ds = bem.solve(
+                hull,
+                cog_z=args.cog_z,
+                panel=args.panel,
+                depth=args.depth,
+                rho=args.rho,
+                g=args.g,
+                omega_min=args.omega_min,
+                omega_max=args.omega_max,
+                n_omega=args.n_omega,
+                headings_deg=args.headings,
+                radii_of_gyration=args.radii,
+                lid=not args.no_lid,
+                n_theta=args.n_theta,
+                progress=not args.no_progress,
+            )
         path = bem.write(ds, args.out)
     except (FostError, OSError) as exc:
         print(f"fost bem: {exc}", file=sys.stderr)

@@ -12,6 +12,7 @@ from numpy.typing import ArrayLike, NDArray
 from . import _validate as v
 from .body import Body
 from .errors import InputError, NumericalError
+from .progress import ProgressBar
 from .result import Result
 from .simulate import simulate
 from .waves import RegularWave
@@ -266,33 +267,46 @@ def rao_time_domain(
         shooting for the periodic state, is one step).
 
     """
-    from tqdm import tqdm
-
     ps = v.real_array(periods, "periods", (None,))
     out, results = [], []
-    bar = tqdm(ps, desc="rao_time_domain", unit="period", disable=not progress, leave=False)
-    for period in bar:
-        per = v.positive(period, "periods")
-        d0 = min(0.05, per / 40) if dt is None else float(dt)
-        steps = math.ceil(per / d0)
-        h = per / steps
-        # tank_model="kernel" runs are periodic from the start (shooting): no transient.
-        periodic = tank_model == "kernel" and bool(body.tanks)
-        tr = (0.0 if periodic else max(20 * per, 200.0)) if transient is None else float(transient)
-        n_tr = math.ceil(tr / per)
-        duration = (n_tr + n_fit) * steps * h
-        res = simulate(
-            body,
-            RegularWave(amplitude, per, heading),
-            duration,
-            h,
-            radiation=radiation,
-            tank_model=tank_model,
-            ramp=None if periodic else 2 * per,
-        )
-        sel = res.time >= res.time[-1] - n_fit * per - 1e-9 * per
-        sel[-1] = False  # n_fit whole periods: drop the repeated end point
-        out.append(fit_harmonic(res.time[sel], res.motion[sel], 2 * np.pi / per) / amplitude)
-        if keep_results:
-            results.append(res)
+    with ProgressBar(ps.size, progress, "rao_time_domain", unit="period") as bar:
+        for period in ps:
+            per = v.positive(period, "periods")
+            d0 = min(0.05, per / 40) if dt is None else float(dt)
+            steps = math.ceil(per / d0)
+            h = per / steps
+            # tank_model="kernel" runs are periodic from the start (shooting): no transient.
+            periodic = tank_model == "kernel" and bool(body.tanks)
+            tr = (
+                (0.0 if periodic else max(20 * per, 200.0))
+                if transient is None
+                else float(transient)
+            )
+            n_tr = math.ceil(tr / per)
+            duration = (n_tr + n_fit) * steps * h
+            # one Rust call per period, which reports no progress of its own: say which is running
+            # (the shooting's cost grows with the cube of the steps per period)
+            bar.note(
+                f"T = {per:g} s: "
+                + (
+                    f"shooting, {steps} steps per period"
+                    if periodic
+                    else f"{round(duration / h)} steps"
+                )
+            )
+            res = simulate(
+                body,
+                RegularWave(amplitude, per, heading),
+                duration,
+                h,
+                radiation=radiation,
+                tank_model=tank_model,
+                ramp=None if periodic else 2 * per,
+            )
+            sel = res.time >= res.time[-1] - n_fit * per - 1e-9 * per
+            sel[-1] = False  # n_fit whole periods: drop the repeated end point
+            out.append(fit_harmonic(res.time[sel], res.motion[sel], 2 * np.pi / per) / amplitude)
+            if keep_results:
+                results.append(res)
+            bar.update()
     return TimeDomainRAO(ps, 2 * np.pi / ps, np.array(out), float(heading), tuple(results))

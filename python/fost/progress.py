@@ -33,6 +33,11 @@ class ProgressBar:
         if self.bar is not None:
             self.bar.update(k)
 
+    def note(self, text: str) -> None:
+        """Show ``text`` after the bar (what the current unit is doing), redrawn at once."""
+        if self.bar is not None:
+            self.bar.set_postfix_str(text, refresh=True)
+
     def close(self) -> None:
         """Close the bar (idempotent)."""
         if self.bar is not None:
