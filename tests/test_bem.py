@@ -279,7 +279,7 @@ fairlead = [-8.0, 0.0, 0.0]
 anchor = [-60.0, 0.0, 0.0]
 stiffness = 2e4
 [study]
-periods = [6.0, 9.0]
+periods = [8.0]
 kernel_steps = [0.05]
 [study.decay]
 Heave = 0.2
@@ -330,7 +330,8 @@ def test_fost_bem_writes_the_file_fost_run_takes(bem_box_file, capsys):
 
 @pytest.mark.slow
 def test_fost_bem_then_fost_run(bem_box_file):
-    """End to end: the box of ``fost bem`` through ``fost run`` (about a minute on 2 cores)."""
+    """End to end: the box of ``fost bem`` through ``fost run`` (about a minute on 2 cores), with
+    a single regular-wave period (whose RAO plot once failed on a grid of equal frequencies)."""
     from fost.cli import main
 
     case = str(_case(bem_box_file))

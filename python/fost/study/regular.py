@@ -83,7 +83,8 @@ def run_regular(
             e = np.abs(td_rao[:, i]) / np.abs(fd_rao[:, i]) - 1
             rel[d] = e
             ax = axes[row, col]
-            wf = np.linspace(w.min(), w.max(), 400)
+            # one period only: the curve is that one point (a grid of equal values is refused)
+            wf = np.linspace(w.min(), w.max(), 400) if w.size > 1 else w
             ax.plot(
                 wf,
                 np.abs(body.rao(wf, heading=cfg.heading)[:, i]) * scale(d),
