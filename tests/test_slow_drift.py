@@ -367,3 +367,103 @@ def test_newman_against_the_full_qtf_on_real_files(shared_data, tmp_path, case):
         np.sqrt(exp_n[: int(0.1 / dw)].sum(0) / exp_q[: int(0.1 / dw)].sum(0)).round(3),
         np.sqrt(exp_n.sum(0) / exp_q.sum(0)).round(3),
     )
+
+
+def _oscillator6(zeta=0.1):
+    """The soft surge oscillator of ``_oscillator`` as a 6-DOF body (the other DOFs stiff and
+    unforced), its drift in surge only: D(w) = 5e4 (w - 0.3) (1 + w) N/m^2, a quadratic."""
+    omega = np.linspace(0.05, 4.0, 200)
+    m, k = 1e6, 1e4
+    b = 2 * zeta * np.sqrt(k * m)
+    drift = np.zeros((omega.size, 1, 6))
+    drift[:, 0, 0] = 5e4 * (omega - 0.3) * (1 + omega)
+    z6 = np.zeros((omega.size, 6, 6))
+    hd = fost.HydroData(
+        omega=omega,
+        added_mass=z6,
+        damping=z6,
+        excitation=np.zeros((omega.size, 1, 6), complex),
+        hydrostatics=np.diag([k, k, 1e5, 1e7, 1e7, 1e7]),
+        added_mass_inf=np.zeros((6, 6)),
+        mass=np.diag([m, m, m, 1e8, 1e8, 1e8]),
+        drift=drift,
+        headings=[0.0],
+    )
+    return fost.Body(hd, linear_damping=np.diag([b, b, 2e5, 2e7, 2e7, 2e7]), drift="file"), m, b, k
+
+
+def test_wave_drift_damping_is_aranhas_formula_and_damps_the_slow_surge():
+    """Aranha's wave-drift damping B = sum_k a_k^2 (w_k / g) (4 D_k + w_k D'_k), a_k^2 = 2 S dw
+    (D quadratic: its derivative on the grid and the linear interpolation of D' are exact),
+    equals the formula to 1e-12; the simulated surge equals the exact steady state of the
+    Newman force with the damping b + B to 1e-6 of its range; the force is reported apart as
+    ``forces["wave_drift_damping"]`` = -B x' (1e-9) and no longer in ``linear_damping``."""
+    body, m, b, k = _oscillator6()
+    wave = fost.Jonswap(2.0, 7.0, seed=3)
+    dt, duration = 0.25, 3600.0
+    n_samples, h = 2 * int(duration / dt) + 1, dt / 2
+    s, dw, seed, k0, n_fft, _, _ = wave.sea(body, n_samples=n_samples, h=h)
+    w = (k0 + np.arange(s.size)) * dw
+    om = body.hydro.omega
+    inside = (w >= om[0]) & (w <= om[-1])
+    d = np.interp(w, om, body.hydro.drift[:, 0, 0], left=0.0, right=0.0)
+    dprime = np.where(inside, 5e4 * (2 * w + 0.7), 0.0)
+    bwd = float(np.sum(2 * s * dw * (w / 9.81) * (4 * d + w * dprime)))
+    got = fost.slow_drift.sea_drift_damping(body, wave, n_samples, h)
+    assert got[0, 0] == pytest.approx(bwd, rel=1e-12)
+    assert np.count_nonzero(got) == 1  # heading 0: surge against surge only
+    assert 1.5 * b < bwd < 2 * b  # a case where it matters: 1.75 times the 10 % damping
+
+    res = fost.simulate(
+        body,
+        wave,
+        duration,
+        dt,
+        radiation="none",
+        second_order="newman",
+        output_dt=1.0,
+        wave_drift_damping=True,
+    )
+    assert res.attrs["wave_drift_damping"] == "aranha"
+    c = _core.random_components(s, dw, seed)
+    f = _core.DriftForce.newman(c, k0, np.ascontiguousarray(d[:, None]), n_fft).fill(0, n_fft)[:, 0]
+    spec = np.fft.fft(f) / n_fft
+    mu = 2 * np.pi * np.fft.fftfreq(n_fft, h)
+    x = np.real(np.fft.ifft(spec / (k - m * mu**2 + 1j * (b + bwd) * mu)) * n_fft)
+    x_exact = x[:: int(2 / dt * 1.0)][: res.time.size]
+    late = res.time >= 2400.0  # the start-up transient decays as e^{-0.0275 t}
+    err = np.abs(res.motion[late, 0] - x_exact[late]).max()
+    assert err < 1e-6 * np.ptp(x_exact[late]), err
+    fwd = res.forces["wave_drift_damping"][:, 0]
+    assert np.allclose(fwd, -bwd * res.velocity[:, 0], rtol=0, atol=1e-9 * np.abs(fwd).max())
+    assert np.allclose(res.forces["linear_damping"][:, 0], -b * res.velocity[:, 0], rtol=1e-9)
+    # Without it the slow surge is larger (10 % damping alone).
+    plain = fost.simulate(
+        body, wave, duration, dt, radiation="none", second_order="newman", output_dt=1.0
+    )
+    assert plain.attrs["wave_drift_damping"] == "none"
+    assert "wave_drift_damping" not in plain.forces
+    assert plain.motion[late, 0].std() > 1.1 * res.motion[late, 0].std()
+
+
+def test_wave_drift_damping_bad_input():
+    body, *_ = _oscillator6()
+    wave = fost.Jonswap(2.0, 7.0, seed=1)
+    with pytest.raises(fost.InputError, match="second-order model"):
+        fost.simulate(body, wave, 10.0, 0.5, second_order=None, wave_drift_damping=True)
+    with pytest.raises(fost.InputError, match="calm water"):
+        fost.simulate(body, None, 10.0, 0.5, wave_drift_damping=True)
+    with pytest.raises(fost.InputError, match="True or False"):
+        fost.simulate(body, wave, 10.0, 0.5, wave_drift_damping="yes")
+    with pytest.raises(fost.InputError, match="seas differ"):
+        fost.simulate_many(
+            body,
+            [fost.Jonswap(2.0, 7.0), fost.Jonswap(3.0, 7.0)],
+            10.0,
+            0.5,
+            wave_drift_damping=True,
+            progress=False,
+        )
+    one, *_ = _oscillator()  # 1 DOF: no surge/sway/yaw block
+    with pytest.raises(fost.InputError, match="6 per body"):
+        fost.simulate(one, wave, 10.0, 0.5, wave_drift_damping=True)

@@ -14,6 +14,7 @@ __all__ = [
     "connector_linearisation",
     "detect_poles",
     "difference_components",
+    "wave_drift_damping",
     "estimate_added_mass_inf",
     "far_field_drift",
     "fast_len",
@@ -334,6 +335,14 @@ def difference_components(
     qtf: NDArray[np.complex128],
     m_max: int,
 ) -> NDArray[np.complex128]: ...
+def wave_drift_damping(
+    omega: NDArray[np.float64],
+    drift: NDArray[np.float64],
+    w: NDArray[np.float64],
+    a2: NDArray[np.float64],
+    heading: float,
+    g: float,
+) -> NDArray[np.float64]: ...
 
 # (end)
 

@@ -123,6 +123,9 @@ class _Prepared:
     #: order the moorings were given.
     line_order: tuple[int, ...] = ()
     added_mass_inf: Any = None
+    #: The wave-drift damping (n, n) folded into the linear damping (``fost.slow_drift``), or
+    #: None; reported apart as the force ``wave_drift_damping``.
+    drift_damping: Any = None
 
 
 class Body:
@@ -738,13 +741,25 @@ class Body:
         tank_model: str = "modal",
         block: int | None = None,
         wave_period: float | None = None,
+        drift_damping: NDArray[np.float64] | None = None,
     ) -> _Prepared:
         """Prepare (and cache) the Rust system for time step ``dt``: prepare once, run many.
 
         ``wave_period`` is required by ``tank_model="kernel"`` (periodic steady states).
+        ``drift_damping`` (n, n): a sea's wave-drift damping (``fost.slow_drift``), added to
+        the linear damping of the run.
         """
         dt = v.positive(dt, "dt")
-        key = (dt, radiation, kernel_length, tank_model, block, wave_period)
+        wdd = None if drift_damping is None else np.asarray(drift_damping, dtype=float)
+        key = (
+            dt,
+            radiation,
+            kernel_length,
+            tank_model,
+            block,
+            wave_period,
+            None if wdd is None else wdd.tobytes(),
+        )
         if key in self._prepared:
             return self._prepared[key]
         periods = self.natural_periods(tank_model)
@@ -755,6 +770,8 @@ class Body:
                 stacklevel=3,
             )
         mm, dd, kk = self.augmented_matrices(tank_model)
+        if wdd is not None:
+            dd[: self.n, : self.n] += wdd
         kwargs: dict[str, Any] = {}
         # sloshing: the kernel model folds the radiation kernel into its periodic load.
         periodic_model = tank_model == "kernel" and bool(self.tanks)
@@ -862,7 +879,7 @@ class Body:
             extra = [f"tank_q{k}" for k in range(mm.shape[0] - self.n)]
         names = tuple(self.hydro.dof_names) + tuple(extra)
         prep = _Prepared(
-            system, self.n, mm.shape[0] - self.n, names, self.line_order, self.added_mass_inf
+            system, self.n, mm.shape[0] - self.n, names, self.line_order, self.added_mass_inf, wdd
         )
         self._prepared[key] = prep
         return prep

@@ -27,7 +27,7 @@ from .body import Body
 from .errors import InputError
 from .progress import ProgressBar
 from .result import Result
-from .simulate import _forcing, _initial, _lines, _result, _SecondOrder, _steps
+from .simulate import _drift_damping, _forcing, _initial, _lines, _result, _SecondOrder, _steps
 from .waves import Wave, WaveSpectrum
 
 __all__ = ["simulate_many", "with_seed"]
@@ -63,6 +63,7 @@ def simulate_many(
     tank_model: str = "modal",
     second_order: str | None = "auto",
     drift_cutoff: float | None = None,
+    wave_drift_damping: bool = False,
     workers: int | None = None,
     progress: bool = True,
     on_progress: Callable[[int], None] | None = None,
@@ -86,6 +87,9 @@ def simulate_many(
         :class:`~fost.Result`.
     radiation, output_dt, x0, v0, ramp, kernel_length, tank_model, second_order, drift_cutoff
         As for :func:`fost.simulate` (the drift force of each run on its own components).
+    wave_drift_damping
+        As for :func:`fost.simulate`; the runs must share one sea spectrum and heading (the
+        seeds of one sea state), since they share one prepared system.
     start
         With ``keep="statistics"``: discard the output before this time (s), as
         ``Result.statistics(start=...)``; the whole run by default.
@@ -126,7 +130,14 @@ def simulate_many(
         raise InputError(f"workers: must be >= 1, got {workers}")
     n_steps, every = _steps(duration, dt, output_dt)
     validity.check_kernel_length(body, kernel_length, radiation)
-    prep = body.prepare(dt, radiation=radiation, kernel_length=kernel_length, tank_model=tank_model)
+    so = _SecondOrder(second_order, drift_cutoff, wave_drift_damping)
+    prep = body.prepare(
+        dt,
+        radiation=radiation,
+        kernel_length=kernel_length,
+        tank_model=tank_model,
+        drift_damping=_drift_damping(body, wave_list, 2 * n_steps + 1, dt / 2, so),
+    )
     size = prep.n + prep.m
     if keep == "series":
         validity.check_cost(
@@ -147,7 +158,6 @@ def simulate_many(
     vel0 = _initial(v0, "v0", size, prep.n)
     n_samples, h = 2 * n_steps + 1, dt / 2
     ramps = [0.0] * len(wave_list)
-    so = _SecondOrder(second_order, drift_cutoff)
 
     def realise(i: int) -> tuple[Any, ...]:
         out = _forcing(body, wave_list[i], prep.n, n_samples, h, ramp, so)
@@ -189,6 +199,7 @@ def simulate_many(
                     "wave": repr(w),
                     "ramp": r,
                     "second_order": str(so.used),
+                    "wave_drift_damping": "aranha" if so.damping else "none",
                 },
                 body,
             )
@@ -210,6 +221,7 @@ def simulate_many(
             "radiation": radiation,
             "tank_model": tank_model,
             "second_order": str(so.used),
+            "wave_drift_damping": "aranha" if so.damping else "none",
             **({} if start is None else {"start": float(start)}),
         },
     )

@@ -52,6 +52,7 @@ def simulate(
     tank_model: str = "modal",
     second_order: str | None = "auto",
     drift_cutoff: float | None = None,
+    wave_drift_damping: bool = False,
 ) -> Result:
     """Simulate a body in waves (or in calm water, ``wave=None``).
 
@@ -101,6 +102,10 @@ def simulate(
     drift_cutoff
         With ``second_order="qtf"``: the highest difference frequency kept (rad/s); the QTF's
         whole frequency span by default.
+    wave_drift_damping
+        Add the sea's wave-drift damping by Aranha's formula (``fost.slow_drift``) to the
+        slow surge, sway and yaw, reported as ``Result.forces["wave_drift_damping"]``; needs
+        the body's drift coefficients and a second-order model (not None). Off by default.
 
     Returns
     -------
@@ -124,12 +129,14 @@ def simulate(
             )
     validity.check_kernel_length(body, kernel_length, radiation)
     validity.check_wave_band(wave, dt)
+    so = _SecondOrder(second_order, drift_cutoff, wave_drift_damping)
     prep = body.prepare(
         dt,
         radiation=radiation,
         kernel_length=kernel_length,
         tank_model=tank_model,
         wave_period=period,
+        drift_damping=_drift_damping(body, [wave], 2 * n_steps + 1, dt / 2, so),
     )
     size = prep.n + prep.m
     validity.check_cost(n_steps, every, size, prep.n, len(body.mooring_lines), len(body.connectors))
@@ -145,7 +152,6 @@ def simulate(
         )
     y0 = _initial(x0, "x0", size, prep.n)
     vel0 = _initial(v0, "v0", size, prep.n)
-    so = _SecondOrder(second_order, drift_cutoff)
     exc, eta, mean, r, sea, drift = _forcing(
         body, wave, prep.n, 2 * n_steps + 1, dt / 2, 0.0 if period is not None else ramp, so
     )
@@ -176,6 +182,7 @@ def simulate(
             "wave": repr(wave),
             "ramp": r,
             "second_order": str(so.used),
+            "wave_drift_damping": "aranha" if so.damping else "none",
         },
         body,
     )
@@ -202,12 +209,41 @@ def _steps(duration: float, dt: float, output_dt: float | None) -> tuple[int, in
 class _SecondOrder:
     """A run's second-order settings (``fost.slow_drift``); ``used``: the model it got."""
 
-    def __init__(self, mode: str | None, cutoff: float | None) -> None:
+    def __init__(self, mode: str | None, cutoff: float | None, damping: bool = False) -> None:
         mode = None if mode == "none" else mode
         if mode not in slow_drift.MODES:
             raise InputError(f"second_order: expected one of {slow_drift.MODES}, got {mode!r}")
-        self.mode, self.cutoff = mode, cutoff
+        if not isinstance(damping, bool | np.bool_):
+            raise InputError(f"wave_drift_damping: expected True or False, got {damping!r}")
+        self.mode, self.cutoff, self.damping = mode, cutoff, bool(damping)
         self.used: str | None = None
+
+
+def _drift_damping(body: Body, waves: list[Any], n_samples: int, h: float, so: _SecondOrder) -> Any:
+    """Return the runs' wave-drift damping (n, n) (``fost.slow_drift``), or None.
+
+    One matrix for all ``waves`` (the runs share one prepared system): their seas must give the
+    same one, as the seeds of one sea state do.
+    """
+    if not so.damping:
+        return None
+    out = None
+    for wave in waves:
+        if wave is None:
+            raise InputError("wave_drift_damping: calm water has none (wave is None)")
+        if slow_drift.resolve(body, wave.heading, so.mode) is None:
+            raise InputError(
+                "wave_drift_damping: needs a second-order model (second_order 'newman', "
+                "'qtf' or 'mean') and the body's drift coefficients"
+            )
+        b = slow_drift.sea_drift_damping(body, wave, n_samples, h)
+        if out is not None and not np.array_equal(b, out):
+            raise InputError(
+                "wave_drift_damping: the runs' seas differ (spectrum or heading), so their "
+                "damping does; run each sea state on its own (fost.sweep does)"
+            )
+        out = b
+    return out
 
 
 def _forcing(
@@ -311,6 +347,13 @@ def _result(
         for k in ("tensions", "anchor_tensions", "anchor_uplift", "laid_lengths")
     }
     forces = dict(out["forces"])
+    wdd = getattr(prep, "drift_damping", None)
+    if wdd is not None and "linear_damping" in forces:
+        # The wave-drift damping sits in the run's linear damping: report it apart.
+        f = np.zeros_like(forces["linear_damping"])
+        f[:, :n] = -vel[:, :n] @ np.asarray(wdd).T
+        forces["wave_drift_damping"] = f
+        forces["linear_damping"] = forces["linear_damping"] - f
     ainf = getattr(prep, "added_mass_inf", None)
     if ainf is not None and "radiation" in forces:
         # The A_inf part of the radiation force, -A_inf x'' (it sits in the mass matrix while

@@ -24,6 +24,15 @@
     with its moorings and tanks), while a file's QTF assumes the motions of the BEM run that
     wrote it.
 
+``wave_drift_damping=True`` (any of the above but None) adds the wave-drift damping of the
+sea by Aranha's formula (Aranha 1994): the mean drift of a body moving slowly with velocity U
+along the waves is D - (U / g) w (4 D + w dD/dw), so the sea damps the slow surge, sway and yaw
+with B = sum_k a_k^2 (w_k / g) (4 D(w_k) + w_k D'(w_k)) against the velocity along the waves
+(``rust/fost-core/src/waves/drift_damping.rs``, :func:`drift_damping`). Off by default: it is a
+deep-water formula and leaves out the heading derivative (velocity across the waves); it is
+added to the linear damping of the run (so it also acts, negligibly, on the wave-frequency
+velocity) and reported as ``Result.forces["wave_drift_damping"]``.
+
 The force is ``Re sum_i sum_j c_i conj(c_j) Q-_ij e^{i (w_i - w_j) t}`` for the first-order
 components c_k at w_k of the run's sea (WAMIT's normalisation, ``docs/conventions.md``), on
 the same components as the first-order excitation: a spectral sea's random components, a
@@ -46,7 +55,7 @@ from .errors import InputError
 if TYPE_CHECKING:
     from .body import Body
 
-__all__ = ["MODES", "resolve", "drift_force", "mean_drift"]
+__all__ = ["MODES", "resolve", "drift_force", "mean_drift", "drift_damping", "sea_drift_damping"]
 
 MODES = ("auto", "newman", "qtf", "mean", None)
 
@@ -193,3 +202,56 @@ def record_components(
     kmax = n // 2 - 1
     spec = np.fft.rfft(eta)
     return np.ascontiguousarray(2.0 * spec[1 : kmax + 1] / n), 1, 2 * np.pi / (n * h), n
+
+
+def drift_damping(
+    body: Body, heading: float, w: NDArray[np.float64], a2: NDArray[np.float64]
+) -> NDArray[np.float64]:
+    """Return the wave-drift damping matrix (n, n) of a sea by Aranha's formula (module docs).
+
+    ``w`` (rad/s) and ``a2`` (m^2) are the sea's components and their amplitudes squared
+    (2 S(w) dw for a spectral sea, A^2 for a regular wave); the body's own mean drift
+    coefficients (:meth:`fost.Body.drift_table`) at ``heading``. Rows surge, sway and yaw of
+    each body, columns its surge and sway velocity: F = -B x'.
+    """
+    table = body.drift_table(heading)
+    if table is None:
+        raise InputError(
+            "wave_drift_damping: needs the body's mean drift coefficients "
+            "(HydroData.drift, or Kochin functions for its own far-field drift)"
+        )
+    w = np.ascontiguousarray(w, dtype=float)
+    a2 = np.ascontiguousarray(a2, dtype=float)
+    _coverage(w, a2, float(body.hydro.omega[0]), float(body.hydro.omega[-1]), "drift data")
+    return np.asarray(
+        _core.wave_drift_damping(
+            np.ascontiguousarray(body.hydro.omega, dtype=float),
+            np.ascontiguousarray(table, dtype=float),
+            w,
+            a2,
+            float(heading),
+            float(body.hydro.g),
+        )
+    )
+
+
+def sea_drift_damping(body: Body, wave: Any, n_samples: int, h: float) -> NDArray[np.float64]:
+    """Return the wave-drift damping (n, n) of ``wave`` on the run's grid (module docs).
+
+    Spectral seas: their components' a_k^2 = 2 S(w_k) dw (the same for every seed); regular
+    waves: A^2 at w. Elevation records are refused (their components follow from the record).
+    """
+    from .waves import RegularWave, _Spectral
+
+    if isinstance(wave, _Spectral):
+        s, dw, _seed, k0, _n_fft, _tr, _ = wave.sea(body, n_samples=n_samples, h=h)
+        w = (k0 + np.arange(np.asarray(s).size)) * dw
+        return drift_damping(body, wave.heading, w, 2.0 * np.asarray(s, dtype=float) * dw)
+    if isinstance(wave, RegularWave):
+        return drift_damping(
+            body, wave.heading, np.array([wave.omega]), np.array([wave.amplitude**2])
+        )
+    raise InputError(
+        f"wave_drift_damping: not available for {type(wave).__name__} "
+        "(spectral seas and regular waves only)"
+    )

@@ -409,6 +409,7 @@ def sweep(
     tank_model: str = "modal",
     second_order: str | None = "auto",
     drift_cutoff: float | None = None,
+    wave_drift_damping: bool = False,
     workers: int | None = None,
     progress: bool = True,
 ) -> Any:
@@ -436,6 +437,8 @@ def sweep(
         resumed (its finished cases are not run again), one of another sweep is refused.
     radiation, output_dt, start, kernel_length, tank_model, second_order, drift_cutoff
         As for :func:`fost.simulate_many`.
+    wave_drift_damping
+        As for :func:`fost.simulate_many` (each case with its own sea's wave-drift damping).
     workers
         Threads per case (all cores of the machine running it by default).
     progress
@@ -465,6 +468,7 @@ def sweep(
         "tank_model": tank_model,
         "second_order": second_order,
         "drift_cutoff": drift_cutoff,
+        "wave_drift_damping": bool(wave_drift_damping),
         "workers": workers,
         "progress": False,
     }
@@ -501,7 +505,7 @@ def sweep(
 def _signature(settings: Mapping[str, Any], seeds: list[int]) -> dict[str, Any]:
     """Return what must match for a file to be resumed (stored as attributes)."""
     sig = {
-        k: ("none" if v is None else v)
+        k: ("none" if v is None else int(v) if isinstance(v, bool) else v)
         for k, v in settings.items()
         if k
         in (
@@ -514,6 +518,7 @@ def _signature(settings: Mapping[str, Any], seeds: list[int]) -> dict[str, Any]:
             "tank_model",
             "second_order",
             "drift_cutoff",
+            "wave_drift_damping",
         )
     }
     sig["seeds"] = ",".join(str(s) for s in seeds)

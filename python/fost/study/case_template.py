@@ -95,4 +95,5 @@ tp = 7.0                             # peak period (s)
 duration = 3600.0                    # statistics window per seed (s; default 3 h)
 seeds = 3                            # realisations
 # second_order = "auto"              # drift force: "auto", "newman", "qtf", "mean" or "none"
+# wave_drift_damping = false         # Aranha's wave-drift damping on the drift runs
 """

@@ -32,6 +32,9 @@ class IrregularSea:
     second_order
         The runs' drift force, as ``fost.simulate``'s ``second_order`` (``"none"`` for None
         in a TOML file).
+    wave_drift_damping
+        Add Aranha's wave-drift damping to the drift runs (``fost.simulate``'s
+        ``wave_drift_damping``); off by default.
 
     """
 
@@ -46,6 +49,7 @@ class IrregularSea:
     output_dt: float = 0.5
     history: float = 600.0
     second_order: str | None = "auto"
+    wave_drift_damping: bool = False
 
 
 @dataclass(frozen=True)

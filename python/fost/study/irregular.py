@@ -214,6 +214,8 @@ def _run_seeds(
     first = None
     # name the choice whenever fost has it: its default adds drift where the data allow
     extra: dict[str, Any] = {"second_order": second_order} if second_order_available() else {}
+    if second_order is not None and sea.wave_drift_damping:
+        extra["wave_drift_damping"] = True
     for k, seed in enumerate(seeds):
         wave = fost.Jonswap(sea.hs, sea.tp, sea.gamma, sea.heading, seed)
         res = fost.simulate(

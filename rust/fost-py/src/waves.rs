@@ -321,8 +321,26 @@ fn difference_components<'py>(
     Ok(detached(py, |_| waves::difference_components(c, k0, dw, qw, q, m_max))?.into_pyarray(py))
 }
 
+/// The wave-drift damping matrix (n, n) by Aranha's formula for the drift coefficients `drift`
+/// (n_omega, n) on `omega`, at `heading`, in the sea of components `a2` at `w`
+/// (`fost_core::waves::wave_drift_damping`).
+#[pyfunction]
+fn wave_drift_damping<'py>(
+    py: Python<'py>,
+    omega: PyReadonlyArray1<'py, f64>,
+    drift: PyReadonlyArray2<'py, f64>,
+    w: PyReadonlyArray1<'py, f64>,
+    a2: PyReadonlyArray1<'py, f64>,
+    heading: f64,
+    g: f64,
+) -> PyResult<Bound<'py, PyArray2<f64>>> {
+    let (o, d, w, a2) = (omega.as_array(), drift.as_array(), w.as_array(), a2.as_array());
+    Ok(waves::wave_drift_damping(o, d, w, a2, heading, g).map_err(err)?.into_pyarray(py))
+}
+
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<ChunkedSea>()?;
+    m.add_function(wrap_pyfunction!(wave_drift_damping, m)?)?;
     m.add_class::<DriftForce>()?;
     m.add_function(wrap_pyfunction!(difference_components, m)?)?;
     m.add_function(wrap_pyfunction!(jonswap, m)?)?;

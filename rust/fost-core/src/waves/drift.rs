@@ -62,7 +62,8 @@ fn cell(grid: ArrayView1<f64>, w: f64) -> Option<(usize, f64)> {
 }
 
 /// The QTF Q-(w_a, w_b) of every DOF (n values into `out`) by bilinear interpolation in
-/// (w_a, w_b) on its grid; zeros when either frequency lies outside it.
+/// (w_a, w_b) on its grid; zeros when either frequency lies outside it (the tests' oracle).
+#[cfg(test)]
 fn qtf_at(q: &ArrayView3<Complex64>, ca: Option<(usize, f64)>, cb: Option<(usize, f64)>, out: &mut [Complex64]) {
     let (Some((ia, fa)), Some((ib, fb))) = (ca, cb) else {
         out.iter_mut().for_each(|z| *z = Complex64::new(0.0, 0.0));
@@ -102,33 +103,57 @@ pub fn difference_components(
         return Err(FostError::input("dw", format!("must be > 0, got {dw}")));
     }
     let nk = c.len();
-    let cells: Vec<Option<(usize, f64)>> = (0..nk).map(|i| cell(qtf_omega, (k0 + i) as f64 * dw)).collect();
     let m_max = m_max.min(nk.saturating_sub(1));
-    let rows: Vec<Vec<Complex64>> = (0..=m_max)
+    let mut out = Array2::zeros((m_max + 1, n));
+    // Only the DOFs whose QTF is not identically zero (a symmetric hull in head seas has none in
+    // sway, roll and yaw) and only the components inside the QTF's grid (the others carry no
+    // force) enter the O(K M) pair sums; the result is the same, exactly.
+    let active: Vec<usize> =
+        (0..n).filter(|&d| q.index_axis(ndarray::Axis(2), d).iter().any(|z| z.norm_sqr() > 0.0)).collect();
+    let cells: Vec<Option<(usize, f64)>> = (0..nk).map(|i| cell(qtf_omega, (k0 + i) as f64 * dw)).collect();
+    let (Some(lo), Some(hi)) = (cells.iter().position(Option::is_some), cells.iter().rposition(Option::is_some)) else {
+        return Ok(out);
+    };
+    if active.is_empty() {
+        return Ok(out);
+    }
+    // The active DOFs' QTF, contiguous per node pair: qa[(ia * nq + ib) * na + a].
+    let nq = qtf_omega.len();
+    let na = active.len();
+    let mut qa = vec![Complex64::new(0.0, 0.0); nq * nq * na];
+    for ia in 0..nq {
+        for ib in 0..nq {
+            for (a, &d) in active.iter().enumerate() {
+                qa[(ia * nq + ib) * na + a] = q[[ia, ib, d]];
+            }
+        }
+    }
+    let rows: Vec<Vec<Complex64>> = (0..=m_max.min(hi - lo))
         .into_par_iter()
         .map(|m| {
-            let mut acc = vec![Complex64::new(0.0, 0.0); n];
-            let mut qv = vec![Complex64::new(0.0, 0.0); n];
-            // Pairs (i, j) = (j + m, j).
-            for (j, (&cj, &ci)) in cells.iter().zip(&cells[m..]).enumerate() {
-                if ci.is_none() || cj.is_none() {
-                    continue;
-                }
-                qtf_at(&q, ci, cj, &mut qv);
+            let mut acc = vec![Complex64::new(0.0, 0.0); na];
+            // Pairs (i, j) = (j + m, j), both inside the grid.
+            for j in lo..=(hi - m) {
+                let (Some((ia, fa)), Some((ib, fb))) = (cells[j + m], cells[j]) else { continue };
+                let (ia1, ib1) = ((ia + 1).min(nq - 1), (ib + 1).min(nq - 1));
                 let p = c[j + m] * c[j].conj();
-                for (a, z) in acc.iter_mut().zip(&qv) {
-                    *a += p * z;
+                // Bilinear weights times the pair's amplitude product.
+                let w = [p * ((1.0 - fa) * (1.0 - fb)), p * (fa * (1.0 - fb)), p * ((1.0 - fa) * fb), p * (fa * fb)];
+                let nodes = [(ia * nq + ib) * na, (ia1 * nq + ib) * na, (ia * nq + ib1) * na, (ia1 * nq + ib1) * na];
+                for (a, acc_a) in acc.iter_mut().enumerate() {
+                    *acc_a += w[0] * qa[nodes[0] + a]
+                        + w[1] * qa[nodes[1] + a]
+                        + w[2] * qa[nodes[2] + a]
+                        + w[3] * qa[nodes[3] + a];
                 }
             }
-            let scale = if m == 0 { 1.0 } else { 2.0 };
-            // b_0 is real: |c_i|^2 times the (real) diagonal of a Hermitian QTF.
-            acc.iter().map(|a| if m == 0 { Complex64::new(a.re, 0.0) } else { a * scale }).collect()
+            // b_0 is real: |c_i|^2 times the (real) diagonal of a Hermitian QTF; b_m = 2 sum.
+            acc.iter().map(|a| if m == 0 { Complex64::new(a.re, 0.0) } else { a * 2.0 }).collect()
         })
         .collect();
-    let mut out = Array2::zeros((m_max + 1, n));
     for (m, r) in rows.iter().enumerate() {
-        for (d, z) in r.iter().enumerate() {
-            out[[m, d]] = *z;
+        for (a, z) in r.iter().enumerate() {
+            out[[m, active[a]]] = *z;
         }
     }
     Ok(out)
@@ -361,10 +386,12 @@ mod tests {
         let dw = std::f64::consts::TAU / (n_fft as f64 * h);
         let w = Array1::from_iter((0..nk).map(|k| (k0 + k) as f64 * dw));
         let qw = Array1::from_iter((0..9).map(|i| 0.3 + 0.17 * i as f64 + 0.005 * (i * i) as f64));
-        let q = hermitian(&qw, 2);
+        // DOF 1 identically zero (skipped by the pair sums, and must come out exactly zero).
+        let mut q = hermitian(&qw, 3);
+        q.index_axis_mut(ndarray::Axis(2), 1).fill(Complex64::new(0.0, 0.0));
         let c = components(nk, 11);
         let pair = |a: usize, b: usize, d: usize| {
-            let mut v = [Complex64::new(0.0, 0.0); 2];
+            let mut v = [Complex64::new(0.0, 0.0); 3];
             qtf_at(&q.view(), cell(qw.view(), w[a]), cell(qw.view(), w[b]), &mut v);
             v[d]
         };
@@ -373,22 +400,23 @@ mod tests {
             "test components must straddle the grid"
         );
         // The interpolated QTF is Hermitian and equals the grid's values at its nodes.
-        let mut v = [Complex64::new(0.0, 0.0); 2];
+        let mut v = [Complex64::new(0.0, 0.0); 3];
         qtf_at(&q.view(), cell(qw.view(), qw[3]), cell(qw.view(), qw[5]), &mut v);
-        assert!((v[1] - q[[3, 5, 1]]).norm() < 1e-12 * q[[3, 5, 1]].norm());
-        assert!((pair(20, 9, 1) - pair(9, 20, 1).conj()).norm() < 1e-12);
-        let want = direct(&c, &w, &pair, 2, h, 0..260);
+        assert!((v[2] - q[[3, 5, 2]]).norm() < 1e-12 * q[[3, 5, 2]].norm());
+        assert!((pair(20, 9, 2) - pair(9, 20, 2).conj()).norm() < 1e-12);
+        let want = direct(&c, &w, &pair, 3, h, 0..260);
         for chunk in [Some(1), Some(50), None] {
             let syn = DriftSynthesis::qtf(c.view(), k0, dw, qw.view(), q.view(), nk, n_fft, chunk).unwrap();
             let got = chunks(&syn, 0, 260);
             assert!(max_rel(&got, &want) < 1e-12, "{chunk:?}: {:e}", max_rel(&got, &want));
+            assert!(got.column(1).iter().all(|&x| x == 0.0));
         }
         let mm = 6;
         let band = direct(
             &c,
             &w,
             &|a, b, d| if a.abs_diff(b) <= mm { pair(a, b, d) } else { Complex64::new(0.0, 0.0) },
-            2,
+            3,
             h,
             100..200,
         );

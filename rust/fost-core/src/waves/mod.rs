@@ -13,6 +13,7 @@
 
 pub mod chunked;
 pub mod drift;
+pub mod drift_damping;
 pub mod phases;
 pub mod polyphase;
 pub mod spectrum;
@@ -22,6 +23,7 @@ mod test_cases;
 
 pub use chunked::{fast_len, ChunkedSynthesis};
 pub use drift::{difference_components, DriftSynthesis};
+pub use drift_damping::wave_drift_damping;
 pub use phases::random_components;
 pub use polyphase::{
     grid_threads, group_len, phase_count, synthesize_grid, synthesize_grid_blocks, synthesize_grid_into, GridOptions,
