@@ -197,6 +197,27 @@ def test_box_file_is_what_fost_reads_with_kochin_and_drift(box, tmp_path):
     assert all(c["fraction_of_peak"] < 1e-9 for c in json.loads(box.attrs["damping_clipped"]))
 
 
+def test_run_bem_returns_what_its_file_holds(cpt, tmp_path):
+    import fost
+    import fost.bem as fb
+
+    hd = fb.run_bem(
+        fb.Box(4.0, 4.0, 2.0),
+        cog_z=-0.5,
+        panel=2.0,
+        n_omega=2,
+        omega_max=1.0,
+        headings_deg=[0.0],
+        n_theta=8,
+        out=tmp_path / "small.nc",
+    )
+    back = fost.load(tmp_path / "small.nc")
+    assert isinstance(hd, fost.HydroData) and hd.dof_names == back.dof_names
+    for name in ("omega", "added_mass", "damping", "excitation", "added_mass_inf", "mass"):
+        np.testing.assert_array_equal(getattr(hd, name), getattr(back, name), err_msg=name)
+    np.testing.assert_array_equal(hd.kochin_diffraction, back.kochin_diffraction)
+
+
 def _write_gdf(mesh, path):
     """A WAMIT GDF file of ``mesh`` (one panel of 4 vertices per line, triangles repeat one)."""
     m = mesh.merged() if hasattr(mesh, "merged") else mesh
