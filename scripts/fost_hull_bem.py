@@ -105,6 +105,8 @@ def compute(
             "panel_size_target": panel,
             "panels_per_side": n_side,
             "panels_down_draft": n_draft,
+            "omega_min_reason": "Capytaine refuses kh <= 0.1 at finite depth and its Prony fit "
+            "fails below the kh given in omega_min_kh; the grid starts there",
             "hydrostatic_stiffness_source": "exact box formulas (fost.examples.fost_mass_properties)",
             "inertia_matrix_source": "fost.examples.fost_mass_properties: rigid_mass_matrix, "
             "oil frozen, about (0, 0, 0)",
