@@ -128,17 +128,21 @@ pub fn difference_components(
             }
         }
     }
+    // Within one cell pair (ia, ib) the bilinear weights are 1 - fa - fb + fa fb, fa - fa fb,
+    // fb - fa fb and fa fb, so each pair adds its product p to four moment sums
+    // (sum p, sum fa p, sum fb p, sum fa fb p), and the DOFs' QTF values enter once per cell
+    // pair (flush), not once per component pair: the same sums, in a different order.
     let rows: Vec<Vec<Complex64>> = (0..=m_max.min(hi - lo))
         .into_par_iter()
         .map(|m| {
             let mut acc = vec![Complex64::new(0.0, 0.0); na];
-            // Pairs (i, j) = (j + m, j), both inside the grid.
-            for j in lo..=(hi - m) {
-                let (Some((ia, fa)), Some((ib, fb))) = (cells[j + m], cells[j]) else { continue };
+            let zero = Complex64::new(0.0, 0.0);
+            let mut sums = [zero; 4];
+            let mut current: Option<(usize, usize)> = None;
+            let flush = |acc: &mut [Complex64], key: (usize, usize), s: &[Complex64; 4]| {
+                let (ia, ib) = key;
                 let (ia1, ib1) = ((ia + 1).min(nq - 1), (ib + 1).min(nq - 1));
-                let p = c[j + m] * c[j].conj();
-                // Bilinear weights times the pair's amplitude product.
-                let w = [p * ((1.0 - fa) * (1.0 - fb)), p * (fa * (1.0 - fb)), p * ((1.0 - fa) * fb), p * (fa * fb)];
+                let w = [s[0] - s[1] - s[2] + s[3], s[1] - s[3], s[2] - s[3], s[3]];
                 let nodes = [(ia * nq + ib) * na, (ia1 * nq + ib) * na, (ia * nq + ib1) * na, (ia1 * nq + ib1) * na];
                 for (a, acc_a) in acc.iter_mut().enumerate() {
                     *acc_a += w[0] * qa[nodes[0] + a]
@@ -146,6 +150,25 @@ pub fn difference_components(
                         + w[2] * qa[nodes[2] + a]
                         + w[3] * qa[nodes[3] + a];
                 }
+            };
+            // Pairs (i, j) = (j + m, j), both inside the grid.
+            for j in lo..=(hi - m) {
+                let (Some((ia, fa)), Some((ib, fb))) = (cells[j + m], cells[j]) else { continue };
+                if current != Some((ia, ib)) {
+                    if let Some(key) = current {
+                        flush(&mut acc, key, &sums);
+                    }
+                    current = Some((ia, ib));
+                    sums = [zero; 4];
+                }
+                let p = c[j + m] * c[j].conj();
+                sums[0] += p;
+                sums[1] += p * fa;
+                sums[2] += p * fb;
+                sums[3] += p * (fa * fb);
+            }
+            if let Some(key) = current {
+                flush(&mut acc, key, &sums);
             }
             // b_0 is real: |c_i|^2 times the (real) diagonal of a Hermitian QTF; b_m = 2 sum.
             acc.iter().map(|a| if m == 0 { Complex64::new(a.re, 0.0) } else { a * 2.0 }).collect()
