@@ -6,6 +6,7 @@ import numpy as np
 import pytest
 
 import fost
+import fost.plot
 from fost.study.drift import drift_peaks, fost_drift_coefficients
 
 
