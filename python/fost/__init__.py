@@ -99,6 +99,7 @@ from .sweep import SeaStates, read_sea_states, sweep
 # isort: split
 from .catenary import CatenaryLine, LineSolution
 from .line_types import LINE_MATERIALS, LineType, line_type
+from .moordyn import MoorDyn
 
 # isort: split
 from .far_field import drift_coefficients
@@ -192,6 +193,7 @@ __all__ = [
     "with_seed",
     # mooring lines
     "CatenaryLine",
+    "MoorDyn",
     "LINE_MATERIALS",
     "LineSolution",
     "LineType",

@@ -10,6 +10,7 @@ __all__ = [
     "__version__",
     "ChunkedSea",
     "CumminsSystem",
+    "ExternalLoad",
     "DriftForce",
     "connector_linearisation",
     "detect_poles",
@@ -368,6 +369,7 @@ class CumminsSystem:
         ss_c: NDArray[np.float64] | None = None,
         ss_d: NDArray[np.float64] | None = None,
         periodic_kernel: NDArray[np.float64] | None = None,
+        external: ExternalLoad | None = None,
     ) -> CumminsSystem: ...
     def run(
         self,
@@ -385,6 +387,22 @@ class CumminsSystem:
     ) -> dict[str, Any]: ...
     def is_linear(self) -> bool: ...
     def memory_info(self) -> tuple[list[tuple[int, int]], int, int] | None: ...
+
+@final
+class ExternalLoad:
+    def __new__(
+        cls,
+        factory: Callable[[], Any],
+        objects: Sequence[tuple[int, tuple[float, float, float] | None]],
+        origins: NDArray[np.float64],
+        *,
+        coupling: str = "extrapolate",
+        name: str = "moordyn",
+    ) -> ExternalLoad: ...
+    def dofs(self) -> int: ...
+    def drive(
+        self, t: Sequence[float], y: NDArray[np.float64], v: NDArray[np.float64]
+    ) -> NDArray[np.float64]: ...
 
 def mooring_stiffness(
     springs: list[_Spring], origins: NDArray[np.float64], n: int

@@ -738,14 +738,20 @@ class Body:
         tank_model: str = "modal",
         block: int | None = None,
         wave_period: float | None = None,
+        external: Any = None,
+        catenaries: bool = True,
     ) -> _Prepared:
         """Prepare (and cache) the Rust system for time step ``dt``: prepare once, run many.
 
         ``wave_period`` is required by ``tank_model="kernel"`` (periodic steady states).
+        ``external``: a ``fost._core.ExternalLoad`` (a MoorDyn model, ``fost.moordyn``) added
+        to the system, and ``catenaries=False`` leaves the quasi-static catenaries out (their
+        dynamic lines replace them); such systems are not cached.
         """
         dt = v.positive(dt, "dt")
         key = (dt, radiation, kernel_length, tank_model, block, wave_period)
-        if key in self._prepared:
+        cached = external is None and catenaries
+        if cached and key in self._prepared:
             return self._prepared[key]
         periods = self.natural_periods(tank_model)
         if periods.size and dt > periods[0] / 10:
@@ -834,9 +840,10 @@ class Body:
             if len(self.reference_points)
             else None,
             springs=self._line_tuples,
-            catenaries=self._cat_tuples,
+            catenaries=self._cat_tuples if catenaries else [],
             connectors=self._conn_tuples,
             constant_force=self.constant_force,
+            external=external,
             **kwargs,
         )
         # sloshing: tanks name their modal coordinates (e.g. tank0_x1, tank0_yaw12).
@@ -864,7 +871,8 @@ class Body:
         prep = _Prepared(
             system, self.n, mm.shape[0] - self.n, names, self.line_order, self.added_mass_inf
         )
-        self._prepared[key] = prep
+        if cached:
+            self._prepared[key] = prep
         return prep
 
     def __getstate__(self) -> dict[str, Any]:

@@ -52,6 +52,7 @@ def simulate(
     tank_model: str = "modal",
     second_order: str | None = "auto",
     drift_cutoff: float | None = None,
+    moordyn: Any = None,
 ) -> Result:
     """Simulate a body in waves (or in calm water, ``wave=None``).
 
@@ -101,6 +102,13 @@ def simulate(
     drift_cutoff
         With ``second_order="qtf"``: the highest difference frequency kept (rad/s); the QTF's
         whole frequency span by default.
+    moordyn
+        A :class:`~fost.MoorDyn` model coupled to the run (dynamic mooring lines, the
+        ``[moordyn]`` extra), stepped once per fost step; its load is
+        ``Result.forces["moordyn"]``. One built by ``MoorDyn.from_body(body)`` replaces the
+        body's quasi-static catenaries, whose ``line_tensions`` columns then hold MoorDyn's
+        fairlead tensions (their anchor tensions, uplift and laid lengths NaN). See
+        ``docs/moorings.md``.
 
     Returns
     -------
@@ -124,12 +132,16 @@ def simulate(
             )
     validity.check_kernel_length(body, kernel_length, radiation)
     validity.check_wave_band(wave, dt)
+    if moordyn is not None and period is not None:
+        raise InputError("moordyn: tank_model='kernel' runs (periodic steady states) take no MoorDyn")
     prep = body.prepare(
         dt,
         radiation=radiation,
         kernel_length=kernel_length,
         tank_model=tank_model,
         wave_period=period,
+        external=None if moordyn is None else moordyn.load(body.reference_points, every),
+        catenaries=moordyn is None or not moordyn.replaces_catenaries,
     )
     size = prep.n + prep.m
     validity.check_cost(n_steps, every, size, prep.n, len(body.mooring_lines), len(body.connectors))
@@ -166,6 +178,8 @@ def simulate(
         if unstable:  # the right word: not a time-step problem
             raise NumericalError(f"{unstable} ({err})") from None
         raise
+    if moordyn is not None and moordyn.replaces_catenaries:
+        _dynamic_line_columns(out, moordyn.tensions)
     res = _result(
         out,
         prep,
@@ -293,6 +307,15 @@ def _drift(
         return slow_drift.mean_drift(body, heading, w, c, so.used), None
     force = slow_drift.drift_force(body, heading, c, k0, dw, n_fft, so.used, cutoff=so.cutoff)
     return np.zeros(body.n), force
+
+
+def _dynamic_line_columns(out: dict[str, Any], tensions: Any) -> None:
+    """Append the dynamic lines' columns (after the springs', as the catenaries' would be)."""
+    t = np.asarray(tensions, dtype=float)
+    out["tensions"] = np.concatenate([out["tensions"], t], axis=1)
+    nan = np.full_like(t, np.nan)
+    for k in ("anchor_tensions", "anchor_uplift", "laid_lengths"):
+        out[k] = np.concatenate([out[k], nan], axis=1)
 
 
 def _lines(arr: Any, prep: Any) -> Any:

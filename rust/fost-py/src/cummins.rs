@@ -79,6 +79,8 @@ pub struct CumminsSystem {
     /// sloshing: the periodic kernel load of tank_model="kernel", whose runs start
     /// from their periodic steady state (fost_core::slosh::shooting).
     periodic: Option<Arc<fost_core::slosh::periodic::PeriodicKernelLoad>>,
+    /// An external model's Python exception, re-raised by `run` (rust/fost-py/src/coupled.rs).
+    external: Option<crate::coupled::ErrorSlot>,
 }
 
 pub(crate) fn output_dict<'py>(py: Python<'py>, out: Output) -> PyResult<Bound<'py, PyDict>> {
@@ -106,7 +108,7 @@ impl CumminsSystem {
     /// extra `Load`s such as the sloshing models).
     #[allow(dead_code)]
     pub(crate) fn from_system(system: System) -> Self {
-        CumminsSystem { inner: Arc::new(system), periodic: None }
+        CumminsSystem { inner: Arc::new(system), periodic: None, external: None }
     }
 }
 
@@ -117,7 +119,7 @@ impl CumminsSystem {
     #[pyo3(signature = (*, n, mass, damping, stiffness, dt, quadratic_damping=None, origins=None,
         springs=vec![], connectors=vec![], constant_force=None, catenaries=vec![], kernel_t=None, kernel_values=None,
         kernel_length=None, block=None, pair_rtol=1e-8, ss_a=None, ss_b=None, ss_c=None, ss_d=None,
-        periodic_kernel=None))]
+        periodic_kernel=None, external=None))]
     fn new(
         n: usize,
         mass: PyReadonlyArray2<'_, f64>,
@@ -140,6 +142,7 @@ impl CumminsSystem {
         ss_c: Option<PyReadonlyArray2<'_, f64>>,
         ss_d: Option<PyReadonlyArray2<'_, f64>>,
         periodic_kernel: Option<PyReadonlyArray3<'_, f64>>,
+        external: Option<PyRef<'_, crate::coupled::ExternalLoad>>,
         py: Python<'_>,
     ) -> PyResult<Self> {
         let radiation = match (kernel_t, kernel_values, ss_a, ss_b, ss_c, ss_d) {
@@ -177,14 +180,15 @@ impl CumminsSystem {
             connectors: self::connectors(connectors),
             constant_force: constant_force.map(|c| c.as_array().to_vec()).unwrap_or_else(|| vec![0.0; n]),
             // sloshing: tank_model="kernel" adds the periodic two-sided convolution.
-            loads: match &periodic {
-                Some(k) => vec![k.clone() as Arc<dyn fost_core::cummins::load::Load>],
-                None => vec![],
-            },
+            loads: periodic
+                .iter()
+                .map(|k| k.clone() as Arc<dyn fost_core::cummins::load::Load>)
+                .chain(external.iter().map(|e| e.inner.clone() as Arc<dyn fost_core::cummins::load::Load>))
+                .collect(),
             dt,
         };
         let inner = System::new(spec).map_err(crate::error::to_pyerr)?;
-        Ok(CumminsSystem { inner: Arc::new(inner), periodic })
+        Ok(CumminsSystem { inner: Arc::new(inner), periodic, external: external.map(|e| e.slot.clone()) })
     }
 
     /// Integrate one realisation (`drift`: the slow-drift force, streamed); returns a dict of arrays (time, y, v, a, forces, tensions,
@@ -226,7 +230,17 @@ impl CumminsSystem {
                     fost_core::slosh::shooting::periodic_run(&sys, &load, &forcing, n_steps, output_every, cancel)
                 })?
             }
-            None => detached(py, |cancel| run(&sys, &forcing, &spec, cancel))?,
+            None => {
+                if let Some(slot) = &self.external {
+                    slot.lock().map(|mut s| s.take()).ok();
+                }
+                let out = detached(py, |cancel| run(&sys, &forcing, &spec, cancel));
+                // An external model's own exception, as it was raised.
+                match (out, &self.external) {
+                    (Err(e), Some(slot)) => return Err(slot.lock().ok().and_then(|mut s| s.take()).unwrap_or(e)),
+                    (out, _) => out?,
+                }
+            }
         };
         output_dict(py, out)
     }

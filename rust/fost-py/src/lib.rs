@@ -8,6 +8,7 @@ use pyo3::prelude::*;
 mod convert;
 mod error;
 
+mod coupled;
 mod cummins;
 mod ensemble;
 mod far_field_drift;
@@ -25,6 +26,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     kernel::register(m)?;
     waves::register(m)?;
     cummins::register(m)?;
+    coupled::register(m)?;
     slosh::register(m)?;
     stats::register(m)?;
     ensemble::register(m)?;

@@ -474,6 +474,87 @@ impl CatenaryLine {
         LineState { tension: s.tension(), anchor_tension: s.anchor_tension(), uplift: s.va, laid: s.laid }
     }
 
+    /// Add the line's linear stiffness -dg/dx (row-major, `n` x `n` with `n` = `x.len()`) at
+    /// the hull state `x` to `k`: the analytic Jacobian of the force [`CatenaryLine::apply`]
+    /// puts on its body, by the chain rule through the catenary's 2 x 2 stiffness (the
+    /// inverse of the Jacobian d(X, Z)/d(H, V) of Jonkman's eqs. 2-1 to 2-3, [`Solution`]),
+    /// the fairlead geometry and the rigid-body kinematics (the point stiffness as MoorPy's
+    /// `Line.getStiffnessA` and Jonkman 2007, sec. 2.3, build it; derived here for fost's
+    /// zyx rotations). With `e` the horizontal unit vector from the fairlead to the anchor, `X`
+    /// and `Z` the horizontal and vertical spans, the force at the fairlead is
+    /// `f = (H e, -V)`, and its stiffness with respect to the fairlead position p is
+    ///
+    /// `K_p = -df/dp = [[dH/dX e e^T + H/X (I - e e^T), -dH/dZ e], [-dV/dX e^T, dV/dZ]]`
+    ///
+    /// (dX/dp = -e, dZ/dp_z = 1, de/dp = -(I - e e^T)/X; for a vertical line X = 0, H = 0 and
+    /// H/X -> dH/dX). With p = o + x_t + R(angles) a, J = dp/d(angles) = [dR/dphi a, dR/dtheta a,
+    /// dR/dpsi a] and the arm r = R a, the generalised force g = (f, r x f) has
+    ///
+    /// `K6 = [[K_p, K_p J], [[r]x K_p, [r]x K_p J + [f]x J]]`.
+    pub fn add_stiffness(&self, origins: &[V3], x: &[f64], k: &mut [f64]) {
+        let n = x.len();
+        let b = 6 * self.body;
+        let x6 = &x[b..b + 6];
+        let r = super::geometry::rotation(x6[3], x6[4], x6[5]);
+        let (pos, arm) = self.fairlead_position(origins[self.body], &r, x6);
+        let (dx, dy) = (self.anchor[0] - pos[0], self.anchor[1] - pos[1]);
+        let xh = (dx * dx + dy * dy).sqrt();
+        // A cold, converged solve: its stiffness is the inverse Jacobian at the solution.
+        let s = self.solve(xh, pos[2] - self.anchor[2], &mut Warm::default());
+        let kk = s.stiffness;
+        let mut kp = [[0.0; 3]; 3];
+        let f: V3;
+        if xh > 1e-12 * self.length {
+            let e = [dx / xh, dy / xh];
+            let hx = s.h / xh;
+            for i in 0..2 {
+                for j in 0..2 {
+                    let d = if i == j { 1.0 } else { 0.0 };
+                    kp[i][j] = kk[0][0] * e[i] * e[j] + hx * (d - e[i] * e[j]);
+                }
+                kp[i][2] = -kk[0][1] * e[i];
+                kp[2][i] = -kk[1][0] * e[i];
+            }
+            f = [s.h * e[0], s.h * e[1], -s.v];
+        } else {
+            kp[0][0] = kk[0][0];
+            kp[1][1] = kk[0][0];
+            f = [0.0, 0.0, -s.v];
+        }
+        kp[2][2] = kk[1][1];
+        let dr = super::geometry::rotation_derivatives(x6[3], x6[4], x6[5]);
+        // J[:, a] = dR/d(angle a) * fairlead.
+        let mut jm = [[0.0; 3]; 3];
+        for (a, d) in dr.iter().enumerate() {
+            let c = apply(d, self.fairlead);
+            for i in 0..3 {
+                jm[i][a] = c[i];
+            }
+        }
+        let skew = |v: V3| [[0.0, -v[2], v[1]], [v[2], 0.0, -v[0]], [-v[1], v[0], 0.0]];
+        let mul = |a: &M3, c: &M3| {
+            let mut o = [[0.0; 3]; 3];
+            for i in 0..3 {
+                for j in 0..3 {
+                    o[i][j] = a[i][0] * c[0][j] + a[i][1] * c[1][j] + a[i][2] * c[2][j];
+                }
+            }
+            o
+        };
+        let kpj = mul(&kp, &jm);
+        let rk = mul(&skew(arm), &kp);
+        let rkj = mul(&skew(arm), &kpj);
+        let fj = mul(&skew(f), &jm);
+        for i in 0..3 {
+            for j in 0..3 {
+                k[(b + i) * n + b + j] += kp[i][j];
+                k[(b + i) * n + b + 3 + j] += kpj[i][j];
+                k[(b + 3 + i) * n + b + j] += rk[i][j];
+                k[(b + 3 + i) * n + b + 3 + j] += rkj[i][j] + fj[i][j];
+            }
+        }
+    }
+
     /// Distance fairlead-anchor with the body at its reference position.
     pub fn initial_distance(&self, origins: &[V3]) -> f64 {
         let o = origins[self.body];

@@ -25,6 +25,30 @@ pub fn rotation(phi: f64, theta: f64, psi: f64) -> M3 {
     ]
 }
 
+/// The derivatives dR/dphi, dR/dtheta, dR/dpsi of [`rotation`] (the product rule on
+/// R = Rz(psi) Ry(theta) Rx(phi)).
+pub fn rotation_derivatives(phi: f64, theta: f64, psi: f64) -> [M3; 3] {
+    let (sf, cf) = phi.sin_cos();
+    let (st, ct) = theta.sin_cos();
+    let (sp, cp) = psi.sin_cos();
+    let rx = [[1.0, 0.0, 0.0], [0.0, cf, -sf], [0.0, sf, cf]];
+    let ry = [[ct, 0.0, st], [0.0, 1.0, 0.0], [-st, 0.0, ct]];
+    let rz = [[cp, -sp, 0.0], [sp, cp, 0.0], [0.0, 0.0, 1.0]];
+    let drx = [[0.0; 3], [0.0, -sf, -cf], [0.0, cf, -sf]];
+    let dry = [[-st, 0.0, ct], [0.0; 3], [-ct, 0.0, -st]];
+    let drz = [[-sp, -cp, 0.0], [cp, -sp, 0.0], [0.0; 3]];
+    let mul = |a: &M3, b: &M3| {
+        let mut c = [[0.0; 3]; 3];
+        for i in 0..3 {
+            for j in 0..3 {
+                c[i][j] = a[i][0] * b[0][j] + a[i][1] * b[1][j] + a[i][2] * b[2][j];
+            }
+        }
+        c
+    };
+    [mul(&mul(&rz, &ry), &drx), mul(&mul(&rz, &dry), &rx), mul(&mul(&drz, &ry), &rx)]
+}
+
 /// R p.
 pub fn apply(r: &M3, p: V3) -> V3 {
     [

@@ -329,7 +329,7 @@ fn run_any(
     let mut rates = vec![0.0; 4 * nx];
     let zero_a = vec![0.0; nn];
     for l in loads.iter_mut() {
-        l.accepted(&Accepted { index: 0, t: 0.0, y: &x[..nn], v: &x[nn..2 * nn], a_previous: &zero_a });
+        l.accepted(&Accepted { index: 0, t: 0.0, y: &x[..nn], v: &x[nn..2 * nn], a_previous: &zero_a })?;
     }
     for k in 0..=ns {
         if k % 2048 == 2047 && cancel() {
@@ -392,7 +392,7 @@ fn run_any(
                 y: &x[..nn],
                 v: &x[nn..2 * nn],
                 a_previous: &rates[nn..2 * nn],
-            });
+            })?;
         }
     }
     Ok(())

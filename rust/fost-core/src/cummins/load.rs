@@ -62,6 +62,9 @@ pub trait Load: Send + Sync {
 pub trait LoadRun: Send {
     /// Add this load's generalised force (n + m entries) at one RK stage to `f`.
     fn force(&mut self, stage: &Stage, f: &mut [f64]);
-    /// Called once with the initial state (index 0) and after every accepted step.
-    fn accepted(&mut self, _step: &Accepted) {}
+    /// Called once with the initial state (index 0) and after every accepted step; an error
+    /// stops the run (e.g. an external model that failed to advance).
+    fn accepted(&mut self, _step: &Accepted) -> Result<()> {
+        Ok(())
+    }
 }

@@ -51,6 +51,7 @@
 //!    load-free system.
 
 pub mod catenary;
+pub mod coupled;
 pub mod forced;
 pub mod geometry;
 pub mod integrate;

@@ -217,10 +217,30 @@ pub fn lines_force(
 }
 
 /// Linear stiffness -dF/dx (n x n, row-major) of springs and catenaries about the body state
-/// `x0` (n), by central differences of the exact force (step 1e-5 of the longest line, 1e-5 rad
-/// in rotation; the catenaries are solved to 1e-11 of their length, so the difference quotient
-/// carries a relative error below 1e-6; the truncation error is O(step^2)).
+/// `x0` (n): the catenaries' analytic Jacobian ([`CatenaryLine::add_stiffness`]) and the
+/// springs' central differences ([`lines_stiffness_central`]).
 pub fn lines_stiffness(springs: &[Spring], catenaries: &[CatenaryLine], origins: &[V3], x0: &[f64]) -> Vec<f64> {
+    let mut k = if springs.is_empty() {
+        vec![0.0; x0.len() * x0.len()]
+    } else {
+        lines_stiffness_central(springs, &[], origins, x0)
+    };
+    for c in catenaries {
+        c.add_stiffness(origins, x0, &mut k);
+    }
+    k
+}
+
+/// [`lines_stiffness`] by central differences of the exact force (step 1e-5 of the longest
+/// line, 1e-5 rad in rotation; the catenaries are solved to 1e-11 of their length, so the
+/// difference quotient carries a relative error below 1e-6; the truncation error is
+/// O(step^2)).
+pub fn lines_stiffness_central(
+    springs: &[Spring],
+    catenaries: &[CatenaryLine],
+    origins: &[V3],
+    x0: &[f64],
+) -> Vec<f64> {
     let n = x0.len();
     let scale = springs
         .iter()

@@ -87,9 +87,10 @@ fn load_trait_force_equals_matrix_term() {
         fn force(&mut self, stage: &Stage, f: &mut [f64]) {
             f[0] -= self.0 * stage.y[0];
         }
-        fn accepted(&mut self, step: &Accepted) {
+        fn accepted(&mut self, step: &Accepted) -> crate::error::Result<()> {
             assert_eq!(step.index, self.1);
             self.1 += 1;
+            Ok(())
         }
     }
     let a = decay(&one_dof(Radiation::StateSpace(exact_ss()), 0.05, vec![], 400.0), 400);

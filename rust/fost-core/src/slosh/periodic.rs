@@ -408,13 +408,14 @@ impl LoadRun for PeriodicRun<'_> {
         }
     }
 
-    fn accepted(&mut self, step: &Accepted) {
+    fn accepted(&mut self, step: &Accepted) -> crate::error::Result<()> {
         let v = step.v[..self.load.n].to_vec();
         if step.index == self.history.len() {
             self.history.push(v);
         } else if step.index < self.history.len() {
             self.history[step.index] = v;
         }
+        Ok(())
     }
 }
 

@@ -209,3 +209,48 @@ fn force_on_the_body_points_to_the_anchor_and_down() {
     }
     assert!(rel(st.tension, s.h.hypot(s.v)) < 1e-12 && st.laid > 0.0 && st.uplift == 0.0);
 }
+
+/// The analytic 6 x 6 stiffness equals the central differences of the exact force, to 1e-5 of
+/// each 3 x 3 block's largest entry (the differences carry about 1e-6 from the solver's
+/// tolerance), in every regime away from its switching surfaces, with the body displaced and
+/// rotated: suspended with anchor uplift (taut), touchdown, touchdown with friction (the
+/// Jacobian is not symmetric then), slack (H = 0) and a line on a second body.
+#[test]
+fn analytic_stiffness_matches_central_differences() {
+    use crate::cummins::mooring::{lines_stiffness, lines_stiffness_central};
+    let origins = [[0.0, 0.0, 0.0], [40.0, 10.0, 0.0]];
+    let mut x = vec![0.0; 12];
+    x[..6].copy_from_slice(&[1.5, -0.7, 0.3, 0.05, -0.03, 0.2]);
+    x[6..].copy_from_slice(&[-0.4, 0.2, -0.1, -0.02, 0.04, -0.1]);
+    let cases = [
+        // (body, fairlead, anchor, L, w, EA, C_B)
+        (0, [10.0, -5.0, -3.0], [160.0, -20.0, -30.0], 150.0, 1200.0, 6e8, 0.0), // suspended, uplift
+        (0, [10.0, -5.0, -3.0], [260.0, -40.0, -30.0], 300.0, 1200.0, 6e8, 0.0), // touchdown
+        (0, [-8.0, 6.0, -2.0], [-250.0, 180.0, -30.0], 320.0, 900.0, 3e8, 0.6), // friction
+        (0, [5.0, 5.0, -2.0], [90.0, 60.0, -30.0], 200.0, 1000.0, 4e8, 0.0),    // slack, H = 0
+        (1, [3.0, 2.0, -1.0], [240.0, 90.0, -30.0], 240.0, 300.0, 5e7, 0.0),    // second body
+    ];
+    for (ci, &(body, fairlead, anchor, length, weight, ea, friction)) in cases.iter().enumerate() {
+        let c = CatenaryLine { body, fairlead, anchor, length, weight, ea, friction };
+        let ka = lines_stiffness(&[], std::slice::from_ref(&c), &origins, &x);
+        let kc = lines_stiffness_central(&[], std::slice::from_ref(&c), &origins, &x);
+        let b = 6 * body;
+        for (bi, bj) in [(0, 0), (0, 3), (3, 0), (3, 3)] {
+            let at = |k: &[f64], i: usize, j: usize| k[(b + bi + i) * 12 + b + bj + j];
+            let scale = (0..9).map(|e| at(&kc, e / 3, e % 3).abs()).fold(0.0, f64::max).max(1e-3);
+            for e in 0..9 {
+                let (i, j) = (e / 3, e % 3);
+                let d = (at(&ka, i, j) - at(&kc, i, j)).abs();
+                assert!(d <= 1e-5 * scale, "case {ci} block ({bi},{bj}) [{i}][{j}]: {} vs {}", at(&ka, i, j), at(&kc, i, j));
+            }
+        }
+        // Nothing outside the line's body block.
+        for i in 0..12 {
+            for j in 0..12 {
+                if !(b..b + 6).contains(&i) || !(b..b + 6).contains(&j) {
+                    assert_eq!(ka[i * 12 + j], 0.0);
+                }
+            }
+        }
+    }
+}
