@@ -22,7 +22,9 @@ import contextlib
 import math
 import os
 import re
+import shutil
 import tempfile
+import weakref
 from collections.abc import Iterator, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -288,8 +290,8 @@ class MoorDyn:
         #: quasi-static catenaries by these dynamic lines (and fills their output columns).
         self.replaces_catenaries = False
         self.point_tensions = False
+        self._lines: tuple[CatenaryLine, ...] = ()
         self._last_tensions: NDArray[np.float64] = np.zeros((0, 0))
-        self._tmp: Any = None
         if self.coupled.options.get("disableouttime", "0") in ("0", "false"):
             import warnings
 
@@ -323,6 +325,7 @@ class MoorDyn:
         rho: float = 1025.0,
         g: float = 9.81,
         coupling: str = "extrapolate",
+        dt: float | None = None,
         path: str | os.PathLike[str] | None = None,
     ) -> MoorDyn:
         """Write a MoorDyn input file of fost's catenary lines and return its model.
@@ -333,9 +336,11 @@ class MoorDyn:
         coefficients ``coefficients`` = (Cd, Ca, CdAx, CaAx); internal damping
         ``damping_ratio`` of critical, MoorDyn's ``BA = -zeta``), a fixed anchor point, a
         coupled fairlead point (the fairlead with its body at the reference position) and a
-        line of ``segments`` segments. The options set the water depth, g and rho, an internal
-        step of :data:`CFL` times the shortest segment's axial transit time, and no console or
-        file output. The file goes to ``path`` (a temporary file by default, kept as long as
+        line of ``segments`` segments. The options set the water depth, g and rho, the
+        internal step ``dt`` (by default :data:`CFL` times the shortest segment's axial transit
+        time; a larger one is refused as unstable), the older dynamic-relaxation solver for the
+        initial state (``ICgenDynamic``; the stationary solver fails on lines lying on the
+        seabed), and no console or file output. The file goes to ``path`` (a temporary file by default, kept as long as
         the model). Seabed friction is not written (MoorDyn's is a different model).
         """
         if not lines:
@@ -371,6 +376,13 @@ class MoorDyn:
             pts.append(f"{2 * k + 2} Coupled {f[0]:.10g} {f[1]:.10g} {f[2]:.10g} 0 0 0 0")
             rows.append(f"{k + 1} type{k + 1} {2 * k + 1} {2 * k + 2} {ln.length:.10g} {int(segments)} -")
             dtm = min(dtm, CFL * (ln.length / segments) / math.sqrt(ln.EA / m))
+        if dt is not None:
+            if not (np.isfinite(dt) and 0 < dt <= dtm * (1 + 1e-9)):
+                raise InputError(
+                    f"dt: MoorDyn's internal step must be in (0, {dtm:.4g}] s for these lines "
+                    f"(CFL {CFL} of the shortest segment's axial transit time), got {dt}"
+                )
+            dtm = float(dt)
         text = "\n".join(
             [
                 "--------------------- MoorDyn Input File ------------------------------------",
@@ -402,31 +414,50 @@ class MoorDyn:
         )
         tmp = None
         if path is None:
-            tmp = tempfile.TemporaryDirectory(prefix="fost-moordyn-")
-            path = Path(tmp.name) / "lines.dat"
+            tmp = tempfile.mkdtemp(prefix="fost-moordyn-")
+            path = Path(tmp) / "lines.dat"
         Path(path).write_text(text)
         # The fairleads' points are the coupled ones; their body and arm come from the lines.
         md = cls(path, coupling=coupling)
-        md._tmp = tmp
-        md.replaces_catenaries = True
+        if tmp is not None:
+            # The temporary file lives as long as the model.
+            weakref.finalize(md, shutil.rmtree, tmp, True)
         md.point_tensions = True
+        md._lines = tuple(lines)
         md._points = [(ln.body, tuple(float(c) for c in ln.fairlead)) for ln in lines]
         return md
 
     @classmethod
-    def from_body(cls, body: Any, **kwargs: Any) -> MoorDyn:
-        """:meth:`from_lines` of a :class:`~fost.Body`'s catenary lines, at its depth, rho, g."""
+    def from_body(cls, body: Any, *, depth: float | None = None, **kwargs: Any) -> MoorDyn:
+        """:meth:`from_lines` of a :class:`~fost.Body`'s catenary lines, at its depth (or
+        ``depth``), rho and g. :func:`fost.simulate` then runs these dynamic lines instead of
+        the body's quasi-static catenaries, and reports their fairlead tensions in the
+        catenaries' ``line_tensions`` columns."""
         lines = getattr(body, "catenary_lines", ())
         if not lines:
             raise InputError("moordyn: the body has no CatenaryLine moorings to make dynamic")
-        return cls.from_lines(
+        md = cls.from_lines(
             lines,
-            body.hydro.depth,
+            body.hydro.depth if depth is None else depth,
             reference_points=body.reference_points,
             rho=body.hydro.rho,
             g=body.hydro.g,
             **kwargs,
         )
+        md.replaces_catenaries = True
+        return md
+
+    def check_body(self, body: Any) -> None:
+        """Raise :class:`~fost.InputError` when this model cannot be coupled to ``body``."""
+        nb = np.asarray(body.reference_points).reshape(-1, 3).shape[0]
+        self._objects(np.asarray(body.reference_points, dtype=float).reshape(-1, 3))
+        if self.replaces_catenaries and tuple(body.catenary_lines) != self._lines:
+            raise InputError(
+                "moordyn: this model was built from another body's catenary lines "
+                "(MoorDyn.from_body(body) builds one for this body)"
+            )
+        if body.n != 6 * nb:
+            raise InputError(f"moordyn: the body has {body.n} DOFs; MoorDyn couples 6 per body")
 
     def _objects(self, reference_points: NDArray[np.float64]) -> list[tuple[int, Any]]:
         """The core's coupled objects for bodies with these reference points."""
@@ -467,8 +498,9 @@ class MoorDyn:
 
         ``displacement`` (n_t, n) of the bodies (6 DOFs each) at the increasing ``time``
         (n_t,); ``velocity`` by second-order finite differences (``numpy.gradient``) unless
-        given. MoorDyn is initialised at ``time[0]`` and stepped from each time to the next,
-        as in a run (the forced-motion driver of ``fost.forced``, for dynamic lines). The
+        given (only its first row is used: MoorDyn is initialised at ``time[0]`` with it, then
+        stepped from each time to the next along the chord between the positions, as in a
+        run; the forced-motion driver of ``fost.forced``, for dynamic lines). The
         loads on each body are its force and moment about its displaced reference point.
         """
         t = np.asarray(time, dtype=float)

@@ -132,6 +132,8 @@ def simulate(
             )
     validity.check_kernel_length(body, kernel_length, radiation)
     validity.check_wave_band(wave, dt)
+    if moordyn is not None:
+        moordyn.check_body(body)
     if moordyn is not None and period is not None:
         raise InputError("moordyn: tank_model='kernel' runs (periodic steady states) take no MoorDyn")
     prep = body.prepare(

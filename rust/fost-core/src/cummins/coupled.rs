@@ -2,15 +2,19 @@
 //! mooring model such as MoorDyn), coupled to the RK4 integrator as a [`Load`].
 //!
 //! # What the coupling does
-//! Such a model takes the kinematics of its coupled objects at the end of a time interval and
-//! returns their loads there (MoorDyn's `Step(x, xd, t, dt)`); it cannot be evaluated at an RK
-//! stage and then go back. So it is stepped **once per accepted fost step**:
+//! Such a model takes the position and velocity of its coupled objects at the start t of an
+//! interval, moves them along the straight path `x + xd (tau - t)` over its own internal steps,
+//! and returns their loads at the end t + dt (MoorDyn's `Step(x, xd, t, dt)`: "positions and
+//! velocities ... at this instant, to be used later for extrapolating motions", MoorDyn2.cpp);
+//! it cannot be evaluated at an RK stage and then go back. So it is stepped **once per accepted
+//! fost step**:
 //!
 //! * at the start (index 0) it is initialised with the initial state and returns the loads
 //!   `F_0` (MoorDyn: `Init`, then a step of length 0);
-//! * after each accepted step k -> k + 1 it is advanced from t_k to t_{k+1} with the coupled
-//!   objects' positions and velocities of the accepted state at t_{k+1}, and returns `F_{k+1}`
-//!   (MoorDyn interpolates the kinematics linearly over its own internal steps);
+//! * after each accepted step k -> k + 1 it is advanced from t_k to t_{k+1} along the chord
+//!   from the coupled objects' positions at t_k to those of the accepted state at t_{k+1}
+//!   (`x = x_k`, `xd = (x_{k+1} - x_k) / dt`), so that it ends exactly at the accepted state
+//!   and returns its loads there, `F_{k+1}` (the chord is within O(dt^2) of the RK4 path);
 //! * at the RK stages of the step from t_k (stage fraction c = 0, 1/2, 1 of dt) the load is
 //!   [`Coupling::Extrapolate`]: `F_k + c (F_k - F_{k-1})` (linear extrapolation from the last
 //!   two accepted steps; `F_0` held over the first step), or [`Coupling::Hold`]: `F_k`.
@@ -62,7 +66,8 @@ impl CoupledObject {
 pub trait ExternalModel: Send {
     /// Initialise the model with the initial kinematics and write the initial loads to `f`.
     fn init(&mut self, x: &[f64], xd: &[f64], f: &mut [f64]) -> Result<()>;
-    /// Advance from `t` to `t + dt` with the kinematics at `t + dt`; write the loads there.
+    /// Advance from `t` to `t + dt`, the coupled DOFs moving along `x + xd (tau - t)`; write
+    /// the loads at `t + dt`.
     fn step(&mut self, x: &[f64], xd: &[f64], t: f64, dt: f64, f: &mut [f64]) -> Result<()>;
 }
 
@@ -176,12 +181,21 @@ impl SteppedLoad {
 impl SteppedLoad {
     /// Drive one run of the model along a prescribed hull motion: rows of `y` and `v`
     /// (n_t, n) at the times `t` (increasing); returns the generalised loads (n_t, n), the
-    /// first from the model's initialisation at `t[0]`, each next one from a step from the
-    /// previous time (the forced-motion driver of [`super::forced`], for dynamic lines).
-    pub fn drive(&self, t: &[f64], y: ndarray::ArrayView2<f64>, v: ndarray::ArrayView2<f64>) -> Result<ndarray::Array2<f64>> {
+    /// first from the model's initialisation at `t[0]` (with the velocities `v[0]`), each next
+    /// one from a step from the previous time along the chord, as in a run (the forced-motion
+    /// driver of [`super::forced`], for dynamic lines).
+    pub fn drive(
+        &self,
+        t: &[f64],
+        y: ndarray::ArrayView2<f64>,
+        v: ndarray::ArrayView2<f64>,
+    ) -> Result<ndarray::Array2<f64>> {
         let (nt, n) = y.dim();
         if v.dim() != (nt, n) || t.len() != nt || nt == 0 {
-            return Err(FostError::input("motion", format!("t ({}), y {:?} and v {:?} differ", t.len(), y.dim(), v.dim())));
+            return Err(FostError::input(
+                "motion",
+                format!("t ({}), y {:?} and v {:?} differ", t.len(), y.dim(), v.dim()),
+            ));
         }
         if t.windows(2).any(|w| !(w[1] > w[0])) {
             return Err(FostError::input("t", "must be increasing"));
@@ -191,6 +205,7 @@ impl SteppedLoad {
         let mut model = self.factory.start(&ctx)?;
         let nd = self.dofs();
         let (mut x, mut xd, mut f) = (vec![0.0; nd], vec![0.0; nd], vec![0.0; nd]);
+        let mut x_prev = vec![0.0; nd];
         let mut out = ndarray::Array2::zeros((nt, n));
         for r in 0..nt {
             let (yr, vr) = (y.row(r).to_vec(), v.row(r).to_vec());
@@ -199,8 +214,14 @@ impl SteppedLoad {
             if r == 0 {
                 model.init(&x, &xd, &mut f)?;
             } else {
-                model.step(&x, &xd, t[r - 1], t[r] - t[r - 1], &mut f)?;
+                // Along the chord, as in a run.
+                let h = t[r] - t[r - 1];
+                for ((d, &a), &b) in xd.iter_mut().zip(&x).zip(&x_prev) {
+                    *d = (a - b) / h;
+                }
+                model.step(&x_prev, &xd, t[r - 1], h, &mut f)?;
             }
+            std::mem::swap(&mut x, &mut x_prev);
             let mut g = vec![0.0; n];
             self.generalised(&yr, &f, &mut g);
             out.row_mut(r).assign(&ndarray::ArrayView1::from(&g));
@@ -229,6 +250,7 @@ impl Load for SteppedLoad {
             dt: ctx.dt,
             x: vec![0.0; nd],
             xd: vec![0.0; nd],
+            x_prev: vec![0.0; nd],
             f: vec![0.0; nd],
             now: vec![0.0; ctx.n],
             prev: vec![0.0; ctx.n],
@@ -243,6 +265,8 @@ struct SteppedRun<'a> {
     dt: f64,
     x: Vec<f64>,
     xd: Vec<f64>,
+    /// The coupled DOFs' positions at the last accepted step.
+    x_prev: Vec<f64>,
     f: Vec<f64>,
     /// Generalised hull loads F_k and F_{k-1} (n).
     now: Vec<f64>,
@@ -267,13 +291,15 @@ impl LoadRun for SteppedRun<'_> {
         if step.index == 0 {
             self.model.init(&self.x, &self.xd, &mut self.f)?;
         } else {
-            self.model.step(&self.x, &self.xd, step.t - self.dt, self.dt, &mut self.f)?;
+            // The chord from the last accepted positions to these.
+            for ((d, &a), &b) in self.xd.iter_mut().zip(&self.x).zip(&self.x_prev) {
+                *d = (a - b) / self.dt;
+            }
+            self.model.step(&self.x_prev, &self.xd, step.t - self.dt, self.dt, &mut self.f)?;
         }
+        std::mem::swap(&mut self.x, &mut self.x_prev);
         if self.f.iter().any(|v| !v.is_finite()) {
-            return Err(FostError::numerical(
-                "external model",
-                format!("non-finite loads at t = {:.6} s", step.t),
-            ));
+            return Err(FostError::numerical("external model", format!("non-finite loads at t = {:.6} s", step.t)));
         }
         std::mem::swap(&mut self.now, &mut self.prev);
         self.now.fill(0.0);
@@ -301,8 +327,10 @@ mod tests {
             f[0] = -self.k * (x[0] - self.x0);
             Ok(())
         }
-        fn step(&mut self, x: &[f64], xd: &[f64], _t: f64, _dt: f64, f: &mut [f64]) -> Result<()> {
-            self.init(x, xd, f)
+        fn step(&mut self, x: &[f64], xd: &[f64], _t: f64, dt: f64, f: &mut [f64]) -> Result<()> {
+            // The loads at the end of the straight path.
+            let end = [x[0] + xd[0] * dt];
+            self.init(&end, xd, f)
         }
     }
     struct Factory {
@@ -357,7 +385,7 @@ mod tests {
     /// (extrapolate): the orders the module docs state.
     #[test]
     fn coupling_orders_are_one_for_hold_and_two_for_extrapolation() {
-        let (k, t_end) = (1.0, 10.0);
+        let (k, t_end): (f64, f64) = (1.0, 10.0);
         let exact = t_end.cos();
         let err = |coupling, dt| {
             let load = SteppedLoad::new(

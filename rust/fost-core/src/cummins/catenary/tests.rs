@@ -226,9 +226,9 @@ fn analytic_stiffness_matches_central_differences() {
         // (body, fairlead, anchor, L, w, EA, C_B)
         (0, [10.0, -5.0, -3.0], [160.0, -20.0, -30.0], 150.0, 1200.0, 6e8, 0.0), // suspended, uplift
         (0, [10.0, -5.0, -3.0], [260.0, -40.0, -30.0], 300.0, 1200.0, 6e8, 0.0), // touchdown
-        (0, [-8.0, 6.0, -2.0], [-250.0, 180.0, -30.0], 320.0, 900.0, 3e8, 0.6), // friction
-        (0, [5.0, 5.0, -2.0], [90.0, 60.0, -30.0], 200.0, 1000.0, 4e8, 0.0),    // slack, H = 0
-        (1, [3.0, 2.0, -1.0], [240.0, 90.0, -30.0], 240.0, 300.0, 5e7, 0.0),    // second body
+        (0, [-8.0, 6.0, -2.0], [-250.0, 180.0, -30.0], 320.0, 900.0, 3e8, 0.6),  // friction
+        (0, [5.0, 5.0, -2.0], [90.0, 60.0, -30.0], 200.0, 1000.0, 4e8, 0.0),     // slack, H = 0
+        (1, [3.0, 2.0, -1.0], [240.0, 90.0, -30.0], 240.0, 300.0, 5e7, 0.0),     // second body
     ];
     for (ci, &(body, fairlead, anchor, length, weight, ea, friction)) in cases.iter().enumerate() {
         let c = CatenaryLine { body, fairlead, anchor, length, weight, ea, friction };
@@ -241,7 +241,12 @@ fn analytic_stiffness_matches_central_differences() {
             for e in 0..9 {
                 let (i, j) = (e / 3, e % 3);
                 let d = (at(&ka, i, j) - at(&kc, i, j)).abs();
-                assert!(d <= 1e-5 * scale, "case {ci} block ({bi},{bj}) [{i}][{j}]: {} vs {}", at(&ka, i, j), at(&kc, i, j));
+                assert!(
+                    d <= 1e-5 * scale,
+                    "case {ci} block ({bi},{bj}) [{i}][{j}]: {} vs {}",
+                    at(&ka, i, j),
+                    at(&kc, i, j)
+                );
             }
         }
         // Nothing outside the line's body block.
