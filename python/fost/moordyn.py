@@ -70,7 +70,7 @@ _ERRCODES = {
 def moordyn_available() -> bool:
     """Return True when the ``moordyn`` package (the ``[moordyn]`` extra) can be imported."""
     try:
-        import moordyn  # noqa: F401
+        import moordyn  # type: ignore[import-untyped]  # noqa: F401
     except ImportError:
         return False
     return True
@@ -78,7 +78,7 @@ def moordyn_available() -> bool:
 
 def _module() -> Any:
     try:
-        import moordyn
+        import moordyn  # type: ignore[import-untyped]
     except ImportError:
         raise InputError(
             "moordyn: MoorDyn is not installed; install fost's extra with "
@@ -106,10 +106,19 @@ def _captured() -> Iterator[list[str]]:
 
 
 def _reason(lines: list[str]) -> str:
-    """MoorDyn's own error lines, shortened."""
-    errs = [ln.strip() for ln in lines if "ERR" in ln or "rror" in ln]
-    errs = [re.sub(r"^ERR \S+ \S+\(\): ", "", e) for e in errs]
-    return "; ".join(errs[-3:]) if errs else "no message"
+    """Return MoorDyn's own message: its first ``ERR`` line and the two lines after it.
+
+    (The source location is dropped; the lines after it are the offending input line and what
+    is wrong with it.)
+    """
+    first = next((k for k, ln in enumerate(lines) if ln.lstrip().startswith("ERR")), None)
+    if first is None:
+        return "MoorDyn printed no error message"
+    out = [re.sub(r"^ERR \S+ \S+\(\): ", "", lines[first].strip())]
+    for ln in lines[first + 1 : first + 3]:
+        if ln.strip() and not ln.lstrip().startswith(("ERR", "Error (")):
+            out.append(ln.strip())
+    return " ".join(out)
 
 
 @dataclass(frozen=True)
@@ -291,6 +300,7 @@ class MoorDyn:
         self.replaces_catenaries = False
         self.point_tensions = False
         self._lines: tuple[CatenaryLine, ...] = ()
+        self._points: list[tuple[int, tuple[float, ...]]] | None = None
         self._last_tensions: NDArray[np.float64] = np.zeros((0, 0))
         if self.coupled.options.get("disableouttime", "0") in ("0", "false"):
             import warnings
@@ -339,9 +349,11 @@ class MoorDyn:
         line of ``segments`` segments. The options set the water depth, g and rho, the
         internal step ``dt`` (by default :data:`CFL` times the shortest segment's axial transit
         time; a larger one is refused as unstable), the older dynamic-relaxation solver for the
-        initial state (``ICgenDynamic``; the stationary solver fails on lines lying on the
-        seabed), and no console or file output. The file goes to ``path`` (a temporary file by default, kept as long as
-        the model). Seabed friction is not written (MoorDyn's is a different model).
+        initial state (``ICgenDynamic``; MoorDyn's stationary solver fails on these lines when
+        the fairlead is at the waterline) converged to 1e-6 in the tensions (``threshIC``; the
+        default 1e-3 leaves about 1 % in the fairlead force), and no console or file output.
+        The file goes to ``path`` (a temporary file by default, kept as long as the model).
+        Seabed friction is not written (MoorDyn's is a different model).
         """
         if not lines:
             raise InputError("moordyn: no catenary lines to build a MoorDyn model from")
@@ -351,14 +363,18 @@ class MoorDyn:
             raise InputError(f"segments: at least 2, got {segments}")
         ref = np.asarray(reference_points, dtype=float).reshape(-1, 3)
         n = len(lines)
-        diam = [diameter] * n if diameter is None or np.isscalar(diameter) else list(diameter)
+        diam: list[Any] = (
+            [diameter] * n if diameter is None or np.isscalar(diameter) else list(diameter)  # type: ignore[arg-type]
+        )
         if len(diam) != n:
             raise InputError(f"diameter: {len(diam)} values for {n} lines")
         types, pts, rows, dtm = [], [], [], math.inf
         cd, ca, cdax, caax = coefficients
         for k, ln in enumerate(lines):
             if ln.body >= ref.shape[0]:
-                raise InputError(f"moorings[{k}] ({ln.label(k)}): body {ln.body} has no reference point")
+                raise InputError(
+                    f"moorings[{k}] ({ln.label(k)}): body {ln.body} has no reference point"
+                )
             w = ln.weight_in_water
             d = (
                 math.sqrt(4 * w / (g * math.pi * (STEEL_DENSITY - rho)))
@@ -374,7 +390,9 @@ class MoorDyn:
             f = ref[ln.body] + np.asarray(ln.fairlead)
             pts.append(f"{2 * k + 1} Fixed {a[0]:.10g} {a[1]:.10g} {a[2]:.10g} 0 0 0 0")
             pts.append(f"{2 * k + 2} Coupled {f[0]:.10g} {f[1]:.10g} {f[2]:.10g} 0 0 0 0")
-            rows.append(f"{k + 1} type{k + 1} {2 * k + 1} {2 * k + 2} {ln.length:.10g} {int(segments)} -")
+            rows.append(
+                f"{k + 1} type{k + 1} {2 * k + 1} {2 * k + 2} {ln.length:.10g} {int(segments)} -"
+            )
             dtm = min(dtm, CFL * (ln.length / segments) / math.sqrt(ln.EA / m))
         if dt is not None:
             if not (np.isfinite(dt) and 0 < dt <= dtm * (1 + 1e-9)):
@@ -406,6 +424,8 @@ class MoorDyn:
                 f"{g:.10g} g",
                 f"{rho:.10g} rho",
                 "1 ICgenDynamic",
+                "1e-6 threshIC",
+                "600 TmaxIC",
                 "1 disableOutput",
                 "1 disableOutTime",
                 "------------------------- need this line -------------------------------------",
@@ -429,10 +449,12 @@ class MoorDyn:
 
     @classmethod
     def from_body(cls, body: Any, *, depth: float | None = None, **kwargs: Any) -> MoorDyn:
-        """:meth:`from_lines` of a :class:`~fost.Body`'s catenary lines, at its depth (or
-        ``depth``), rho and g. :func:`fost.simulate` then runs these dynamic lines instead of
-        the body's quasi-static catenaries, and reports their fairlead tensions in the
-        catenaries' ``line_tensions`` columns."""
+        """Return :meth:`from_lines` of a :class:`~fost.Body`'s catenary lines.
+
+        At the body's depth (or ``depth``), rho and g. :func:`fost.simulate` then runs these
+        dynamic lines instead of the body's quasi-static catenaries, and reports their fairlead
+        tensions in the catenaries' ``line_tensions`` columns.
+        """
         lines = getattr(body, "catenary_lines", ())
         if not lines:
             raise InputError("moordyn: the body has no CatenaryLine moorings to make dynamic")
@@ -460,9 +482,9 @@ class MoorDyn:
             raise InputError(f"moordyn: the body has {body.n} DOFs; MoorDyn couples 6 per body")
 
     def _objects(self, reference_points: NDArray[np.float64]) -> list[tuple[int, Any]]:
-        """The core's coupled objects for bodies with these reference points."""
+        """Return the core's coupled objects for bodies with these reference points."""
         nb = reference_points.shape[0]
-        pts = getattr(self, "_points", None)
+        pts: list[Any] | None = self._points
         if self.coupled.bodies > nb:
             raise InputError(
                 f"moordyn: {self.path} couples {self.coupled.bodies} bodies; the body has {nb}"
@@ -475,8 +497,10 @@ class MoorDyn:
         return [(b, None) for b in range(self.coupled.bodies)] + list(pts)
 
     def load(self, reference_points: Any, every: int = 1) -> Any:
-        """The core's external load for bodies with ``reference_points`` (n_body, 3); the
-        tensions are kept every ``every`` steps."""
+        """Return the core's external load for bodies with ``reference_points`` (n_body, 3).
+
+        The tensions are kept every ``every`` steps (the run's output stride).
+        """
         ref = np.ascontiguousarray(np.asarray(reference_points, dtype=float).reshape(-1, 3))
         return _core.ExternalLoad(
             lambda: _Run(self, every),
@@ -506,9 +530,7 @@ class MoorDyn:
         t = np.asarray(time, dtype=float)
         x = np.ascontiguousarray(np.asarray(displacement, dtype=float))
         if x.ndim != 2 or x.shape[0] != t.size or x.shape[1] % 6:
-            raise InputError(
-                f"displacement: shape {x.shape}, expected ({t.size}, 6 per body)"
-            )
+            raise InputError(f"displacement: shape {x.shape}, expected ({t.size}, 6 per body)")
         xd = (
             np.gradient(x, t, axis=0, edge_order=2)
             if velocity is None
@@ -516,12 +538,8 @@ class MoorDyn:
         )
         ref = np.asarray(reference_points, dtype=float).reshape(-1, 3)
         if ref.shape[0] != x.shape[1] // 6:
-            raise InputError(
-                f"reference_points: {ref.shape[0]} for {x.shape[1] // 6} bodies"
-            )
-        return np.asarray(
-            self.load(ref).drive(t.tolist(), x, np.ascontiguousarray(xd))
-        )
+            raise InputError(f"reference_points: {ref.shape[0]} for {x.shape[1] // 6} bodies")
+        return np.asarray(self.load(ref).drive(t.tolist(), x, np.ascontiguousarray(xd)))
 
     def __repr__(self) -> str:
         return (

@@ -135,7 +135,9 @@ def simulate(
     if moordyn is not None:
         moordyn.check_body(body)
     if moordyn is not None and period is not None:
-        raise InputError("moordyn: tank_model='kernel' runs (periodic steady states) take no MoorDyn")
+        raise InputError(
+            "moordyn: tank_model='kernel' runs (periodic steady states) take no MoorDyn"
+        )
     prep = body.prepare(
         dt,
         radiation=radiation,
