@@ -122,6 +122,9 @@ struct Params {
     w: f64,
     ea: f64,
     cb: f64,
+    /// 1 / w and 1 / EA.
+    iw: f64,
+    iea: f64,
 }
 
 /// Residual-free evaluation: the end separation (x, z) the tensions (h, v) give, the Jacobian
@@ -150,7 +153,9 @@ fn ends(h: f64, v: f64, p: &Params) -> (f64, f64, f64) {
 
 #[inline]
 fn eval(h: f64, v: f64, p: &Params) -> Eval {
-    let Params { l, w, ea, cb } = *p;
+    // The same expressions as written in the module docs, with the reciprocals of w, EA and of
+    // the repeated denominators formed once (a division costs several multiplications).
+    let Params { l, w, cb, iw, iea, .. } = *p;
     let va = v - w * l;
     // Tensions of 1e-3 .. 1e9 N: no overflow, so the plain square root (hypot is slower).
     let t = (h * h + v * v).sqrt();
@@ -158,31 +163,34 @@ fn eval(h: f64, v: f64, p: &Params) -> Eval {
         // Suspended (Jonkman eqs. 2-1, 2-2).
         let ta = (h * h + va * va).sqrt();
         let lg = ((v + t) / (va + ta)).ln();
-        let x = h / w * lg + h * l / ea;
-        let z = l * (v + va) / (t + ta) + (v * l - 0.5 * w * l * l) / ea;
+        let (s, itta) = (1.0 / (t + ta), 1.0 / (t * ta));
+        let x = h * iw * lg + h * l * iea;
+        let z = l * (v + va) * s + (v * l - 0.5 * w * l * l) * iea;
         // (1/t - 1/ta)/w = -L (v + va) / ((t + ta) t ta), and (v/t - va/ta)/w = q.
-        let cross = -h * l * (v + va) / ((t + ta) * t * ta);
-        let q = h * h * l * (v + va) / ((v * ta + va * t) * t * ta);
-        let j = [[lg / w - q + l / ea, cross], [cross, q + l / ea]];
+        let cross = -h * l * (v + va) * s * itta;
+        let q = h * h * l * (v + va) / (v * ta + va * t) * itta;
+        let j = [[lg * iw - q + l * iea, cross], [cross, q + l * iea]];
         Eval { x, z, j, ha: h, va, laid: 0.0 }
     } else {
         // Touching down (Jonkman eq. 2-3), laid length lb.
-        let lb = -va / w;
+        let lb = -va * iw;
         let lg = ((v + t) / h).ln();
-        let mut x = lb + h / w * lg + h * l / ea;
-        let z = v * v / (w * (t + h)) + v * v / (2.0 * ea * w);
-        let cross = -v * v / (w * t * (t + h));
+        let (it, ith) = (1.0 / t, 1.0 / (t + h));
+        let mut x = lb + h * iw * lg + h * l * iea;
+        let vv = v * v * iw;
+        let z = vv * ith + 0.5 * vv * iea;
+        let cross = -vv * it * ith;
         // dx/dv: d lb/dv = -1/w and d/dv [h/w ln((v + t)/h)] = h/(w t): (h/t - 1)/w = cross.
-        let mut j = [[(lg - v / t) / w + l / ea, cross], [cross, v / (t * w) + v / (ea * w)]];
+        let mut j = [[(lg - v * it) * iw + l * iea, cross], [cross, v * it * iw + v * iw * iea]];
         if cb > 0.0 {
             let xb = lb - h / (cb * w);
             if xb <= 0.0 {
-                x -= cb * w * lb * lb / (2.0 * ea);
-                j[0][1] += cb * lb / ea;
+                x -= cb * w * lb * lb * 0.5 * iea;
+                j[0][1] += cb * lb * iea;
             } else {
-                x -= (h * lb - h * h / (2.0 * cb * w)) / ea;
-                j[0][0] -= xb / ea;
-                j[0][1] += h / (ea * w);
+                x -= (h * lb - h * h / (2.0 * cb * w)) * iea;
+                j[0][0] -= xb * iea;
+                j[0][1] += h * iw * iea;
             }
         }
         let (ha, _, _) = ends(h, v, p);
@@ -207,7 +215,8 @@ fn inv2(j: &[[f64; 2]; 2]) -> Option<[[f64; 2]; 2]> {
     if det == 0.0 || !det.is_finite() {
         return None;
     }
-    Some([[j[1][1] / det, -j[0][1] / det], [-j[1][0] / det, j[0][0] / det]])
+    let id = 1.0 / det;
+    Some([[j[1][1] * id, -j[0][1] * id], [-j[1][0] * id, j[0][0] * id]])
 }
 
 const MAX_NEWTON: u32 = 40;
@@ -219,7 +228,14 @@ const ONE_STEP: f64 = 1e-5;
 
 impl CatenaryLine {
     fn params(&self) -> Params {
-        Params { l: self.length, w: self.weight, ea: self.ea, cb: self.friction }
+        Params {
+            l: self.length,
+            w: self.weight,
+            ea: self.ea,
+            cb: self.friction,
+            iw: 1.0 / self.weight,
+            iea: 1.0 / self.ea,
+        }
     }
 
     /// Convergence tolerance on the end separation (m).
@@ -278,7 +294,12 @@ impl CatenaryLine {
 
     /// The closed-form limits: the line wholly on the seabed, slack (H = 0), vertical.
     fn limit(&self, x: f64, z: f64, p: &Params) -> Option<Solution> {
-        let Params { l, w, ea, cb } = *p;
+        let Params { l, w, ea, cb, .. } = *p;
+        // Not slack and not vertical, without the square root of L_h below: L_h >= z / (1 + z w
+        // / (2 EA)) >= z (1 - z w / (2 EA)), so x > L - z + z^2 w / (2 EA) is never slack.
+        if z > 1e-12 * l && x > 1e-12 * l && x > l - z + 0.5 * z * z * w / ea {
+            return None;
+        }
         if z <= 1e-12 * l {
             // Wholly on the seabed (MoorPy's profile 0): tension from the stretch only.
             let (h, ha, k) = if x <= l {
