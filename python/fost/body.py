@@ -350,8 +350,9 @@ class Body:
         """Linear stiffness -dF/dx (n, n) of the mooring lines about the displacement ``offset``.
 
         ``offset`` (n,) in m, rad (the reference position when None): e.g. the mean position
-        under a mean drift force (:meth:`mean_offset`). Springs and catenaries are linearised
-        by central differences of their exact forces (the time domain's).
+        under a mean drift force (:meth:`mean_offset`). Catenaries are linearised by the
+        analytic Jacobian of their exact force (:meth:`CatenaryLine.stiffness`), springs by
+        central differences of theirs (the time domain's forces).
         """
         if not self._line_tuples and not self._cat_tuples:
             return np.zeros((self.n, self.n))

@@ -9,7 +9,7 @@ the anchor), anchor uplift when no line is left on the seabed, and the limits ha
 form (slack: the line hanging vertically to the seabed; vertical; wholly on the seabed). In the
 time domain it is solved at every RK stage by Newton's method warm-started from the previous
 stage. :meth:`CatenaryLine.solve` gives the same force for one body displacement, for design
-work; :meth:`CatenaryLine.stiffness` its linearisation.
+work; :meth:`CatenaryLine.stiffness` its linearisation (analytic).
 """
 
 from __future__ import annotations
@@ -248,7 +248,11 @@ class CatenaryLine:
     ) -> NDArray[np.float64]:
         """Linear stiffness -dF/dx (6, 6) of the line on its body about ``displacement``.
 
-        Central differences of the exact force (N/m, N/rad, N m/m, N m/rad).
+        The analytic Jacobian of the force (N/m, N/rad, N m/m, N m/rad): the catenary's own
+        stiffness (the inverse Jacobian of Jonkman's equations) through the fairlead geometry
+        and the body's zyx rotation (``CatenaryLine::add_stiffness`` in
+        ``fost_core::cummins::catenary`` states the formula); equal to central differences of
+        the exact force to 1e-5 in every regime (``catenary/tests.rs``).
         """
         x, o = self._state(displacement, reference_point)
         return _core.mooring_lines_stiffness([], [self._single()], o, x)
