@@ -197,7 +197,7 @@ impl SteppedLoad {
                 format!("t ({}), y {:?} and v {:?} differ", t.len(), y.dim(), v.dim()),
             ));
         }
-        if t.windows(2).any(|w| !(w[1] > w[0])) {
+        if t.windows(2).any(|w| w[1].partial_cmp(&w[0]) != Some(std::cmp::Ordering::Greater)) {
             return Err(FostError::input("t", "must be increasing"));
         }
         let dt = if nt > 1 { t[1] - t[0] } else { 0.0 };

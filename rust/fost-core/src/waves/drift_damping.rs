@@ -101,7 +101,7 @@ pub fn wave_drift_damping(
     if w.iter().chain(a2.iter()).any(|x| !x.is_finite()) || a2.iter().any(|&x| x < 0.0) {
         return Err(FostError::input("a2", "component frequencies and amplitudes must be finite, a^2 >= 0"));
     }
-    if !(g.is_finite() && g > 0.0) || !heading.is_finite() {
+    if !(g.is_finite() && g > 0.0 && heading.is_finite()) {
         return Err(FostError::input("g", format!("g = {g}, heading = {heading}: must be finite, g > 0")));
     }
     let mut out = Array2::zeros((n, n));
