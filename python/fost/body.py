@@ -353,8 +353,9 @@ class Body:
         """Linear stiffness -dF/dx (n, n) of the mooring lines about the displacement ``offset``.
 
         ``offset`` (n,) in m, rad (the reference position when None): e.g. the mean position
-        under a mean drift force (:meth:`mean_offset`). Springs and catenaries are linearised
-        by central differences of their exact forces (the time domain's).
+        under a mean drift force (:meth:`mean_offset`). Catenaries are linearised by the
+        analytic Jacobian of their exact force (:meth:`CatenaryLine.stiffness`), springs by
+        central differences of theirs (the time domain's forces).
         """
         if not self._line_tuples and not self._cat_tuples:
             return np.zeros((self.n, self.n))
@@ -742,12 +743,17 @@ class Body:
         block: int | None = None,
         wave_period: float | None = None,
         drift_damping: NDArray[np.float64] | None = None,
+        external: Any = None,
+        catenaries: bool = True,
     ) -> _Prepared:
         """Prepare (and cache) the Rust system for time step ``dt``: prepare once, run many.
 
         ``wave_period`` is required by ``tank_model="kernel"`` (periodic steady states).
         ``drift_damping`` (n, n): a sea's wave-drift damping (``fost.slow_drift``), added to
         the linear damping of the run.
+        ``external``: a ``fost._core.ExternalLoad`` (a MoorDyn model, ``fost.moordyn``) added
+        to the system, and ``catenaries=False`` leaves the quasi-static catenaries out (their
+        dynamic lines replace them); such systems are not cached.
         """
         dt = v.positive(dt, "dt")
         wdd = None if drift_damping is None else np.asarray(drift_damping, dtype=float)
@@ -760,7 +766,8 @@ class Body:
             wave_period,
             None if wdd is None else wdd.tobytes(),
         )
-        if key in self._prepared:
+        cached = external is None and catenaries
+        if cached and key in self._prepared:
             return self._prepared[key]
         periods = self.natural_periods(tank_model)
         if periods.size and dt > periods[0] / 10:
@@ -851,9 +858,10 @@ class Body:
             if len(self.reference_points)
             else None,
             springs=self._line_tuples,
-            catenaries=self._cat_tuples,
+            catenaries=self._cat_tuples if catenaries else [],
             connectors=self._conn_tuples,
             constant_force=self.constant_force,
+            external=external,
             **kwargs,
         )
         # sloshing: tanks name their modal coordinates (e.g. tank0_x1, tank0_yaw12).
@@ -881,7 +889,8 @@ class Body:
         prep = _Prepared(
             system, self.n, mm.shape[0] - self.n, names, self.line_order, self.added_mass_inf, wdd
         )
-        self._prepared[key] = prep
+        if cached:
+            self._prepared[key] = prep
         return prep
 
     def __getstate__(self) -> dict[str, Any]:
