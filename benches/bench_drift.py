@@ -12,7 +12,8 @@ Cases:
   linear 6x6 mooring, state-space radiation (the closed-form linear step, the cheapest
   integration fost has, so the drift's share is largest), Hs 3 m, Tp 9 s, dt 0.05 s.
 
-Drift data (the shipped hull files hold none): surge D(w) = 0.5 rho g B tanh(w^2 B / g)^2 ...
+Drift data: the FOST's Newman and mean runs use the body's own far-field drift (the shipped hull
+file holds Kochin functions); otherwise synthetic: surge D(w) = 0.5 rho g B tanh(w^2 B / g)^2 ...
 for a B = 35 m wide body (the wall limit rho g B / 2 at short waves), heave and pitch a tenth;
 the QTF (``qtf`` runs) on 40 frequencies 0.2 .. 3 rad/s, Newman's (D_i + D_j) / 2 times
 (1 + 0.3 cos(20 (w_i - w_j))) plus an antisymmetric imaginary part, so it varies away from the
@@ -31,6 +32,7 @@ from pathlib import Path
 import numpy as np
 
 import fost
+import fost.examples
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))
 
@@ -65,8 +67,6 @@ def with_drift(hd):
 def cases(selected):
     out = {}
     if "fost_tank" in selected:
-        import fost.examples
-
         hd = with_drift(fost.examples.fost_hull(fill=0.4))
         body = fost.examples.fost_tank(0.4, "solid", hull=hd)
         out["fost_tank"] = (body, fost.Jonswap(2.0, 7.0, seed=1), 0.1, 0.5, "convolution")

@@ -65,12 +65,15 @@ def resolve(body: Body, heading: float, mode: str | None) -> str | None:
     if mode not in MODES:
         raise InputError(f"second_order: expected one of {MODES}, got {mode!r}")
     hd = body.hydro
+    # The body's own far-field drift (Kochin functions) or the data's drift table.
+    has_drift = body.drift_source() is not None
     if mode == "auto":
-        return "newman" if hd.drift is not None else None
-    if mode in ("newman", "mean") and hd.drift is None:
+        return "newman" if has_drift else None
+    if mode in ("newman", "mean") and not has_drift:
         raise InputError(
             f"second_order: {mode!r} needs the mean drift coefficients "
-            "(HydroData.drift), which the body's hydrodynamic data do not hold"
+            "(HydroData.drift, or Kochin functions for the body's own far-field drift), "
+            "which the body's hydrodynamic data do not hold"
         )
     if mode == "qtf" and getattr(hd, "qtf", None) is None:
         raise InputError(
