@@ -11,30 +11,22 @@
 //!
 //! Errors are values ([`FostError`]); no function of this crate panics on bad input.
 
+// Each module says what it holds in its own (inner) docs: outer `///` docs here would make
+// rustdoc resolve the modules' intra-doc links in the crate root.
 pub mod alloc;
 pub mod error;
 pub mod validate;
 
-/// Frequency-domain response amplitude operators.
 pub mod rao;
 
-/// Time-domain integration of the Cummins equation.
 pub mod cummins;
-/// Many runs of one system in parallel, reduced to statistics.
 pub mod ensemble;
-/// Extreme values of ensembles: Gumbel fits over seeds, Rayleigh estimates.
 pub mod extremes;
-/// Far-field (Maruo / Newman momentum) mean wave drift from Kochin functions.
 pub mod far_field_drift;
-/// Radiation retardation kernels.
 pub mod kernel;
-/// Internal-tank sloshing models.
 pub mod slosh;
-/// State-space realisation of the radiation force.
 pub mod statespace;
-/// Statistics of time series and extreme values (issues 4 and 7).
 pub mod stats;
-/// Wave spectra and excitation synthesis.
 pub mod waves;
 
 pub use error::{FostError, Result};

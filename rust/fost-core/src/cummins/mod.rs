@@ -29,7 +29,7 @@
 //! When no force is non-linear (no mooring springs or connectors, whose geometry is exact, no
 //! quadratic damping, no extra loads) and the radiation is a state-space realisation or absent,
 //! the RK4 step is done in closed form: one product with the step matrix built from the RK4
-//! stability polynomial of hA (see [`propagator`]), the same method to rounding
+//! stability polynomial of hA (see the private `propagator` module), the same method to rounding
 //! ([`System::is_linear`] tells which path a system takes).
 //!
 //! # Extension points (used by the sloshing tanks)

@@ -1,7 +1,7 @@
 //! Excitation and elevation rows of the half-step grid made on demand, a chunk at a time, so
 //! that a run need not hold its whole realisation ([`ForcingSource`]); the integrator reads
-//! them, or the rows of a table, through [`Rows`]. The second-order drift force comes the same
-//! way from its own source ([`DriftSource`]), read through a second [`Rows`].
+//! them, or the rows of a table, through the crate-private `Rows`. The second-order drift force
+//! comes the same way from its own source ([`DriftSource`]), read through a second `Rows`.
 
 use super::integrate::Forcing;
 use crate::error::{FostError, Result};

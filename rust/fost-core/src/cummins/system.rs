@@ -217,7 +217,7 @@ impl System {
     }
 
     /// True when each RK4 step is done in closed form (a linear system; see
-    /// [`super::propagator`]), false when the four stages are evaluated.
+    /// the crate-private `cummins::propagator`), false when the four stages are evaluated.
     pub fn is_linear(&self) -> bool {
         self.linear.is_some()
     }

@@ -2,7 +2,7 @@
 //! up-crossing period) of the hull motions, their velocities (whose variance is the spectral
 //! moment m2 of the motion, for the Rayleigh estimate), the line and connector tensions and the
 //! wave elevation. [`StatisticsRecorder`] accumulates them while the run integrates (constant
-//! memory, whatever the duration) with the same [`Accumulator`] that [`crate::stats::summary`]
+//! memory, whatever the duration) with the same [`Accumulator`] that [`crate::stats::summary()`]
 //! (`Result.statistics()`) runs over a stored series, so both agree bit for bit.
 
 use crate::cummins::{Output, Recorder, Sample};

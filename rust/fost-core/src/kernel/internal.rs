@@ -17,9 +17,9 @@
 //! pole terms have closed-form transforms (Gradshteyn & Ryzhik 3.723.5,
 //! PV int_0^inf x sin(a x)/(x^2 - b^2) dx = (pi/2) cos(a b), a > 0):
 //!     k_n(t) = (1/2) m_n w_n^2 cos(w_n t) sgn(t),
-//! and only the smooth remainder r is integrated numerically (Filon, as in [`super::retardation`],
+//! and only the smooth remainder r is integrated numerically (Filon, as in [`super::retardation()`],
 //! with the w^-2 tail), so no frequency step has to resolve the resonance. m_n are fitted by
-//! least squares to the tabulated a(w) near each pole when not given (see [`decompose`]).
+//! least squares to the tabulated a(w) near each pole when not given (see the private `decompose`).
 
 use super::quadrature::{self, Interpolation, NC};
 use super::tails::PowerTail;

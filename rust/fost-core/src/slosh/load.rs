@@ -2,7 +2,7 @@
 //! the tank) to the hull's reference point and axes, and the loads of the liquid's weight.
 //!
 //! Small rigid motions: the tank frame's motion is x_t = P x with
-//! P = [[R^T, -R^T [r]x], [0, R^T]] (r = O_t - reference point, R the tank's heading rotation),
+//! `P = [[R^T, -R^T [r]x], [0, R^T]]` (r = O_t - reference point, R the tank's heading rotation),
 //! so inertia and coupling terms transform as P^T a P and loads as P^T f (virtual work). The
 //! weight is the exception: its linear moment comes from the lever arm of a constant force and is
 //! written about the reference point directly (WAMIT User Manual, sect. 3.1: C44 = C55 = -m g z_G,

@@ -275,7 +275,7 @@ fn lagrange4(y: &[f64], h: f64, x: f64) -> f64 {
 /// (n_t, n, n), for a motion of period P on the step dt: the trapezoid rule of
 /// int_0^T K(tau) v(t - tau) dtau on the lags L dt with v periodic gives the one-period weights
 ///
-/// k_P[l] = sum_{L = l mod N_P} w_L K(L dt),   w_0 = 1/2, w_L = 1 otherwise,          (P3)
+/// `k_P[l] = sum_{L = l mod N_P} w_L K(L dt)`,   w_0 = 1/2, w_L = 1 otherwise,          (P3)
 ///
 /// K interpolated by 4-point Lagrange and zero beyond its last sample (the memory integral of
 /// Cummins 1962, as `cummins::memory` takes it, for periodic steady states).

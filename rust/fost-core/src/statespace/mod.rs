@@ -3,7 +3,7 @@
 //! one small SISO block per non-zero DOF pair (input DOF j, output DOF i), in real modal form
 //! (1x1 real poles, 2x2 blocks [[s, w], [-w, s]]), so that integrating all states costs
 //! O(number of states) per step. D = 0 (K has no impulsive part). Method: Kung's Hankel-SVD
-//! realisation per pair for the poles, least squares for the amplitudes ([`fit`]).
+//! realisation per pair for the poles, least squares for the amplitudes ([`fit()`]).
 
 pub mod fit;
 pub mod hankel;

@@ -1,6 +1,6 @@
 //! One realisation of the whole kernel matrix with shared poles (MIMO).
 //!
-//! The per-pair fits ([`super::fit`]) give every DOF pair its own poles, so a hull whose 36
+//! The per-pair fits ([`super::fit()`]) give every DOF pair its own poles, so a hull whose 36
 //! pairs share a handful of radiation modes gets each mode many times. Here the matrix-valued
 //! impulse response is realised at once:
 //!
@@ -55,9 +55,9 @@ use super::fit::{FitSettings, FrequencyData};
 /// A pole of the real modal form.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Pole {
-    /// 1x1 block [s].
+    /// 1x1 block `[s]`.
     Real(f64),
-    /// 2x2 block [[sigma, w], [-w, sigma]], w > 0.
+    /// 2x2 block `[[sigma, w], [-w, sigma]]`, w > 0.
     Pair { sigma: f64, w: f64 },
 }
 

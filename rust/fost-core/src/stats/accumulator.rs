@@ -1,5 +1,5 @@
 //! A one-pass, constant-memory accumulator of one channel's [`Summary`]: what both a stored
-//! series ([`super::summary`]) and a streaming run (`ensemble::StatisticsRecorder`) feed, so a
+//! series ([`super::summary()`]) and a streaming run ([`crate::ensemble::StatisticsRecorder`]) feed, so a
 //! run reduced while it integrates equals the same run reduced afterwards, bit for bit.
 
 use super::summary::Summary;
