@@ -1,7 +1,7 @@
 """Type stubs of the compiled Rust extension ``fost._core`` (conversion layer only)."""
 
 from collections.abc import Callable, Sequence
-from typing import Any, final
+from typing import Any, Literal, final
 
 import numpy as np
 from numpy.typing import NDArray
@@ -21,7 +21,8 @@ __all__ = [
     "forced_memory_force",
     "fit_state_space",
     "fit_state_space_shared",
-    "gumbel_fit",
+    "GumbelFit",
+    "gumbel_fits",
     "heave_correction",
     "internal_retardation",
     "internal_retardation_resampled",
@@ -41,17 +42,16 @@ __all__ = [
     "random_components",
     "rao",
     "rayleigh_estimate",
+    "RetardationKernel",
     "retardation",
     "run_many",
     "slosh_fold_causal",
     "slosh_fold_kernel",
-    "slosh_internal_kernel",
-    "slosh_periodic_kernel",
     "slosh_pole_images",
     "slosh_pole_kernel",
     "shared_frequency_response",
     "shared_impulse",
-    "slosh_tank",
+    "SloshTank",
     "spectral_moments",
     "summary",
     "synthesis_threads",
@@ -87,9 +87,9 @@ def retardation(
     added_mass: NDArray[np.float64] | None = None,
     added_mass_inf: NDArray[np.float64] | None = None,
     added_mass_zero: NDArray[np.float64] | None = None,
-    method: str = "damping",
-    interpolation: str = "cubic",
-    quadrature: str = "filon",
+    method: Literal["damping", "added_mass", "combined"] = "damping",
+    interpolation: Literal["cubic", "linear"] = "cubic",
+    quadrature: Literal["filon", "trapezoid"] = "filon",
     domega: float | None = None,
     n_resample: int | None = None,
     tail: bool = True,
@@ -98,13 +98,29 @@ def retardation(
     zero_tol: float = 1e-8,
     resample_over_omega: bool = False,
     omega_range: tuple[float, float] | None = None,
-) -> tuple[
-    NDArray[np.float64],
-    NDArray[np.float64],
-    NDArray[np.float64],
-    NDArray[np.float64],
-    NDArray[np.float64],
-]: ...
+) -> RetardationKernel:
+    """Compute the retardation kernels of every DOF pair (``fost_core::kernel::retardation``)."""
+
+@final
+class RetardationKernel:
+    """Retardation kernels with their diagnostics (``fost_core::kernel::Kernel``)."""
+
+    @property
+    def values(self) -> NDArray[np.float64]:
+        """K(t_k)_ij (n_t, n, n)."""
+    @property
+    def tail(self) -> NDArray[np.float64]:
+        """max_t |tail contribution| per pair (n, n)."""
+    @property
+    def error(self) -> NDArray[np.float64]:
+        """Estimated max_t error per pair (n, n)."""
+    @property
+    def tail_exponent(self) -> NDArray[np.float64]:
+        """Fitted damping-tail exponent per pair (n, n), 0 where no tail was used."""
+    @property
+    def active(self) -> NDArray[np.bool_]:
+        """Pairs that were computed (n, n); the others are zero."""
+
 def kramers_kronig(
     t: NDArray[np.float64],
     kernel: NDArray[np.float64],
@@ -411,49 +427,78 @@ def mooring_lines_stiffness(
 ) -> NDArray[np.float64]: ...
 
 # --- slosh -----------------------------------------------------------------------------------
-def slosh_tank(
-    shape: str,
-    dims: list[float],
-    fill_height: float,
-    density: float,
-    g: float,
-    n_modes: int,
-    yaw_modes: int,
-    position: list[float],
-    heading: float,
-    reference_point: list[float],
-    damping_ratio: float,
-    omega: NDArray[np.float64] | None = None,
-) -> dict[str, Any]: ...
+@final
+class SloshTank:
+    """The liquid model of one upright tank placed in a hull, built once (``fost_core::slosh``).
+
+    ``dims`` is ``[radius]`` for ``shape="cylinder"``, ``[length, breadth]`` for
+    ``"rectangle"``; ``position`` the tank bottom's centre and ``heading`` its x' axis in body
+    axes, ``reference_point`` the point its matrices refer to.
+    """
+
+    def __new__(
+        cls,
+        shape: Literal["cylinder", "rectangle"],
+        dims: list[float],
+        fill_height: float,
+        density: float,
+        g: float,
+        n_modes: int,
+        yaw_modes: int,
+        position: list[float],
+        heading: float,
+        reference_point: list[float],
+        damping_ratio: float,
+    ) -> SloshTank: ...
+    @property
+    def mode_direction(self) -> list[Literal["x", "y", "yaw"]]:
+        """Excitation of each mode."""
+    @property
+    def mode_index(self) -> NDArray[np.int64]:
+        """Mode numbers (n_modes, 2): (n, 0), or (i, j) for yaw modes."""
+    @property
+    def mode_omega(self) -> NDArray[np.float64]:
+        """Natural frequencies w_n (rad/s)."""
+    @property
+    def mode_mass(self) -> NDArray[np.float64]:
+        """Modal masses m_n (kg; kg m^2 for yaw modes)."""
+    @property
+    def mode_excitation_height(self) -> NDArray[np.float64]:
+        """Excitation heights z_n above the tank bottom (m)."""
+    @property
+    def mode_hinge_length(self) -> NDArray[np.float64]:
+        """Hinge length g / w_n^2 (m): the hinge height less the excitation height."""
+    @property
+    def mode_wall_elevation(self) -> NDArray[np.float64]:
+        """Free-surface elevation at the wall per unit modal coordinate (m/m)."""
+    @property
+    def liquid_mass(self) -> float:
+        """Liquid mass (kg)."""
+    @property
+    def free_surface(self) -> NDArray[np.float64]:
+        """Free-surface second moments of area [int y'^2 dA, int x'^2 dA] (m^4), tank axes."""
+    @property
+    def system(self) -> tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64]]:
+        """Modal system (mass, damping, stiffness), each (6 + m, 6 + m)."""
+    @property
+    def restoring(self) -> NDArray[np.float64]:
+        """Static liquid restoring c (6, 6) about the reference point."""
+    @property
+    def frozen(self) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+        """The frozen liquid: (rigid inertia, weight restoring), each (6, 6)."""
+    @property
+    def impulsive(self) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+        """The kernel model's instantaneous matrices (a(inf), b(inf)), each (6, 6)."""
+    def frequency_load(
+        self, omega: NDArray[np.float64]
+    ) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+        """Return the frequency-domain liquid load (a, b), each (n_w, 6, 6)."""
+    def periodic_kernel(self, period: float, dt: float) -> NDArray[np.float64]:
+        """Return the periodised internal kernel (N_P, 6, 6) for wave period ``period``."""
+    def internal_kernel(self, t: NDArray[np.float64]) -> NDArray[np.float64]:
+        """Return the closed-form internal kernel (n_t, 6, 6) at times ``t``."""
+
 def j1_prime_zeros(n: int) -> NDArray[np.float64]: ...
-def slosh_periodic_kernel(
-    shape: str,
-    dims: list[float],
-    fill_height: float,
-    density: float,
-    g: float,
-    n_modes: int,
-    yaw_modes: int,
-    position: list[float],
-    heading: float,
-    reference_point: list[float],
-    damping_ratio: float,
-    period: float,
-    dt: float,
-) -> NDArray[np.float64]: ...
-def slosh_internal_kernel(
-    shape: str,
-    dims: list[float],
-    fill_height: float,
-    density: float,
-    g: float,
-    n_modes: int,
-    yaw_modes: int,
-    position: list[float],
-    heading: float,
-    reference_point: list[float],
-    t: NDArray[np.float64],
-) -> NDArray[np.float64]: ...
 def slosh_pole_images(
     poles: list[float], masses: NDArray[np.float64], period: float, dt: float
 ) -> NDArray[np.float64]: ...
@@ -502,9 +547,36 @@ def run_many(
     workers: int | None = None,
     progress: Callable[[int], None] | None = None,
 ) -> list[dict[str, Any]] | dict[str, NDArray[np.float64]]: ...
-def gumbel_fit(
-    maxima: NDArray[np.float64], *, method: str, probability: float, confidence: float
-) -> NDArray[np.float64]: ...
+
+@final
+class GumbelFit:
+    """A Gumbel distribution fitted to maxima (``fost_core::extremes::GumbelFit``)."""
+
+    def __new__(
+        cls, location: float, scale: float, n: int, method: Literal["mle", "moments"]
+    ) -> GumbelFit: ...
+    @property
+    def location(self) -> float:
+        """Location mu: the mode, i.e. the most probable maximum."""
+    @property
+    def scale(self) -> float:
+        """Scale beta > 0."""
+    @property
+    def n(self) -> int:
+        """Number of maxima fitted."""
+    @property
+    def method(self) -> Literal["mle", "moments"]:
+        """How the parameters were estimated."""
+    def quantile(self, probability: float) -> float:
+        """Return the p-quantile mu - beta ln(-ln p)."""
+    def quantile_interval(self, probability: float, confidence: float) -> tuple[float, float]:
+        """Return the two-sided asymptotic confidence interval (lower, upper) of the p-quantile."""
+
+def gumbel_fits(
+    maxima: NDArray[np.float64], *, method: Literal["mle", "moments"]
+) -> list[GumbelFit]:
+    """Fit a Gumbel distribution to each row of ``maxima`` (n_groups, n_samples), NaN ignored."""
+
 def rayleigh_estimate(
     m0: NDArray[np.float64], m2: NDArray[np.float64], *, duration: float, probability: float
 ) -> NDArray[np.float64]: ...

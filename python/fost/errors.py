@@ -6,6 +6,7 @@ from :class:`ValueError`, so code that already catches ``ValueError`` keeps work
 
 from __future__ import annotations
 
+import re
 from os import PathLike
 
 __all__ = [
@@ -19,12 +20,34 @@ __all__ = [
 ]
 
 
+# "<field>: reason" (a name, dotted or indexed, as the core and fost's own checks write them)
+_FIELD = re.compile(r"^([A-Za-z_][\w.]*(?:\[[^\]]*\])?): ")
+
+
 class FostError(Exception):
     """Base class of every exception fost raises on purpose."""
 
 
 class InputError(FostError, ValueError):
-    """An argument or array is malformed (shape, dtype, finiteness, ordering, symmetry)."""
+    """An argument or array is malformed (shape, dtype, finiteness, ordering, symmetry).
+
+    Parameters
+    ----------
+    message
+        What is wrong, by convention ``"<field>: <reason>"``.
+    field
+        The offending argument, key or array (e.g. ``"omega"``, ``"maxima[2]"``); when not
+        given, the leading ``"<field>: "`` of the message (``None`` if the message has none).
+        The Rust core's input errors always name it.
+
+    """
+
+    def __init__(self, message: str = "", *, field: str | None = None) -> None:
+        super().__init__(message)
+        if field is None:
+            m = _FIELD.match(message)
+            field = m.group(1) if m else None
+        self.field = field
 
 
 class ParseError(InputError):
@@ -51,16 +74,17 @@ class ParseError(InputError):
         line: int | None = None,
         field: str | None = None,
     ) -> None:
-        self.file = None if file is None else str(file)
-        self.line = line
-        self.field = field
+        path = None if file is None else str(file)
         where = []
-        if self.file is not None:
-            where.append(self.file if line is None else f"{self.file}:{line}")
+        if path is not None:
+            where.append(path if line is None else f"{path}:{line}")
         if field is not None:
             where.append(f"field {field!r}")
         prefix = ", ".join(where)
         super().__init__(f"{prefix}: {message}" if prefix else message)
+        self.file = path
+        self.line = line
+        self.field = field
 
 
 class SingularSystemError(FostError, ArithmeticError):

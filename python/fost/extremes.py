@@ -13,8 +13,8 @@ spectral moments m0 = var(x), m2 = var(x') (Longuet-Higgins 1952). The numerics 
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-from typing import Any
+from dataclasses import dataclass, field
+from typing import Any, Literal
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -32,10 +32,16 @@ __all__ = [
     "spectral_moments",
 ]
 
-_METHODS = {"mle": "mle", "maximum_likelihood": "mle", "moments": "moments"}
+_GumbelMethod = Literal["mle", "moments"]
+_METHODS: dict[str, _GumbelMethod] = {
+    "mle": "mle",
+    "maximum_likelihood": "mle",
+    "moments": "moments",
+}
+_MODE = float(np.exp(-1.0))  # F(mu) = e^-1: the mode's probability
 
 
-def _method(method: str) -> str:
+def _method(method: str) -> _GumbelMethod:
     try:
         return _METHODS[method]
     except KeyError:
@@ -64,6 +70,17 @@ class GumbelFit:
     n: int
     method: str
     maxima: NDArray[np.float64]
+    _fit: _core.GumbelFit = field(init=False, repr=False, compare=False)
+
+    def __post_init__(self) -> None:
+        # the core's fit from these parameters: quantiles and intervals without refitting
+        object.__setattr__(
+            self, "_fit", _core.GumbelFit(self.location, self.scale, self.n, _method(self.method))
+        )
+
+    @classmethod
+    def _of(cls, fit: _core.GumbelFit, maxima: NDArray[np.float64]) -> GumbelFit:
+        return cls(fit.location, fit.scale, fit.n, fit.method, maxima)
 
     @property
     def most_probable(self) -> float:
@@ -75,20 +92,13 @@ class GumbelFit:
         z = (np.asarray(x, dtype=float) - self.location) / self.scale
         return np.exp(-np.exp(-z))
 
-    def _row(self, probability: float, confidence: float) -> NDArray[np.float64]:
-        x = np.ascontiguousarray(self.maxima[None, :])
-        return _core.gumbel_fit(
-            x, method=self.method, probability=float(probability), confidence=float(confidence)
-        )[0]
-
     def quantile(self, probability: float) -> float:
         """Return the p-quantile mu - beta ln(-ln p) (p = e^-1 gives the mode)."""
-        return float(self._row(probability, 0.5)[4])
+        return self._fit.quantile(float(probability))
 
     def interval(self, probability: float, confidence: float = 0.9) -> tuple[float, float]:
         """Two-sided asymptotic confidence interval of the p-quantile at level ``confidence``."""
-        r = self._row(probability, confidence)
-        return float(r[5]), float(r[6])
+        return self._fit.quantile_interval(float(probability), float(confidence))
 
 
 def fit_gumbel(maxima: ArrayLike, *, method: str = "mle") -> GumbelFit:
@@ -106,10 +116,8 @@ def fit_gumbel(maxima: ArrayLike, *, method: str = "mle") -> GumbelFit:
     m = _method(method)
     x = np.asarray(maxima, dtype=float).ravel()
     x = x[~np.isnan(x)]
-    r = _core.gumbel_fit(
-        np.ascontiguousarray(x[None, :]), method=m, probability=0.5, confidence=0.5
-    )[0]
-    return GumbelFit(float(r[0]), float(r[1]), int(r[7]), m, x)
+    (fit,) = _core.gumbel_fits(np.ascontiguousarray(x[None, :]), method=m)
+    return GumbelFit._of(fit, x)
 
 
 @dataclass(frozen=True)
@@ -259,27 +267,43 @@ def extreme_values(
                 continue
             raise InputError(f"{name}: {arr.shape[-1]} runs per sea state; a fit needs >= 3")
         flat = np.ascontiguousarray(sign * arr.reshape(-1, arr.shape[-1]))
-        r = _core.gumbel_fit(
-            flat, method=m, probability=float(probability), confidence=float(confidence)
-        ).reshape(*arr.shape[:-1], 8)
-        lo, hi = (3, 2) if sign < 0 else (2, 3)
-        qlo, qhi = (6, 5) if sign < 0 else (5, 6)
-        for suffix, k in (
-            ("mpm", 0),
-            ("mpm_lower", lo),
-            ("mpm_upper", hi),
-            ("p", 4),
-            ("p_lower", qlo),
-            ("p_upper", qhi),
-            ("location", 0),
-        ):
-            out[f"{name}_{suffix}"] = (dims, sign * r[..., k])
-        out[f"{name}_scale"] = (dims, r[..., 1])
+        fits = _core.gumbel_fits(flat, method=m)
+        t = _fit_table(fits, float(probability), float(confidence), arr.shape[:-1])
+        if sign < 0:
+            # a minimum is the maximum of -x: its bounds swap when the sign is restored
+            t["mpm_lower"], t["mpm_upper"] = t["mpm_upper"], t["mpm_lower"]
+            t["p_lower"], t["p_upper"] = t["p_upper"], t["p_lower"]
+        for suffix in ("mpm", "mpm_lower", "mpm_upper", "p", "p_lower", "p_upper", "location"):
+            out[f"{name}_{suffix}"] = (dims, sign * t[suffix])
+        out[f"{name}_scale"] = (dims, t["scale"])
         if name in ("max", "min"):
             out.update(_rayleigh(stats, sign, probability))
     ds = xr.Dataset(out, coords=coords)
     ds.attrs.update(probability=float(probability), confidence=float(confidence), method=m)
     return ds
+
+
+def _fit_table(
+    fits: list[_core.GumbelFit], p: float, c: float, shape: tuple[int, ...]
+) -> dict[str, NDArray[np.float64]]:
+    """Named arrays of ``shape`` from the fits: location, scale, mode and p-quantile intervals."""
+
+    def table(values: list[float]) -> NDArray[np.float64]:
+        return np.asarray(values, dtype=float).reshape(shape)
+
+    mode = [f.quantile_interval(_MODE, c) for f in fits]
+    quantile = [f.quantile_interval(p, c) for f in fits]
+    location = table([f.location for f in fits])
+    return {
+        "location": location,
+        "scale": table([f.scale for f in fits]),
+        "mpm": location,
+        "mpm_lower": table([lo for lo, _ in mode]),
+        "mpm_upper": table([hi for _, hi in mode]),
+        "p": table([f.quantile(p) for f in fits]),
+        "p_lower": table([lo for lo, _ in quantile]),
+        "p_upper": table([hi for _, hi in quantile]),
+    }
 
 
 def _rayleigh(stats: Any, sign: float, probability: float) -> dict[str, Any]:

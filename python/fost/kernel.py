@@ -407,7 +407,7 @@ def retardation(
         ainf = hd.added_mass_inf
     if opts["method"] != "damping" and ainf is None:
         ainf, _ = estimate_added_mass_inf(hd)
-    values, tail_c, err, expo, act = _core.retardation(
+    k = _core.retardation(
         hd.omega,
         hd.damping,
         tt,
@@ -419,12 +419,12 @@ def retardation(
     opts["recipe"] = recipe
     return Kernel(
         t=tt,
-        values=values,
+        values=k.values,
         settings=opts,
-        error=err,
-        tail=tail_c,
-        tail_exponent=expo,
-        active=act.astype(bool),
+        error=k.error,
+        tail=k.tail,
+        tail_exponent=k.tail_exponent,
+        active=k.active,
         added_mass_inf=None if ainf is None else np.array(ainf),
         dof_names=hd.dof_names,
         attrs=dict(hd.attrs),

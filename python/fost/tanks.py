@@ -17,9 +17,10 @@ The numbers come from the Rust core (``fost_core::slosh``); the derivation with 
 
 from __future__ import annotations
 
+import weakref
 from collections.abc import Sequence
 from dataclasses import dataclass
-from typing import Any
+from typing import Any, Literal
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -39,7 +40,12 @@ __all__ = [
     "TabulatedTank",
 ]
 
-_DIRECTIONS = ("x", "y", "yaw")
+_DIRECTIONS = ("x", "y", "yaw")  # the core names each mode by one of these
+
+# the core models of each analytic tank, by their arguments (see _AnalyticTank._model)
+_MODELS: weakref.WeakKeyDictionary[_AnalyticTank, dict[tuple[Any, ...], _core.SloshTank]] = (
+    weakref.WeakKeyDictionary()
+)
 
 
 def _point(value: ArrayLike, name: str) -> tuple[float, float, float]:
@@ -90,7 +96,7 @@ class SloshModes:
 class _AnalyticTank:
     """Shared implementation of the upright tanks (conversion to and from the Rust core)."""
 
-    _shape: str
+    _shape: Literal["cylinder", "rectangle"]
     _dims: tuple[float, ...]
 
     def __init__(
@@ -125,23 +131,34 @@ class _AnalyticTank:
         self.damping_ratio = zeta
         self.yaw_modes = int(yaw_modes)
 
-    # ------------------------------------------------------------------ core call
-    def _call(
+    # ------------------------------------------------------------------ core model
+    def _model(
         self,
         *,
         reference_point: ArrayLike = (0.0, 0.0, 0.0),
         g: float = G,
-        omega: ArrayLike | None = None,
         n_modes: int | None = None,
-    ) -> dict[str, Any]:
-        w = None if omega is None else v.frequencies(omega, "omega")
-        return _core.slosh_tank(*self._args(reference_point, g, n_modes), self.damping_ratio, w)
+    ) -> _core.SloshTank:
+        """Return the core's model of this tank placed about ``reference_point``, built once.
+
+        Models are kept per complete argument list (geometry, liquid, placement, g, modes and
+        damping), so a property asks the core for nothing new and a changed attribute gets its
+        own model. They are kept beside the tank, not in it, so that pickles and fingerprints
+        (``fost.sweep``) see the tank's definition only.
+        """
+        args = (*self._args(reference_point, g, n_modes), self.damping_ratio)
+        key = tuple(tuple(a) if isinstance(a, list) else a for a in args)
+        cache = _MODELS.setdefault(self, {})
+        model = cache.get(key)
+        if model is None:
+            model = cache[key] = _core.SloshTank(*args)
+        return model
 
     # ------------------------------------------------------------------ tank physics
     @property
     def mass(self) -> float:
         """Liquid mass m_l in kg."""
-        return float(self._call()["liquid_mass"])
+        return self._model().liquid_mass
 
     @property
     def volume(self) -> float:
@@ -159,15 +176,15 @@ class _AnalyticTank:
             Gravitational acceleration (m/s^2).
 
         """
-        d = self._call(g=g, n_modes=n_modes)
+        d = self._model(g=g, n_modes=n_modes)
         return SloshModes(
-            direction=tuple(_DIRECTIONS[int(c)] for c in d["direction"]),
-            index=np.stack([d["index_i"], d["index_j"]], axis=1),
-            omega=d["omega"],
-            modal_mass=d["modal_mass"],
-            excitation_height=d["excitation_height"],
-            hinge_height=d["excitation_height"] + d["hinge_length"],
-            wall_elevation=d["wall_elevation"],
+            direction=tuple(d.mode_direction),
+            index=d.mode_index,
+            omega=d.mode_omega,
+            modal_mass=d.mode_mass,
+            excitation_height=d.mode_excitation_height,
+            hinge_height=d.mode_excitation_height + d.mode_hinge_length,
+            wall_elevation=d.mode_wall_elevation,
         )
 
     def natural_frequencies(
@@ -195,7 +212,7 @@ class _AnalyticTank:
 
     def free_surface_inertia(self) -> NDArray[np.float64]:
         """Free-surface second moments of area [int y'^2 dA, int x'^2 dA] (m^4), tank axes."""
-        return np.asarray(self._call()["free_surface"])
+        return self._model().free_surface
 
     # ------------------------------------------------------------------ protocol
     def added_mass(
@@ -210,20 +227,20 @@ class _AnalyticTank:
         complex, a = a_r - i b / w with b = :meth:`damping` (so that w^2 a x = w^2 a_r x
         - i w b x), as :class:`fost.Body` expects.
         """
-        d = self._call(reference_point=reference_point, g=g, omega=omega)
-        a = np.asarray(d["added_mass"])
+        w = v.frequencies(omega, "omega")
+        a, b = self._model(reference_point=reference_point, g=g).frequency_load(w)
         if self.damping_ratio == 0.0:
             return a
-        w = v.frequencies(omega, "omega")
         if w[0] <= 0.0:
             raise InputError("omega: a damped tank's complex added mass needs w > 0")
-        return a - 1j * np.asarray(d["damping"]) / w[:, None, None]
+        return a - 1j * b / w[:, None, None]
 
     def damping(
         self, omega: ArrayLike, *, reference_point: ArrayLike = (0.0, 0.0, 0.0), g: float = G
     ) -> NDArray[np.float64]:
         """Liquid damping b(w) (n_omega, 6, 6) from the modal damping ratio (zero by default)."""
-        return np.asarray(self._call(reference_point=reference_point, g=g, omega=omega)["damping"])
+        w = v.frequencies(omega, "omega")
+        return self._model(reference_point=reference_point, g=g).frequency_load(w)[1]
 
     def restoring(
         self, *, reference_point: ArrayLike = (0.0, 0.0, 0.0), g: float = G
@@ -233,7 +250,7 @@ class _AnalyticTank:
         The free-surface term is the w -> 0 limit of the modes (sum_n m_n g / w_n^2 = rho I_fs);
         the modal system holds it in its coordinates, so it must not be added again.
         """
-        return np.asarray(self._call(reference_point=reference_point, g=g)["restoring"])
+        return self._model(reference_point=reference_point, g=g).restoring
 
     def modal_system(
         self, *, reference_point: ArrayLike = (0.0, 0.0, 0.0), g: float = G
@@ -244,12 +261,7 @@ class _AnalyticTank:
         residual of the modes not kept; the couplings drive each mode by the hull's acceleration at
         its excitation height and by gravity through the tilt (docs/sloshing.md eq. S13).
         """
-        d = self._call(reference_point=reference_point, g=g)
-        return (
-            np.asarray(d["system_mass"]),
-            np.asarray(d["system_damping"]),
-            np.asarray(d["system_stiffness"]),
-        )
+        return self._model(reference_point=reference_point, g=g).system
 
     def frozen(self) -> FrozenTank:
         """Return the same liquid as a rigid body (the thesis's solid case)."""
@@ -266,8 +278,19 @@ class _AnalyticTank:
     # ------------------------------------------------------------------ kernel model
     def _args(
         self, reference_point: ArrayLike, g: float, n_modes: int | None = None
-    ) -> tuple[str, list[float], float, float, float, int, int, list[float], float, list[float]]:
-        """Return the tank's leading arguments of the ``_core.slosh_*`` calls."""
+    ) -> tuple[
+        Literal["cylinder", "rectangle"],
+        list[float],
+        float,
+        float,
+        float,
+        int,
+        int,
+        list[float],
+        float,
+        list[float],
+    ]:
+        """Return the tank's leading arguments of ``_core.SloshTank``."""
         return (
             self._shape,
             list(self._dims),
@@ -291,12 +314,9 @@ class _AnalyticTank:
         damping; ``fost_core::slosh::periodic::impulsive_damping``); the rest of the liquid load
         is the internal kernel's convolution (:meth:`periodic_kernel`).
         """
-        d = self._call(reference_point=reference_point, g=g)
-        return (
-            np.asarray(d["impulsive_inertia"]),
-            np.asarray(d["impulsive_damping"]),
-            np.asarray(d["restoring"]),
-        )
+        model = self._model(reference_point=reference_point, g=g)
+        a_inf, b_inf = model.impulsive
+        return a_inf, b_inf, model.restoring
 
     def internal_kernel(
         self, t: ArrayLike, *, reference_point: ArrayLike = (0.0, 0.0, 0.0), g: float = G
@@ -308,7 +328,7 @@ class _AnalyticTank:
         F(t) = -a_inf x'' - int k(tau) x'(t - tau) dtau over all tau (two-sided).
         """
         tt = v.real_array(t, "t", (None,))
-        return np.asarray(_core.slosh_internal_kernel(*self._args(reference_point, g), tt))
+        return self._model(reference_point=reference_point, g=g).internal_kernel(tt)
 
     def periodic_kernel(
         self,
@@ -327,13 +347,8 @@ class _AnalyticTank:
         :meth:`impulsive_system`, so that the steady state equals ``body.rao``). ``dt`` must
         divide ``period``.
         """
-        return np.asarray(
-            _core.slosh_periodic_kernel(
-                *self._args(reference_point, g),
-                self.damping_ratio,
-                v.positive(period, "period"),
-                v.positive(dt, "dt"),
-            )
+        return self._model(reference_point=reference_point, g=g).periodic_kernel(
+            v.positive(period, "period"), v.positive(dt, "dt")
         )
 
 
@@ -491,8 +506,7 @@ class FrozenTank:
         return self.tank.mass
 
     def _frozen(self, reference_point: ArrayLike, g: float) -> tuple[np.ndarray, np.ndarray]:
-        d = self.tank._call(reference_point=reference_point, g=g, n_modes=1)
-        return np.asarray(d["frozen_mass"]), np.asarray(d["frozen_restoring"])
+        return self.tank._model(reference_point=reference_point, g=g, n_modes=1).frozen
 
     def added_mass(
         self, omega: ArrayLike, *, reference_point: ArrayLike = (0.0, 0.0, 0.0), g: float = G

@@ -11,7 +11,7 @@ use crate::cummins::{output_dict, CumminsSystem};
 use crate::error::to_pyerr;
 use fost_core::cummins::RunSpec;
 use fost_core::ensemble::{run_many as core_run_many, Job, Keep, Kept, Progress};
-use fost_core::extremes::{fit_gumbel, rayleigh_maximum, spectral_moments, GumbelMethod};
+use fost_core::extremes::{fit_gumbel, rayleigh_maximum, spectral_moments, GumbelFit, GumbelMethod};
 use fost_core::stats::Summary;
 use fost_core::FostError;
 use numpy::{IntoPyArray, PyArray2, PyReadonlyArray1, PyReadonlyArray2};
@@ -201,32 +201,83 @@ fn method(name: &str) -> PyResult<GumbelMethod> {
     }
 }
 
-/// Gumbel fit of each row of `maxima` (n_groups, n_samples) (NaN entries ignored). Returns
-/// (n_groups, 8): location, scale, mpm_lower, mpm_upper, quantile, quantile_lower,
-/// quantile_upper, n (the mpm is the location).
+/// A Gumbel distribution fitted to maxima (`fost_core::extremes::GumbelFit`): the fit is made
+/// once, its quantiles and intervals are evaluated from the fitted parameters.
+#[pyclass(frozen, module = "fost._core", name = "GumbelFit")]
+pub struct PyGumbelFit {
+    inner: GumbelFit,
+}
+
+fn method_name(m: GumbelMethod) -> &'static str {
+    match m {
+        GumbelMethod::Moments => "moments",
+        GumbelMethod::MaximumLikelihood => "mle",
+    }
+}
+
+#[pymethods]
+impl PyGumbelFit {
+    /// A fit given by its parameters (as fitted before: nothing is refitted).
+    #[new]
+    #[pyo3(signature = (location, scale, n, method))]
+    fn new(location: f64, scale: f64, n: usize, method: &str) -> PyResult<Self> {
+        let method = self::method(method)?;
+        if !(location.is_finite() && scale.is_finite() && scale > 0.0) {
+            return Err(to_pyerr(FostError::input(
+                "scale",
+                format!("location {location} must be finite and scale {scale} finite and > 0"),
+            )));
+        }
+        if n < 3 {
+            return Err(to_pyerr(FostError::input("n", format!("a fit needs >= 3 maxima, got {n}"))));
+        }
+        Ok(PyGumbelFit { inner: GumbelFit { location, scale, n, method } })
+    }
+    /// Location mu: the mode, i.e. the most probable maximum.
+    #[getter]
+    fn location(&self) -> f64 {
+        self.inner.location
+    }
+    /// Scale beta > 0.
+    #[getter]
+    fn scale(&self) -> f64 {
+        self.inner.scale
+    }
+    /// Number of maxima fitted.
+    #[getter]
+    fn n(&self) -> usize {
+        self.inner.n
+    }
+    /// "mle" or "moments".
+    #[getter]
+    fn method(&self) -> &'static str {
+        method_name(self.inner.method)
+    }
+    /// The p-quantile mu - beta ln(-ln p).
+    fn quantile(&self, probability: f64) -> PyResult<f64> {
+        self.inner.quantile(probability).map_err(to_pyerr)
+    }
+    /// Two-sided asymptotic confidence interval (lower, upper) of the p-quantile.
+    fn quantile_interval(&self, probability: f64, confidence: f64) -> PyResult<(f64, f64)> {
+        self.inner.quantile_interval(probability, confidence).map_err(to_pyerr)
+    }
+}
+
+/// Gumbel fit of each row of `maxima` (n_groups, n_samples), NaN entries ignored; an error
+/// names the row (`maxima[g]`).
 #[pyfunction]
-#[pyo3(signature = (maxima, *, method, probability, confidence))]
-fn gumbel_fit<'py>(
-    py: Python<'py>,
-    maxima: PyReadonlyArray2<'py, f64>,
-    method: &str,
-    probability: f64,
-    confidence: f64,
-) -> PyResult<Bound<'py, PyArray2<f64>>> {
+#[pyo3(signature = (maxima, *, method))]
+fn gumbel_fits(maxima: PyReadonlyArray2<'_, f64>, method: &str) -> PyResult<Vec<PyGumbelFit>> {
     let m = self::method(method)?;
     let x = maxima.as_array();
-    let mut out = ndarray::Array2::<f64>::zeros((x.nrows(), 8));
-    for (g, row) in x.rows().into_iter().enumerate() {
-        let v: Vec<f64> = row.iter().copied().filter(|v| !v.is_nan()).collect();
-        let f = fit_gumbel(&v, m).map_err(|e| to_pyerr(prefix(e, g)))?;
-        let (ml, mu) = f.quantile_interval((-1f64).exp(), confidence).map_err(to_pyerr)?;
-        let (ql, qu) = f.quantile_interval(probability, confidence).map_err(to_pyerr)?;
-        let q = f.quantile(probability).map_err(to_pyerr)?;
-        for (c, val) in [f.location, f.scale, ml, mu, q, ql, qu, v.len() as f64].into_iter().enumerate() {
-            out[[g, c]] = val;
-        }
-    }
-    Ok(out.into_pyarray(py))
+    x.rows()
+        .into_iter()
+        .enumerate()
+        .map(|(g, row)| {
+            let v: Vec<f64> = row.iter().copied().filter(|v| !v.is_nan()).collect();
+            fit_gumbel(&v, m).map(|inner| PyGumbelFit { inner }).map_err(|e| to_pyerr(prefix(e, g)))
+        })
+        .collect()
 }
 
 fn prefix(e: FostError, g: usize) -> FostError {
@@ -276,7 +327,8 @@ fn spectral_moments_of<'py>(
 
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(run_many, m)?)?;
-    m.add_function(wrap_pyfunction!(gumbel_fit, m)?)?;
+    m.add_class::<PyGumbelFit>()?;
+    m.add_function(wrap_pyfunction!(gumbel_fits, m)?)?;
     m.add_function(wrap_pyfunction!(rayleigh_estimate, m)?)?;
     m.add_function(pyo3::wrap_pyfunction!(spectral_moments_of, m)?)
 }

@@ -7,7 +7,7 @@ use fost_core::statespace::{self, FitSettings, Fits, FrequencyData, Mode, Motion
 use fost_core::FostError;
 use ndarray::{Array2, ArrayView2};
 use num_complex::Complex64;
-use numpy::{IntoPyArray, PyArray2, PyArray3, PyReadonlyArray1, PyReadonlyArray2, PyReadonlyArray3};
+use numpy::{IntoPyArray, PyArray2, PyArray3, PyReadonlyArray1, PyReadonlyArray2, PyReadonlyArray3, ToPyArray};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 
@@ -107,8 +107,42 @@ fn kernel_recipe<'py>(py: Python<'py>, name: &str) -> PyResult<Bound<'py, PyDict
     Ok(d)
 }
 
-/// Retardation kernels: (values (n_t, n, n), tail (n, n), error (n, n), tail_exponent (n, n),
-/// active (n, n) as 0/1).
+/// Retardation kernels of every DOF pair with their diagnostics (`fost_core::kernel::Kernel`).
+#[pyclass(frozen, module = "fost._core", name = "RetardationKernel")]
+pub struct PyKernel {
+    inner: kernel::Kernel,
+}
+
+#[pymethods]
+impl PyKernel {
+    /// K(t_k)_ij (n_t, n, n).
+    #[getter]
+    fn values<'py>(&self, py: Python<'py>) -> Arr3<'py> {
+        self.inner.values.to_pyarray(py)
+    }
+    /// max_t |tail contribution| per pair (n, n).
+    #[getter]
+    fn tail<'py>(&self, py: Python<'py>) -> Arr2<'py> {
+        self.inner.tail.to_pyarray(py)
+    }
+    /// Estimated max_t error per pair (n, n).
+    #[getter]
+    fn error<'py>(&self, py: Python<'py>) -> Arr2<'py> {
+        self.inner.error.to_pyarray(py)
+    }
+    /// Fitted damping-tail exponent per pair (n, n), 0 where no tail was used.
+    #[getter]
+    fn tail_exponent<'py>(&self, py: Python<'py>) -> Arr2<'py> {
+        self.inner.tail_exponent.to_pyarray(py)
+    }
+    /// Pairs that were computed (n, n); the others are zero.
+    #[getter]
+    fn active<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<bool>> {
+        self.inner.active.to_pyarray(py)
+    }
+}
+
+/// Retardation kernels ([`PyKernel`]) from the frequency-domain coefficients.
 #[pyfunction]
 #[pyo3(signature = (omega, damping, t, *, added_mass=None, added_mass_inf=None, added_mass_zero=None,
     method="damping", interpolation="cubic", quadrature="filon", domega=None, n_resample=None,
@@ -132,7 +166,7 @@ fn retardation<'py>(
     zero_tol: f64,
     resample_over_omega: bool,
     omega_range: Option<(f64, f64)>,
-) -> PyResult<(Arr3<'py>, Arr2<'py>, Arr2<'py>, Arr2<'py>, Arr2<'py>)> {
+) -> PyResult<PyKernel> {
     let st = settings(
         method,
         interpolation,
@@ -151,15 +185,8 @@ fn retardation<'py>(
     let a = added_mass.as_ref().map(|a| a.as_array());
     let ai = added_mass_inf.as_ref().map(|a| a.as_array());
     let a0 = added_mass_zero.as_ref().map(|a| a.as_array());
-    let k = detached(py, |_| kernel::retardation(o, b, a, ai, a0, tt, &st))?;
-    let active = k.active.mapv(|v| if v { 1.0 } else { 0.0 });
-    Ok((
-        k.values.into_pyarray(py),
-        k.tail.into_pyarray(py),
-        k.error.into_pyarray(py),
-        k.tail_exponent.into_pyarray(py),
-        active.into_pyarray(py),
-    ))
+    let inner = detached(py, |_| kernel::retardation(o, b, a, ai, a0, tt, &st))?;
+    Ok(PyKernel { inner })
 }
 
 /// (A (n_w, n, n), B (n_w, n, n)) rebuilt from K by the Kramers-Kronig relations.
@@ -458,6 +485,7 @@ pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(fit_state_space_shared, m)?)?;
     m.add_function(wrap_pyfunction!(shared_impulse, m)?)?;
     m.add_function(wrap_pyfunction!(shared_frequency_response, m)?)?;
+    m.add_class::<PyKernel>()?;
     m.add_function(wrap_pyfunction!(retardation, m)?)?;
     m.add_function(wrap_pyfunction!(kramers_kronig, m)?)?;
     m.add_function(wrap_pyfunction!(estimate_added_mass_inf, m)?)?;

@@ -1,11 +1,14 @@
-//! Bindings of `fost_core::slosh`: one call builds a tank's liquid model and returns every
-//! quantity the Python layer needs as numpy arrays (conversion only).
+//! Bindings of `fost_core::slosh`: a tank's liquid model as one object ([`SloshTank`]), built
+//! once, and the folds of tabulated internal kernels (conversion only).
 
 use fost_core::slosh::{self, Excitation, Placement, TankModel};
 use fost_core::FostError;
-use numpy::{IntoPyArray, PyArray3, PyReadonlyArray1, PyReadonlyArray3};
+use ndarray::Array2;
+use numpy::{IntoPyArray, PyArray1, PyArray2, PyArray3, PyReadonlyArray1, PyReadonlyArray3, ToPyArray};
 use pyo3::prelude::*;
-use pyo3::types::PyDict;
+
+type Arr2<'py> = Bound<'py, PyArray2<f64>>;
+type Arr3<'py> = Bound<'py, PyArray3<f64>>;
 
 fn build(
     shape: &str,
@@ -23,131 +26,164 @@ fn build(
     }
 }
 
-/// Liquid model of one upright tank placed in a hull (see `fost.tanks`).
-#[pyfunction]
-#[pyo3(signature = (shape, dims, fill_height, density, g, n_modes, yaw_modes, position, heading, reference_point, damping_ratio, omega=None))]
-fn slosh_tank<'py>(
-    py: Python<'py>,
-    shape: &str,
-    dims: Vec<f64>,
-    fill_height: f64,
-    density: f64,
-    g: f64,
-    n_modes: usize,
-    yaw_modes: usize,
-    position: [f64; 3],
-    heading: f64,
-    reference_point: [f64; 3],
+/// The liquid model of one upright tank placed in a hull, built once (see `fost.tanks`): its
+/// modes, rigid and frozen inertia, the modal system and the impulsive matrices are computed when
+/// it is made; the frequency-domain load and the internal kernels on demand.
+#[pyclass(frozen, module = "fost._core")]
+pub struct SloshTank {
+    model: TankModel,
+    placement: Placement,
     damping_ratio: f64,
-    omega: Option<PyReadonlyArray1<'py, f64>>,
-) -> PyResult<Bound<'py, PyDict>> {
-    let omega = omega.map(|o| o.as_array().to_owned());
-    let shape = shape.to_owned();
-    let pl = Placement { position, heading, reference_point };
-    let (model, sys, frozen, freq) = crate::convert::detached(py, |_| {
-        let model = build(&shape, &dims, fill_height, density, g, n_modes, yaw_modes)?;
-        let sys = slosh::system(&model, &pl, damping_ratio)?;
-        let frozen = slosh::frozen(&model, &pl)?;
-        let impulsive = (
-            slosh::modal::impulsive_inertia(&model, &pl)?,
-            slosh::periodic::impulsive_damping(&model, &pl, damping_ratio)?,
-        );
-        let freq = match &omega {
-            Some(w) => Some(slosh::frequency_load(&model, &pl, damping_ratio, w.view())?),
-            None => None,
-        };
-        Ok((model, sys, (frozen, impulsive), freq))
-    })?;
-    let out = PyDict::new(py);
-    let modes = &model.modes;
-    let code = |e: Excitation| match e {
-        Excitation::X => 0i64,
-        Excitation::Y => 1,
-        Excitation::Yaw => 2,
-    };
-    let col = |f: &dyn Fn(&slosh::Mode) -> f64| modes.iter().map(f).collect::<Vec<f64>>();
-    out.set_item("direction", modes.iter().map(|m| code(m.excitation)).collect::<Vec<i64>>().into_pyarray(py))?;
-    out.set_item("index_i", modes.iter().map(|m| m.index.0 as i64).collect::<Vec<i64>>().into_pyarray(py))?;
-    out.set_item("index_j", modes.iter().map(|m| m.index.1 as i64).collect::<Vec<i64>>().into_pyarray(py))?;
-    out.set_item("omega", col(&|m| m.omega).into_pyarray(py))?;
-    out.set_item("modal_mass", col(&|m| m.mass).into_pyarray(py))?;
-    out.set_item("excitation_height", col(&|m| m.height).into_pyarray(py))?;
-    out.set_item("hinge_length", col(&|m| m.hinge_length(g)).into_pyarray(py))?;
-    out.set_item("wall_elevation", col(&|m| m.wall_elevation).into_pyarray(py))?;
-    out.set_item("liquid_mass", model.mass)?;
-    out.set_item("lid_inertia", model.lid.to_vec().into_pyarray(py))?;
-    out.set_item("rigid_inertia", model.rigid.to_vec().into_pyarray(py))?;
-    out.set_item("free_surface", model.free_surface.to_vec().into_pyarray(py))?;
-    out.set_item("system_mass", sys.mass.into_pyarray(py))?;
-    out.set_item("system_damping", sys.damping.into_pyarray(py))?;
-    out.set_item("system_stiffness", sys.stiffness.into_pyarray(py))?;
-    out.set_item("restoring", sys.restoring.into_pyarray(py))?;
-    let ((frozen_mass, frozen_restoring), impulsive) = frozen;
-    out.set_item("frozen_mass", frozen_mass.into_pyarray(py))?;
-    out.set_item("frozen_restoring", frozen_restoring.into_pyarray(py))?;
-    out.set_item("impulsive_inertia", impulsive.0.into_pyarray(py))?;
-    out.set_item("impulsive_damping", impulsive.1.into_pyarray(py))?;
-    if let Some((a, b)) = freq {
-        out.set_item("added_mass", a.into_pyarray(py))?;
-        out.set_item("damping", b.into_pyarray(py))?;
+    system: slosh::ModalSystem,
+    frozen: (Array2<f64>, Array2<f64>),
+    impulsive: (Array2<f64>, Array2<f64>),
+}
+
+#[pymethods]
+impl SloshTank {
+    #[new]
+    #[pyo3(signature = (shape, dims, fill_height, density, g, n_modes, yaw_modes, position, heading, reference_point, damping_ratio))]
+    fn new(
+        py: Python<'_>,
+        shape: &str,
+        dims: Vec<f64>,
+        fill_height: f64,
+        density: f64,
+        g: f64,
+        n_modes: usize,
+        yaw_modes: usize,
+        position: [f64; 3],
+        heading: f64,
+        reference_point: [f64; 3],
+        damping_ratio: f64,
+    ) -> PyResult<Self> {
+        let shape = shape.to_owned();
+        let placement = Placement { position, heading, reference_point };
+        crate::convert::detached(py, |_| {
+            let model = build(&shape, &dims, fill_height, density, g, n_modes, yaw_modes)?;
+            let system = slosh::system(&model, &placement, damping_ratio)?;
+            let frozen = slosh::frozen(&model, &placement)?;
+            let impulsive = (
+                slosh::modal::impulsive_inertia(&model, &placement)?,
+                slosh::periodic::impulsive_damping(&model, &placement, damping_ratio)?,
+            );
+            Ok(SloshTank { model, placement, damping_ratio, system, frozen, impulsive })
+        })
     }
-    Ok(out)
+
+    /// Excitation of each mode: "x", "y" or "yaw".
+    #[getter]
+    fn mode_direction(&self) -> Vec<&'static str> {
+        self.model
+            .modes
+            .iter()
+            .map(|m| match m.excitation {
+                Excitation::X => "x",
+                Excitation::Y => "y",
+                Excitation::Yaw => "yaw",
+            })
+            .collect()
+    }
+    /// Mode numbers (n_modes, 2): (n, 0), or (i, j) for yaw modes.
+    #[getter]
+    fn mode_index<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<i64>> {
+        let m = &self.model.modes;
+        Array2::from_shape_fn((m.len(), 2), |(k, c)| if c == 0 { m[k].index.0 as i64 } else { m[k].index.1 as i64 })
+            .into_pyarray(py)
+    }
+    /// Natural frequencies w_n (rad/s).
+    #[getter]
+    fn mode_omega<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
+        self.column(py, |m| m.omega)
+    }
+    /// Modal masses m_n (kg; kg m^2 for yaw modes).
+    #[getter]
+    fn mode_mass<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
+        self.column(py, |m| m.mass)
+    }
+    /// Excitation heights z_n above the tank bottom (m).
+    #[getter]
+    fn mode_excitation_height<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
+        self.column(py, |m| m.height)
+    }
+    /// g / w_n^2 (m): the hinge height less the excitation height.
+    #[getter]
+    fn mode_hinge_length<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
+        let g = self.model.g;
+        self.column(py, |m| m.hinge_length(g))
+    }
+    /// Free-surface elevation at the wall per unit modal coordinate (m/m).
+    #[getter]
+    fn mode_wall_elevation<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
+        self.column(py, |m| m.wall_elevation)
+    }
+    /// Liquid mass (kg).
+    #[getter]
+    fn liquid_mass(&self) -> f64 {
+        self.model.mass
+    }
+    /// Free-surface second moments of area [int y'^2 dA, int x'^2 dA] (m^4), tank axes.
+    #[getter]
+    fn free_surface<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
+        self.model.free_surface.to_vec().into_pyarray(py)
+    }
+    /// Modal system (mass, damping, stiffness), each (6 + m, 6 + m).
+    #[getter]
+    fn system<'py>(&self, py: Python<'py>) -> (Arr2<'py>, Arr2<'py>, Arr2<'py>) {
+        let s = &self.system;
+        (s.mass.to_pyarray(py), s.damping.to_pyarray(py), s.stiffness.to_pyarray(py))
+    }
+    /// Static liquid restoring c (6, 6) about the reference point.
+    #[getter]
+    fn restoring<'py>(&self, py: Python<'py>) -> Arr2<'py> {
+        self.system.restoring.to_pyarray(py)
+    }
+    /// The frozen liquid: (rigid inertia, weight restoring), each (6, 6).
+    #[getter]
+    fn frozen<'py>(&self, py: Python<'py>) -> (Arr2<'py>, Arr2<'py>) {
+        (self.frozen.0.to_pyarray(py), self.frozen.1.to_pyarray(py))
+    }
+    /// The kernel model's instantaneous matrices: (a(inf), b(inf)), each (6, 6).
+    #[getter]
+    fn impulsive<'py>(&self, py: Python<'py>) -> (Arr2<'py>, Arr2<'py>) {
+        (self.impulsive.0.to_pyarray(py), self.impulsive.1.to_pyarray(py))
+    }
+    /// Frequency-domain liquid load: (a (n_w, 6, 6), b (n_w, 6, 6)).
+    fn frequency_load<'py>(
+        &self,
+        py: Python<'py>,
+        omega: PyReadonlyArray1<'py, f64>,
+    ) -> PyResult<(Arr3<'py>, Arr3<'py>)> {
+        let w = omega.as_array();
+        let (a, b) = crate::convert::detached(py, |_| {
+            slosh::frequency_load(&self.model, &self.placement, self.damping_ratio, w)
+        })?;
+        Ok((a.into_pyarray(py), b.into_pyarray(py)))
+    }
+    /// The periodised internal kernel (N_P, 6, 6) for wave period `period` on the step `dt`
+    /// (`fost_core::slosh::periodic::analytic`).
+    fn periodic_kernel<'py>(&self, py: Python<'py>, period: f64, dt: f64) -> PyResult<Bound<'py, PyArray3<f64>>> {
+        let k = crate::convert::detached(py, |_| {
+            slosh::periodic::analytic(&self.model, &self.placement, period, dt, self.damping_ratio)
+        })?;
+        Ok(k.into_pyarray(py))
+    }
+    /// The closed-form internal kernel (n_t, 6, 6) at times `t`.
+    fn internal_kernel<'py>(
+        &self,
+        py: Python<'py>,
+        t: PyReadonlyArray1<'py, f64>,
+    ) -> PyResult<Bound<'py, PyArray3<f64>>> {
+        let t = t.as_array();
+        let k = crate::convert::detached(py, |_| slosh::periodic::analytic_kernel(&self.model, &self.placement, t))?;
+        Ok(k.into_pyarray(py))
+    }
 }
 
-/// The periodised internal kernel (N_P, 6, 6) of an analytic tank for wave period `period`
-/// (thesis model 1; `fost_core::slosh::periodic::analytic`).
-#[pyfunction]
-#[pyo3(signature = (shape, dims, fill_height, density, g, n_modes, yaw_modes, position, heading, reference_point, damping_ratio, period, dt))]
-fn slosh_periodic_kernel<'py>(
-    py: Python<'py>,
-    shape: &str,
-    dims: Vec<f64>,
-    fill_height: f64,
-    density: f64,
-    g: f64,
-    n_modes: usize,
-    yaw_modes: usize,
-    position: [f64; 3],
-    heading: f64,
-    reference_point: [f64; 3],
-    damping_ratio: f64,
-    period: f64,
-    dt: f64,
-) -> PyResult<Bound<'py, PyArray3<f64>>> {
-    let shape = shape.to_owned();
-    let pl = Placement { position, heading, reference_point };
-    let k = crate::convert::detached(py, |_| {
-        let model = build(&shape, &dims, fill_height, density, g, n_modes, yaw_modes)?;
-        slosh::periodic::analytic(&model, &pl, period, dt, damping_ratio)
-    })?;
-    Ok(k.into_pyarray(py))
-}
-
-/// The closed-form internal kernel (n_t, 6, 6) of an analytic tank at times `t`.
-#[pyfunction]
-#[pyo3(signature = (shape, dims, fill_height, density, g, n_modes, yaw_modes, position, heading, reference_point, t))]
-fn slosh_internal_kernel<'py>(
-    py: Python<'py>,
-    shape: &str,
-    dims: Vec<f64>,
-    fill_height: f64,
-    density: f64,
-    g: f64,
-    n_modes: usize,
-    yaw_modes: usize,
-    position: [f64; 3],
-    heading: f64,
-    reference_point: [f64; 3],
-    t: PyReadonlyArray1<'py, f64>,
-) -> PyResult<Bound<'py, PyArray3<f64>>> {
-    let shape = shape.to_owned();
-    let t = t.as_array();
-    let pl = Placement { position, heading, reference_point };
-    let k = crate::convert::detached(py, |_| {
-        let model = build(&shape, &dims, fill_height, density, g, n_modes, yaw_modes)?;
-        slosh::periodic::analytic_kernel(&model, &pl, t)
-    })?;
-    Ok(k.into_pyarray(py))
+impl SloshTank {
+    fn column<'py>(&self, py: Python<'py>, f: impl Fn(&slosh::Mode) -> f64) -> Bound<'py, PyArray1<f64>> {
+        self.model.modes.iter().map(f).collect::<Vec<f64>>().into_pyarray(py)
+    }
 }
 
 type Fold = fn(ndarray::ArrayView1<f64>, ndarray::ArrayView3<f64>, f64, f64) -> fost_core::Result<ndarray::Array3<f64>>;
@@ -225,11 +261,9 @@ fn j1_prime_zeros<'py>(py: Python<'py>, n: usize) -> Bound<'py, numpy::PyArray1<
 }
 
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
-    m.add_function(wrap_pyfunction!(slosh_tank, m)?)?;
-    m.add_function(wrap_pyfunction!(slosh_periodic_kernel, m)?)?;
+    m.add_class::<SloshTank>()?;
     m.add_function(wrap_pyfunction!(slosh_fold_causal, m)?)?;
     m.add_function(wrap_pyfunction!(slosh_fold_kernel, m)?)?;
-    m.add_function(wrap_pyfunction!(slosh_internal_kernel, m)?)?;
     m.add_function(wrap_pyfunction!(slosh_pole_images, m)?)?;
     m.add_function(wrap_pyfunction!(slosh_pole_kernel, m)?)?;
     m.add_function(wrap_pyfunction!(j1_prime_zeros, m)?)

@@ -1,0 +1,80 @@
+"""The core's objects across the binding: built once, read by name, errors naming their field."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+import fost
+import fost.data
+from fost import _core, tanks
+
+
+def test_a_tank_builds_its_core_model_once(monkeypatch):
+    made = []
+    real = _core.SloshTank
+
+    def counting(*args):
+        made.append(args)
+        return real(*args)
+
+    monkeypatch.setattr(tanks._core, "SloshTank", counting)
+    tank = fost.CylindricalTank(radius=16.0, fill_height=5.28, density=870.0, n_modes=3)
+    w = np.linspace(0.2, 2.0, 7)
+    for _ in range(2):
+        tank.mass, tank.restoring(), tank.modal_system(), tank.added_mass(w), tank.modes()
+    assert len(made) == 1
+    # another reference point or g is another model; the first is kept
+    tank.restoring(reference_point=(1.0, 0.0, 0.0))
+    tank.mass  # noqa: B018
+    assert len(made) == 2
+    # the liquid mass is rho pi R^2 h exactly
+    assert tank.mass == pytest.approx(870.0 * math.pi * 16.0**2 * 5.28, rel=1e-14)
+
+
+def test_a_tank_changed_after_use_gets_a_new_model():
+    tank = fost.CylindricalTank(radius=16.0, fill_height=5.28, density=870.0)
+    m1 = tank.mass
+    tank.fill_height = 2 * 5.28
+    assert tank.mass == pytest.approx(2 * m1, rel=1e-14)
+
+
+def test_a_gumbel_fit_evaluates_its_quantiles_without_refitting():
+    # no maxima at all: a refit would fail; the quantile is mu - beta ln(-ln p) exactly
+    fit = fost.GumbelFit(2.0, 0.5, 10, "mle", np.array([]))
+    assert fit.quantile(0.9) == pytest.approx(2.0 - 0.5 * math.log(-math.log(0.9)), abs=1e-15)
+    # the MLE interval is x_p +- z beta / sqrt(n) sqrt(1 + 6 (y + 1 - gamma)^2 / pi^2)
+    y = -math.log(-math.log(0.9))
+    se = 0.5 / math.sqrt(10) * math.sqrt(1 + 6 * (y + 1 - 0.5772156649015329) ** 2 / math.pi**2)
+    lo, hi = fit.interval(0.9, confidence=0.95)
+    z = 1.959963984540054
+    assert (lo, hi) == pytest.approx((fit.quantile(0.9) - z * se, fit.quantile(0.9) + z * se))
+    assert hi - lo == pytest.approx(2 * z * se, rel=1e-12)
+
+
+def test_the_kernel_result_is_read_by_name():
+    hd = fost.load(fost.data.path("sphere.out"))
+    k = _core.retardation(hd.omega, hd.damping, np.linspace(0, 10, 11), zero_tol=1e-3)
+    assert k.values.shape == (11, 6, 6) and k.active.dtype == bool
+    # a pair is computed when max|B_ij| >= zero_tol sqrt(max|B_ii| max|B_jj|), else K_ij = 0
+    peak = np.abs(hd.damping).max(axis=0)
+    d = np.diag(peak)
+    expected = peak >= 1e-3 * np.sqrt(np.outer(d, d))
+    assert (k.active == expected).all() and 0 < expected.sum() < 36
+    assert (k.values[:, ~k.active] == 0).all()
+    assert k.error.shape == k.tail.shape == k.tail_exponent.shape == (6, 6)
+
+
+def test_core_input_errors_expose_their_field():
+    with pytest.raises(fost.InputError) as e:
+        _core.SloshTank("cube", [1.0], 1.0, 1000.0, 9.81, 2, 0, [0, 0, 0], 0.0, [0, 0, 0], 0.0)
+    assert e.value.field == "shape" and str(e.value).startswith("shape: unknown tank shape")
+    with pytest.raises(fost.InputError) as e:
+        _core.gumbel_fits(np.array([[1.0, 2.0, 3.0], [1.0, 2.0, np.nan]]), method="mle")
+    assert e.value.field == "maxima[1]"
+    # fost's own checks name theirs the same way
+    with pytest.raises(fost.InputError) as e:
+        fost.CylindricalTank(radius=-1.0, fill_height=1.0, density=1000.0)
+    assert e.value.field == "radius"
