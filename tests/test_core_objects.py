@@ -78,3 +78,23 @@ def test_core_input_errors_expose_their_field():
     with pytest.raises(fost.InputError) as e:
         fost.CylindricalTank(radius=-1.0, fill_height=1.0, density=1000.0)
     assert e.value.field == "radius"
+
+
+def test_the_kernel_defaults_are_the_cores():
+    hd = fost.load(fost.data.path("sphere.out"))
+    t = np.linspace(0, 10, 21)
+    core = _core.retardation(hd.omega, hd.damping, t)  # every option from Settings::default()
+    public = fost.retardation(hd, t)  # the documented defaults of fost.retardation
+    assert np.array_equal(core.values, public.values)
+    assert np.array_equal(core.error, public.error)
+
+
+def test_state_space_statistics_are_read_by_name():
+    hd = fost.load(fost.data.path("sphere.out"))
+    ss = fost.fit_state_space(hd, method="per_pair")
+    assert ss.stats.shape[1] == len(_core.PAIR_STATS) == 7
+    assert int(ss.stat("order").sum()) == ss.order == ss.a.shape[0]
+    assert [b.order for b in ss.blocks] == [int(x) for x in ss.stat("order")]
+    with pytest.raises(fost.InputError) as e:
+        ss.stat("orders")
+    assert e.value.field == "name"

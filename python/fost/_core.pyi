@@ -8,6 +8,8 @@ from numpy.typing import NDArray
 
 __all__ = [
     "__version__",
+    "MODE_PARAMS",
+    "PAIR_STATS",
     "ChunkedSea",
     "CumminsSystem",
     "DriftForce",
@@ -63,6 +65,10 @@ __all__ = [
 ]
 
 __version__: str
+PAIR_STATS: tuple[str, ...]
+"""Columns of a per-pair state-space fit's ``stats`` table, in order."""
+MODE_PARAMS: tuple[str, ...]
+"""Columns of a modes table's ``mode_params`` (re_s, im_s, p, q), in order."""
 
 # --- rao -----------------------------------------------------------------------------------
 def rao(
@@ -87,19 +93,23 @@ def retardation(
     added_mass: NDArray[np.float64] | None = None,
     added_mass_inf: NDArray[np.float64] | None = None,
     added_mass_zero: NDArray[np.float64] | None = None,
-    method: Literal["damping", "added_mass", "combined"] = "damping",
-    interpolation: Literal["cubic", "linear"] = "cubic",
-    quadrature: Literal["filon", "trapezoid"] = "filon",
+    method: Literal["damping", "added_mass", "combined"] | None = None,
+    interpolation: Literal["cubic", "linear"] | None = None,
+    quadrature: Literal["filon", "trapezoid"] | None = None,
     domega: float | None = None,
     n_resample: int | None = None,
-    tail: bool = True,
-    low_frequency: bool = True,
-    tail_points: int = 5,
-    zero_tol: float = 1e-8,
-    resample_over_omega: bool = False,
+    tail: bool | None = None,
+    low_frequency: bool | None = None,
+    tail_points: int | None = None,
+    zero_tol: float | None = None,
+    resample_over_omega: bool | None = None,
     omega_range: tuple[float, float] | None = None,
 ) -> RetardationKernel:
-    """Compute the retardation kernels of every DOF pair (``fost_core::kernel::retardation``)."""
+    """Compute the retardation kernels of every DOF pair (``fost_core::kernel::retardation``).
+
+    An option left ``None`` takes the core's default (``fost_core::kernel::Settings::default``:
+    damping form, cubic, Filon, tail and low-frequency extension, 5 tail points, zero_tol 1e-8).
+    """
 
 @final
 class RetardationKernel:
@@ -133,12 +143,14 @@ def estimate_added_mass_inf(
     added_mass: NDArray[np.float64],
     *,
     duration: float | None = None,
-    interpolation: str = "cubic",
-    tail: bool = True,
-    low_frequency: bool = True,
-    tail_points: int = 5,
-    zero_tol: float = 1e-8,
-) -> tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64]]: ...
+    interpolation: Literal["cubic", "linear"] | None = None,
+    tail: bool | None = None,
+    low_frequency: bool | None = None,
+    tail_points: int | None = None,
+    zero_tol: float | None = None,
+) -> tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64]]:
+    """Return (A_inf, spread, per-frequency estimates) by Ogilvie's relation; ``None``: default."""
+
 def fit_state_space(
     t: NDArray[np.float64],
     kernel: NDArray[np.float64],

@@ -19,6 +19,7 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 import xarray as xr
 
+from . import _core
 from .errors import ParseError
 
 if TYPE_CHECKING:
@@ -198,7 +199,7 @@ def load_state_space(path: str | PathLike[str]) -> StateSpace:
         n_dof=int(ds.attrs["n_dof"]),
         mode_pair=np.asarray(ds["mode_pair"].values, dtype=np.int64).reshape(-1, 2),
         mode_params=np.asarray(ds["mode_params"].values, dtype=float).reshape(-1, 4),
-        stats=np.asarray(ds["stats"].values, dtype=float).reshape(-1, 7),
+        stats=np.asarray(ds["stats"].values, dtype=float).reshape(-1, len(_core.PAIR_STATS)),
         fitted_pairs=np.asarray(ds["fitted_pairs"].values, dtype=np.int64).reshape(-1, 2),
         dropped=np.asarray(ds["dropped"].values, dtype=np.int64).reshape(-1, 2),
         settings=json.loads(ds.attrs["settings"]),

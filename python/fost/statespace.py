@@ -74,12 +74,29 @@ class PairBlock:
         return int(self.b.size)
 
 
+# the column layouts of the per-pair fit's tables, defined once in the binding
+_STAT = {name: k for k, name in enumerate(_core.PAIR_STATS)}
+_PARAM = {name: k for k, name in enumerate(_core.MODE_PARAMS)}
+
+
+def stats_table(rows: list[dict[str, float]]) -> NDArray[np.float64]:
+    """Return the ``stats`` table (p, 7) of :class:`StateSpace` from one dict per pair.
+
+    Keys: ``order``, ``k_error``, ``b_error``, ``a_error``, ``min_damping``, ``converged``
+    (1 or 0), ``reflected`` (``fost._core.PAIR_STATS``).
+    """
+    cols = _core.PAIR_STATS
+    return np.array([[float(r[c]) for c in cols] for r in rows], dtype=float).reshape(-1, len(cols))
+
+
 @dataclass(frozen=True, eq=False)
 class StateSpace:
     """A fitted realisation of all DOF pairs of a radiation kernel.
 
     ``mode_pair`` (m, 2) and ``mode_params`` (m, 4) [Re s, Im s, p, q] list the modes: a real
     pole (Im s = 0) contributes p e^{s t}, a complex pair e^{Re s t} (p cos + q sin)(Im s t).
+    ``stats`` (p, 7) holds each fitted pair's order, errors, minimum damping, convergence and
+    reflected poles (columns ``fost._core.PAIR_STATS``; one by name: :meth:`stat`).
     """
 
     n_dof: int
@@ -90,6 +107,16 @@ class StateSpace:
     dropped: NDArray[np.int64]
     settings: dict[str, Any] = field(default_factory=dict)
     dof_names: tuple[str, ...] = ()
+
+    def stat(self, name: str) -> NDArray[np.float64]:
+        """Return one column of ``stats`` by name (p,): ``"order"``, ``"k_error"``, ..."""
+        try:
+            return self.stats[:, _STAT[name]]
+        except KeyError:
+            raise InputError(f"name: one of {_core.PAIR_STATS}, got {name!r}") from None
+
+    def _param(self, name: str) -> NDArray[np.float64]:
+        return self.mode_params[:, _PARAM[name]]
 
     # ------------------------------------------------------------------ matrices
     def _abcd(self) -> tuple[NDArray[np.float64], ...]:
@@ -122,7 +149,7 @@ class StateSpace:
     @property
     def order(self) -> int:
         """Total number of states."""
-        return int(self.stats[:, 0].sum()) if self.stats.size else 0
+        return int(self.stat("order").sum()) if self.stats.size else 0
 
     @property
     def blocks(self) -> list[PairBlock]:
@@ -131,7 +158,8 @@ class StateSpace:
         out = []
         k = 0
         for (i, j), s in zip(self.fitted_pairs, self.stats, strict=True):
-            r = int(s[0])
+            st = {name: s[k] for name, k in _STAT.items()}
+            r = int(st["order"])
             out.append(
                 PairBlock(
                     i=int(i),
@@ -140,12 +168,12 @@ class StateSpace:
                     a=a[k : k + r, k : k + r].copy(),
                     b=b[k : k + r, int(j)].copy(),
                     c=c[int(i), k : k + r].copy(),
-                    k_error=float(s[1]),
-                    b_error=float(s[2]),
-                    a_error=float(s[3]),
-                    min_damping=float(s[4]),
-                    converged=bool(s[5]),
-                    reflected=int(s[6]),
+                    k_error=float(st["k_error"]),
+                    b_error=float(st["b_error"]),
+                    a_error=float(st["a_error"]),
+                    min_damping=float(st["min_damping"]),
+                    converged=bool(st["converged"]),
+                    reflected=int(st["reflected"]),
                 )
             )
             k += r
@@ -154,25 +182,25 @@ class StateSpace:
     @property
     def poles(self) -> NDArray[np.complex128]:
         """All eigenvalues of A (complex pairs listed once each sign)."""
-        re, im = self.mode_params[:, 0], self.mode_params[:, 1]
+        re, im = self._param("re_s"), self._param("im_s")
         pos = re + 1j * im
         return np.concatenate([pos, np.conj(pos[im > 0])])
 
     @property
     def stable(self) -> bool:
         """All eigenvalues of A in the open left half-plane."""
-        return bool(self.mode_params.size == 0 or (self.mode_params[:, 0] < 0).all())
+        return bool(self.mode_params.size == 0 or (self._param("re_s") < 0).all())
 
     @property
     def passive(self) -> bool:
         """Re K_fit^(w) >= -1e-3 max B on every diagonal pair (checked on a dense grid)."""
         diag = self.fitted_pairs[:, 0] == self.fitted_pairs[:, 1]
-        return bool(np.all(self.stats[diag, 4] >= -1e-3))
+        return bool(np.all(self.stat("min_damping")[diag] >= -1e-3))
 
     @property
     def converged(self) -> bool:
         """Every pair met its tolerances."""
-        return bool(np.all(self.stats[:, 5] == 1))
+        return bool(np.all(self.stat("converged") == 1))
 
     # ------------------------------------------------------------------ responses
     def impulse(self, t: ArrayLike) -> NDArray[np.float64]:

@@ -29,9 +29,10 @@ from pathlib import Path
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from .. import _core
 from .. import _validate as v
 from ..errors import InputError, ParseError
-from ..statespace import StateSpace
+from ..statespace import StateSpace, stats_table
 from ._text import read_lines, to_float
 
 __all__ = ["ExcitationStateSpace", "read_hydrodyn_ss", "write_hydrodyn_ss"]
@@ -254,21 +255,20 @@ def _from_modes(
     for m in modes:
         if not pairs or pairs[-1] != (m[0], m[1]):
             pairs.append((m[0], m[1]))
-    stats = np.array(
+    stats = stats_table(
         [
-            [
-                sum(1 if m[3] == 0 else 2 for m in modes if (m[0], m[1]) == pr),
-                math.nan,
-                math.nan,
-                math.nan,
-                math.nan,
-                1.0,
-                0.0,
-            ]
+            {
+                "order": sum(1 if m[3] == 0 else 2 for m in modes if (m[0], m[1]) == pr),
+                "k_error": math.nan,
+                "b_error": math.nan,
+                "a_error": math.nan,
+                "min_damping": math.nan,
+                "converged": 1.0,
+                "reflected": 0.0,
+            }
             for pr in pairs
         ]
     )
-    stats = stats.reshape(-1, 7)
 
     def make() -> StateSpace:
         return StateSpace(
@@ -288,7 +288,9 @@ def _from_modes(
         h = ss.frequency_response(np.linspace(0.0, wmax, 4001)).real
         for r, (i, j) in enumerate(pairs):
             if i == j:
-                stats[r, 4] = h[:, i, i].min() / max(np.abs(h[:, i, i]).max(), 1e-300)
+                stats[r, _core.PAIR_STATS.index("min_damping")] = h[:, i, i].min() / max(
+                    np.abs(h[:, i, i]).max(), 1e-300
+                )
         ss = make()
     return ss
 

@@ -14,53 +14,58 @@ use pyo3::types::PyDict;
 type Arr2<'py> = Bound<'py, PyArray2<f64>>;
 type Arr3<'py> = Bound<'py, PyArray3<f64>>;
 
+/// The kernel options given from Python over the core's defaults (`Settings::default()`, the
+/// one place they are defined): `None` keeps the default.
+#[allow(clippy::too_many_arguments)]
 fn settings(
-    method: &str,
-    interpolation: &str,
-    quadrature: &str,
+    method: Option<&str>,
+    interpolation: Option<&str>,
+    quadrature: Option<&str>,
     domega: Option<f64>,
     n_resample: Option<usize>,
-    tail: bool,
-    low_frequency: bool,
-    tail_points: usize,
-    zero_tol: f64,
-    resample_over_omega: bool,
+    tail: Option<bool>,
+    low_frequency: Option<bool>,
+    tail_points: Option<usize>,
+    zero_tol: Option<f64>,
+    resample_over_omega: Option<bool>,
     resample_range: Option<(f64, f64)>,
 ) -> fost_core::Result<Settings> {
-    let method = match method {
-        "damping" => Method::Damping,
-        "added_mass" => Method::AddedMass,
-        "combined" => Method::Combined,
-        other => return Err(FostError::input("method", format!("unknown method {other:?}"))),
-    };
-    let interpolation = match interpolation {
-        "cubic" => Interpolation::Cubic,
-        "linear" => Interpolation::Linear,
-        other => return Err(FostError::input("interpolation", format!("unknown interpolation {other:?}"))),
-    };
-    let quadrature = match quadrature {
-        "filon" => Quadrature::Filon,
-        "trapezoid" => Quadrature::Trapezoid,
-        other => return Err(FostError::input("quadrature", format!("unknown quadrature {other:?}"))),
-    };
-    let resample = match (domega, n_resample) {
+    let mut st = Settings::default();
+    if let Some(m) = method {
+        st.method = match m {
+            "damping" => Method::Damping,
+            "added_mass" => Method::AddedMass,
+            "combined" => Method::Combined,
+            other => return Err(FostError::input("method", format!("unknown method {other:?}"))),
+        };
+    }
+    if let Some(i) = interpolation {
+        st.interpolation = match i {
+            "cubic" => Interpolation::Cubic,
+            "linear" => Interpolation::Linear,
+            other => return Err(FostError::input("interpolation", format!("unknown interpolation {other:?}"))),
+        };
+    }
+    if let Some(q) = quadrature {
+        st.quadrature = match q {
+            "filon" => Quadrature::Filon,
+            "trapezoid" => Quadrature::Trapezoid,
+            other => return Err(FostError::input("quadrature", format!("unknown quadrature {other:?}"))),
+        };
+    }
+    st.resample = match (domega, n_resample) {
         (Some(_), Some(_)) => return Err(FostError::input("domega", "give domega or n_resample, not both")),
         (Some(d), None) => Resample::Step(d),
         (None, Some(n)) => Resample::Points(n),
-        (None, None) => Resample::None,
+        (None, None) => st.resample,
     };
-    Ok(Settings {
-        method,
-        interpolation,
-        quadrature,
-        resample,
-        tail,
-        low_frequency,
-        tail_points,
-        resample_over_omega,
-        resample_range,
-        zero_tol,
-    })
+    st.tail = tail.unwrap_or(st.tail);
+    st.low_frequency = low_frequency.unwrap_or(st.low_frequency);
+    st.tail_points = tail_points.unwrap_or(st.tail_points);
+    st.zero_tol = zero_tol.unwrap_or(st.zero_tol);
+    st.resample_over_omega = resample_over_omega.unwrap_or(st.resample_over_omega);
+    st.resample_range = resample_range.or(st.resample_range);
+    Ok(st)
 }
 
 /// The options of a named kernel recipe in `retardation`'s keywords; "bemio" is
@@ -145,8 +150,8 @@ impl PyKernel {
 /// Retardation kernels ([`PyKernel`]) from the frequency-domain coefficients.
 #[pyfunction]
 #[pyo3(signature = (omega, damping, t, *, added_mass=None, added_mass_inf=None, added_mass_zero=None,
-    method="damping", interpolation="cubic", quadrature="filon", domega=None, n_resample=None,
-    tail=true, low_frequency=true, tail_points=5, zero_tol=1e-8, resample_over_omega=false, omega_range=None))]
+    method=None, interpolation=None, quadrature=None, domega=None, n_resample=None,
+    tail=None, low_frequency=None, tail_points=None, zero_tol=None, resample_over_omega=None, omega_range=None))]
 fn retardation<'py>(
     py: Python<'py>,
     omega: PyReadonlyArray1<'py, f64>,
@@ -155,16 +160,16 @@ fn retardation<'py>(
     added_mass: Option<PyReadonlyArray3<'py, f64>>,
     added_mass_inf: Option<PyReadonlyArray2<'py, f64>>,
     added_mass_zero: Option<PyReadonlyArray2<'py, f64>>,
-    method: &str,
-    interpolation: &str,
-    quadrature: &str,
+    method: Option<&str>,
+    interpolation: Option<&str>,
+    quadrature: Option<&str>,
     domega: Option<f64>,
     n_resample: Option<usize>,
-    tail: bool,
-    low_frequency: bool,
-    tail_points: usize,
-    zero_tol: f64,
-    resample_over_omega: bool,
+    tail: Option<bool>,
+    low_frequency: Option<bool>,
+    tail_points: Option<usize>,
+    zero_tol: Option<f64>,
+    resample_over_omega: Option<bool>,
     omega_range: Option<(f64, f64)>,
 ) -> PyResult<PyKernel> {
     let st = settings(
@@ -205,31 +210,32 @@ fn kramers_kronig<'py>(
 
 /// (A_inf (n, n), spread (n, n), per-frequency estimates (n_w, n, n)) by Ogilvie's relation.
 #[pyfunction]
-#[pyo3(signature = (omega, damping, added_mass, *, duration=None, interpolation="cubic", tail=true,
-    low_frequency=true, tail_points=5, zero_tol=1e-8))]
+#[pyo3(signature = (omega, damping, added_mass, *, duration=None, interpolation=None, tail=None,
+    low_frequency=None, tail_points=None, zero_tol=None))]
 fn estimate_added_mass_inf<'py>(
     py: Python<'py>,
     omega: PyReadonlyArray1<'py, f64>,
     damping: PyReadonlyArray3<'py, f64>,
     added_mass: PyReadonlyArray3<'py, f64>,
     duration: Option<f64>,
-    interpolation: &str,
-    tail: bool,
-    low_frequency: bool,
-    tail_points: usize,
-    zero_tol: f64,
+    interpolation: Option<&str>,
+    tail: Option<bool>,
+    low_frequency: Option<bool>,
+    tail_points: Option<usize>,
+    zero_tol: Option<f64>,
 ) -> PyResult<(Arr2<'py>, Arr2<'py>, Arr3<'py>)> {
+    // Ogilvie's relation needs the damping form by Filon on the data's own grid
     let st = settings(
-        "damping",
+        Some("damping"),
         interpolation,
-        "filon",
+        Some("filon"),
         None,
         None,
         tail,
         low_frequency,
         tail_points,
         zero_tol,
-        false,
+        Some(false),
         None,
     )
     .map_err(crate::error::to_pyerr)?;
@@ -297,9 +303,15 @@ fn fits_from_table(n: usize, pair: ArrayView2<i64>, par: ArrayView2<f64>) -> fos
 type FitOut<'py> =
     (Bound<'py, PyArray2<i64>>, Arr2<'py>, Bound<'py, PyArray2<i64>>, Arr2<'py>, Bound<'py, PyArray2<i64>>);
 
-/// Per-pair modal fit of a kernel: (mode_pair (m, 2), mode_params (m, 4), fitted pairs
-/// (p, 2), stats (p, 7) [order, k_error, b_error, a_error, min_damping, converged, reflected],
-/// dropped pairs (d, 2)).
+/// The columns of a per-pair fit's `stats` table, in order (the one definition of its layout).
+const PAIR_STATS: [&str; 7] = ["order", "k_error", "b_error", "a_error", "min_damping", "converged", "reflected"];
+/// The columns of a modes table's `mode_params`, in order: a real pole (`im_s` = 0) contributes
+/// p e^{s t}, a complex pair e^{Re s t} (p cos + q sin)(Im s t).
+const MODE_PARAMS: [&str; 4] = ["re_s", "im_s", "p", "q"];
+
+/// Per-pair modal fit of a kernel: (mode_pair (m, 2), mode_params (m, 4) with columns
+/// [`MODE_PARAMS`], fitted pairs (p, 2), stats (p, 7) with columns [`PAIR_STATS`], dropped
+/// pairs (d, 2)).
 #[pyfunction]
 #[pyo3(signature = (t, kernel, *, omega=None, damping=None, excess_added_mass=None, tol=0.01,
     freq_tol=0.01, max_order=48, drop_tol=1e-2, hankel_samples=240, check_added_mass=false, exclude=Vec::new(), repair_passivity=true))]
@@ -486,6 +498,8 @@ pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(shared_impulse, m)?)?;
     m.add_function(wrap_pyfunction!(shared_frequency_response, m)?)?;
     m.add_class::<PyKernel>()?;
+    m.add("PAIR_STATS", pyo3::types::PyTuple::new(m.py(), PAIR_STATS)?)?;
+    m.add("MODE_PARAMS", pyo3::types::PyTuple::new(m.py(), MODE_PARAMS)?)?;
     m.add_function(wrap_pyfunction!(retardation, m)?)?;
     m.add_function(wrap_pyfunction!(kramers_kronig, m)?)?;
     m.add_function(wrap_pyfunction!(estimate_added_mass_inf, m)?)?;
