@@ -98,3 +98,40 @@ def test_state_space_statistics_are_read_by_name():
     with pytest.raises(fost.InputError) as e:
         ss.stat("orders")
     assert e.value.field == "name"
+
+
+def test_a_modal_fit_from_its_table_is_the_closed_form():
+    # one real pole on (0, 0), p e^{s t}, and one complex pair on (1, 0),
+    # e^{sigma t} (p cos(w t) + q sin(w t)); frequency response p / (i w - s) for the real pole
+    pair = np.array([[0, 0], [1, 0]], dtype=np.int64)
+    par = np.array([[-0.5, 0.0, 2.0, 0.0], [-0.2, 1.5, 1.0, 0.3]])
+    fit = _core.ModalFit(2, pair, par)
+    t = np.linspace(0.0, 5.0, 11)
+    k = fit.impulse(t)
+    assert np.allclose(k[:, 0, 0], 2.0 * np.exp(-0.5 * t), rtol=1e-14, atol=0)
+    expected = np.exp(-0.2 * t) * (np.cos(1.5 * t) + 0.3 * np.sin(1.5 * t))
+    assert np.allclose(k[:, 1, 0], expected, rtol=1e-13, atol=1e-15)
+    assert (k[:, :, 1] == 0).all()
+    w = np.array([0.0, 0.7, 2.0])
+    assert np.allclose(fit.frequency_response(w)[:, 0, 0], 2.0 / (1j * w + 0.5), rtol=1e-14)
+    a, b, c, d = fit.assemble()
+    assert a.shape == (3, 3) and np.allclose(np.sort(np.linalg.eigvals(a).real), [-0.5, -0.2, -0.2])
+    assert (d == 0).all()
+    assert np.array_equal(fit.mode_pair, pair) and np.array_equal(fit.mode_params, par)
+    assert np.isnan(fit.stats[:, _core.PAIR_STATS.index("k_error")]).all()
+
+
+def test_a_fitted_state_space_answers_as_its_table_does():
+    hd = fost.load(fost.data.path("sphere.out"))
+    ss = fost.fit_state_space(hd, method="per_pair")
+    again = fost.StateSpace(
+        n_dof=ss.n_dof,
+        mode_pair=ss.mode_pair,
+        mode_params=ss.mode_params,
+        stats=ss.stats,
+        fitted_pairs=ss.fitted_pairs,
+        dropped=ss.dropped,
+    )
+    t = np.linspace(0.0, 20.0, 41)
+    assert np.array_equal(ss.impulse(t), again.impulse(t))
+    assert np.array_equal(ss.a, again.a) and np.array_equal(ss.c, again.c)

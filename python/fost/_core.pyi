@@ -33,9 +33,7 @@ __all__ = [
     "j1_prime_zeros",
     "jonswap",
     "kramers_kronig",
-    "modal_assemble",
-    "modal_frequency_response",
-    "modal_impulse",
+    "ModalFit",
     "mooring_stiffness",
     "catenary_solve",
     "mooring_lines_force",
@@ -166,25 +164,48 @@ def fit_state_space(
     check_added_mass: bool = False,
     exclude: list[int] = ...,
     repair_passivity: bool = True,
-) -> tuple[
-    NDArray[np.int64],
-    NDArray[np.float64],
-    NDArray[np.int64],
-    NDArray[np.float64],
-    NDArray[np.int64],
-]: ...
-def modal_assemble(
-    n: int, mode_pair: NDArray[np.int64], mode_params: NDArray[np.float64]
-) -> tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64], NDArray[np.float64]]: ...
-def modal_impulse(
-    n: int, mode_pair: NDArray[np.int64], mode_params: NDArray[np.float64], t: NDArray[np.float64]
-) -> NDArray[np.float64]: ...
-def modal_frequency_response(
-    n: int,
-    mode_pair: NDArray[np.int64],
-    mode_params: NDArray[np.float64],
-    omega: NDArray[np.float64],
-) -> NDArray[np.complex128]: ...
+) -> ModalFit:
+    """Fit a real modal realisation to every DOF pair of a kernel (``fost_core::statespace``)."""
+
+@final
+class ModalFit:
+    """A per-pair modal realisation of a kernel (``fost_core::statespace::Fits``).
+
+    Made by :func:`fit_state_space`, or from a modes table (a fit read back; its per-pair
+    statistics are then NaN): ``mode_pair`` (m, 2) [i, j], ``mode_params`` (m, 4) with columns
+    :data:`MODE_PARAMS`.
+    """
+
+    def __new__(
+        cls, n: int, mode_pair: NDArray[np.int64], mode_params: NDArray[np.float64]
+    ) -> ModalFit: ...
+    @property
+    def n(self) -> int:
+        """Number of DOFs."""
+    @property
+    def mode_pair(self) -> NDArray[np.int64]:
+        """The modes' DOF pairs (m, 2) [i, j]."""
+    @property
+    def mode_params(self) -> NDArray[np.float64]:
+        """The modes' parameters (m, 4), columns :data:`MODE_PARAMS`."""
+    @property
+    def fitted_pairs(self) -> NDArray[np.int64]:
+        """The fitted pairs (p, 2) [i, j], in state order."""
+    @property
+    def dropped(self) -> NDArray[np.int64]:
+        """The pairs dropped as zero (d, 2) [i, j]."""
+    @property
+    def stats(self) -> NDArray[np.float64]:
+        """Each fitted pair's statistics (p, 7), columns :data:`PAIR_STATS`."""
+    def assemble(
+        self,
+    ) -> tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64], NDArray[np.float64]]:
+        """Return the assembled realisation (A, B, C, D)."""
+    def impulse(self, t: NDArray[np.float64]) -> NDArray[np.float64]:
+        """Return the impulse response K_fit(t) (n_t, n, n)."""
+    def frequency_response(self, omega: NDArray[np.float64]) -> NDArray[np.complex128]:
+        """Return the frequency response K^_fit(w) (n_w, n, n)."""
+
 def fit_state_space_shared(
     t: NDArray[np.float64],
     kernel: NDArray[np.float64],

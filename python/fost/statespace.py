@@ -14,6 +14,7 @@ The numerics are in the Rust core (``fost_core::statespace``).
 
 from __future__ import annotations
 
+import weakref
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -77,6 +78,8 @@ class PairBlock:
 # the column layouts of the per-pair fit's tables, defined once in the binding
 _STAT = {name: k for k, name in enumerate(_core.PAIR_STATS)}
 _PARAM = {name: k for k, name in enumerate(_core.MODE_PARAMS)}
+# the core realisation of each StateSpace (see StateSpace._realisation)
+_REALISATIONS: weakref.WeakKeyDictionary[StateSpace, _core.ModalFit] = weakref.WeakKeyDictionary()
 
 
 def stats_table(rows: list[dict[str, float]]) -> NDArray[np.float64]:
@@ -118,11 +121,22 @@ class StateSpace:
     def _param(self, name: str) -> NDArray[np.float64]:
         return self.mode_params[:, _PARAM[name]]
 
+    def _realisation(self) -> _core.ModalFit:
+        """Return the core's realisation of the modes table, made once (kept beside the fit)."""
+        fit = _REALISATIONS.get(self)
+        if fit is None:
+            fit = _REALISATIONS[self] = _core.ModalFit(
+                self.n_dof,
+                np.ascontiguousarray(self.mode_pair),
+                np.ascontiguousarray(self.mode_params),
+            )
+        return fit
+
     # ------------------------------------------------------------------ matrices
     def _abcd(self) -> tuple[NDArray[np.float64], ...]:
         cache = self.__dict__.get("_abcd_cache")
         if cache is None:
-            cache = _core.modal_assemble(self.n_dof, self.mode_pair, self.mode_params)
+            cache = self._realisation().assemble()
             object.__setattr__(self, "_abcd_cache", cache)
         return cache
 
@@ -206,12 +220,12 @@ class StateSpace:
     def impulse(self, t: ArrayLike) -> NDArray[np.float64]:
         """Fitted kernel K_fit(t) = C e^{A t} B, (n_t, n, n)."""
         tt = v.real_array(t, "t", (None,))
-        return _core.modal_impulse(self.n_dof, self.mode_pair, self.mode_params, tt)
+        return self._realisation().impulse(tt)
 
     def frequency_response(self, omega: ArrayLike) -> NDArray[np.complex128]:
         """K_fit^(w) = C (i w I - A)^{-1} B, (n_w, n, n): Re = B(w), Im = w (A(w) - A_inf)."""
         w = v.real_array(omega, "omega", (None,))
-        return _core.modal_frequency_response(self.n_dof, self.mode_pair, self.mode_params, w)
+        return self._realisation().frequency_response(w)
 
     def report(self) -> str:
         """Return a per-pair table of orders and errors."""
@@ -461,7 +475,7 @@ def fit_state_space(
     if method != "per_pair":
         raise InputError(f"method: expected 'auto', 'shared' or 'per_pair', got {method!r}")
     max_order = 48 if max_order is None else max_order
-    mp, mpar, pairs, stats, dropped = _core.fit_state_space(
+    fit = _core.fit_state_space(
         kernel.t,
         kernel.values,
         tol=float(tol),
@@ -484,13 +498,15 @@ def fit_state_space(
         "repair_passivity": repair_passivity,
         "method": "Kung Hankel-SVD poles + least-squares amplitudes, real modal blocks per pair",
     }
-    return StateSpace(
+    ss = StateSpace(
         n_dof=kernel.n_dof,
-        mode_pair=mp,
-        mode_params=mpar,
-        stats=stats,
-        fitted_pairs=pairs,
-        dropped=dropped,
+        mode_pair=fit.mode_pair,
+        mode_params=fit.mode_params,
+        stats=fit.stats,
+        fitted_pairs=fit.fitted_pairs,
+        dropped=fit.dropped,
         settings=settings,
         dof_names=kernel.dof_names,
     )
+    _REALISATIONS[ss] = fit
+    return ss

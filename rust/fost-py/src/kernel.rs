@@ -300,18 +300,13 @@ fn fits_from_table(n: usize, pair: ArrayView2<i64>, par: ArrayView2<f64>) -> fos
     Ok(Fits { n, pairs, dropped: Vec::new() })
 }
 
-type FitOut<'py> =
-    (Bound<'py, PyArray2<i64>>, Arr2<'py>, Bound<'py, PyArray2<i64>>, Arr2<'py>, Bound<'py, PyArray2<i64>>);
-
 /// The columns of a per-pair fit's `stats` table, in order (the one definition of its layout).
 const PAIR_STATS: [&str; 7] = ["order", "k_error", "b_error", "a_error", "min_damping", "converged", "reflected"];
 /// The columns of a modes table's `mode_params`, in order: a real pole (`im_s` = 0) contributes
 /// p e^{s t}, a complex pair e^{Re s t} (p cos + q sin)(Im s t).
 const MODE_PARAMS: [&str; 4] = ["re_s", "im_s", "p", "q"];
 
-/// Per-pair modal fit of a kernel: (mode_pair (m, 2), mode_params (m, 4) with columns
-/// [`MODE_PARAMS`], fitted pairs (p, 2), stats (p, 7) with columns [`PAIR_STATS`], dropped
-/// pairs (d, 2)).
+/// Per-pair modal fit of a kernel ([`ModalFit`]).
 #[pyfunction]
 #[pyo3(signature = (t, kernel, *, omega=None, damping=None, excess_added_mass=None, tol=0.01,
     freq_tol=0.01, max_order=48, drop_tol=1e-2, hankel_samples=240, check_added_mass=false, exclude=Vec::new(), repair_passivity=true))]
@@ -330,7 +325,7 @@ fn fit_state_space<'py>(
     check_added_mass: bool,
     exclude: Vec<usize>,
     repair_passivity: bool,
-) -> PyResult<FitOut<'py>> {
+) -> PyResult<ModalFit> {
     let st =
         FitSettings { tol, freq_tol, max_order, drop_tol, hankel_samples, check_added_mass, exclude, repair_passivity };
     let (tt, k) = (t.as_array(), kernel.as_array());
@@ -346,77 +341,89 @@ fn fit_state_space<'py>(
         }
     };
     let fits = detached(py, |_| statespace::fit(tt, k, freq, &st))?;
-    let (mp, mpar) = modes_table(&fits);
-    let np = fits.pairs.len();
-    let mut pairs = Array2::<i64>::zeros((np, 2));
-    let mut stats = Array2::<f64>::zeros((np, 7));
-    for (r, p) in fits.pairs.iter().enumerate() {
-        pairs[[r, 0]] = p.i as i64;
-        pairs[[r, 1]] = p.j as i64;
-        let v = [
-            p.order() as f64,
-            p.k_error,
-            p.b_error,
-            p.a_error,
-            p.min_damping,
-            if p.converged { 1.0 } else { 0.0 },
-            p.reflected as f64,
-        ];
-        for (c, x) in v.into_iter().enumerate() {
-            stats[[r, c]] = x;
-        }
+    Ok(ModalFit { fits })
+}
+
+/// A per-pair modal realisation of a kernel (`fost_core::statespace::Fits`): from a fit, or
+/// from its modes table (a file read back); assembly and responses from the modes it holds.
+#[pyclass(frozen, module = "fost._core")]
+pub struct ModalFit {
+    fits: Fits,
+}
+
+#[pymethods]
+impl ModalFit {
+    /// The realisation of a modes table: pair (m, 2) [i, j], params (m, 4) with columns
+    /// [`MODE_PARAMS`] (a read-back fit: its per-pair statistics are unknown, NaN).
+    #[new]
+    fn new(n: usize, mode_pair: PyReadonlyArray2<'_, i64>, mode_params: PyReadonlyArray2<'_, f64>) -> PyResult<Self> {
+        let fits = fits_from_table(n, mode_pair.as_array(), mode_params.as_array()).map_err(crate::error::to_pyerr)?;
+        Ok(ModalFit { fits })
     }
-    let mut dropped = Array2::<i64>::zeros((fits.dropped.len(), 2));
-    for (r, &(i, j)) in fits.dropped.iter().enumerate() {
-        dropped[[r, 0]] = i as i64;
-        dropped[[r, 1]] = j as i64;
+    /// Number of DOFs n.
+    #[getter]
+    fn n(&self) -> usize {
+        self.fits.n
     }
-    Ok((
-        mp.into_pyarray(py),
-        mpar.into_pyarray(py),
-        pairs.into_pyarray(py),
-        stats.into_pyarray(py),
-        dropped.into_pyarray(py),
-    ))
-}
-
-/// Assembled (A, B, C, D) of a modes table.
-#[pyfunction]
-fn modal_assemble<'py>(
-    py: Python<'py>,
-    n: usize,
-    mode_pair: PyReadonlyArray2<'py, i64>,
-    mode_params: PyReadonlyArray2<'py, f64>,
-) -> PyResult<(Arr2<'py>, Arr2<'py>, Arr2<'py>, Arr2<'py>)> {
-    let fits = fits_from_table(n, mode_pair.as_array(), mode_params.as_array()).map_err(crate::error::to_pyerr)?;
-    let (a, b, c, d) = fits.assemble();
-    Ok((a.into_pyarray(py), b.into_pyarray(py), c.into_pyarray(py), d.into_pyarray(py)))
-}
-
-/// Impulse response (n_t, n, n) of a modes table.
-#[pyfunction]
-fn modal_impulse<'py>(
-    py: Python<'py>,
-    n: usize,
-    mode_pair: PyReadonlyArray2<'py, i64>,
-    mode_params: PyReadonlyArray2<'py, f64>,
-    t: PyReadonlyArray1<'py, f64>,
-) -> PyResult<Arr3<'py>> {
-    let fits = fits_from_table(n, mode_pair.as_array(), mode_params.as_array()).map_err(crate::error::to_pyerr)?;
-    Ok(fits.impulse(t.as_array()).into_pyarray(py))
-}
-
-/// Frequency response K^(w) (n_w, n, n) complex of a modes table.
-#[pyfunction]
-fn modal_frequency_response<'py>(
-    py: Python<'py>,
-    n: usize,
-    mode_pair: PyReadonlyArray2<'py, i64>,
-    mode_params: PyReadonlyArray2<'py, f64>,
-    omega: PyReadonlyArray1<'py, f64>,
-) -> PyResult<Bound<'py, PyArray3<Complex64>>> {
-    let fits = fits_from_table(n, mode_pair.as_array(), mode_params.as_array()).map_err(crate::error::to_pyerr)?;
-    Ok(fits.frequency_response(omega.as_array()).into_pyarray(py))
+    /// The modes' DOF pairs (m, 2) [i, j].
+    #[getter]
+    fn mode_pair<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<i64>> {
+        modes_table(&self.fits).0.into_pyarray(py)
+    }
+    /// The modes' parameters (m, 4), columns [`MODE_PARAMS`].
+    #[getter]
+    fn mode_params<'py>(&self, py: Python<'py>) -> Arr2<'py> {
+        modes_table(&self.fits).1.into_pyarray(py)
+    }
+    /// The fitted pairs (p, 2) [i, j], in state order.
+    #[getter]
+    fn fitted_pairs<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<i64>> {
+        let p = &self.fits.pairs;
+        Array2::from_shape_fn((p.len(), 2), |(r, c)| if c == 0 { p[r].i as i64 } else { p[r].j as i64 })
+            .into_pyarray(py)
+    }
+    /// The pairs dropped as zero (d, 2) [i, j].
+    #[getter]
+    fn dropped<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<i64>> {
+        let d = &self.fits.dropped;
+        Array2::from_shape_fn((d.len(), 2), |(r, c)| if c == 0 { d[r].0 as i64 } else { d[r].1 as i64 })
+            .into_pyarray(py)
+    }
+    /// Each fitted pair's statistics (p, 7), columns [`PAIR_STATS`].
+    #[getter]
+    fn stats<'py>(&self, py: Python<'py>) -> Arr2<'py> {
+        let p = &self.fits.pairs;
+        Array2::from_shape_fn((p.len(), PAIR_STATS.len()), |(r, c)| {
+            let f = &p[r];
+            match PAIR_STATS[c] {
+                "order" => f.order() as f64,
+                "k_error" => f.k_error,
+                "b_error" => f.b_error,
+                "a_error" => f.a_error,
+                "min_damping" => f.min_damping,
+                "converged" => f64::from(u8::from(f.converged)),
+                _ => f.reflected as f64,
+            }
+        })
+        .into_pyarray(py)
+    }
+    /// The assembled realisation (A (m, m), B (m, n), C (n, m), D (n, n)).
+    fn assemble<'py>(&self, py: Python<'py>) -> (Arr2<'py>, Arr2<'py>, Arr2<'py>, Arr2<'py>) {
+        let (a, b, c, d) = self.fits.assemble();
+        (a.into_pyarray(py), b.into_pyarray(py), c.into_pyarray(py), d.into_pyarray(py))
+    }
+    /// Impulse response K_fit(t) (n_t, n, n).
+    fn impulse<'py>(&self, py: Python<'py>, t: PyReadonlyArray1<'py, f64>) -> Arr3<'py> {
+        self.fits.impulse(t.as_array()).into_pyarray(py)
+    }
+    /// Frequency response K^_fit(w) (n_w, n, n), complex.
+    fn frequency_response<'py>(
+        &self,
+        py: Python<'py>,
+        omega: PyReadonlyArray1<'py, f64>,
+    ) -> Bound<'py, PyArray3<Complex64>> {
+        self.fits.frequency_response(omega.as_array()).into_pyarray(py)
+    }
 }
 
 /// Internal-liquid kernel: (values (n_t, n, n), a_inf (n, n), pole masses (n_p, n, n),
@@ -491,9 +498,7 @@ pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(detect_poles, m)?)?;
     m.add_function(wrap_pyfunction!(heave_correction, m)?)?;
     m.add_function(wrap_pyfunction!(fit_state_space, m)?)?;
-    m.add_function(wrap_pyfunction!(modal_assemble, m)?)?;
-    m.add_function(wrap_pyfunction!(modal_impulse, m)?)?;
-    m.add_function(wrap_pyfunction!(modal_frequency_response, m)?)?;
+    m.add_class::<ModalFit>()?;
     m.add_function(wrap_pyfunction!(fit_state_space_shared, m)?)?;
     m.add_function(wrap_pyfunction!(shared_impulse, m)?)?;
     m.add_function(wrap_pyfunction!(shared_frequency_response, m)?)?;
