@@ -56,7 +56,8 @@ def test_a_gumbel_fit_evaluates_its_quantiles_without_refitting():
 
 def test_the_kernel_result_is_read_by_name():
     hd = fost.load(fost.data.path("sphere.out"))
-    k = _core.retardation(hd.omega, hd.damping, np.linspace(0, 10, 11), zero_tol=1e-3)
+    st = _core.KernelSettings(zero_tol=1e-3)
+    k = _core.retardation(hd.omega, hd.damping, np.linspace(0, 10, 11), st)
     assert k.values.shape == (11, 6, 6) and k.active.dtype == bool
     # a pair is computed when max|B_ij| >= zero_tol sqrt(max|B_ii| max|B_jj|), else K_ij = 0
     peak = np.abs(hd.damping).max(axis=0)
@@ -78,6 +79,26 @@ def test_core_input_errors_expose_their_field():
     with pytest.raises(fost.InputError) as e:
         fost.CylindricalTank(radius=-1.0, fill_height=1.0, density=1000.0)
     assert e.value.field == "radius"
+
+
+def test_kernel_settings_hold_the_cores_defaults_and_recipes():
+    st = _core.KernelSettings()
+    assert (st.method, st.interpolation, st.quadrature) == ("damping", "cubic", "filon")
+    assert (st.tail, st.low_frequency, st.tail_points, st.zero_tol) == (True, True, 5, 1e-8)
+    assert st.domega is None and st.n_resample is None and st.omega_range is None
+    bemio = _core.KernelSettings.recipe("bemio")
+    assert (bemio.interpolation, bemio.quadrature, bemio.n_resample) == (
+        "linear",
+        "trapezoid",
+        1001,
+    )
+    assert not bemio.tail and not bemio.low_frequency and bemio.resample_over_omega
+    with pytest.raises(fost.InputError) as e:
+        _core.KernelSettings(domega=0.01, n_resample=10)
+    assert e.value.field == "domega"
+    with pytest.raises(fost.InputError) as e:
+        _core.KernelSettings.recipe("wamit")
+    assert e.value.field == "recipe"
 
 
 def test_the_kernel_defaults_are_the_cores():

@@ -30,7 +30,7 @@ __all__ = [
     "internal_retardation",
     "internal_retardation_resampled",
     "interpolate_transfer",
-    "kernel_recipe",
+    "KernelSettings",
     "j1_prime_zeros",
     "jonswap",
     "kramers_kronig",
@@ -83,31 +83,79 @@ def rao(
 # (end)
 
 # --- kernel ----------------------------------------------------------------------------------
-def kernel_recipe(name: str) -> dict[str, Any]: ...
+@final
+class KernelSettings:
+    """Every choice a retardation kernel depends on (``fost_core::kernel::Settings``).
+
+    An option not given keeps the core's default (damping form, cubic, Filon, tail and
+    low-frequency extension, 5 tail points, zero_tol 1e-8, no resampling).
+    """
+
+    def __new__(
+        cls,
+        *,
+        method: Literal["damping", "added_mass", "combined"] | None = None,
+        interpolation: Literal["cubic", "linear"] | None = None,
+        quadrature: Literal["filon", "trapezoid"] | None = None,
+        domega: float | None = None,
+        n_resample: int | None = None,
+        tail: bool | None = None,
+        low_frequency: bool | None = None,
+        tail_points: int | None = None,
+        zero_tol: float | None = None,
+        resample_over_omega: bool | None = None,
+        omega_range: tuple[float, float] | None = None,
+    ) -> KernelSettings: ...
+    @staticmethod
+    def recipe(name: Literal["bemio"]) -> KernelSettings:
+        """Return the settings of a named recipe (``"bemio"``: WEC-Sim BEMIO ``radiationIRF``)."""
+    @property
+    def method(self) -> Literal["damping", "added_mass", "combined"]:
+        """Which coefficient the kernel is computed from."""
+    @property
+    def interpolation(self) -> Literal["cubic", "linear"]:
+        """Interpolant of the data."""
+    @property
+    def quadrature(self) -> Literal["filon", "trapezoid"]:
+        """Rule over the data range."""
+    @property
+    def domega(self) -> float | None:
+        """Resampling step (rad/s), if resampled by step."""
+    @property
+    def n_resample(self) -> int | None:
+        """Number of resampled points, if resampled by count."""
+    @property
+    def tail(self) -> bool:
+        """Whether the fitted power-law high-frequency tail is added."""
+    @property
+    def low_frequency(self) -> bool:
+        """Whether the [0, w_0] extension is added."""
+    @property
+    def tail_points(self) -> int:
+        """Number of last frequencies the tail exponent is fitted to."""
+    @property
+    def zero_tol(self) -> float:
+        """Relative size below which a DOF pair is skipped."""
+    @property
+    def resample_over_omega(self) -> bool:
+        """Whether y / w is resampled instead of y (BEMIO)."""
+    @property
+    def omega_range(self) -> tuple[float, float] | None:
+        """Frequency range (rad/s) of the resampled grid, if not the data's."""
+
 def retardation(
     omega: NDArray[np.float64],
     damping: NDArray[np.float64],
     t: NDArray[np.float64],
+    settings: KernelSettings | None = None,
     *,
     added_mass: NDArray[np.float64] | None = None,
     added_mass_inf: NDArray[np.float64] | None = None,
     added_mass_zero: NDArray[np.float64] | None = None,
-    method: Literal["damping", "added_mass", "combined"] | None = None,
-    interpolation: Literal["cubic", "linear"] | None = None,
-    quadrature: Literal["filon", "trapezoid"] | None = None,
-    domega: float | None = None,
-    n_resample: int | None = None,
-    tail: bool | None = None,
-    low_frequency: bool | None = None,
-    tail_points: int | None = None,
-    zero_tol: float | None = None,
-    resample_over_omega: bool | None = None,
-    omega_range: tuple[float, float] | None = None,
 ) -> RetardationKernel:
     """Compute the retardation kernels of every DOF pair (``fost_core::kernel::retardation``).
 
-    An option left ``None`` takes the core's default (``fost_core::kernel::Settings::default``:
-    damping form, cubic, Filon, tail and low-frequency extension, 5 tail points, zero_tol 1e-8).
+    ``settings=None`` is ``KernelSettings()``: the core's defaults.
     """
 
 @final
@@ -332,6 +380,11 @@ def time_derivative(x: NDArray[np.float64], h: float) -> NDArray[np.float64]: ..
 
 @final
 class ChunkedSea:
+    """A spectral sea made a time chunk at a time (``fost_core::waves::ChunkedSynthesis``).
+
+    Channel 0 is the elevation, channels 1.. the excitation; a run holds O(K + chunk) numbers.
+    """
+
     def __new__(
         cls,
         c: NDArray[np.complex128],
@@ -349,6 +402,8 @@ class ChunkedSea:
 
 @final
 class DriftForce:
+    """The slow-drift force of one realisation, made a time chunk at a time (Newman or QTF)."""
+
     @staticmethod
     def newman(
         c: NDArray[np.complex128],
@@ -402,6 +457,8 @@ _Catenary = tuple[int, Sequence[float], Sequence[float], float, float, float, fl
 
 @final
 class CumminsSystem:
+    """The prepared (immutable) system of the Cummins equation; ``run`` integrates one sea."""
+
     def __new__(
         cls,
         *,

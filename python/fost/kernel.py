@@ -302,6 +302,20 @@ def _times(t: ArrayLike) -> NDArray[np.float64]:
     return tt
 
 
+# the options a named recipe sets (_core.KernelSettings.recipe); the others stay the caller's
+_RECIPE_OPTIONS = (
+    "method",
+    "interpolation",
+    "quadrature",
+    "domega",
+    "n_resample",
+    "tail",
+    "low_frequency",
+    "resample_over_omega",
+    "zero_tol",
+)
+
+
 def retardation(
     hd: HydroData,
     t: ArrayLike,
@@ -385,7 +399,8 @@ def retardation(
         lo, hi = (float(x) for x in omega_range)
         opts["omega_range"] = (lo, hi)
     if recipe is not None:
-        opts.update(_core.kernel_recipe(recipe))
+        named = _core.KernelSettings.recipe(recipe)
+        opts.update({k: getattr(named, k) for k in _RECIPE_OPTIONS})
     if opts["method"] not in ("damping", "added_mass", "combined"):
         raise InputError(f"method: unknown method {method!r}")
     n = hd.n_dof
@@ -411,10 +426,10 @@ def retardation(
         hd.omega,
         hd.damping,
         tt,
+        _core.KernelSettings(**opts),
         added_mass=hd.added_mass if opts["method"] != "damping" else None,
         added_mass_inf=ainf if opts["method"] != "damping" else None,
         added_mass_zero=hd.added_mass_zero if opts["method"] != "damping" else None,
-        **opts,
     )
     opts["recipe"] = recipe
     return Kernel(

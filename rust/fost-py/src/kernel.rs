@@ -9,7 +9,6 @@ use ndarray::{Array2, ArrayView2};
 use num_complex::Complex64;
 use numpy::{IntoPyArray, PyArray2, PyArray3, PyReadonlyArray1, PyReadonlyArray2, PyReadonlyArray3, ToPyArray};
 use pyo3::prelude::*;
-use pyo3::types::PyDict;
 
 type Arr2<'py> = Bound<'py, PyArray2<f64>>;
 type Arr3<'py> = Bound<'py, PyArray3<f64>>;
@@ -68,48 +67,131 @@ fn settings(
     Ok(st)
 }
 
-/// The options of a named kernel recipe in `retardation`'s keywords; "bemio" is
-/// [`Settings::bemio`] (WEC-Sim BEMIO `radiationIRF`), the recipe's one definition.
-#[pyfunction]
-fn kernel_recipe<'py>(py: Python<'py>, name: &str) -> PyResult<Bound<'py, PyDict>> {
-    let st = match name {
-        "bemio" => Settings::bemio(),
-        other => {
-            return Err(crate::error::to_pyerr(FostError::input(
+/// Every choice a retardation kernel depends on (`fost_core::kernel::Settings`): an option not
+/// given keeps the core's default; `recipe("bemio")` is [`Settings::bemio`] (WEC-Sim BEMIO
+/// `radiationIRF`), the recipe's one definition.
+#[pyclass(frozen, module = "fost._core")]
+pub struct KernelSettings {
+    inner: Settings,
+}
+
+#[pymethods]
+impl KernelSettings {
+    #[new]
+    #[pyo3(signature = (*, method=None, interpolation=None, quadrature=None, domega=None, n_resample=None,
+        tail=None, low_frequency=None, tail_points=None, zero_tol=None, resample_over_omega=None, omega_range=None))]
+    #[allow(clippy::too_many_arguments)]
+    fn new(
+        method: Option<&str>,
+        interpolation: Option<&str>,
+        quadrature: Option<&str>,
+        domega: Option<f64>,
+        n_resample: Option<usize>,
+        tail: Option<bool>,
+        low_frequency: Option<bool>,
+        tail_points: Option<usize>,
+        zero_tol: Option<f64>,
+        resample_over_omega: Option<bool>,
+        omega_range: Option<(f64, f64)>,
+    ) -> PyResult<Self> {
+        let inner = settings(
+            method,
+            interpolation,
+            quadrature,
+            domega,
+            n_resample,
+            tail,
+            low_frequency,
+            tail_points,
+            zero_tol,
+            resample_over_omega,
+            omega_range,
+        )
+        .map_err(crate::error::to_pyerr)?;
+        Ok(KernelSettings { inner })
+    }
+    /// The settings of a named recipe: "bemio" (WEC-Sim BEMIO `radiationIRF`).
+    #[staticmethod]
+    fn recipe(name: &str) -> PyResult<Self> {
+        match name {
+            "bemio" => Ok(KernelSettings { inner: Settings::bemio() }),
+            other => Err(crate::error::to_pyerr(FostError::input(
                 "recipe",
                 format!("unknown recipe {other:?} (known: 'bemio')"),
-            )));
+            ))),
         }
-    };
-    let d = PyDict::new(py);
-    let method = match st.method {
-        Method::Damping => "damping",
-        Method::AddedMass => "added_mass",
-        Method::Combined => "combined",
-    };
-    let interpolation = match st.interpolation {
-        Interpolation::Linear => "linear",
-        Interpolation::Cubic => "cubic",
-    };
-    let quadrature = match st.quadrature {
-        Quadrature::Filon => "filon",
-        Quadrature::Trapezoid => "trapezoid",
-    };
-    let (domega, n_resample) = match st.resample {
-        Resample::None => (None, None),
-        Resample::Step(h) => (Some(h), None),
-        Resample::Points(n) => (None, Some(n)),
-    };
-    d.set_item("method", method)?;
-    d.set_item("interpolation", interpolation)?;
-    d.set_item("quadrature", quadrature)?;
-    d.set_item("domega", domega)?;
-    d.set_item("n_resample", n_resample)?;
-    d.set_item("tail", st.tail)?;
-    d.set_item("low_frequency", st.low_frequency)?;
-    d.set_item("resample_over_omega", st.resample_over_omega)?;
-    d.set_item("zero_tol", st.zero_tol)?;
-    Ok(d)
+    }
+    /// "damping", "added_mass" or "combined".
+    #[getter]
+    fn method(&self) -> &'static str {
+        match self.inner.method {
+            Method::Damping => "damping",
+            Method::AddedMass => "added_mass",
+            Method::Combined => "combined",
+        }
+    }
+    /// "cubic" or "linear".
+    #[getter]
+    fn interpolation(&self) -> &'static str {
+        match self.inner.interpolation {
+            Interpolation::Linear => "linear",
+            Interpolation::Cubic => "cubic",
+        }
+    }
+    /// "filon" or "trapezoid".
+    #[getter]
+    fn quadrature(&self) -> &'static str {
+        match self.inner.quadrature {
+            Quadrature::Filon => "filon",
+            Quadrature::Trapezoid => "trapezoid",
+        }
+    }
+    /// Resampling step (rad/s), if resampled by step.
+    #[getter]
+    fn domega(&self) -> Option<f64> {
+        match self.inner.resample {
+            Resample::Step(h) => Some(h),
+            _ => None,
+        }
+    }
+    /// Number of resampled points, if resampled by count.
+    #[getter]
+    fn n_resample(&self) -> Option<usize> {
+        match self.inner.resample {
+            Resample::Points(n) => Some(n),
+            _ => None,
+        }
+    }
+    /// Whether the fitted power-law high-frequency tail is added.
+    #[getter]
+    fn tail(&self) -> bool {
+        self.inner.tail
+    }
+    /// Whether the [0, w_0] extension is added.
+    #[getter]
+    fn low_frequency(&self) -> bool {
+        self.inner.low_frequency
+    }
+    /// Number of last frequencies the tail exponent is fitted to.
+    #[getter]
+    fn tail_points(&self) -> usize {
+        self.inner.tail_points
+    }
+    /// Relative size below which a DOF pair is skipped.
+    #[getter]
+    fn zero_tol(&self) -> f64 {
+        self.inner.zero_tol
+    }
+    /// Whether y / w is resampled instead of y (BEMIO).
+    #[getter]
+    fn resample_over_omega(&self) -> bool {
+        self.inner.resample_over_omega
+    }
+    /// Frequency range (rad/s) of the resampled grid, if not the data's.
+    #[getter]
+    fn omega_range(&self) -> Option<(f64, f64)> {
+        self.inner.resample_range
+    }
 }
 
 /// Retardation kernels of every DOF pair with their diagnostics (`fost_core::kernel::Kernel`).
@@ -149,43 +231,19 @@ impl PyKernel {
 
 /// Retardation kernels ([`PyKernel`]) from the frequency-domain coefficients.
 #[pyfunction]
-#[pyo3(signature = (omega, damping, t, *, added_mass=None, added_mass_inf=None, added_mass_zero=None,
-    method=None, interpolation=None, quadrature=None, domega=None, n_resample=None,
-    tail=None, low_frequency=None, tail_points=None, zero_tol=None, resample_over_omega=None, omega_range=None))]
+#[pyo3(signature = (omega, damping, t, settings=None, *, added_mass=None, added_mass_inf=None,
+    added_mass_zero=None))]
 fn retardation<'py>(
     py: Python<'py>,
     omega: PyReadonlyArray1<'py, f64>,
     damping: PyReadonlyArray3<'py, f64>,
     t: PyReadonlyArray1<'py, f64>,
+    settings: Option<PyRef<'py, KernelSettings>>,
     added_mass: Option<PyReadonlyArray3<'py, f64>>,
     added_mass_inf: Option<PyReadonlyArray2<'py, f64>>,
     added_mass_zero: Option<PyReadonlyArray2<'py, f64>>,
-    method: Option<&str>,
-    interpolation: Option<&str>,
-    quadrature: Option<&str>,
-    domega: Option<f64>,
-    n_resample: Option<usize>,
-    tail: Option<bool>,
-    low_frequency: Option<bool>,
-    tail_points: Option<usize>,
-    zero_tol: Option<f64>,
-    resample_over_omega: Option<bool>,
-    omega_range: Option<(f64, f64)>,
 ) -> PyResult<PyKernel> {
-    let st = settings(
-        method,
-        interpolation,
-        quadrature,
-        domega,
-        n_resample,
-        tail,
-        low_frequency,
-        tail_points,
-        zero_tol,
-        resample_over_omega,
-        omega_range,
-    )
-    .map_err(crate::error::to_pyerr)?;
+    let st = settings.map(|s| s.inner.clone()).unwrap_or_default();
     let (o, b, tt) = (omega.as_array(), damping.as_array(), t.as_array());
     let a = added_mass.as_ref().map(|a| a.as_array());
     let ai = added_mass_inf.as_ref().map(|a| a.as_array());
@@ -493,7 +551,7 @@ fn heave_correction<'py>(
 
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(internal_retardation, m)?)?;
-    m.add_function(wrap_pyfunction!(kernel_recipe, m)?)?;
+    m.add_class::<KernelSettings>()?;
     m.add_function(wrap_pyfunction!(internal_retardation_resampled, m)?)?;
     m.add_function(wrap_pyfunction!(detect_poles, m)?)?;
     m.add_function(wrap_pyfunction!(heave_correction, m)?)?;
