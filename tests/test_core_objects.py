@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+import pickle
 
 import numpy as np
 import pytest
@@ -52,6 +53,10 @@ def test_a_gumbel_fit_evaluates_its_quantiles_without_refitting():
     z = 1.959963984540054
     assert (lo, hi) == pytest.approx((fit.quantile(0.9) - z * se, fit.quantile(0.9) + z * se))
     assert hi - lo == pytest.approx(2 * z * se, rel=1e-12)
+    # a fit pickles (for executors) and keeps its answers
+    back = pickle.loads(pickle.dumps(fit))
+    assert (back.location, back.scale, back.n, back.method) == (2.0, 0.5, 10, "mle")
+    assert back.interval(0.9, confidence=0.95) == (lo, hi)
 
 
 def test_the_kernel_result_is_read_by_name():

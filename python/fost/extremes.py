@@ -78,6 +78,10 @@ class GumbelFit:
             self, "_fit", _core.GumbelFit(self.location, self.scale, self.n, _method(self.method))
         )
 
+    def __reduce__(self) -> tuple[Any, ...]:
+        # pickled by its fields; the core's fit is remade from them
+        return (type(self), (self.location, self.scale, self.n, self.method, self.maxima))
+
     @classmethod
     def _of(cls, fit: _core.GumbelFit, maxima: NDArray[np.float64]) -> GumbelFit:
         return cls(fit.location, fit.scale, fit.n, fit.method, maxima)
