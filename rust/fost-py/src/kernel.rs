@@ -7,159 +7,249 @@ use fost_core::statespace::{self, FitSettings, Fits, FrequencyData, Mode, Motion
 use fost_core::FostError;
 use ndarray::{Array2, ArrayView2};
 use num_complex::Complex64;
-use numpy::{IntoPyArray, PyArray2, PyArray3, PyReadonlyArray1, PyReadonlyArray2, PyReadonlyArray3};
+use numpy::{IntoPyArray, PyArray2, PyArray3, PyReadonlyArray1, PyReadonlyArray2, PyReadonlyArray3, ToPyArray};
 use pyo3::prelude::*;
-use pyo3::types::PyDict;
 
 type Arr2<'py> = Bound<'py, PyArray2<f64>>;
 type Arr3<'py> = Bound<'py, PyArray3<f64>>;
 
+/// The kernel options given from Python over the core's defaults (`Settings::default()`, the
+/// one place they are defined): `None` keeps the default.
+#[allow(clippy::too_many_arguments)]
 fn settings(
-    method: &str,
-    interpolation: &str,
-    quadrature: &str,
+    method: Option<&str>,
+    interpolation: Option<&str>,
+    quadrature: Option<&str>,
     domega: Option<f64>,
     n_resample: Option<usize>,
-    tail: bool,
-    low_frequency: bool,
-    tail_points: usize,
-    zero_tol: f64,
-    resample_over_omega: bool,
+    tail: Option<bool>,
+    low_frequency: Option<bool>,
+    tail_points: Option<usize>,
+    zero_tol: Option<f64>,
+    resample_over_omega: Option<bool>,
     resample_range: Option<(f64, f64)>,
 ) -> fost_core::Result<Settings> {
-    let method = match method {
-        "damping" => Method::Damping,
-        "added_mass" => Method::AddedMass,
-        "combined" => Method::Combined,
-        other => return Err(FostError::input("method", format!("unknown method {other:?}"))),
-    };
-    let interpolation = match interpolation {
-        "cubic" => Interpolation::Cubic,
-        "linear" => Interpolation::Linear,
-        other => return Err(FostError::input("interpolation", format!("unknown interpolation {other:?}"))),
-    };
-    let quadrature = match quadrature {
-        "filon" => Quadrature::Filon,
-        "trapezoid" => Quadrature::Trapezoid,
-        other => return Err(FostError::input("quadrature", format!("unknown quadrature {other:?}"))),
-    };
-    let resample = match (domega, n_resample) {
+    let mut st = Settings::default();
+    if let Some(m) = method {
+        st.method = match m {
+            "damping" => Method::Damping,
+            "added_mass" => Method::AddedMass,
+            "combined" => Method::Combined,
+            other => return Err(FostError::input("method", format!("unknown method {other:?}"))),
+        };
+    }
+    if let Some(i) = interpolation {
+        st.interpolation = match i {
+            "cubic" => Interpolation::Cubic,
+            "linear" => Interpolation::Linear,
+            other => return Err(FostError::input("interpolation", format!("unknown interpolation {other:?}"))),
+        };
+    }
+    if let Some(q) = quadrature {
+        st.quadrature = match q {
+            "filon" => Quadrature::Filon,
+            "trapezoid" => Quadrature::Trapezoid,
+            other => return Err(FostError::input("quadrature", format!("unknown quadrature {other:?}"))),
+        };
+    }
+    st.resample = match (domega, n_resample) {
         (Some(_), Some(_)) => return Err(FostError::input("domega", "give domega or n_resample, not both")),
         (Some(d), None) => Resample::Step(d),
         (None, Some(n)) => Resample::Points(n),
-        (None, None) => Resample::None,
+        (None, None) => st.resample,
     };
-    Ok(Settings {
-        method,
-        interpolation,
-        quadrature,
-        resample,
-        tail,
-        low_frequency,
-        tail_points,
-        resample_over_omega,
-        resample_range,
-        zero_tol,
-    })
+    st.tail = tail.unwrap_or(st.tail);
+    st.low_frequency = low_frequency.unwrap_or(st.low_frequency);
+    st.tail_points = tail_points.unwrap_or(st.tail_points);
+    st.zero_tol = zero_tol.unwrap_or(st.zero_tol);
+    st.resample_over_omega = resample_over_omega.unwrap_or(st.resample_over_omega);
+    st.resample_range = resample_range.or(st.resample_range);
+    Ok(st)
 }
 
-/// The options of a named kernel recipe in `retardation`'s keywords; "bemio" is
-/// [`Settings::bemio`] (WEC-Sim BEMIO `radiationIRF`), the recipe's one definition.
-#[pyfunction]
-fn kernel_recipe<'py>(py: Python<'py>, name: &str) -> PyResult<Bound<'py, PyDict>> {
-    let st = match name {
-        "bemio" => Settings::bemio(),
-        other => {
-            return Err(crate::error::to_pyerr(FostError::input(
+/// Every choice a retardation kernel depends on (`fost_core::kernel::Settings`): an option not
+/// given keeps the core's default; `recipe("bemio")` is [`Settings::bemio`] (WEC-Sim BEMIO
+/// `radiationIRF`), the recipe's one definition.
+#[pyclass(frozen, module = "fost._core")]
+pub struct KernelSettings {
+    inner: Settings,
+}
+
+#[pymethods]
+impl KernelSettings {
+    #[new]
+    #[pyo3(signature = (*, method=None, interpolation=None, quadrature=None, domega=None, n_resample=None,
+        tail=None, low_frequency=None, tail_points=None, zero_tol=None, resample_over_omega=None, omega_range=None))]
+    #[allow(clippy::too_many_arguments)]
+    fn new(
+        method: Option<&str>,
+        interpolation: Option<&str>,
+        quadrature: Option<&str>,
+        domega: Option<f64>,
+        n_resample: Option<usize>,
+        tail: Option<bool>,
+        low_frequency: Option<bool>,
+        tail_points: Option<usize>,
+        zero_tol: Option<f64>,
+        resample_over_omega: Option<bool>,
+        omega_range: Option<(f64, f64)>,
+    ) -> PyResult<Self> {
+        let inner = settings(
+            method,
+            interpolation,
+            quadrature,
+            domega,
+            n_resample,
+            tail,
+            low_frequency,
+            tail_points,
+            zero_tol,
+            resample_over_omega,
+            omega_range,
+        )
+        .map_err(crate::error::to_pyerr)?;
+        Ok(KernelSettings { inner })
+    }
+    /// The settings of a named recipe: "bemio" (WEC-Sim BEMIO `radiationIRF`).
+    #[staticmethod]
+    fn recipe(name: &str) -> PyResult<Self> {
+        match name {
+            "bemio" => Ok(KernelSettings { inner: Settings::bemio() }),
+            other => Err(crate::error::to_pyerr(FostError::input(
                 "recipe",
                 format!("unknown recipe {other:?} (known: 'bemio')"),
-            )));
+            ))),
         }
-    };
-    let d = PyDict::new(py);
-    let method = match st.method {
-        Method::Damping => "damping",
-        Method::AddedMass => "added_mass",
-        Method::Combined => "combined",
-    };
-    let interpolation = match st.interpolation {
-        Interpolation::Linear => "linear",
-        Interpolation::Cubic => "cubic",
-    };
-    let quadrature = match st.quadrature {
-        Quadrature::Filon => "filon",
-        Quadrature::Trapezoid => "trapezoid",
-    };
-    let (domega, n_resample) = match st.resample {
-        Resample::None => (None, None),
-        Resample::Step(h) => (Some(h), None),
-        Resample::Points(n) => (None, Some(n)),
-    };
-    d.set_item("method", method)?;
-    d.set_item("interpolation", interpolation)?;
-    d.set_item("quadrature", quadrature)?;
-    d.set_item("domega", domega)?;
-    d.set_item("n_resample", n_resample)?;
-    d.set_item("tail", st.tail)?;
-    d.set_item("low_frequency", st.low_frequency)?;
-    d.set_item("resample_over_omega", st.resample_over_omega)?;
-    d.set_item("zero_tol", st.zero_tol)?;
-    Ok(d)
+    }
+    /// "damping", "added_mass" or "combined".
+    #[getter]
+    fn method(&self) -> &'static str {
+        match self.inner.method {
+            Method::Damping => "damping",
+            Method::AddedMass => "added_mass",
+            Method::Combined => "combined",
+        }
+    }
+    /// "cubic" or "linear".
+    #[getter]
+    fn interpolation(&self) -> &'static str {
+        match self.inner.interpolation {
+            Interpolation::Linear => "linear",
+            Interpolation::Cubic => "cubic",
+        }
+    }
+    /// "filon" or "trapezoid".
+    #[getter]
+    fn quadrature(&self) -> &'static str {
+        match self.inner.quadrature {
+            Quadrature::Filon => "filon",
+            Quadrature::Trapezoid => "trapezoid",
+        }
+    }
+    /// Resampling step (rad/s), if resampled by step.
+    #[getter]
+    fn domega(&self) -> Option<f64> {
+        match self.inner.resample {
+            Resample::Step(h) => Some(h),
+            _ => None,
+        }
+    }
+    /// Number of resampled points, if resampled by count.
+    #[getter]
+    fn n_resample(&self) -> Option<usize> {
+        match self.inner.resample {
+            Resample::Points(n) => Some(n),
+            _ => None,
+        }
+    }
+    /// Whether the fitted power-law high-frequency tail is added.
+    #[getter]
+    fn tail(&self) -> bool {
+        self.inner.tail
+    }
+    /// Whether the [0, w_0] extension is added.
+    #[getter]
+    fn low_frequency(&self) -> bool {
+        self.inner.low_frequency
+    }
+    /// Number of last frequencies the tail exponent is fitted to.
+    #[getter]
+    fn tail_points(&self) -> usize {
+        self.inner.tail_points
+    }
+    /// Relative size below which a DOF pair is skipped.
+    #[getter]
+    fn zero_tol(&self) -> f64 {
+        self.inner.zero_tol
+    }
+    /// Whether y / w is resampled instead of y (BEMIO).
+    #[getter]
+    fn resample_over_omega(&self) -> bool {
+        self.inner.resample_over_omega
+    }
+    /// Frequency range (rad/s) of the resampled grid, if not the data's.
+    #[getter]
+    fn omega_range(&self) -> Option<(f64, f64)> {
+        self.inner.resample_range
+    }
 }
 
-/// Retardation kernels: (values (n_t, n, n), tail (n, n), error (n, n), tail_exponent (n, n),
-/// active (n, n) as 0/1).
+/// Retardation kernels of every DOF pair with their diagnostics (`fost_core::kernel::Kernel`).
+#[pyclass(frozen, module = "fost._core", name = "RetardationKernel")]
+pub struct PyKernel {
+    inner: kernel::Kernel,
+}
+
+#[pymethods]
+impl PyKernel {
+    /// K(t_k)_ij (n_t, n, n).
+    #[getter]
+    fn values<'py>(&self, py: Python<'py>) -> Arr3<'py> {
+        self.inner.values.to_pyarray(py)
+    }
+    /// max_t |tail contribution| per pair (n, n).
+    #[getter]
+    fn tail<'py>(&self, py: Python<'py>) -> Arr2<'py> {
+        self.inner.tail.to_pyarray(py)
+    }
+    /// Estimated max_t error per pair (n, n).
+    #[getter]
+    fn error<'py>(&self, py: Python<'py>) -> Arr2<'py> {
+        self.inner.error.to_pyarray(py)
+    }
+    /// Fitted damping-tail exponent per pair (n, n), 0 where no tail was used.
+    #[getter]
+    fn tail_exponent<'py>(&self, py: Python<'py>) -> Arr2<'py> {
+        self.inner.tail_exponent.to_pyarray(py)
+    }
+    /// Pairs that were computed (n, n); the others are zero.
+    #[getter]
+    fn active<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<bool>> {
+        self.inner.active.to_pyarray(py)
+    }
+}
+
+/// Retardation kernels ([`PyKernel`]) from the frequency-domain coefficients.
 #[pyfunction]
-#[pyo3(signature = (omega, damping, t, *, added_mass=None, added_mass_inf=None, added_mass_zero=None,
-    method="damping", interpolation="cubic", quadrature="filon", domega=None, n_resample=None,
-    tail=true, low_frequency=true, tail_points=5, zero_tol=1e-8, resample_over_omega=false, omega_range=None))]
+#[pyo3(signature = (omega, damping, t, settings=None, *, added_mass=None, added_mass_inf=None,
+    added_mass_zero=None))]
 fn retardation<'py>(
     py: Python<'py>,
     omega: PyReadonlyArray1<'py, f64>,
     damping: PyReadonlyArray3<'py, f64>,
     t: PyReadonlyArray1<'py, f64>,
+    settings: Option<PyRef<'py, KernelSettings>>,
     added_mass: Option<PyReadonlyArray3<'py, f64>>,
     added_mass_inf: Option<PyReadonlyArray2<'py, f64>>,
     added_mass_zero: Option<PyReadonlyArray2<'py, f64>>,
-    method: &str,
-    interpolation: &str,
-    quadrature: &str,
-    domega: Option<f64>,
-    n_resample: Option<usize>,
-    tail: bool,
-    low_frequency: bool,
-    tail_points: usize,
-    zero_tol: f64,
-    resample_over_omega: bool,
-    omega_range: Option<(f64, f64)>,
-) -> PyResult<(Arr3<'py>, Arr2<'py>, Arr2<'py>, Arr2<'py>, Arr2<'py>)> {
-    let st = settings(
-        method,
-        interpolation,
-        quadrature,
-        domega,
-        n_resample,
-        tail,
-        low_frequency,
-        tail_points,
-        zero_tol,
-        resample_over_omega,
-        omega_range,
-    )
-    .map_err(crate::error::to_pyerr)?;
+) -> PyResult<PyKernel> {
+    let st = settings.map(|s| s.inner.clone()).unwrap_or_default();
     let (o, b, tt) = (omega.as_array(), damping.as_array(), t.as_array());
     let a = added_mass.as_ref().map(|a| a.as_array());
     let ai = added_mass_inf.as_ref().map(|a| a.as_array());
     let a0 = added_mass_zero.as_ref().map(|a| a.as_array());
-    let k = detached(py, |_| kernel::retardation(o, b, a, ai, a0, tt, &st))?;
-    let active = k.active.mapv(|v| if v { 1.0 } else { 0.0 });
-    Ok((
-        k.values.into_pyarray(py),
-        k.tail.into_pyarray(py),
-        k.error.into_pyarray(py),
-        k.tail_exponent.into_pyarray(py),
-        active.into_pyarray(py),
-    ))
+    let inner = detached(py, |_| kernel::retardation(o, b, a, ai, a0, tt, &st))?;
+    Ok(PyKernel { inner })
 }
 
 /// (A (n_w, n, n), B (n_w, n, n)) rebuilt from K by the Kramers-Kronig relations.
@@ -178,31 +268,32 @@ fn kramers_kronig<'py>(
 
 /// (A_inf (n, n), spread (n, n), per-frequency estimates (n_w, n, n)) by Ogilvie's relation.
 #[pyfunction]
-#[pyo3(signature = (omega, damping, added_mass, *, duration=None, interpolation="cubic", tail=true,
-    low_frequency=true, tail_points=5, zero_tol=1e-8))]
+#[pyo3(signature = (omega, damping, added_mass, *, duration=None, interpolation=None, tail=None,
+    low_frequency=None, tail_points=None, zero_tol=None))]
 fn estimate_added_mass_inf<'py>(
     py: Python<'py>,
     omega: PyReadonlyArray1<'py, f64>,
     damping: PyReadonlyArray3<'py, f64>,
     added_mass: PyReadonlyArray3<'py, f64>,
     duration: Option<f64>,
-    interpolation: &str,
-    tail: bool,
-    low_frequency: bool,
-    tail_points: usize,
-    zero_tol: f64,
+    interpolation: Option<&str>,
+    tail: Option<bool>,
+    low_frequency: Option<bool>,
+    tail_points: Option<usize>,
+    zero_tol: Option<f64>,
 ) -> PyResult<(Arr2<'py>, Arr2<'py>, Arr3<'py>)> {
+    // Ogilvie's relation needs the damping form by Filon on the data's own grid
     let st = settings(
-        "damping",
+        Some("damping"),
         interpolation,
-        "filon",
+        Some("filon"),
         None,
         None,
         tail,
         low_frequency,
         tail_points,
         zero_tol,
-        false,
+        Some(false),
         None,
     )
     .map_err(crate::error::to_pyerr)?;
@@ -267,12 +358,13 @@ fn fits_from_table(n: usize, pair: ArrayView2<i64>, par: ArrayView2<f64>) -> fos
     Ok(Fits { n, pairs, dropped: Vec::new() })
 }
 
-type FitOut<'py> =
-    (Bound<'py, PyArray2<i64>>, Arr2<'py>, Bound<'py, PyArray2<i64>>, Arr2<'py>, Bound<'py, PyArray2<i64>>);
+/// The columns of a per-pair fit's `stats` table, in order (the one definition of its layout).
+const PAIR_STATS: [&str; 7] = ["order", "k_error", "b_error", "a_error", "min_damping", "converged", "reflected"];
+/// The columns of a modes table's `mode_params`, in order: a real pole (`im_s` = 0) contributes
+/// p e^{s t}, a complex pair e^{Re s t} (p cos + q sin)(Im s t).
+const MODE_PARAMS: [&str; 4] = ["re_s", "im_s", "p", "q"];
 
-/// Per-pair modal fit of a kernel: (mode_pair (m, 2), mode_params (m, 4), fitted pairs
-/// (p, 2), stats (p, 7) [order, k_error, b_error, a_error, min_damping, converged, reflected],
-/// dropped pairs (d, 2)).
+/// Per-pair modal fit of a kernel ([`ModalFit`]).
 #[pyfunction]
 #[pyo3(signature = (t, kernel, *, omega=None, damping=None, excess_added_mass=None, tol=0.01,
     freq_tol=0.01, max_order=48, drop_tol=1e-2, hankel_samples=240, check_added_mass=false, exclude=Vec::new(), repair_passivity=true))]
@@ -291,7 +383,7 @@ fn fit_state_space<'py>(
     check_added_mass: bool,
     exclude: Vec<usize>,
     repair_passivity: bool,
-) -> PyResult<FitOut<'py>> {
+) -> PyResult<ModalFit> {
     let st =
         FitSettings { tol, freq_tol, max_order, drop_tol, hankel_samples, check_added_mass, exclude, repair_passivity };
     let (tt, k) = (t.as_array(), kernel.as_array());
@@ -307,77 +399,89 @@ fn fit_state_space<'py>(
         }
     };
     let fits = detached(py, |_| statespace::fit(tt, k, freq, &st))?;
-    let (mp, mpar) = modes_table(&fits);
-    let np = fits.pairs.len();
-    let mut pairs = Array2::<i64>::zeros((np, 2));
-    let mut stats = Array2::<f64>::zeros((np, 7));
-    for (r, p) in fits.pairs.iter().enumerate() {
-        pairs[[r, 0]] = p.i as i64;
-        pairs[[r, 1]] = p.j as i64;
-        let v = [
-            p.order() as f64,
-            p.k_error,
-            p.b_error,
-            p.a_error,
-            p.min_damping,
-            if p.converged { 1.0 } else { 0.0 },
-            p.reflected as f64,
-        ];
-        for (c, x) in v.into_iter().enumerate() {
-            stats[[r, c]] = x;
-        }
+    Ok(ModalFit { fits })
+}
+
+/// A per-pair modal realisation of a kernel (`fost_core::statespace::Fits`): from a fit, or
+/// from its modes table (a file read back); assembly and responses from the modes it holds.
+#[pyclass(frozen, module = "fost._core")]
+pub struct ModalFit {
+    fits: Fits,
+}
+
+#[pymethods]
+impl ModalFit {
+    /// The realisation of a modes table: pair (m, 2) [i, j], params (m, 4) with columns
+    /// [`MODE_PARAMS`] (a read-back fit: its per-pair statistics are unknown, NaN).
+    #[new]
+    fn new(n: usize, mode_pair: PyReadonlyArray2<'_, i64>, mode_params: PyReadonlyArray2<'_, f64>) -> PyResult<Self> {
+        let fits = fits_from_table(n, mode_pair.as_array(), mode_params.as_array()).map_err(crate::error::to_pyerr)?;
+        Ok(ModalFit { fits })
     }
-    let mut dropped = Array2::<i64>::zeros((fits.dropped.len(), 2));
-    for (r, &(i, j)) in fits.dropped.iter().enumerate() {
-        dropped[[r, 0]] = i as i64;
-        dropped[[r, 1]] = j as i64;
+    /// Number of DOFs n.
+    #[getter]
+    fn n(&self) -> usize {
+        self.fits.n
     }
-    Ok((
-        mp.into_pyarray(py),
-        mpar.into_pyarray(py),
-        pairs.into_pyarray(py),
-        stats.into_pyarray(py),
-        dropped.into_pyarray(py),
-    ))
-}
-
-/// Assembled (A, B, C, D) of a modes table.
-#[pyfunction]
-fn modal_assemble<'py>(
-    py: Python<'py>,
-    n: usize,
-    mode_pair: PyReadonlyArray2<'py, i64>,
-    mode_params: PyReadonlyArray2<'py, f64>,
-) -> PyResult<(Arr2<'py>, Arr2<'py>, Arr2<'py>, Arr2<'py>)> {
-    let fits = fits_from_table(n, mode_pair.as_array(), mode_params.as_array()).map_err(crate::error::to_pyerr)?;
-    let (a, b, c, d) = fits.assemble();
-    Ok((a.into_pyarray(py), b.into_pyarray(py), c.into_pyarray(py), d.into_pyarray(py)))
-}
-
-/// Impulse response (n_t, n, n) of a modes table.
-#[pyfunction]
-fn modal_impulse<'py>(
-    py: Python<'py>,
-    n: usize,
-    mode_pair: PyReadonlyArray2<'py, i64>,
-    mode_params: PyReadonlyArray2<'py, f64>,
-    t: PyReadonlyArray1<'py, f64>,
-) -> PyResult<Arr3<'py>> {
-    let fits = fits_from_table(n, mode_pair.as_array(), mode_params.as_array()).map_err(crate::error::to_pyerr)?;
-    Ok(fits.impulse(t.as_array()).into_pyarray(py))
-}
-
-/// Frequency response K^(w) (n_w, n, n) complex of a modes table.
-#[pyfunction]
-fn modal_frequency_response<'py>(
-    py: Python<'py>,
-    n: usize,
-    mode_pair: PyReadonlyArray2<'py, i64>,
-    mode_params: PyReadonlyArray2<'py, f64>,
-    omega: PyReadonlyArray1<'py, f64>,
-) -> PyResult<Bound<'py, PyArray3<Complex64>>> {
-    let fits = fits_from_table(n, mode_pair.as_array(), mode_params.as_array()).map_err(crate::error::to_pyerr)?;
-    Ok(fits.frequency_response(omega.as_array()).into_pyarray(py))
+    /// The modes' DOF pairs (m, 2) [i, j].
+    #[getter]
+    fn mode_pair<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<i64>> {
+        modes_table(&self.fits).0.into_pyarray(py)
+    }
+    /// The modes' parameters (m, 4), columns [`MODE_PARAMS`].
+    #[getter]
+    fn mode_params<'py>(&self, py: Python<'py>) -> Arr2<'py> {
+        modes_table(&self.fits).1.into_pyarray(py)
+    }
+    /// The fitted pairs (p, 2) [i, j], in state order.
+    #[getter]
+    fn fitted_pairs<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<i64>> {
+        let p = &self.fits.pairs;
+        Array2::from_shape_fn((p.len(), 2), |(r, c)| if c == 0 { p[r].i as i64 } else { p[r].j as i64 })
+            .into_pyarray(py)
+    }
+    /// The pairs dropped as zero (d, 2) [i, j].
+    #[getter]
+    fn dropped<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<i64>> {
+        let d = &self.fits.dropped;
+        Array2::from_shape_fn((d.len(), 2), |(r, c)| if c == 0 { d[r].0 as i64 } else { d[r].1 as i64 })
+            .into_pyarray(py)
+    }
+    /// Each fitted pair's statistics (p, 7), columns [`PAIR_STATS`].
+    #[getter]
+    fn stats<'py>(&self, py: Python<'py>) -> Arr2<'py> {
+        let p = &self.fits.pairs;
+        Array2::from_shape_fn((p.len(), PAIR_STATS.len()), |(r, c)| {
+            let f = &p[r];
+            match PAIR_STATS[c] {
+                "order" => f.order() as f64,
+                "k_error" => f.k_error,
+                "b_error" => f.b_error,
+                "a_error" => f.a_error,
+                "min_damping" => f.min_damping,
+                "converged" => f64::from(u8::from(f.converged)),
+                _ => f.reflected as f64,
+            }
+        })
+        .into_pyarray(py)
+    }
+    /// The assembled realisation (A (m, m), B (m, n), C (n, m), D (n, n)).
+    fn assemble<'py>(&self, py: Python<'py>) -> (Arr2<'py>, Arr2<'py>, Arr2<'py>, Arr2<'py>) {
+        let (a, b, c, d) = self.fits.assemble();
+        (a.into_pyarray(py), b.into_pyarray(py), c.into_pyarray(py), d.into_pyarray(py))
+    }
+    /// Impulse response K_fit(t) (n_t, n, n).
+    fn impulse<'py>(&self, py: Python<'py>, t: PyReadonlyArray1<'py, f64>) -> Arr3<'py> {
+        self.fits.impulse(t.as_array()).into_pyarray(py)
+    }
+    /// Frequency response K^_fit(w) (n_w, n, n), complex.
+    fn frequency_response<'py>(
+        &self,
+        py: Python<'py>,
+        omega: PyReadonlyArray1<'py, f64>,
+    ) -> Bound<'py, PyArray3<Complex64>> {
+        self.fits.frequency_response(omega.as_array()).into_pyarray(py)
+    }
 }
 
 /// Internal-liquid kernel: (values (n_t, n, n), a_inf (n, n), pole masses (n_p, n, n),
@@ -447,17 +551,18 @@ fn heave_correction<'py>(
 
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(internal_retardation, m)?)?;
-    m.add_function(wrap_pyfunction!(kernel_recipe, m)?)?;
+    m.add_class::<KernelSettings>()?;
     m.add_function(wrap_pyfunction!(internal_retardation_resampled, m)?)?;
     m.add_function(wrap_pyfunction!(detect_poles, m)?)?;
     m.add_function(wrap_pyfunction!(heave_correction, m)?)?;
     m.add_function(wrap_pyfunction!(fit_state_space, m)?)?;
-    m.add_function(wrap_pyfunction!(modal_assemble, m)?)?;
-    m.add_function(wrap_pyfunction!(modal_impulse, m)?)?;
-    m.add_function(wrap_pyfunction!(modal_frequency_response, m)?)?;
+    m.add_class::<ModalFit>()?;
     m.add_function(wrap_pyfunction!(fit_state_space_shared, m)?)?;
     m.add_function(wrap_pyfunction!(shared_impulse, m)?)?;
     m.add_function(wrap_pyfunction!(shared_frequency_response, m)?)?;
+    m.add_class::<PyKernel>()?;
+    m.add("PAIR_STATS", pyo3::types::PyTuple::new(m.py(), PAIR_STATS)?)?;
+    m.add("MODE_PARAMS", pyo3::types::PyTuple::new(m.py(), MODE_PARAMS)?)?;
     m.add_function(wrap_pyfunction!(retardation, m)?)?;
     m.add_function(wrap_pyfunction!(kramers_kronig, m)?)?;
     m.add_function(wrap_pyfunction!(estimate_added_mass_inf, m)?)?;
