@@ -249,8 +249,10 @@ def _irregular_rows(results: dict[str, Any], cases: dict[str, Any], add: Any) ->
             "(see the natural periods), and a shallower box lets more of a 7 s wave (76 m "
             "long) pass beneath it, so it reflects, and drifts, less. Newman's slow-drift force "
             "spectrum scales with D^2, so scaling fost's slow-drift std by the same ratio gives "
-            f"a maximum of about {estimate:.2f} m (fost's peak factor {peak:.2f}), close to the "
-            "thesis's. The rest is the surge period (fost 72 s, thesis 47 s) and the assumed 2 % "
+            f"a maximum of about {estimate:.2f} m (fost's peak factor {peak:.2f}; thesis "
+            f"{t['irregular_surge_max_solid']:g} m"
+            + (", close" if abs(estimate / t["irregular_surge_max_solid"] - 1) < 0.25 else "")
+            + "). The rest is the surge period (fost 72 s, thesis 47 s) and the assumed 2 % "
             "surge damping (the thesis's is lost); Aranha's wave-drift damping "
             "(wave_drift_damping=True, off here) adds about 40 % to it in the thesis's sea (Hs 2 "
             "m, Tp 7 s) and lowers the surge std by about 14 % (3 seeds, measured on this model)."
