@@ -239,7 +239,8 @@ def rao_time_domain(
 
     Each run lasts ``transient + n_fit T`` with a step that divides the period; the motion over
     the last ``n_fit`` periods is fitted by ``Re[xh e^{iwt}] + c`` (least squares), and the RAO is
-    ``xh / amplitude`` (WAMIT phase convention, relative to the wave crest at the origin).
+    ``xh / amplitude`` (WAMIT phase convention, relative to the wave crest at the origin). The
+    runs are first order (``second_order=None``): no mean drift force.
 
     Parameters
     ----------
@@ -302,6 +303,9 @@ def rao_time_domain(
                 radiation=radiation,
                 tank_model=tank_model,
                 ramp=None if periodic else 2 * per,
+                # an RAO is a first-order transfer function: no mean drift (which a body
+                # without surge restoring could not balance, and the fit's constant would absorb)
+                second_order=None,
             )
             sel = res.time >= res.time[-1] - n_fit * per - 1e-9 * per
             sel[-1] = False  # n_fit whole periods: drop the repeated end point
