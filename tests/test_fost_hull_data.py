@@ -305,7 +305,8 @@ def test_read_capytaine_reads_the_shipped_file():
 @pytest.mark.parametrize("fill", [0.2, 0.4, 0.6, 0.8])
 def test_every_shipped_fill_is_at_its_equilibrium_draft(fill):
     """The hull files of the other fills: same settings, their own draft, same physics checks
-    in brief (B_ii >= 0, A(inf) against the images, heave excitation -> rho g A_wp)."""
+    in brief (B_ii >= 0, A(inf) against the images, heave excitation -> rho g A_wp), and the
+    Kochin functions on the stated grid (every fill drifts by its own motions)."""
     from fost.examples import fost_hull_name
 
     path = ROOT / "python" / "fost" / "data" / fost_hull_name(fill)
@@ -322,6 +323,9 @@ def test_every_shipped_fill_is_at_its_equilibrium_draft(fill):
     x = fin.excitation_force.sel(complex="re") + 1j * fin.excitation_force.sel(complex="im")
     x3 = abs(complex(x.sel(wave_direction=0.0, influenced_dof="Heave").values[0]))
     assert x3 / (1025 * 9.81 * 35**2) == pytest.approx(1.0, abs=0.03)
+    assert int(d.sizes["theta"]) == 120
+    kd = fin["kochin_diffraction"]
+    assert np.isfinite(kd.values).all()
 
 
 def test_kochin_functions_are_stored_on_the_stated_grid(ds):
