@@ -464,6 +464,11 @@ def test_wave_drift_damping_bad_input():
             wave_drift_damping=True,
             progress=False,
         )
+    # the seeds of one sea share one damping (one prepared system)
+    ds = fost.simulate_many(
+        body, wave, 20.0, 0.5, seeds=2, wave_drift_damping=True, radiation="none", progress=False
+    )
+    assert ds.attrs["wave_drift_damping"] == "aranha"
     one, *_ = _oscillator()  # 1 DOF: no surge/sway/yaw block
     with pytest.raises(fost.InputError, match="6 per body"):
         fost.simulate(one, wave, 10.0, 0.5, wave_drift_damping=True)

@@ -11,6 +11,7 @@ at every stage (or the state-space realisation integrated in the same step); see
 
 from __future__ import annotations
 
+import dataclasses
 from typing import Any
 
 import numpy as np
@@ -246,7 +247,14 @@ def _drift_damping(body: Body, waves: list[Any], n_samples: int, h: float, so: _
     if not so.damping:
         return None
     out = None
+    seen: set[str] = set()
     for wave in waves:
+        # the seeds of one sea state share its spectrum, and so its damping: make it once
+        same = dataclasses.is_dataclass(wave) and hasattr(wave, "seed")
+        key = repr(dataclasses.replace(wave, seed=0)) if same else repr(wave)  # type: ignore[type-var]
+        if key in seen:
+            continue
+        seen.add(key)
         if wave is None:
             raise InputError("wave_drift_damping: calm water has none (wave is None)")
         if slow_drift.resolve(body, wave.heading, so.mode) is None:

@@ -51,7 +51,7 @@ use rayon::prelude::*;
 
 /// Bilinear weights of a component frequency on a grid: the cell's lower node and the
 /// fraction towards the upper one, None outside [grid[0], grid[last]].
-fn cell(grid: ArrayView1<f64>, w: f64) -> Option<(usize, f64)> {
+pub(super) fn cell(grid: ArrayView1<f64>, w: f64) -> Option<(usize, f64)> {
     let n = grid.len();
     if n < 2 || !(w >= grid[0] && w <= grid[n - 1]) {
         return None;

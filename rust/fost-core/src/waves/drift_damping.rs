@@ -63,15 +63,10 @@ fn derivative(x: ArrayView1<f64>, y: ArrayView1<f64>) -> Array1<f64> {
     d
 }
 
-/// Linear interpolation of `y` on `x` at `t`, zero outside [x[0], x[last]].
+/// Linear interpolation of `y` on `x` at `t` (the bracket of [`super::drift`]'s QTF grid
+/// lookup), zero outside [x[0], x[last]].
 fn interp(x: ArrayView1<f64>, y: &[f64], t: f64) -> f64 {
-    let n = x.len();
-    if !(t >= x[0] && t <= x[n - 1]) {
-        return 0.0;
-    }
-    let j = x.iter().position(|&g| g > t).unwrap_or(n - 1).clamp(1, n - 1);
-    let f = (t - x[j - 1]) / (x[j] - x[j - 1]);
-    y[j - 1] * (1.0 - f) + y[j] * f
+    super::drift::cell(x, t).map_or(0.0, |(j, f)| y[j] * (1.0 - f) + y[(j + 1).min(y.len() - 1)] * f)
 }
 
 /// The wave-drift damping matrix (n, n) of the module docs for the mean drift coefficients
