@@ -161,3 +161,94 @@ def test_a_fitted_state_space_answers_as_its_table_does():
     t = np.linspace(0.0, 20.0, 41)
     assert np.array_equal(ss.impulse(t), again.impulse(t))
     assert np.array_equal(ss.a, again.a) and np.array_equal(ss.c, again.c)
+
+
+def test_a_shared_fit_from_its_pole_table_is_the_closed_form():
+    # one real pole s = -0.5 (state 0) and one pair -0.2 +- 1.5 i (states 1, 2), 2 DOFs:
+    # K(t) = C e^{A t} B with e^{A t} = diag(e^{s t}, e^{sigma t} [[cos, sin], [-sin, cos]])
+    table = np.array([[-0.5, 0.0], [-0.2, 1.5]])
+    b = np.array([[1.0, 0.0], [0.0, 2.0], [1.0, 0.0]])
+    c = np.array([[3.0, 0.0, 0.0], [0.0, 1.0, 0.5]])
+    fit = _core.SharedFit(table, b, c, k_error=1e-3, converged=False, era_order=7)
+    assert (fit.n, fit.order) == (2, 3)
+    t = np.linspace(0.0, 5.0, 11)
+    k = fit.impulse(t)
+    assert np.allclose(k[:, 0, 0], 3.0 * np.exp(-0.5 * t), rtol=1e-14, atol=0)
+    e, co, si = np.exp(-0.2 * t), np.cos(1.5 * t), np.sin(1.5 * t)
+    # row 1 of C = (0, 1, 0.5): K_1j = x1 + x2 / 2 with x1 = e (co B_1j + si B_2j),
+    # x2 = e (-si B_1j + co B_2j); column 0: B_.0 = (0, 1), column 1: B_.1 = (2, 0)
+    assert np.allclose(k[:, 1, 0], e * (si + 0.5 * co), rtol=1e-13, atol=1e-15)
+    assert np.allclose(k[:, 1, 1], e * (2 * co - si), rtol=1e-13, atol=1e-15)
+    w = np.array([0.0, 0.7, 2.0])
+    h = fit.frequency_response(w)
+    assert np.allclose(h[:, 0, 0], 3.0 / (1j * w + 0.5), rtol=1e-14)
+    a, bb, cc, d = fit.assemble()
+    assert np.array_equal(a, [[-0.5, 0, 0], [0, -0.2, 1.5], [0, -1.5, -0.2]])
+    assert np.array_equal(bb, b) and np.array_equal(cc, c) and (d == 0).all() and d.shape == (2, 2)
+    # the statistics are read by name; those not given are NaN or zero
+    assert (fit.k_error, fit.converged, fit.era_order, fit.reflected) == (1e-3, False, 7, 0)
+    assert np.isnan(fit.b_error) and np.isnan(fit.motion_error) and fit.hankel_sv.size == 0
+    with pytest.raises(fost.InputError) as err:
+        _core.SharedFit(table, b[:2], c)
+    assert err.value.field == "b/c"
+
+
+def test_a_shared_state_space_pickles_and_saves_by_name(tmp_path):
+    t = np.arange(0.0, 40.0 + 1e-9, 0.05)
+    vals = (2.0 * np.exp(-0.3 * t) * np.cos(0.9 * t))[:, None, None]
+    z = np.zeros((1, 1))
+    kern = fost.Kernel(
+        t=t,
+        values=vals,
+        settings={},
+        error=z,
+        tail=z,
+        tail_exponent=z,
+        active=np.ones((1, 1), bool),
+    )
+    ss = fost.fit_state_space(kern, method="shared", tol=1e-6)
+    assert isinstance(ss, fost.SharedStateSpace) and ss.order == 2 and ss.converged
+    assert ss.stat("k_error") == ss.k_error < 1e-6
+    with pytest.raises(fost.InputError) as err:
+        ss.stat("order")
+    assert err.value.field == "name"
+    back = pickle.loads(pickle.dumps(ss))
+    assert np.array_equal(back.impulse(t), ss.impulse(t))
+    ss.save(tmp_path / "ss.npz")
+    read = fost.SharedStateSpace.load(tmp_path / "ss.npz")
+    assert (read.k_error, read.era_order, read.converged) == (ss.k_error, ss.era_order, True)
+    assert np.array_equal(read.frequency_response([0.5]), ss.frequency_response([0.5]))
+
+
+def test_an_internal_kernel_and_a_rayleigh_estimate_are_read_by_name():
+    # a(w) = a_inf + m w_n^2 / (w_n^2 - w^2): k(t) = (1/2) m w_n^2 cos(w_n t) sgn(t) exactly
+    w = np.linspace(0.05, 6.0, 400)
+    wn, m, ainf = 1.234, 3.0, 0.5
+    a = (ainf + m * wn**2 / (wn**2 - w**2))[:, None, None]
+    t = np.linspace(0.1, 10.0, 12)
+    ik = _core.internal_retardation(
+        w, np.ascontiguousarray(a), t, [wn], added_mass_inf=np.full((1, 1), ainf)
+    )
+    assert np.allclose(ik.values[:, 0, 0], 0.5 * m * wn**2 * np.cos(wn * t), rtol=1e-6, atol=1e-6)
+    assert ik.added_mass_inf[0, 0] == ainf and ik.pole_masses.shape == (1, 1, 1)
+    assert ik.pole_masses[0, 0, 0] == pytest.approx(m, rel=1e-6) and ik.remainder.shape == (1, 1)
+    # Tz = 2 pi sqrt(m0 / m2), N = T / Tz, most probable maximum sqrt(2 m0 ln N)
+    r = _core.rayleigh_estimate(np.array([4.0]), np.array([1.0]), duration=3600.0, probability=0.9)
+    tz = 2 * math.pi * 2.0
+    assert r.tz[0] == pytest.approx(tz, rel=1e-15)
+    assert r.n_cycles[0] == pytest.approx(3600.0 / tz, rel=1e-15)
+    assert r.most_probable[0] == pytest.approx(
+        2.0 * math.sqrt(2 * math.log(3600.0 / tz)), rel=1e-14
+    )
+    assert r.probability == 0.9 and r.quantile[0] > r.expected[0] > r.most_probable[0]
+
+
+def test_a_summary_is_read_by_column_name():
+    x = np.array([[0.0, 1.0], [2.0, -1.0], [1.0, 3.0], [-1.0, 1.0]])
+    s = _core.summary(x, 0.1)
+    col = {name: k for k, name in enumerate(_core.SUMMARY_STATS)}
+    assert _core.SUMMARY_STATS == ("max", "min", "mean", "std", "tz")
+    assert np.array_equal(s[:, col["max"]], [2.0, 3.0]) and np.array_equal(
+        s[:, col["min"]], [-1.0, -1.0]
+    )
+    assert np.allclose(s[:, col["mean"]], x.mean(axis=0), rtol=1e-15)

@@ -36,8 +36,11 @@ __all__ = [
     "jonswap",
     "kramers_kronig",
     "ModalFit",
+    "InternalKernel",
+    "RayleighEstimate",
+    "SharedFit",
+    "SUMMARY_STATS",
     "mooring_stiffness",
-    "catenary_solve",
     "mooring_lines_force",
     "mooring_lines_stiffness",
     "pierson_moskowitz",
@@ -51,8 +54,6 @@ __all__ = [
     "slosh_fold_kernel",
     "slosh_pole_images",
     "slosh_pole_kernel",
-    "shared_frequency_response",
-    "shared_impulse",
     "SloshTank",
     "spectral_moments",
     "summary",
@@ -69,6 +70,8 @@ PAIR_STATS: tuple[str, ...]
 """Columns of a per-pair state-space fit's ``stats`` table, in order."""
 MODE_PARAMS: tuple[str, ...]
 """Columns of a modes table's ``mode_params`` (re_s, im_s, p, q), in order."""
+SUMMARY_STATS: tuple[str, ...]
+"""Columns of a summary table (max, min, mean, std, tz), in order."""
 
 # --- rao -----------------------------------------------------------------------------------
 def rao(
@@ -80,8 +83,6 @@ def rao(
     stiffness: NDArray[np.float64],
     excitation: NDArray[np.complex128],
 ) -> NDArray[np.complex128]: ...
-
-# (end)
 
 # --- kernel ----------------------------------------------------------------------------------
 @final
@@ -274,25 +275,89 @@ def fit_state_space_shared(
     hankel_samples: int = 240,
     check_added_mass: bool = False,
     exclude: list[int] = ...,
-) -> tuple[
-    NDArray[np.float64],
-    NDArray[np.float64],
-    NDArray[np.float64],
-    NDArray[np.float64],
-    NDArray[np.float64],
-]: ...
-def shared_impulse(
-    poles: NDArray[np.float64],
-    b: NDArray[np.float64],
-    c: NDArray[np.float64],
-    t: NDArray[np.float64],
-) -> NDArray[np.float64]: ...
-def shared_frequency_response(
-    poles: NDArray[np.float64],
-    b: NDArray[np.float64],
-    c: NDArray[np.float64],
-    omega: NDArray[np.float64],
-) -> NDArray[np.complex128]: ...
+) -> SharedFit:
+    """Fit one shared-pole realisation to the whole kernel (``fost_core::statespace::shared``).
+
+    ``omega`` and ``damping`` (both or neither) add the frequency tolerance; ``mass``,
+    ``linear_damping`` and ``stiffness`` (all three or none) weight the error by the body's
+    response.
+    """
+
+@final
+class SharedFit:
+    """A shared-pole realisation of a kernel and how it was found (``statespace::SharedFit``).
+
+    Made by :func:`fit_state_space_shared`, or from a pole table (m, 2) [sigma, w] and B (r, n),
+    C (n, r) (a fit read back, with the statistics it stored; NaN, 0 or empty where not given).
+    """
+
+    def __new__(
+        cls,
+        pole_table: NDArray[np.float64],
+        b: NDArray[np.float64],
+        c: NDArray[np.float64],
+        *,
+        k_error: float = ...,
+        b_error: float = ...,
+        a_error: float = ...,
+        motion_error: float = ...,
+        min_damping: float = ...,
+        converged: bool = True,
+        reflected: int = 0,
+        era_order: int = 0,
+        hankel_sv: list[float] = ...,
+    ) -> SharedFit: ...
+    @property
+    def n(self) -> int:
+        """Number of DOFs n."""
+    @property
+    def order(self) -> int:
+        """Total number of states r."""
+    @property
+    def pole_table(self) -> NDArray[np.float64]:
+        """The poles (m, 2) [sigma, w]: a real pole sigma (w = 0) or the pair sigma +- i w."""
+    @property
+    def b(self) -> NDArray[np.float64]:
+        """Input matrix B (r, n)."""
+    @property
+    def c(self) -> NDArray[np.float64]:
+        """Output matrix C (n, r)."""
+    @property
+    def k_error(self) -> float:
+        """The kernel error max |K_fit - K|_ij / sqrt(max|K_ii| max|K_jj|)."""
+    @property
+    def b_error(self) -> float:
+        """The same for B(w) (NaN without frequency data)."""
+    @property
+    def a_error(self) -> float:
+        """The same for A(w) - A_inf (NaN without frequency data)."""
+    @property
+    def motion_error(self) -> float:
+        """The motion-weighted error (NaN without the body's matrices)."""
+    @property
+    def min_damping(self) -> float:
+        """Smallest eigenvalue of the fit's damping relative to the largest of the data."""
+    @property
+    def converged(self) -> bool:
+        """Whether every tolerance was met."""
+    @property
+    def reflected(self) -> int:
+        """Right-half-plane poles reflected in the kept model."""
+    @property
+    def era_order(self) -> int:
+        """Order of the ERA model before balanced truncation."""
+    @property
+    def hankel_sv(self) -> NDArray[np.float64]:
+        """Singular values of the block Hankel matrix relative to the largest."""
+    def assemble(
+        self,
+    ) -> tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64], NDArray[np.float64]]:
+        """Return the assembled realisation (A block diagonal, B, C, D = 0)."""
+    def impulse(self, t: NDArray[np.float64]) -> NDArray[np.float64]:
+        """Return the impulse response K_fit(t) = C e^{A t} B (n_t, n, n)."""
+    def frequency_response(self, omega: NDArray[np.float64]) -> NDArray[np.complex128]:
+        """Return the frequency response K^_fit(w) = C (i w I - A)^-1 B (n_w, n, n)."""
+
 def internal_retardation(
     omega: NDArray[np.float64],
     a_internal: NDArray[np.float64],
@@ -302,7 +367,26 @@ def internal_retardation(
     pole_masses: NDArray[np.float64] | None = None,
     added_mass_inf: NDArray[np.float64] | None = None,
     tail: bool = True,
-) -> tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64], NDArray[np.float64]]: ...
+) -> InternalKernel:
+    """Return the internal-liquid kernel of a(w), poles as poles (``kernel::internal``)."""
+
+@final
+class InternalKernel:
+    """An internal-liquid kernel with the decomposition of a(w) it used."""
+
+    @property
+    def values(self) -> NDArray[np.float64]:
+        """k(t_k)_ij (n_t, n, n), odd in t."""
+    @property
+    def added_mass_inf(self) -> NDArray[np.float64]:
+        """a_inf (n, n), given or fitted."""
+    @property
+    def pole_masses(self) -> NDArray[np.float64]:
+        """Pole masses m_n (n_p, n, n), given or fitted."""
+    @property
+    def remainder(self) -> NDArray[np.float64]:
+        """max_w |a - a_inf - pole terms| (n, n): the part integrated numerically."""
+
 def internal_retardation_resampled(
     omega: NDArray[np.float64],
     a_internal: NDArray[np.float64],
@@ -320,8 +404,6 @@ def heave_correction(
     g: float = 9.81,
     depth: float = ...,
 ) -> NDArray[np.float64]: ...
-
-# (end)
 
 # --- waves -----------------------------------------------------------------------------------
 def jonswap(
@@ -396,10 +478,13 @@ class ChunkedSea:
         chunk: int | None = None,
     ) -> ChunkedSea: ...
     @property
-    def chunk(self) -> int: ...
+    def chunk(self) -> int:
+        """Rows filled per chunk."""
     @property
-    def held_bytes(self) -> int: ...
-    def fill(self, j0: int, rows: int) -> NDArray[np.float64]: ...
+    def held_bytes(self) -> int:
+        """Bytes of components, chirps and transform held."""
+    def fill(self, j0: int, rows: int) -> NDArray[np.float64]:
+        """Return rows [j0, j0 + rows) of every channel (rows, n_ch), made in chunks."""
 
 @final
 class DriftForce:
@@ -413,7 +498,12 @@ class DriftForce:
         n_fft: int,
         *,
         chunk: int | None = None,
-    ) -> DriftForce: ...
+    ) -> DriftForce:
+        """Return the force of Newman's approximation Q_ij = (D_i + D_j) / 2 for ``c``.
+
+        The components ``c`` are at w_k = (k0 + k) dw, the drift coefficients ``drift``
+        (K, n) at them.
+        """
     @staticmethod
     def qtf(
         c: NDArray[np.complex128],
@@ -425,12 +515,20 @@ class DriftForce:
         n_fft: int,
         *,
         chunk: int | None = None,
-    ) -> DriftForce: ...
+    ) -> DriftForce:
+        """Return the force of the full difference-frequency QTF ``qtf`` (n_q, n_q, n).
+
+        ``qtf`` is on ``qtf_omega``, interpolated bilinearly to the component pairs, differences
+        m dw up to m = ``m_max``.
+        """
     @property
-    def chunk(self) -> int: ...
+    def chunk(self) -> int:
+        """Rows filled per chunk."""
     @property
-    def held_bytes(self) -> int: ...
-    def fill(self, j0: int, rows: int) -> NDArray[np.float64]: ...
+    def held_bytes(self) -> int:
+        """Bytes of components, chirps and transform held."""
+    def fill(self, j0: int, rows: int) -> NDArray[np.float64]:
+        """Return rows [j0, j0 + rows) of the drift force (rows, n), made in chunks."""
 
 def difference_components(
     c: NDArray[np.complex128],
@@ -448,8 +546,6 @@ def wave_drift_damping(
     heading: float,
     g: float,
 ) -> NDArray[np.float64]: ...
-
-# (end)
 
 # --- cummins ---------------------------------------------------------------------------------
 _Spring = tuple[int, Sequence[float], Sequence[float], float, float, bool]
@@ -501,23 +597,30 @@ class CumminsSystem:
         drift: DriftForce | None = None,
     ) -> dict[str, Any]: ...
     def is_linear(self) -> bool: ...
-    def memory_info(self) -> tuple[list[tuple[int, int]], int, int] | None: ...
 
 @final
 class ExternalLoad:
+    """An external model coupled to a system (``fost_core::cummins::coupled``).
+
+    ``objects``: (body, None) for a coupled body (6 DOFs), (body, point) for a point fixed on a
+    body (3 DOFs); ``origins`` (n_body, 3) the bodies' reference points.
+    """
+
     def __new__(
         cls,
         factory: Callable[[], Any],
         objects: Sequence[tuple[int, tuple[float, float, float] | None]],
         origins: NDArray[np.float64],
         *,
-        coupling: str = "extrapolate",
+        coupling: Literal["extrapolate", "hold"] = "extrapolate",
         name: str = "moordyn",
     ) -> ExternalLoad: ...
-    def dofs(self) -> int: ...
+    def dofs(self) -> int:
+        """Return the number of coupled DOFs (6 per body, 3 per point)."""
     def drive(
         self, t: Sequence[float], y: NDArray[np.float64], v: NDArray[np.float64]
-    ) -> NDArray[np.float64]: ...
+    ) -> NDArray[np.float64]:
+        """Return the loads (n_t, n) of one run of the model driven along ``y``, ``v`` (n_t, n)."""
 
 def mooring_stiffness(
     springs: list[_Spring], origins: NDArray[np.float64], n: int
@@ -526,10 +629,7 @@ def connector_linearisation(
     connectors: list[_Connector], origins: NDArray[np.float64], n: int
 ) -> tuple[NDArray[np.float64], NDArray[np.float64]]: ...
 
-# (end)
-
 # --- mooring lines ---------------------------------------------------------------------------
-def catenary_solve(line: _Catenary, x: float, z: float) -> dict[str, Any]: ...
 def mooring_lines_force(
     springs: list[_Spring],
     catenaries: list[_Catenary],
@@ -629,15 +729,13 @@ def slosh_fold_kernel(
     t: NDArray[np.float64], values: NDArray[np.float64], period: float, dt: float
 ) -> NDArray[np.float64]: ...
 
-# (end)
-
 # --- stats -----------------------------------------------------------------------------------
-def summary(x: NDArray[np.float64], dt: float) -> NDArray[np.float64]: ...
+def summary(x: NDArray[np.float64], dt: float) -> NDArray[np.float64]:
+    """Return each column's statistics of ``x`` (n_t, n_ch): (n_ch, 5), :data:`SUMMARY_STATS`."""
+
 def welch(
     x: NDArray[np.float64], dt: float, nperseg: int
 ) -> tuple[NDArray[np.float64], NDArray[np.float64]]: ...
-
-# (end)
 
 # --- ensemble and extremes ---------------------------------------------------------
 def run_many(
@@ -659,7 +757,7 @@ def run_many(
     output_every: int,
     y0: Sequence[float],
     v0: Sequence[float],
-    keep: str,
+    keep: Literal["series", "statistics"],
     start: float = 0.0,
     workers: int | None = None,
     progress: Callable[[int], None] | None = None,
@@ -696,12 +794,35 @@ def gumbel_fits(
 
 def rayleigh_estimate(
     m0: NDArray[np.float64], m2: NDArray[np.float64], *, duration: float, probability: float
-) -> NDArray[np.float64]: ...
+) -> RayleighEstimate:
+    """Return the Rayleigh estimates of the maxima for each (m0, m2) pair over ``duration``."""
+
+@final
+class RayleighEstimate:
+    """Rayleigh estimates of the maxima of k channels, each an array (k,), above the mean."""
+
+    @property
+    def tz(self) -> NDArray[np.float64]:
+        """Mean zero up-crossing period 2 pi sqrt(m0 / m2) (s)."""
+    @property
+    def n_cycles(self) -> NDArray[np.float64]:
+        """Number of cycles N = T / Tz."""
+    @property
+    def most_probable(self) -> NDArray[np.float64]:
+        """Most probable maximum sigma sqrt(2 ln N)."""
+    @property
+    def expected(self) -> NDArray[np.float64]:
+        """Expected maximum sigma (sqrt(2 ln N) + gamma / sqrt(2 ln N))."""
+    @property
+    def quantile(self) -> NDArray[np.float64]:
+        """The ``probability``-quantile of the maximum."""
+    @property
+    def probability(self) -> float:
+        """The probability of :attr:`quantile`."""
+
 def spectral_moments(
     omega: NDArray[np.float64], s: NDArray[np.float64], orders: Sequence[int]
 ) -> NDArray[np.float64]: ...
-
-# (end)
 
 # --- far_field_drift -------------------------------------------------------------------------
 def far_field_drift(

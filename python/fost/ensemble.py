@@ -32,7 +32,8 @@ from .waves import Wave, WaveSpectrum
 
 __all__ = ["simulate_many", "with_seed"]
 
-_STATS = ("max", "min", "mean", "std", "tz")
+# the columns of the core's summary tables, by name
+_COLUMN = {name: k for k, name in enumerate(_core.SUMMARY_STATS)}
 
 
 def with_seed(wave: Wave, seed: int) -> Wave:
@@ -180,7 +181,7 @@ def simulate_many(
             output_every=every,
             y0=y0,
             v0=vel0,
-            keep=keep,
+            keep="series" if keep == "series" else "statistics",
             start=-np.inf if start is None else float(start),
             workers=None if workers is None else int(workers),
             progress=report,
@@ -259,7 +260,7 @@ def _dataset(
         key: _lines(raw[key], prep)
         for key in ("tensions", "anchor_tensions", "anchor_uplift", "laid_lengths")
     }
-    for k, name in enumerate(_STATS):
+    for name, k in _COLUMN.items():
         data[name] = (("run", "dof"), raw["motion"][:, :, k])
         data[f"tension_{name}"] = (("run", "line"), lines["tensions"][:, :, k])
         if name != "tz":
@@ -271,13 +272,13 @@ def _dataset(
             raw["connector_tensions"][:, :, k],
         )
         data[f"elevation_{name}"] = (("run",), raw["elevation"][:, k])
-    data["velocity_std"] = (("run", "dof"), raw["velocity"][:, :, 3])
+    data["velocity_std"] = (("run", "dof"), raw["velocity"][:, :, _COLUMN["std"]])
     mbl = (
         body.line_mbl
         if len(body.line_mbl) == raw["tensions"].shape[1]
         else np.full(raw["tensions"].shape[1], np.nan)
     )
-    data["utilisation"] = (("run", "line"), lines["tensions"][:, :, 0] / mbl[None, :])
+    data["utilisation"] = (("run", "line"), lines["tensions"][:, :, _COLUMN["max"]] / mbl[None, :])
     data["samples"] = (("run",), raw["samples"].astype(np.int64))
     if "tension_slack_fraction" in raw:  # fraction of the analysed samples at zero tension
         data["tension_slack_fraction"] = (("run", "line"), raw["tension_slack_fraction"])

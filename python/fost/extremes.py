@@ -172,14 +172,13 @@ def rayleigh_maximum(
         duration=v.positive(duration, "duration"),
         probability=float(probability),
     )
-    tz, n, mpm, mean, q = (out[:, k].reshape(s.shape) for k in range(5))
     return RayleighMaximum(
-        tz=tz,
-        n_cycles=n,
-        most_probable=mpm,
-        expected=mean,
-        quantile=q,
-        probability=float(probability),
+        tz=out.tz.reshape(s.shape),
+        n_cycles=out.n_cycles.reshape(s.shape),
+        most_probable=out.most_probable.reshape(s.shape),
+        expected=out.expected.reshape(s.shape),
+        quantile=out.quantile.reshape(s.shape),
+        probability=out.probability,
     )
 
 

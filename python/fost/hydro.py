@@ -13,9 +13,8 @@ Conventions (see ``docs/conventions.md``)
 
 from __future__ import annotations
 
-import json
 import math
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 from os import PathLike
 from pathlib import Path
@@ -45,6 +44,27 @@ def dof_labels(body_names: Sequence[str]) -> tuple[str, ...]:
     if len(body_names) == 1:
         return DOF_NAMES
     return tuple(f"{bn}__{d}" for bn in body_names for d in DOF_NAMES)
+
+
+# HydroData's exchange with xarray and NetCDF (Capytaine's layout) is implemented by the readers
+# and writers (``fost.io.capytaine`` registers it here when ``fost.io`` is imported, which
+# ``import fost`` does), so that the data model imports no file format: the methods
+# ``to_xarray``, ``from_xarray``, ``to_netcdf`` and ``from_netcdf`` call what is registered.
+_EXCHANGE: dict[str, Callable[..., Any]] = {}
+
+
+def register_exchange(name: str, function: Callable[..., Any]) -> None:
+    """Register the implementation of ``HydroData.<name>`` (``fost.io`` does, on import)."""
+    _EXCHANGE[name] = function
+
+
+def _exchange(name: str) -> Callable[..., Any]:
+    try:
+        return _EXCHANGE[name]
+    except KeyError:
+        raise RuntimeError(
+            f"HydroData.{name}: the NetCDF exchange is provided by fost.io (import fost.io)"
+        ) from None
 
 
 def _single_body_labels(dofs: tuple[str, ...]) -> tuple[str, ...]:
@@ -370,67 +390,7 @@ class HydroData:
         ``kochin_radiation`` (``omega``, ``radiating_dof``, ``theta``), conjugated like the
         other complex variables. :meth:`from_xarray` inverts it exactly.
         """
-        from ._core import __version__
-        from .io.capytaine import CAPYTAINE_CONVENTION, cf_units
-
-        io_, rd = "influenced_dof", "radiating_dof"
-        coords: dict[str, Any] = {
-            "omega": self.omega,
-            io_: list(self.dof_names),
-            rd: list(self.dof_names),
-            "period": ("omega", 2 * np.pi / self.omega),
-            "freq": ("omega", self.omega / (2 * np.pi)),
-            "body": list(self.body_names),
-            "xyz": ["x", "y", "z"],
-            "rho": self.rho,
-            "g": self.g,
-            "water_depth": self.depth,
-            "forward_speed": 0.0,
-        }
-        data: dict[str, Any] = {
-            "added_mass": (("omega", io_, rd), self.added_mass),
-            "radiation_damping": (("omega", io_, rd), self.damping),
-            "reference_point": (("body", "xyz"), self.reference_points),
-        }
-        if self.excitation is not None:
-            coords["wave_direction"] = self.headings
-            data["excitation_force"] = (("omega", "wave_direction", io_), self.excitation)
-        elif self.headings is not None:
-            coords["wave_direction"] = self.headings
-        if self.drift is not None:
-            data["mean_drift_force"] = (("omega", "wave_direction", io_), self.drift)
-        if self.qtf_omega is not None:
-            coords["omega_i"] = self.qtf_omega
-            coords["omega_j"] = self.qtf_omega
-            for name, q in (("qtf", self.qtf), ("qtf_sum", self.qtf_sum)):
-                if q is not None:
-                    data[name] = (("omega_i", "omega_j", "wave_direction", io_), q)
-        if self.kochin_theta is not None:
-            coords["theta"] = self.kochin_theta
-            if self.kochin_diffraction is not None:
-                data["kochin_diffraction"] = (
-                    ("omega", "wave_direction", "theta"),
-                    self.kochin_diffraction,
-                )
-            if self.kochin_radiation is not None:
-                data["kochin_radiation"] = (("omega", rd, "theta"), self.kochin_radiation)
-        for name, value in (
-            ("hydrostatic_stiffness", self.hydrostatics),
-            ("inertia_matrix", self.mass),
-            ("added_mass_inf", self.added_mass_inf),
-            ("added_mass_zero", self.added_mass_zero),
-        ):
-            if value is not None:
-                data[name] = ((io_, rd), value)
-        attrs = dict(self.attrs)
-        attrs["phase_convention"] = CAPYTAINE_CONVENTION
-        attrs["written_by"] = f"fost {__version__} HydroData.to_xarray"
-        ds = xr.Dataset(data, coords=coords, attrs=attrs)
-        for var in list(ds.data_vars):
-            if np.iscomplexobj(ds[var].values):  # fost exp(+iwt) -> Capytaine exp(-iwt)
-                ds[var] = np.conj(ds[var])
-        cf_units(ds)
-        return ds
+        return _exchange("to_xarray")(self)
 
     @classmethod
     def from_xarray(cls, ds: xr.Dataset) -> HydroData:
@@ -438,9 +398,7 @@ class HydroData:
 
         See :func:`fost.read_capytaine`, which conjugates Capytaine's ``exp(-i w t)`` phases.
         """
-        from .io.capytaine import read_capytaine
-
-        return read_capytaine(ds)
+        return _exchange("from_xarray")(ds)
 
     def to_netcdf(self, path: str | PathLike[str]) -> Path:
         """Write :meth:`to_xarray` to a NetCDF4 file; return the path.
@@ -450,32 +408,12 @@ class HydroData:
         copy of the file (a flipped bit, a zeroed block) is refused on reading instead of
         loading other numbers.
         """
-        ds = self.to_xarray()
-        for name in list(ds.data_vars):
-            if np.iscomplexobj(ds[name].values):
-                var = ds[name]
-                ds[name] = xr.concat([var.real, var.imag], dim="complex").assign_coords(
-                    complex=["re", "im"]
-                )
-        ds.attrs = {
-            k: (v if isinstance(v, (str, int, float)) else json.dumps(v, default=str))
-            for k, v in ds.attrs.items()
-        }
-        p = Path(path)
-        enc = {
-            name: {"fletcher32": True}
-            for name in ds.variables
-            if ds[name].ndim > 0 and ds[name].dtype.kind in "fiub"
-        }
-        ds.to_netcdf(p, engine="h5netcdf", encoding=enc)
-        return p
+        return _exchange("to_netcdf")(self, path)
 
     @classmethod
     def from_netcdf(cls, path: str | PathLike[str]) -> HydroData:
         """Read a NetCDF file written by :meth:`to_netcdf` (or by Capytaine)."""
-        from .io.capytaine import read_capytaine
-
-        return read_capytaine(path)
+        return _exchange("from_netcdf")(path)
 
     # ------------------------------------------------------------------ selection
     def sel_dofs(self, dofs: Sequence[str | int]) -> HydroData:

@@ -126,18 +126,22 @@ def internal_retardation(
     if added_mass_inf is not None:
         ai = v.real_array(added_mass_inf, "added_mass_inf")
         ai = np.ascontiguousarray(np.reshape(ai, (n, n)))
-    values, ainf, masses, rem = _core.internal_retardation(
+    k = _core.internal_retardation(
         w, a, tt, [float(x) for x in p], pole_masses=pm, added_mass_inf=ai, tail=tail
     )
-    if domega is not None:
-        values = _core.internal_retardation_resampled(w, a, ainf, tt, float(domega))
+    ainf = k.added_mass_inf
+    values = (
+        k.values
+        if domega is None
+        else _core.internal_retardation_resampled(w, a, ainf, tt, float(domega))
+    )
     return InternalKernel(
         t=tt,
         values=values,
         poles=p,
-        pole_masses=masses,
+        pole_masses=k.pole_masses,
         added_mass_inf=ainf,
-        remainder=rem,
+        remainder=k.remainder,
         settings={
             "tail": tail,
             "domega": domega,

@@ -506,7 +506,7 @@ class MoorDyn:
             lambda: _Run(self, every),
             self._objects(ref),
             ref,
-            coupling=self.coupling,
+            coupling="hold" if self.coupling == "hold" else "extrapolate",
             name="moordyn",
         )
 

@@ -166,16 +166,8 @@ def save_state_space(
             "time": ("time", t, {"units": "s"}),
             io_: names,
             rd: names,
-            "mode_param": ["re_s", "im_s", "p", "q"],
-            "stat": [
-                "order",
-                "k_error",
-                "b_error",
-                "a_error",
-                "min_damping",
-                "converged",
-                "reflected",
-            ],
+            "mode_param": list(_core.MODE_PARAMS),
+            "stat": list(_core.PAIR_STATS),
         },
     )
     ds.attrs = {

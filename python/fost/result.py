@@ -14,6 +14,15 @@ from .errors import InputError
 
 __all__ = ["Result"]
 
+# the statistics of a summary that carry the channel's unit (``tz`` is a period, in s)
+_AMPLITUDES = ("max", "min", "mean", "std")
+
+
+def _summary(x: NDArray[np.float64], dt: float) -> dict[str, NDArray[np.float64]]:
+    """Per-channel statistics of ``x`` (n_t, n_ch) by name (``fost._core.SUMMARY_STATS``)."""
+    table = _core.summary(x, dt)
+    return {name: table[:, k].copy() for k, name in enumerate(_core.SUMMARY_STATS)}
+
 
 @dataclass(frozen=True, eq=False, repr=False)
 class Result:
@@ -127,19 +136,18 @@ class Result:
 
         w = self._window(start)
         x = np.ascontiguousarray(self.motion[w])
-        s = _core.summary(x, self.output_dt)
+        s = _summary(x, self.output_dt)
         n = self.n_dof
         if degrees:
             rot = np.array([i % 6 >= 3 for i in range(n)]) if n % 6 == 0 else np.zeros(n, bool)
-            s[rot, :4] = np.rad2deg(s[rot, :4])
-        data = {
-            name: ("dof", s[:, k]) for k, name in enumerate(("max", "min", "mean", "std", "tz"))
-        }
+            for name in _AMPLITUDES:
+                s[name][rot] = np.rad2deg(s[name][rot])
+        data = {name: ("dof", col) for name, col in s.items()}
         ds = xr.Dataset(data, coords={"dof": list(self.dof_names[:n])})
         if self.line_tensions.shape[1]:
-            t = _core.summary(np.ascontiguousarray(self.line_tensions[w]), self.output_dt)
-            for k, name in enumerate(("max", "min", "mean", "std")):
-                ds[f"tension_{name}"] = ("line", t[:, k])
+            t = _summary(np.ascontiguousarray(self.line_tensions[w]), self.output_dt)
+            for name in _AMPLITUDES:
+                ds[f"tension_{name}"] = ("line", t[name])
             # fraction of the window's samples at which a line carries no tension (slack)
             ds["tension_slack_fraction"] = ("line", (self.line_tensions[w] <= 0).mean(axis=0))
             ds = ds.assign_coords(line=self._line_labels())
@@ -148,16 +156,16 @@ class Result:
                 and self.anchor_uplift is not None
                 and self.laid_lengths is not None
             ):
-                ta = _core.summary(np.ascontiguousarray(self.anchor_tensions[w]), self.output_dt)
-                for k, name in enumerate(("max", "min", "mean", "std")):
-                    ds[f"anchor_tension_{name}"] = ("line", ta[:, k])
+                ta = _summary(np.ascontiguousarray(self.anchor_tensions[w]), self.output_dt)
+                for name in _AMPLITUDES:
+                    ds[f"anchor_tension_{name}"] = ("line", ta[name])
                 laid = self.laid_lengths[w]
                 ds["laid_length_min"] = ("line", laid.min(axis=0))
                 ds["laid_length_max"] = ("line", laid.max(axis=0))
                 up = self.anchor_uplift[w]
                 ds["uplift_max"] = ("line", up.max(axis=0))
                 ds["uplift_fraction"] = ("line", (up > 0).mean(axis=0))
-            ds["utilisation"] = ("line", t[:, 0] / self._mbl())
+            ds["utilisation"] = ("line", t["max"] / self._mbl())
         ds.attrs["rotation_unit"] = "deg" if degrees else "rad"
         return ds
 

@@ -438,7 +438,7 @@ def fit_state_space(
         exclude = sorted(
             set(exclude) | {int(i) for i in np.flatnonzero(peaks <= 1e-10 * peaks.max())}
         )
-        poles, b, c, stats_s, hsv = fit_shared(
+        core_fit = fit_shared(
             kernel.t,
             kernel.values,
             freq=freq,
@@ -462,16 +462,7 @@ def fit_state_space(
             "motion_tol": motion_tol if body_matrices is not None else None,
             "method": "shared poles: block-Hankel ERA + balanced truncation, real modal form",
         }
-        return SharedStateSpace(
-            n_dof=kernel.n_dof,
-            pole_table=poles,
-            b=b,
-            c=c,
-            stats=stats_s,
-            hankel_sv=hsv,
-            settings=settings_s,
-            dof_names=kernel.dof_names,
-        )
+        return SharedStateSpace._of(core_fit, settings_s, kernel.dof_names)
     if method != "per_pair":
         raise InputError(f"method: expected 'auto', 'shared' or 'per_pair', got {method!r}")
     max_order = 48 if max_order is None else max_order

@@ -15,6 +15,7 @@ strict where the body responds (its natural frequencies, the wave band) and leni
 
 from __future__ import annotations
 
+import weakref
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -24,9 +25,11 @@ from numpy.typing import ArrayLike, NDArray
 
 from . import _core
 from . import _validate as v
+from .errors import InputError
 
 __all__ = ["SharedStateSpace"]
 
+# the fit's statistics, each a field of SharedStateSpace and a getter of fost._core.SharedFit
 _STATS = (
     "k_error",
     "b_error",
@@ -36,6 +39,11 @@ _STATS = (
     "converged",
     "reflected",
     "era_order",
+)
+# the core realisation of each SharedStateSpace, kept beside it (not in it, so that pickles and
+# fingerprints see arrays): made from the fields on first use, or the fit itself
+_REALISATIONS: weakref.WeakKeyDictionary[SharedStateSpace, _core.SharedFit] = (
+    weakref.WeakKeyDictionary()
 )
 
 
@@ -51,15 +59,25 @@ class SharedStateSpace:
         (m, 2) [sigma, w]: a real pole sigma (w = 0) or the pair sigma +- i w (w > 0).
     b, c
         Input (r, n) and output (n, r) matrices.
-    stats
-        [k_error, b_error, a_error, motion_error, min_damping, converged, reflected, era_order]:
-        max |K_fit - K|_ij / sqrt(max|K_ii| max|K_jj|), the same for B(w) and A(w) - A_inf (NaN
-        without data), the motion-weighted error (NaN without the body's matrices), the smallest
-        eigenvalue of the fit's damping relative to the largest of the data (>= -1e-3: passive),
-        whether all tolerances were met, reflected poles, and the ERA order before balanced
-        truncation.
     hankel_sv
         Singular values of the block Hankel matrix relative to the largest.
+    k_error
+        max |K_fit - K|_ij / sqrt(max|K_ii| max|K_jj|).
+    b_error, a_error
+        The same for B(w) and A(w) - A_inf (NaN without frequency data).
+    motion_error
+        The motion-weighted error (NaN without the body's matrices).
+    min_damping
+        The smallest eigenvalue of the fit's damping relative to the largest of the data
+        (>= -1e-3: passive).
+    converged
+        Whether all tolerances were met.
+    reflected
+        Reflected (right-half-plane) poles.
+    era_order
+        The ERA order before balanced truncation.
+    settings, dof_names
+        The options used and the DOF names.
 
     """
 
@@ -67,25 +85,60 @@ class SharedStateSpace:
     pole_table: NDArray[np.float64]
     b: NDArray[np.float64]
     c: NDArray[np.float64]
-    stats: NDArray[np.float64]
     hankel_sv: NDArray[np.float64]
+    k_error: float
+    b_error: float
+    a_error: float
+    motion_error: float
+    min_damping: float
+    converged: bool
+    reflected: int
+    era_order: int
     settings: dict[str, Any] = field(default_factory=dict)
     dof_names: tuple[str, ...] = ()
+
+    @classmethod
+    def _of(
+        cls, fit: _core.SharedFit, settings: dict[str, Any], dof_names: tuple[str, ...]
+    ) -> SharedStateSpace:
+        """Return the realisation of the core's fit ``fit`` (which it keeps)."""
+        ss = cls(
+            n_dof=fit.n,
+            pole_table=fit.pole_table,
+            b=fit.b,
+            c=fit.c,
+            hankel_sv=fit.hankel_sv,
+            k_error=fit.k_error,
+            b_error=fit.b_error,
+            a_error=fit.a_error,
+            motion_error=fit.motion_error,
+            min_damping=fit.min_damping,
+            converged=fit.converged,
+            reflected=fit.reflected,
+            era_order=fit.era_order,
+            settings=settings,
+            dof_names=dof_names,
+        )
+        _REALISATIONS[ss] = fit
+        return ss
+
+    def _realisation(self) -> _core.SharedFit:
+        """Return the core's realisation of the fields, made once (kept beside the fit)."""
+        fit = _REALISATIONS.get(self)
+        if fit is None:
+            fit = _REALISATIONS[self] = _core.SharedFit(
+                np.ascontiguousarray(self.pole_table, dtype=float),
+                np.ascontiguousarray(self.b, dtype=float),
+                np.ascontiguousarray(self.c, dtype=float),
+                **{name: getattr(self, name) for name in _STATS},
+                hankel_sv=[float(x) for x in self.hankel_sv],
+            )
+        return fit
 
     @property
     def a(self) -> NDArray[np.float64]:
         """State matrix A (r, r), block diagonal (real modal form)."""
-        r = self.order
-        a = np.zeros((r, r))
-        k = 0
-        for s, w in self.pole_table:
-            if w == 0.0:
-                a[k, k] = s
-                k += 1
-            else:
-                a[k : k + 2, k : k + 2] = [[s, w], [-w, s]]
-                k += 2
-        return a
+        return self._realisation().assemble()[0]
 
     @property
     def d(self) -> NDArray[np.float64]:
@@ -105,8 +158,10 @@ class SharedStateSpace:
         return np.concatenate([pos, np.conj(pos[w > 0])])
 
     def stat(self, name: str) -> float:
-        """One entry of ``stats`` by name (``"k_error"``, ``"motion_error"``, ...)."""
-        return float(self.stats[_STATS.index(name)])
+        """One statistic of the fit by name (``"k_error"``, ``"motion_error"``, ...)."""
+        if name not in _STATS:
+            raise InputError(f"name: one of {_STATS}, got {name!r}")
+        return float(getattr(self, name))
 
     @property
     def stable(self) -> bool:
@@ -116,52 +171,47 @@ class SharedStateSpace:
     @property
     def passive(self) -> bool:
         """Damping of the fit positive semi-definite (>= -1e-3 of the largest) on a dense grid."""
-        m = self.stat("min_damping")
+        m = self.min_damping
         return bool(np.isnan(m) or m >= -1e-3)
-
-    @property
-    def converged(self) -> bool:
-        """Every tolerance met."""
-        return bool(self.stat("converged") == 1)
 
     def impulse(self, t: ArrayLike) -> NDArray[np.float64]:
         """Fitted kernel K_fit(t) = C e^{A t} B, (n_t, n, n)."""
         tt = v.real_array(t, "t", (None,))
-        return _core.shared_impulse(self.pole_table, self.b, self.c, tt)
+        return self._realisation().impulse(tt)
 
     def frequency_response(self, omega: ArrayLike) -> NDArray[np.complex128]:
         """K_fit^(w) = C (i w I - A)^{-1} B, (n_w, n, n): Re = B(w), Im = w (A(w) - A_inf)."""
         w = v.real_array(omega, "omega", (None,))
-        return _core.shared_frequency_response(self.pole_table, self.b, self.c, w)
+        return self._realisation().frequency_response(w)
 
     def report(self) -> str:
         """Return a summary of the order and the errors."""
         names = ("K(t)", "B(w)", "A(w)", "motion")
-        vals = [self.stat(k) for k in ("k_error", "b_error", "a_error", "motion_error")]
+        vals = [self.k_error, self.b_error, self.a_error, self.motion_error]
         errs = ", ".join(
             f"{n} {x:.2e}" for n, x in zip(names, vals, strict=True) if not np.isnan(x)
         )
         return (
-            f"shared-pole realisation: {self.order} states ({self.stat('era_order'):.0f} from "
+            f"shared-pole realisation: {self.order} states ({self.era_order} from "
             f"ERA before balanced truncation), errors {errs}, "
             f"{'passive' if self.passive else 'NOT passive'}"
             + ("" if self.converged else " (tolerances not met)")
         )
 
     def save(self, path: str | Path) -> None:
-        """Write to a ``.npz`` file."""
-        np.savez(
-            Path(path),
-            kind=np.array("shared"),
-            n_dof=self.n_dof,
-            pole_table=self.pole_table,
-            b=self.b,
-            c=self.c,
-            stats=self.stats,
-            hankel_sv=self.hankel_sv,
-            settings=np.array(repr(self.settings)),
-            dof_names=np.array(self.dof_names, dtype=str),
-        )
+        """Write to a ``.npz`` file (the realisation exactly, each statistic by name)."""
+        arrays: dict[str, Any] = {
+            "kind": np.array("shared"),
+            "n_dof": self.n_dof,
+            "pole_table": self.pole_table,
+            "b": self.b,
+            "c": self.c,
+            "hankel_sv": self.hankel_sv,
+            "settings": np.array(repr(self.settings)),
+            "dof_names": np.array(self.dof_names, dtype=str),
+        }
+        arrays.update({name: np.array(getattr(self, name)) for name in _STATS})
+        np.savez(Path(path), **arrays)
 
     @classmethod
     def load(cls, path: str | Path) -> SharedStateSpace:
@@ -169,13 +219,24 @@ class SharedStateSpace:
         import ast
 
         with np.load(Path(path), allow_pickle=False) as z:
+            if "stats" in z:  # a file written before the statistics were stored by name
+                stats = dict(zip(_STATS, (x.item() for x in z["stats"]), strict=True))
+            else:
+                stats = {name: z[name].item() for name in _STATS}
             return cls(
                 n_dof=int(z["n_dof"]),
                 pole_table=z["pole_table"],
                 b=z["b"],
                 c=z["c"],
-                stats=z["stats"],
                 hankel_sv=z["hankel_sv"],
+                k_error=float(stats["k_error"]),
+                b_error=float(stats["b_error"]),
+                a_error=float(stats["a_error"]),
+                motion_error=float(stats["motion_error"]),
+                min_damping=float(stats["min_damping"]),
+                converged=bool(stats["converged"]),
+                reflected=int(stats["reflected"]),
+                era_order=int(stats["era_order"]),
                 settings=ast.literal_eval(str(z["settings"])),
                 dof_names=tuple(str(s) for s in z["dof_names"]),
             )
@@ -200,7 +261,7 @@ def fit_shared(
     drop_tol: float,
     hankel_samples: int,
     exclude: list[int],
-) -> tuple[NDArray[np.float64], ...]:
+) -> _core.SharedFit:
     """Call the Rust fit (arguments checked by :func:`fost.fit_state_space`)."""
     body: dict[str, Any] = {}
     if body_matrices is not None:

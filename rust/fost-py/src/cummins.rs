@@ -14,7 +14,6 @@ use std::sync::Arc;
 type SpringTuple = (usize, [f64; 3], [f64; 3], f64, f64, bool);
 pub(crate) type CatenaryTuple = (usize, [f64; 3], [f64; 3], f64, f64, f64, f64);
 type ConnectorTuple = (usize, [f64; 3], Option<usize>, [f64; 3], f64, f64, f64);
-type MemoryInfo = (Vec<(usize, usize)>, usize, usize);
 type Pair<'py> = (Bound<'py, PyArray2<f64>>, Bound<'py, PyArray2<f64>>);
 
 /// Catenary lines from (body, fairlead, anchor, length, weight_in_water, EA, seabed_friction).
@@ -250,17 +249,6 @@ impl CumminsSystem {
     /// radiation), false when the four stages are evaluated.
     fn is_linear(&self) -> bool {
         self.inner.is_linear()
-    }
-
-    /// The non-zero DOF pairs of the convolution, its number of lags and partition size.
-    fn memory_info(&self) -> Option<MemoryInfo> {
-        match &self.inner.spec().radiation {
-            Radiation::Convolution(k) => {
-                let (l, b) = k.lags_and_block();
-                Some((k.pairs().to_vec(), l, b))
-            }
-            _ => None,
-        }
     }
 }
 

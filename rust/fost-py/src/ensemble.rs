@@ -14,7 +14,7 @@ use fost_core::ensemble::{run_many as core_run_many, Job, Keep, Kept, Progress};
 use fost_core::extremes::{fit_gumbel, rayleigh_maximum, spectral_moments, GumbelFit, GumbelMethod};
 use fost_core::stats::Summary;
 use fost_core::FostError;
-use numpy::{IntoPyArray, PyArray2, PyReadonlyArray1, PyReadonlyArray2};
+use numpy::{IntoPyArray, PyArray1, PyArray2, PyReadonlyArray1, PyReadonlyArray2, ToPyArray};
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
 use std::sync::atomic::Ordering;
@@ -32,10 +32,10 @@ type Realised<'py> = (
 );
 
 fn rows(stats: &[Summary]) -> impl Iterator<Item = [f64; 5]> + '_ {
-    stats.iter().map(|s| [s.max, s.min, s.mean, s.std, s.tz])
+    stats.iter().map(crate::stats::summary_row)
 }
 
-/// (n_runs, k, 5) array of summaries, k taken from the first run.
+/// (n_runs, k, 5) array of summaries (columns `SUMMARY_STATS`), k taken from the first run.
 fn stack<'py>(py: Python<'py>, per_run: Vec<&[Summary]>) -> Bound<'py, numpy::PyArray3<f64>> {
     let k = per_run.first().map_or(0, |r| r.len());
     let mut a = ndarray::Array3::<f64>::zeros((per_run.len(), k, 5));
@@ -287,30 +287,82 @@ fn prefix(e: FostError, g: usize) -> FostError {
     }
 }
 
-/// Rayleigh estimate for each (m0, m2) pair over `duration` s: (k, 5) of tz, n_cycles,
-/// most probable, expected and p-quantile maxima (above the mean).
+/// Rayleigh estimates of the maxima of k channels (`fost_core::extremes::RayleighMaximum`),
+/// each quantity an array (k,).
+#[pyclass(frozen, module = "fost._core")]
+pub struct RayleighEstimate {
+    tz: Vec<f64>,
+    n_cycles: Vec<f64>,
+    most_probable: Vec<f64>,
+    expected: Vec<f64>,
+    quantile: Vec<f64>,
+    probability: f64,
+}
+
+#[pymethods]
+impl RayleighEstimate {
+    /// Mean zero up-crossing period 2 pi sqrt(m0 / m2) (s).
+    #[getter]
+    fn tz<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
+        self.tz.to_pyarray(py)
+    }
+    /// Number of cycles N = T / Tz.
+    #[getter]
+    fn n_cycles<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
+        self.n_cycles.to_pyarray(py)
+    }
+    /// Most probable maximum sigma sqrt(2 ln N) (above the mean).
+    #[getter]
+    fn most_probable<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
+        self.most_probable.to_pyarray(py)
+    }
+    /// Expected maximum sigma (sqrt(2 ln N) + gamma / sqrt(2 ln N)) (above the mean).
+    #[getter]
+    fn expected<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
+        self.expected.to_pyarray(py)
+    }
+    /// The `probability`-quantile of the maximum (above the mean).
+    #[getter]
+    fn quantile<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
+        self.quantile.to_pyarray(py)
+    }
+    /// The probability of [`quantile`](Self::quantile).
+    #[getter]
+    fn probability(&self) -> f64 {
+        self.probability
+    }
+}
+
+/// Rayleigh estimate ([`RayleighEstimate`]) for each (m0, m2) pair over `duration` s.
 #[pyfunction]
 #[pyo3(signature = (m0, m2, *, duration, probability))]
-fn rayleigh_estimate<'py>(
-    py: Python<'py>,
-    m0: PyReadonlyArray1<'py, f64>,
-    m2: PyReadonlyArray1<'py, f64>,
+fn rayleigh_estimate(
+    m0: PyReadonlyArray1<'_, f64>,
+    m2: PyReadonlyArray1<'_, f64>,
     duration: f64,
     probability: f64,
-) -> PyResult<Bound<'py, PyArray2<f64>>> {
+) -> PyResult<RayleighEstimate> {
     let (a, b) = (m0.as_array(), m2.as_array());
     if a.len() != b.len() {
         return Err(to_pyerr(FostError::input("m2", format!("length {}, m0 has {}", b.len(), a.len()))));
     }
-    let mut out = ndarray::Array2::<f64>::zeros((a.len(), 5));
+    let mut out = RayleighEstimate {
+        tz: Vec::with_capacity(a.len()),
+        n_cycles: Vec::with_capacity(a.len()),
+        most_probable: Vec::with_capacity(a.len()),
+        expected: Vec::with_capacity(a.len()),
+        quantile: Vec::with_capacity(a.len()),
+        probability,
+    };
     for k in 0..a.len() {
         let r = rayleigh_maximum(a[k], b[k], duration).map_err(|e| to_pyerr(prefix(e, k)))?;
-        let q = r.quantile(probability).map_err(to_pyerr)?;
-        for (c, val) in [r.tz, r.n_cycles, r.most_probable, r.expected, q].into_iter().enumerate() {
-            out[[k, c]] = val;
-        }
+        out.quantile.push(r.quantile(probability).map_err(to_pyerr)?);
+        out.tz.push(r.tz);
+        out.n_cycles.push(r.n_cycles);
+        out.most_probable.push(r.most_probable);
+        out.expected.push(r.expected);
     }
-    Ok(out.into_pyarray(py))
+    Ok(out)
 }
 
 /// Spectral moments int w^k S(w) dw (trapezoid) of each column of `s` (n_w, n_ch): (n_k, n_ch).
@@ -330,5 +382,6 @@ pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<PyGumbelFit>()?;
     m.add_function(wrap_pyfunction!(gumbel_fits, m)?)?;
     m.add_function(wrap_pyfunction!(rayleigh_estimate, m)?)?;
+    m.add_class::<RayleighEstimate>()?;
     m.add_function(pyo3::wrap_pyfunction!(spectral_moments_of, m)?)
 }

@@ -1,12 +1,10 @@
-//! Bindings of `fost_core::kernel` and `fost_core::statespace` (conversion only).
+//! Bindings of `fost_core::kernel`: retardation kernels of the hull and of internal liquid
+//! (conversion only).
 
 use crate::convert::detached;
 use fost_core::kernel::quadrature::Interpolation;
 use fost_core::kernel::{self, Method, Quadrature, Resample, Settings};
-use fost_core::statespace::{self, FitSettings, Fits, FrequencyData, Mode, Motion, PairFit, Pole, Realisation};
 use fost_core::FostError;
-use ndarray::{Array2, ArrayView2};
-use num_complex::Complex64;
 use numpy::{IntoPyArray, PyArray2, PyArray3, PyReadonlyArray1, PyReadonlyArray2, PyReadonlyArray3, ToPyArray};
 use pyo3::prelude::*;
 
@@ -302,190 +300,38 @@ fn estimate_added_mass_inf<'py>(
     Ok((ai.into_pyarray(py), sp.into_pyarray(py), per.into_pyarray(py)))
 }
 
-/// Modes as a table: pair (n_modes, 2) [i, j] and params (n_modes, 4) [Re s, Im s, p, q]
-/// (Im s = 0: a real pole with amplitude p; Im s > 0: e^{Re s t} (p cos + q sin)(Im s t)).
-fn modes_table(fits: &Fits) -> (Array2<i64>, Array2<f64>) {
-    let rows: Vec<(usize, usize, Mode)> =
-        fits.pairs.iter().flat_map(|p| p.modes.iter().map(move |m| (p.i, p.j, *m))).collect();
-    let mut pair = Array2::<i64>::zeros((rows.len(), 2));
-    let mut par = Array2::<f64>::zeros((rows.len(), 4));
-    for (r, (i, j, m)) in rows.into_iter().enumerate() {
-        pair[[r, 0]] = i as i64;
-        pair[[r, 1]] = j as i64;
-        let v = match m {
-            Mode::Real { s, r } => [s, 0.0, r, 0.0],
-            Mode::Pair { sigma, w, p, q } => [sigma, w, p, q],
-        };
-        for (c, x) in v.into_iter().enumerate() {
-            par[[r, c]] = x;
-        }
-    }
-    (pair, par)
-}
-
-fn fits_from_table(n: usize, pair: ArrayView2<i64>, par: ArrayView2<f64>) -> fost_core::Result<Fits> {
-    if pair.ncols() != 2 || par.ncols() != 4 || pair.nrows() != par.nrows() {
-        return Err(FostError::input("modes", "expected pair (m, 2) and params (m, 4)"));
-    }
-    let mut pairs: Vec<PairFit> = Vec::new();
-    for r in 0..pair.nrows() {
-        let (i, j) = (pair[[r, 0]], pair[[r, 1]]);
-        if i < 0 || j < 0 || i as usize >= n || j as usize >= n {
-            return Err(FostError::input("modes", format!("pair ({i}, {j}) out of range for n = {n}")));
-        }
-        let (i, j) = (i as usize, j as usize);
-        let v = par.row(r);
-        let mode = if v[1] == 0.0 {
-            Mode::Real { s: v[0], r: v[2] }
-        } else {
-            Mode::Pair { sigma: v[0], w: v[1], p: v[2], q: v[3] }
-        };
-        match pairs.last_mut() {
-            Some(p) if p.i == i && p.j == j => p.modes.push(mode),
-            _ => pairs.push(PairFit {
-                i,
-                j,
-                modes: vec![mode],
-                k_error: f64::NAN,
-                b_error: f64::NAN,
-                a_error: f64::NAN,
-                min_damping: f64::NAN,
-                converged: true,
-                reflected: 0,
-            }),
-        }
-    }
-    Ok(Fits { n, pairs, dropped: Vec::new() })
-}
-
-/// The columns of a per-pair fit's `stats` table, in order (the one definition of its layout).
-const PAIR_STATS: [&str; 7] = ["order", "k_error", "b_error", "a_error", "min_damping", "converged", "reflected"];
-/// The columns of a modes table's `mode_params`, in order: a real pole (`im_s` = 0) contributes
-/// p e^{s t}, a complex pair e^{Re s t} (p cos + q sin)(Im s t).
-const MODE_PARAMS: [&str; 4] = ["re_s", "im_s", "p", "q"];
-
-/// Per-pair modal fit of a kernel ([`ModalFit`]).
-#[pyfunction]
-#[pyo3(signature = (t, kernel, *, omega=None, damping=None, excess_added_mass=None, tol=0.01,
-    freq_tol=0.01, max_order=48, drop_tol=1e-2, hankel_samples=240, check_added_mass=false, exclude=Vec::new(), repair_passivity=true))]
-fn fit_state_space<'py>(
-    py: Python<'py>,
-    t: PyReadonlyArray1<'py, f64>,
-    kernel: PyReadonlyArray3<'py, f64>,
-    omega: Option<PyReadonlyArray1<'py, f64>>,
-    damping: Option<PyReadonlyArray3<'py, f64>>,
-    excess_added_mass: Option<PyReadonlyArray3<'py, f64>>,
-    tol: f64,
-    freq_tol: f64,
-    max_order: usize,
-    drop_tol: f64,
-    hankel_samples: usize,
-    check_added_mass: bool,
-    exclude: Vec<usize>,
-    repair_passivity: bool,
-) -> PyResult<ModalFit> {
-    let st =
-        FitSettings { tol, freq_tol, max_order, drop_tol, hankel_samples, check_added_mass, exclude, repair_passivity };
-    let (tt, k) = (t.as_array(), kernel.as_array());
-    let freq = match (&omega, &damping) {
-        (Some(o), Some(b)) => Some(FrequencyData {
-            omega: o.as_array(),
-            damping: b.as_array(),
-            excess_added_mass: excess_added_mass.as_ref().map(|a| a.as_array()),
-        }),
-        (None, None) => None,
-        _ => {
-            return Err(crate::error::to_pyerr(FostError::input("omega/damping", "give both or neither")));
-        }
-    };
-    let fits = detached(py, |_| statespace::fit(tt, k, freq, &st))?;
-    Ok(ModalFit { fits })
-}
-
-/// A per-pair modal realisation of a kernel (`fost_core::statespace::Fits`): from a fit, or
-/// from its modes table (a file read back); assembly and responses from the modes it holds.
+/// An internal-liquid kernel with the decomposition of a(w) it used
+/// (`fost_core::kernel::internal::InternalKernel`).
 #[pyclass(frozen, module = "fost._core")]
-pub struct ModalFit {
-    fits: Fits,
+pub struct InternalKernel {
+    inner: kernel::InternalKernel,
 }
 
 #[pymethods]
-impl ModalFit {
-    /// The realisation of a modes table: pair (m, 2) [i, j], params (m, 4) with columns
-    /// [`MODE_PARAMS`] (a read-back fit: its per-pair statistics are unknown, NaN).
-    #[new]
-    fn new(n: usize, mode_pair: PyReadonlyArray2<'_, i64>, mode_params: PyReadonlyArray2<'_, f64>) -> PyResult<Self> {
-        let fits = fits_from_table(n, mode_pair.as_array(), mode_params.as_array()).map_err(crate::error::to_pyerr)?;
-        Ok(ModalFit { fits })
-    }
-    /// Number of DOFs n.
+impl InternalKernel {
+    /// k(t_k)_ij (n_t, n, n), odd in t.
     #[getter]
-    fn n(&self) -> usize {
-        self.fits.n
+    fn values<'py>(&self, py: Python<'py>) -> Arr3<'py> {
+        self.inner.values.to_pyarray(py)
     }
-    /// The modes' DOF pairs (m, 2) [i, j].
+    /// a_inf (n, n), given or fitted.
     #[getter]
-    fn mode_pair<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<i64>> {
-        modes_table(&self.fits).0.into_pyarray(py)
+    fn added_mass_inf<'py>(&self, py: Python<'py>) -> Arr2<'py> {
+        self.inner.added_mass_inf.to_pyarray(py)
     }
-    /// The modes' parameters (m, 4), columns [`MODE_PARAMS`].
+    /// Pole masses m_n (n_p, n, n), given or fitted.
     #[getter]
-    fn mode_params<'py>(&self, py: Python<'py>) -> Arr2<'py> {
-        modes_table(&self.fits).1.into_pyarray(py)
+    fn pole_masses<'py>(&self, py: Python<'py>) -> Arr3<'py> {
+        self.inner.pole_masses.to_pyarray(py)
     }
-    /// The fitted pairs (p, 2) [i, j], in state order.
+    /// max_w |a - a_inf - pole terms| (n, n): the part integrated numerically.
     #[getter]
-    fn fitted_pairs<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<i64>> {
-        let p = &self.fits.pairs;
-        Array2::from_shape_fn((p.len(), 2), |(r, c)| if c == 0 { p[r].i as i64 } else { p[r].j as i64 })
-            .into_pyarray(py)
-    }
-    /// The pairs dropped as zero (d, 2) [i, j].
-    #[getter]
-    fn dropped<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<i64>> {
-        let d = &self.fits.dropped;
-        Array2::from_shape_fn((d.len(), 2), |(r, c)| if c == 0 { d[r].0 as i64 } else { d[r].1 as i64 })
-            .into_pyarray(py)
-    }
-    /// Each fitted pair's statistics (p, 7), columns [`PAIR_STATS`].
-    #[getter]
-    fn stats<'py>(&self, py: Python<'py>) -> Arr2<'py> {
-        let p = &self.fits.pairs;
-        Array2::from_shape_fn((p.len(), PAIR_STATS.len()), |(r, c)| {
-            let f = &p[r];
-            match PAIR_STATS[c] {
-                "order" => f.order() as f64,
-                "k_error" => f.k_error,
-                "b_error" => f.b_error,
-                "a_error" => f.a_error,
-                "min_damping" => f.min_damping,
-                "converged" => f64::from(u8::from(f.converged)),
-                _ => f.reflected as f64,
-            }
-        })
-        .into_pyarray(py)
-    }
-    /// The assembled realisation (A (m, m), B (m, n), C (n, m), D (n, n)).
-    fn assemble<'py>(&self, py: Python<'py>) -> (Arr2<'py>, Arr2<'py>, Arr2<'py>, Arr2<'py>) {
-        let (a, b, c, d) = self.fits.assemble();
-        (a.into_pyarray(py), b.into_pyarray(py), c.into_pyarray(py), d.into_pyarray(py))
-    }
-    /// Impulse response K_fit(t) (n_t, n, n).
-    fn impulse<'py>(&self, py: Python<'py>, t: PyReadonlyArray1<'py, f64>) -> Arr3<'py> {
-        self.fits.impulse(t.as_array()).into_pyarray(py)
-    }
-    /// Frequency response K^_fit(w) (n_w, n, n), complex.
-    fn frequency_response<'py>(
-        &self,
-        py: Python<'py>,
-        omega: PyReadonlyArray1<'py, f64>,
-    ) -> Bound<'py, PyArray3<Complex64>> {
-        self.fits.frequency_response(omega.as_array()).into_pyarray(py)
+    fn remainder<'py>(&self, py: Python<'py>) -> Arr2<'py> {
+        self.inner.remainder.to_pyarray(py)
     }
 }
 
-/// Internal-liquid kernel: (values (n_t, n, n), a_inf (n, n), pole masses (n_p, n, n),
-/// remainder (n, n)).
+/// Internal-liquid kernel ([`InternalKernel`]), poles as poles.
 #[pyfunction]
 #[pyo3(signature = (omega, a_internal, t, poles, *, pole_masses=None, added_mass_inf=None, tail=true))]
 fn internal_retardation<'py>(
@@ -497,17 +343,12 @@ fn internal_retardation<'py>(
     pole_masses: Option<PyReadonlyArray3<'py, f64>>,
     added_mass_inf: Option<PyReadonlyArray2<'py, f64>>,
     tail: bool,
-) -> PyResult<(Arr3<'py>, Arr2<'py>, Arr3<'py>, Arr2<'py>)> {
+) -> PyResult<InternalKernel> {
     let (o, a, tt) = (omega.as_array(), a_internal.as_array(), t.as_array());
     let pm = pole_masses.as_ref().map(|m| m.as_array());
     let ai = added_mass_inf.as_ref().map(|m| m.as_array());
-    let k = detached(py, |_| kernel::internal_retardation(o, a, &poles, pm, ai, tt, tail))?;
-    Ok((
-        k.values.into_pyarray(py),
-        k.added_mass_inf.into_pyarray(py),
-        k.pole_masses.into_pyarray(py),
-        k.remainder.into_pyarray(py),
-    ))
+    let inner = detached(py, |_| kernel::internal_retardation(o, a, &poles, pm, ai, tt, tail))?;
+    Ok(InternalKernel { inner })
 }
 
 /// The thesis's resampled trapezoid internal kernel (frequency-step study only).
@@ -555,162 +396,10 @@ pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(internal_retardation_resampled, m)?)?;
     m.add_function(wrap_pyfunction!(detect_poles, m)?)?;
     m.add_function(wrap_pyfunction!(heave_correction, m)?)?;
-    m.add_function(wrap_pyfunction!(fit_state_space, m)?)?;
-    m.add_class::<ModalFit>()?;
-    m.add_function(wrap_pyfunction!(fit_state_space_shared, m)?)?;
-    m.add_function(wrap_pyfunction!(shared_impulse, m)?)?;
-    m.add_function(wrap_pyfunction!(shared_frequency_response, m)?)?;
+    m.add_class::<InternalKernel>()?;
     m.add_class::<PyKernel>()?;
-    m.add("PAIR_STATS", pyo3::types::PyTuple::new(m.py(), PAIR_STATS)?)?;
-    m.add("MODE_PARAMS", pyo3::types::PyTuple::new(m.py(), MODE_PARAMS)?)?;
     m.add_function(wrap_pyfunction!(retardation, m)?)?;
     m.add_function(wrap_pyfunction!(kramers_kronig, m)?)?;
     m.add_function(wrap_pyfunction!(estimate_added_mass_inf, m)?)?;
     Ok(())
-}
-
-type SharedOut<'py> =
-    (Arr2<'py>, Arr2<'py>, Arr2<'py>, Bound<'py, numpy::PyArray1<f64>>, Bound<'py, numpy::PyArray1<f64>>);
-
-/// Shared-pole (MIMO) realisation of a kernel: (poles (m, 2) [sigma, w] (w = 0: real pole),
-/// b (r, n), c (n, r), stats [k_error, b_error, a_error, motion_error, min_damping, converged,
-/// reflected, era_order], normalised Hankel singular values).
-#[pyfunction]
-#[pyo3(signature = (t, kernel, *, omega=None, damping=None, excess_added_mass=None, mass=None,
-    linear_damping=None, stiffness=None, motion_tol=0.002, tol=0.01, freq_tol=0.01, max_order=160,
-    drop_tol=1e-2, hankel_samples=240, check_added_mass=false, exclude=Vec::new()))]
-fn fit_state_space_shared<'py>(
-    py: Python<'py>,
-    t: PyReadonlyArray1<'py, f64>,
-    kernel: PyReadonlyArray3<'py, f64>,
-    omega: Option<PyReadonlyArray1<'py, f64>>,
-    damping: Option<PyReadonlyArray3<'py, f64>>,
-    excess_added_mass: Option<PyReadonlyArray3<'py, f64>>,
-    mass: Option<PyReadonlyArray2<'py, f64>>,
-    linear_damping: Option<PyReadonlyArray2<'py, f64>>,
-    stiffness: Option<PyReadonlyArray2<'py, f64>>,
-    motion_tol: f64,
-    tol: f64,
-    freq_tol: f64,
-    max_order: usize,
-    drop_tol: f64,
-    hankel_samples: usize,
-    check_added_mass: bool,
-    exclude: Vec<usize>,
-) -> PyResult<SharedOut<'py>> {
-    let st = FitSettings {
-        tol,
-        freq_tol,
-        max_order,
-        drop_tol,
-        hankel_samples,
-        check_added_mass,
-        exclude,
-        repair_passivity: false,
-    };
-    let (tt, k) = (t.as_array(), kernel.as_array());
-    let freq = match (&omega, &damping) {
-        (Some(o), Some(b)) => Some(FrequencyData {
-            omega: o.as_array(),
-            damping: b.as_array(),
-            excess_added_mass: excess_added_mass.as_ref().map(|a| a.as_array()),
-        }),
-        (None, None) => None,
-        _ => return Err(crate::error::to_pyerr(FostError::input("omega/damping", "give both or neither"))),
-    };
-    let motion = match (&mass, &linear_damping, &stiffness) {
-        (Some(m), Some(d), Some(c)) => {
-            Some(Motion { mass: m.as_array(), damping: d.as_array(), stiffness: c.as_array(), tol: motion_tol })
-        }
-        (None, None, None) => None,
-        _ => {
-            return Err(crate::error::to_pyerr(FostError::input(
-                "mass/linear_damping/stiffness",
-                "give all three or none",
-            )));
-        }
-    };
-    let fit = detached(py, |_| statespace::fit_shared(tt, k, freq, motion, &st))?;
-    let r = &fit.realisation;
-    let poles = pole_table(&r.poles);
-    let e = &fit.errors;
-    let stats = vec![
-        e.k_error,
-        e.b_error,
-        e.a_error,
-        e.motion_error,
-        e.min_damping,
-        if fit.converged { 1.0 } else { 0.0 },
-        fit.reflected as f64,
-        fit.era_order as f64,
-    ];
-    Ok((
-        poles.into_pyarray(py),
-        r.b.clone().into_pyarray(py),
-        r.c.clone().into_pyarray(py),
-        ndarray::Array1::from(stats).into_pyarray(py),
-        ndarray::Array1::from(fit.hankel_sv.clone()).into_pyarray(py),
-    ))
-}
-
-fn pole_table(poles: &[Pole]) -> Array2<f64> {
-    let mut out = Array2::<f64>::zeros((poles.len(), 2));
-    for (k, p) in poles.iter().enumerate() {
-        let (s, w) = match *p {
-            Pole::Real(s) => (s, 0.0),
-            Pole::Pair { sigma, w } => (sigma, w),
-        };
-        out[[k, 0]] = s;
-        out[[k, 1]] = w;
-    }
-    out
-}
-
-fn realisation(poles: ArrayView2<f64>, b: ArrayView2<f64>, c: ArrayView2<f64>) -> fost_core::Result<Realisation> {
-    if poles.ncols() != 2 {
-        return Err(FostError::input("poles", "expected (m, 2) [sigma, w]"));
-    }
-    let ps: Vec<Pole> = poles
-        .rows()
-        .into_iter()
-        .map(|r| if r[1] == 0.0 { Pole::Real(r[0]) } else { Pole::Pair { sigma: r[0], w: r[1] } })
-        .collect();
-    let order: usize = ps.iter().map(Pole::order).sum();
-    if b.nrows() != order || c.ncols() != order || b.ncols() != c.nrows() {
-        return Err(FostError::input("b/c", format!("shapes {:?} and {:?} for {order} states", b.dim(), c.dim())));
-    }
-    Ok(Realisation { poles: ps, b: b.to_owned(), c: c.to_owned() })
-}
-
-/// Impulse response (n_t, n, n) of a shared realisation.
-#[pyfunction]
-fn shared_impulse<'py>(
-    py: Python<'py>,
-    poles: PyReadonlyArray2<'py, f64>,
-    b: PyReadonlyArray2<'py, f64>,
-    c: PyReadonlyArray2<'py, f64>,
-    t: PyReadonlyArray1<'py, f64>,
-) -> PyResult<Arr3<'py>> {
-    let r = realisation(poles.as_array(), b.as_array(), c.as_array()).map_err(crate::error::to_pyerr)?;
-    let tt = t.as_array().to_vec();
-    Ok(r.impulse(&tt).into_pyarray(py))
-}
-
-/// Frequency response K^(w) (n_w, n, n) of a shared realisation.
-#[pyfunction]
-fn shared_frequency_response<'py>(
-    py: Python<'py>,
-    poles: PyReadonlyArray2<'py, f64>,
-    b: PyReadonlyArray2<'py, f64>,
-    c: PyReadonlyArray2<'py, f64>,
-    omega: PyReadonlyArray1<'py, f64>,
-) -> PyResult<Bound<'py, PyArray3<Complex64>>> {
-    let r = realisation(poles.as_array(), b.as_array(), c.as_array()).map_err(crate::error::to_pyerr)?;
-    let n = r.b.ncols();
-    let om = omega.as_array();
-    let mut out = ndarray::Array3::<Complex64>::zeros((om.len(), n, n));
-    for (k, &w) in om.iter().enumerate() {
-        out.index_axis_mut(ndarray::Axis(0), k).assign(&r.transfer(w));
-    }
-    Ok(out.into_pyarray(py))
 }

@@ -16,6 +16,7 @@ mod kernel;
 mod mooring;
 mod rao;
 mod slosh;
+mod statespace;
 mod stats;
 mod waves;
 
@@ -24,6 +25,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     rao::register(m)?;
     kernel::register(m)?;
+    statespace::register(m)?;
     waves::register(m)?;
     cummins::register(m)?;
     coupled::register(m)?;

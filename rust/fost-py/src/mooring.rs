@@ -1,15 +1,12 @@
-//! Bindings of the mooring lines on their own (`fost_core::cummins::catenary`, `mooring`):
-//! a catenary solved in its vertical plane, and the force and stiffness of a set of lines at
-//! a body state (the design functions `CatenaryLine.solve` / `stiffness` and `Body.rao` use).
+//! Bindings of the mooring lines on their own (`fost_core::cummins::mooring`): the force and
+//! stiffness of a set of lines at a body state (the design functions `CatenaryLine.solve` / `stiffness` and `Body.rao` use).
 
 use crate::cummins::{catenaries, points, springs, CatenaryTuple};
 use crate::error::to_pyerr;
-use fost_core::cummins::catenary::Warm;
 use fost_core::cummins::mooring::{check_catenary, lines_force, lines_stiffness, LineOutputs};
 use fost_core::FostError;
 use numpy::{IntoPyArray, PyArray1, PyArray2, PyReadonlyArray2};
 use pyo3::prelude::*;
-use pyo3::types::PyDict;
 
 type SpringTuple = (usize, [f64; 3], [f64; 3], f64, f64, bool);
 /// The generalised force (n,) and the per-line outputs (n_lines, 4).
@@ -22,32 +19,6 @@ fn checked(cats: Vec<CatenaryTuple>, n_bodies: usize, first: usize) -> PyResult<
             .map_err(|r| to_pyerr(FostError::input(format!("moorings[{}]", first + k), r)))?;
     }
     Ok(c)
-}
-
-/// Solve one catenary (body, fairlead, anchor, length, w, EA, friction) for the horizontal
-/// distance `x` and height `z` of its fairlead from its anchor: a dict of h, v (fairlead
-/// tensions), ha, va (anchor), laid, tension, anchor_tension, stiffness (2x2, dH/dX dH/dZ;
-/// dV/dX dV/dZ), iterations.
-#[pyfunction]
-#[pyo3(signature = (line, x, z))]
-fn catenary_solve<'py>(py: Python<'py>, line: CatenaryTuple, x: f64, z: f64) -> PyResult<Bound<'py, PyDict>> {
-    let c = checked(vec![line], line.0 + 1, 0)?.remove(0);
-    let s = c.solve(x, z, &mut Warm::default());
-    let d = PyDict::new(py);
-    for (k, v) in [
-        ("h", s.h),
-        ("v", s.v),
-        ("ha", s.ha),
-        ("va", s.va),
-        ("laid", s.laid),
-        ("tension", s.tension()),
-        ("anchor_tension", s.anchor_tension()),
-    ] {
-        d.set_item(k, v)?;
-    }
-    d.set_item("stiffness", ndarray::Array2::from_shape_fn((2, 2), |(i, j)| s.stiffness[i][j]).into_pyarray(py))?;
-    d.set_item("iterations", s.iterations)?;
-    Ok(d)
 }
 
 /// Generalised force (n,) of springs and catenaries at the body state `x` (n,) and each line's
@@ -101,7 +72,6 @@ fn mooring_lines_stiffness<'py>(
 }
 
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
-    m.add_function(wrap_pyfunction!(catenary_solve, m)?)?;
     m.add_function(wrap_pyfunction!(mooring_lines_force, m)?)?;
     m.add_function(wrap_pyfunction!(mooring_lines_stiffness, m)?)
 }

@@ -152,6 +152,16 @@ impl Realisation {
         out
     }
 
+    /// K^(w) = C (i w I - A)^{-1} B at the frequencies `omega`, (n_w, n, n).
+    pub fn frequency_response(&self, omega: ArrayView1<f64>) -> Array3<Complex64> {
+        let n = self.b.ncols();
+        let mut out = Array3::<Complex64>::zeros((omega.len(), n, n));
+        for (k, &w) in omega.iter().enumerate() {
+            out.index_axis_mut(ndarray::Axis(0), k).assign(&self.transfer(w));
+        }
+        out
+    }
+
     /// K^(w) = C (i w I - A)^{-1} B (n, n).
     pub fn transfer(&self, w: f64) -> Array2<Complex64> {
         let (r, n) = self.b.dim();
@@ -1069,6 +1079,13 @@ mod tests {
             s += Complex64::from_polar(f * dt, -w * tt) * k[[r, 0, 1]];
         }
         assert!((s - got[[0, 1]]).norm() < 1e-6, "{s} vs {}", got[[0, 1]]);
+        // the frequency response stacks the transfer matrices, row k at omega[k]
+        let omega = Array1::from(vec![0.3, w, 2.0]);
+        let h = sys.frequency_response(omega.view());
+        assert_eq!(h.dim(), (3, 3, 3));
+        for (k, &wk) in omega.iter().enumerate() {
+            assert_eq!(h.index_axis(ndarray::Axis(0), k), sys.transfer(wk));
+        }
     }
 
     #[test]

@@ -44,10 +44,10 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
-from .._second_order import HERMITIAN_RTOL, pairing_scale
-from ..errors import ParseError
-from .wamit import _omega_of as omega_of
-from .wamit import _rows as rows
+from ..._second_order import HERMITIAN_RTOL, pairing_scale
+from ...errors import ParseError
+from .numeric import _omega_of as omega_of
+from .numeric import _rows as rows
 
 __all__ = ["DRIFT_SUFFIXES", "QTF_SUFFIXES", "read_second_order"]
 
