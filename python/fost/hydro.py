@@ -14,7 +14,7 @@ Conventions (see ``docs/conventions.md``)
 from __future__ import annotations
 
 import math
-from collections.abc import Callable, Sequence
+from collections.abc import Sequence
 from dataclasses import dataclass, field
 from os import PathLike
 from pathlib import Path
@@ -25,6 +25,7 @@ import xarray as xr
 from numpy.typing import ArrayLike, NDArray
 
 from . import _validate as v
+from ._exchange import implementation
 from ._interp import interp_omega
 from ._second_order import kochin_arrays, qtf_arrays
 from .constants import RHO_SEAWATER, G
@@ -44,27 +45,6 @@ def dof_labels(body_names: Sequence[str]) -> tuple[str, ...]:
     if len(body_names) == 1:
         return DOF_NAMES
     return tuple(f"{bn}__{d}" for bn in body_names for d in DOF_NAMES)
-
-
-# HydroData's exchange with xarray and NetCDF (Capytaine's layout) is implemented by the readers
-# and writers (``fost.io.capytaine`` registers it here when ``fost.io`` is imported, which
-# ``import fost`` does), so that the data model imports no file format: the methods
-# ``to_xarray``, ``from_xarray``, ``to_netcdf`` and ``from_netcdf`` call what is registered.
-_EXCHANGE: dict[str, Callable[..., Any]] = {}
-
-
-def register_exchange(name: str, function: Callable[..., Any]) -> None:
-    """Register the implementation of ``HydroData.<name>`` (``fost.io`` does, on import)."""
-    _EXCHANGE[name] = function
-
-
-def _exchange(name: str) -> Callable[..., Any]:
-    try:
-        return _EXCHANGE[name]
-    except KeyError:
-        raise RuntimeError(
-            f"HydroData.{name}: the NetCDF exchange is provided by fost.io (import fost.io)"
-        ) from None
 
 
 def _single_body_labels(dofs: tuple[str, ...]) -> tuple[str, ...]:
@@ -390,7 +370,7 @@ class HydroData:
         ``kochin_radiation`` (``omega``, ``radiating_dof``, ``theta``), conjugated like the
         other complex variables. :meth:`from_xarray` inverts it exactly.
         """
-        return _exchange("to_xarray")(self)
+        return implementation("HydroData.to_xarray")(self)
 
     @classmethod
     def from_xarray(cls, ds: xr.Dataset) -> HydroData:
@@ -398,7 +378,7 @@ class HydroData:
 
         See :func:`fost.read_capytaine`, which conjugates Capytaine's ``exp(-i w t)`` phases.
         """
-        return _exchange("from_xarray")(ds)
+        return implementation("HydroData.from_xarray")(ds)
 
     def to_netcdf(self, path: str | PathLike[str]) -> Path:
         """Write :meth:`to_xarray` to a NetCDF4 file; return the path.
@@ -408,12 +388,12 @@ class HydroData:
         copy of the file (a flipped bit, a zeroed block) is refused on reading instead of
         loading other numbers.
         """
-        return _exchange("to_netcdf")(self, path)
+        return implementation("HydroData.to_netcdf")(self, path)
 
     @classmethod
     def from_netcdf(cls, path: str | PathLike[str]) -> HydroData:
         """Read a NetCDF file written by :meth:`to_netcdf` (or by Capytaine)."""
-        return _exchange("from_netcdf")(path)
+        return implementation("HydroData.from_netcdf")(path)
 
     # ------------------------------------------------------------------ selection
     def sel_dofs(self, dofs: Sequence[str | int]) -> HydroData:

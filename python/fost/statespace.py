@@ -24,6 +24,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from . import _core
 from . import _validate as v
+from ._exchange import implementation
 from .errors import InputError
 from .hydro import HydroData
 from .kernel import Kernel, estimate_added_mass_inf, retardation
@@ -287,9 +288,7 @@ class StateSpace:
 
     def to_hydrodyn(self, path: str | Path) -> Path:
         """Write an OpenFAST HydroDyn ``.ss`` file (RdtnMod = 2): :func:`fost.write_hydrodyn_ss`."""
-        from .io.hydrodyn import write_hydrodyn_ss
-
-        return write_hydrodyn_ss(self, path)
+        return implementation("StateSpace.to_hydrodyn")(self, path)
 
     def __repr__(self) -> str:
         return (

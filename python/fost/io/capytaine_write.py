@@ -3,8 +3,8 @@
 The layout (dimension, variable and coordinate names, CF units, Capytaine's phase convention)
 is described at :meth:`fost.HydroData.to_xarray`; :func:`fost.read_capytaine` inverts it
 exactly. On import this module registers the writer and the reader as ``HydroData``'s
-``to_xarray`` / ``to_netcdf`` / ``from_xarray`` / ``from_netcdf`` (``fost.hydro`` imports no
-file format).
+``to_xarray`` / ``to_netcdf`` / ``from_xarray`` / ``from_netcdf`` (:mod:`fost._exchange`:
+``fost.hydro`` imports no file format).
 """
 
 from __future__ import annotations
@@ -18,7 +18,8 @@ import numpy as np
 import xarray as xr
 
 from .._core import __version__
-from ..hydro import HydroData, register_exchange
+from .._exchange import register
+from ..hydro import HydroData
 from .capytaine import CAPYTAINE_CONVENTION, cf_units, read_capytaine
 
 __all__ = ["to_dataset", "write_netcdf"]
@@ -109,7 +110,7 @@ def write_netcdf(hd: HydroData, path: str | PathLike[str]) -> Path:
     return p
 
 
-register_exchange("to_xarray", to_dataset)
-register_exchange("to_netcdf", write_netcdf)
-register_exchange("from_xarray", read_capytaine)
-register_exchange("from_netcdf", read_capytaine)
+register("HydroData.to_xarray", to_dataset)
+register("HydroData.to_netcdf", write_netcdf)
+register("HydroData.from_xarray", read_capytaine)
+register("HydroData.from_netcdf", read_capytaine)

@@ -31,6 +31,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from .. import _core
 from .. import _validate as v
+from .._exchange import register
 from ..errors import InputError, ParseError
 from ..statespace import StateSpace, stats_table
 from ._text import read_lines, to_float
@@ -334,3 +335,6 @@ def write_hydrodyn_ss(ss: StateSpace, path: str | PathLike[str]) -> Path:
     p = Path(path)
     p.write_text("\n".join(lines) + "\n")
     return p
+
+
+register("StateSpace.to_hydrodyn", write_hydrodyn_ss)

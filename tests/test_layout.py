@@ -1,0 +1,71 @@
+"""The library's imports follow the flow: no module imports the top-level package, the study,
+the examples or the command line, and the data objects import no file format."""
+
+from __future__ import annotations
+
+import ast
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parent.parent / "python" / "fost"
+ON_TOP = ("fost.study", "fost.examples", "fost.cli", "fost.bem_cli", "fost.__main__")
+# data objects whose file formats live in fost.io (they register themselves, fost._exchange)
+NO_FORMAT = ("fost.hydro", "fost.kernel", "fost.statespace", "fost.statespace_shared")
+
+
+def _module(path: Path) -> str:
+    parts = list(path.relative_to(ROOT.parent).with_suffix("").parts)
+    return ".".join(parts[:-1] if parts[-1] == "__init__" else parts)
+
+
+def _is_module(dotted: str) -> bool:
+    p = ROOT.parent.joinpath(*dotted.split("."))
+    return (
+        p.with_suffix(".py").is_file()
+        or (p / "__init__.py").is_file()
+        or any(p.parent.glob(p.name + ".*.so"))
+    )
+
+
+def _imports(path: Path) -> list[tuple[int, str]]:
+    """(line, imported module) of every import in ``path``, inside functions too."""
+    mod = _module(path)
+    pkg = mod if path.name == "__init__.py" else mod.rsplit(".", 1)[0]
+    out = []
+    for node in ast.walk(ast.parse(path.read_text())):
+        if isinstance(node, ast.Import):
+            out += [(node.lineno, a.name) for a in node.names]
+        elif isinstance(node, ast.ImportFrom):
+            base = pkg.split(".")[: len(pkg.split(".")) - node.level + 1] if node.level else []
+            target = ".".join(base + ([node.module] if node.module else []))
+            for a in node.names:  # `from . import x`: x is a module or a name of the package
+                full = f"{target}.{a.name}"
+                out.append((node.lineno, full if _is_module(full) else target))
+    return out
+
+
+LIBRARY = [
+    p
+    for p in sorted(ROOT.rglob("*.py"))
+    if _module(p) != "fost" and not _module(p).startswith(ON_TOP)
+]
+
+
+def test_the_checker_sees_the_library():
+    names = {_module(p) for p in LIBRARY}
+    assert {"fost.body", "fost.hydro", "fost.io.wamit.read"} <= names
+    assert not any(n.startswith("fost.study") for n in names)
+    # a relative import of the package itself resolves to "fost", of a submodule to it
+    hydrodyn = dict((t, ln) for ln, t in _imports(ROOT / "io" / "hydrodyn.py"))
+    assert "fost._core" in hydrodyn and "fost" not in hydrodyn
+
+
+@pytest.mark.parametrize("path", LIBRARY, ids=lambda p: _module(p))
+def test_a_library_module_imports_nothing_above_it(path):
+    mod = _module(path)
+    for line, target in _imports(path):
+        assert target != "fost", f"{path.name}:{line} imports the top-level package"
+        assert not target.startswith(ON_TOP), f"{path.name}:{line} imports {target}"
+        if mod in NO_FORMAT:
+            assert not target.startswith("fost.io"), f"{path.name}:{line} imports {target}"
