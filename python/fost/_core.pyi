@@ -499,7 +499,16 @@ class CumminsSystem:
         ramp: float,
         sea: ChunkedSea | None = None,
         drift: DriftForce | None = None,
-    ) -> dict[str, Any]: ...
+        progress: Callable[[int, int], None] | None = None,
+    ) -> dict[str, Any]:
+        """Integrate one realisation (a periodic system from its periodic steady state).
+
+        ``progress(done, total)`` (steps) is called from this thread every 0.1 s while the run
+        goes on and once at its end; an exception from it stops the run and is raised.
+        """
+    @property
+    def starts_periodic(self) -> bool:
+        """True when runs start from their periodic steady state (found by shooting)."""
     def is_linear(self) -> bool: ...
     def memory_info(self) -> tuple[list[tuple[int, int]], int, int] | None: ...
 

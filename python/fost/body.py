@@ -26,7 +26,7 @@ from typing import Any, Protocol, runtime_checkable
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from . import _core
+from . import _core, tank_models
 from . import _validate as v
 from ._interp import interp_omega
 from .catenary import CatenaryLine
@@ -681,26 +681,16 @@ class Body:
         """Mass, linear damping and stiffness of ``y = [x, q]`` (n + m each) for the run.
 
         ``tank_model="modal"`` appends each tank's modal coordinates; ``"frozen"`` uses each
-        tank's rigid equivalent (``tank.frozen()``, m = 0).
+        tank's rigid equivalent (``tank.frozen()``, m = 0); ``"kernel"`` keeps only the impulsive
+        inertia and the complete restoring (the memory is the periodic kernel load of
+        :meth:`prepare`). See :mod:`fost.tank_models`.
         """
-        if tank_model not in ("modal", "frozen", "kernel"):
-            raise InputError(
-                f"tank_model: expected 'modal', 'kernel' or 'frozen', got {tank_model!r}"
-            )
+        model = tank_models.resolve(tank_model)
         n = self.n
         blocks = []
         for tank, b in self.tanks:
-            t = tank.frozen() if tank_model == "frozen" else tank
-            # sloshing: the kernel model keeps only the impulsive inertia and the
-            # complete restoring in the matrices; its memory is the periodic kernel load.
-            system_of = (
-                getattr(t, "impulsive_system", None) if tank_model == "kernel" else t.modal_system
-            )
-            if system_of is None:
-                raise InputError(f"tank_model: {type(t).__name__} has no kernel model")
-            mt, dt_, kt = (
-                np.asarray(a, dtype=float)
-                for a in system_of(reference_point=self.reference_points[b], g=self.hydro.g)
+            mt, dt_, kt = model.system(
+                tank, reference_point=self.reference_points[b], g=self.hydro.g
             )
             blocks.append((b, mt, dt_, kt))
         m_extra = sum(mt.shape[0] - 6 for _, mt, _, _ in blocks)
@@ -748,7 +738,9 @@ class Body:
     ) -> _Prepared:
         """Prepare (and cache) the Rust system for time step ``dt``: prepare once, run many.
 
-        ``wave_period`` is required by ``tank_model="kernel"`` (periodic steady states).
+        ``wave_period``: the period of the regular wave, required by a periodic tank model
+        (``tank_model="kernel"``, :mod:`fost.tank_models`), whose runs start from their periodic
+        steady state (``system.starts_periodic``); ignored by the others.
         ``drift_damping`` (n, n): a sea's wave-drift damping (``fost.slow_drift``), added to
         the linear damping of the run.
         ``external``: a ``fost._core.ExternalLoad`` (a MoorDyn model, ``fost.moordyn``) added
@@ -756,6 +748,19 @@ class Body:
         dynamic lines replace them); such systems are not cached.
         """
         dt = v.positive(dt, "dt")
+        model = tank_models.resolve(tank_model)
+        # the tanks' periodic kernel load: its runs start from their periodic steady state
+        periodic = model.periodic and bool(self.tanks)
+        if not periodic:
+            wave_period = None  # only the periodic load depends on it
+        elif wave_period is None:
+            raise model.needs_period()
+        if periodic and radiation == "state_space":
+            raise InputError(
+                f"radiation: tank_model={model.name!r} takes the radiation memory as the "
+                "retardation kernel folded over the wave period: use "
+                "radiation='convolution' or 'none'"
+            )
         wdd = None if drift_damping is None else np.asarray(drift_damping, dtype=float)
         key = (
             dt,
@@ -780,16 +785,8 @@ class Body:
         if wdd is not None:
             dd[: self.n, : self.n] += wdd
         kwargs: dict[str, Any] = {}
-        # sloshing: the kernel model folds the radiation kernel into its periodic load.
-        periodic_model = tank_model == "kernel" and bool(self.tanks)
-        if periodic_model and radiation == "state_space":
-            raise InputError(
-                "radiation: tank_model='kernel' takes the radiation memory as the "
-                "retardation kernel folded over the wave period: use "
-                "radiation='convolution' or 'none'"
-            )
-        if radiation == "convolution" and periodic_model:
-            pass  # the kernel is folded into the periodic load below
+        if radiation == "convolution" and periodic:
+            pass  # the radiation kernel is folded into the periodic load below
         elif radiation == "convolution":
             k = self.kernel
             kwargs.update(
@@ -812,18 +809,12 @@ class Body:
                 f"radiation: expected 'convolution', 'state_space' or 'none', got {radiation!r}"
             )
         # --- sloshing: the thesis's kernel model as a periodic two-sided convolution
-        if tank_model == "kernel" and self.tanks:
-            if wave_period is None:
-                raise InputError("tank_model: 'kernel' needs the period of a regular wave")
+        if periodic:
+            assert wave_period is not None  # checked above
             kp = None
             for tank, b in self.tanks:
-                periodic = getattr(tank, "periodic_kernel", None)
-                if periodic is None:
-                    raise InputError(f"tank_model: {type(tank).__name__} has no kernel model")
-                kt = np.asarray(
-                    periodic(
-                        wave_period, dt, reference_point=self.reference_points[b], g=self.hydro.g
-                    )
+                kt = model.periodic_kernel(
+                    tank, wave_period, dt, reference_point=self.reference_points[b], g=self.hydro.g
                 )
                 if kp is None:
                     kp = np.zeros((kt.shape[0], self.n, self.n))
@@ -866,23 +857,22 @@ class Body:
         )
         # sloshing: tanks name their modal coordinates (e.g. tank0_x1, tank0_yaw12).
         extra: list[str] = []
-        if tank_model == "modal":
-            for ti, (tank, b) in enumerate(self.tanks):
-                own = getattr(tank, "coordinate_names", None)
-                m_t = (
-                    np.asarray(
-                        tank.modal_system(reference_point=self.reference_points[b], g=self.hydro.g)[
-                            0
-                        ]
-                    ).shape[0]
-                    - 6
-                )
-                own_names = list(own()) if own is not None else []
-                extra += (
-                    [f"tank{ti}_{nm}" for nm in own_names]
-                    if len(own_names) == m_t
-                    else [f"tank{ti}_q{i}" for i in range(m_t)]
-                )
+        for ti, (tank, b) in enumerate(self.tanks):
+            m_t = (
+                model.system(tank, reference_point=self.reference_points[b], g=self.hydro.g)[
+                    0
+                ].shape[0]
+                - 6
+            )
+            if m_t == 0:
+                continue  # no coordinates of its own (frozen, kernel)
+            own = getattr(tank, "coordinate_names", None)
+            own_names = list(own()) if own is not None else []
+            extra += (
+                [f"tank{ti}_{nm}" for nm in own_names]
+                if len(own_names) == m_t
+                else [f"tank{ti}_q{i}" for i in range(m_t)]
+            )
         if len(extra) != mm.shape[0] - self.n:
             extra = [f"tank_q{k}" for k in range(mm.shape[0] - self.n)]
         names = tuple(self.hydro.dof_names) + tuple(extra)

@@ -264,20 +264,22 @@ def rao_time_domain(
     keep_results
         Keep each run's :class:`Result`.
     progress
-        Show a progress bar over the periods (each run, with ``tank_model="kernel"`` its
-        shooting for the periodic state, is one step).
+        Show a progress bar over the periods that moves inside each period's run (its steps;
+        with ``tank_model="kernel"`` those of its shooting for the periodic state, too).
 
     """
     ps = v.real_array(periods, "periods", (None,))
     out, results = [], []
-    with ProgressBar(ps.size, progress, "rao_time_domain", unit="period") as bar:
-        for period in ps:
+    with ProgressBar(ps.size, progress, "rao_time_domain", unit="period", fractional=True) as bar:
+        for k, period in enumerate(ps):
             per = v.positive(period, "periods")
             d0 = min(0.05, per / 40) if dt is None else float(dt)
             steps = math.ceil(per / d0)
             h = per / steps
-            # tank_model="kernel" runs are periodic from the start (shooting): no transient.
-            periodic = tank_model == "kernel" and bool(body.tanks)
+            # runs of the kernel model start periodic (shooting): no transient, no ramp
+            periodic = body.prepare(
+                h, radiation=radiation, tank_model=tank_model, wave_period=per
+            ).system.starts_periodic
             tr = (
                 (0.0 if periodic else max(20 * per, 200.0))
                 if transient is None
@@ -285,7 +287,7 @@ def rao_time_domain(
             )
             n_tr = math.ceil(tr / per)
             duration = (n_tr + n_fit) * steps * h
-            # one Rust call per period, which reports no progress of its own: say which is running
+            # say which single (Rust) run is going on; the bar moves inside it
             # (the shooting's cost grows with the cube of the steps per period)
             bar.note(
                 f"T = {per:g} s: "
@@ -295,6 +297,10 @@ def rao_time_domain(
                     else f"{round(duration / h)} steps"
                 )
             )
+
+            def inside(done: int, total: int, k: int = k) -> None:
+                bar(k + done / max(total, 1))
+
             res = simulate(
                 body,
                 RegularWave(amplitude, per, heading),
@@ -306,11 +312,12 @@ def rao_time_domain(
                 # an RAO is a first-order transfer function: no mean drift (which a body
                 # without surge restoring could not balance, and the fit's constant would absorb)
                 second_order=None,
+                on_progress=inside if progress else None,
             )
             sel = res.time >= res.time[-1] - n_fit * per - 1e-9 * per
             sel[-1] = False  # n_fit whole periods: drop the repeated end point
             out.append(fit_harmonic(res.time[sel], res.motion[sel], 2 * np.pi / per) / amplitude)
             if keep_results:
                 results.append(res)
-            bar.update()
+            bar(k + 1)
     return TimeDomainRAO(ps, 2 * np.pi / ps, np.array(out), float(heading), tuple(results))

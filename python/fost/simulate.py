@@ -12,6 +12,7 @@ at every stage (or the state-space realisation integrated in the same step); see
 from __future__ import annotations
 
 import dataclasses
+from collections.abc import Callable
 from typing import Any
 
 import numpy as np
@@ -21,6 +22,7 @@ from . import _core, slow_drift, validity
 from . import _validate as v
 from .body import Body
 from .errors import InputError, NumericalError
+from .progress import ProgressBar
 from .result import Result
 from .waves import Wave
 
@@ -55,6 +57,8 @@ def simulate(
     drift_cutoff: float | None = None,
     wave_drift_damping: bool = False,
     moordyn: Any = None,
+    progress: bool = False,
+    on_progress: Callable[[int, int], None] | None = None,
 ) -> Result:
     """Simulate a body in waves (or in calm water, ``wave=None``).
 
@@ -115,6 +119,14 @@ def simulate(
         body's quasi-static catenaries, whose ``line_tensions`` columns then hold MoorDyn's
         fairlead tensions (their anchor tensions, uplift and laid lengths NaN). See
         ``docs/moorings.md``.
+    progress
+        Show a tqdm progress bar of the run's steps (off by default). For
+        ``tank_model="kernel"`` it counts the steps of the shooting's one-period runs (one per
+        unknown of the periodic state, the slow part) and of the final run, out of a total
+        that grows if the shooting needs more iterations.
+    on_progress
+        Called as ``on_progress(done, total)`` (steps, as the bar counts them) about every
+        0.1 s while the run goes on, and once at its end with ``done == total``.
 
     Returns
     -------
@@ -124,37 +136,30 @@ def simulate(
     duration = v.positive(duration, "duration")
     dt = v.positive(dt, "dt")
     n_steps, every = _steps(duration, dt, output_dt)
-    # sloshing: the kernel model is valid for periodic steady states only.
-    period = None
-    if tank_model == "kernel" and body.tanks:
-        from .waves import RegularWave
+    from .waves import RegularWave
 
-        period = wave.period if isinstance(wave, RegularWave) else None
-        if period is None:
-            raise InputError(
-                "tank_model: 'kernel' (the thesis's two-sided internal kernel) holds only for "
-                "periodic steady states in regular waves; use tank_model='modal' for irregular "
-                "waves, transients and decay tests"
-            )
     validity.check_kernel_length(body, kernel_length, radiation)
     validity.check_wave_band(wave, dt)
     if moordyn is not None:
         moordyn.check_body(body)
-    if moordyn is not None and period is not None:
-        raise InputError(
-            "moordyn: tank_model='kernel' runs (periodic steady states) take no MoorDyn"
-        )
     so = _SecondOrder(second_order, drift_cutoff, wave_drift_damping)
     prep = body.prepare(
         dt,
         radiation=radiation,
         kernel_length=kernel_length,
         tank_model=tank_model,
-        wave_period=period,
+        # a periodic tank model (the kernel model) needs it; the others ignore it
+        wave_period=wave.period if isinstance(wave, RegularWave) else None,
         drift_damping=_drift_damping(body, [wave], 2 * n_steps + 1, dt / 2, so),
         external=None if moordyn is None else moordyn.load(body.reference_points, every),
         catenaries=moordyn is None or not moordyn.replaces_catenaries,
     )
+    # the kernel model's runs start from their periodic steady state (found by shooting)
+    periodic = prep.system.starts_periodic
+    if moordyn is not None and periodic:
+        raise InputError(
+            f"moordyn: tank_model={tank_model!r} runs (periodic steady states) take no MoorDyn"
+        )
     size = prep.n + prep.m
     validity.check_cost(n_steps, every, size, prep.n, len(body.mooring_lines), len(body.connectors))
     unstable = validity.instability(body, tank_model, prep.coordinate_names)
@@ -162,16 +167,23 @@ def simulate(
         import warnings
 
         warnings.warn(unstable, stacklevel=2)
-    if period is not None and (x0 is not None or v0 is not None or ramp):
+    if periodic and (x0 is not None or v0 is not None or ramp):
         raise InputError(
-            "tank_model: 'kernel' runs start from their periodic steady state "
+            f"tank_model: {tank_model!r} runs start from their periodic steady state "
             "(found by shooting): no x0, v0 or ramp"
         )
     y0 = _initial(x0, "x0", size, prep.n)
     vel0 = _initial(v0, "v0", size, prep.n)
     exc, eta, mean, r, sea, drift = _forcing(
-        body, wave, prep.n, 2 * n_steps + 1, dt / 2, 0.0 if period is not None else ramp, so
+        body, wave, prep.n, 2 * n_steps + 1, dt / 2, 0.0 if periodic else ramp, so
     )
+    bar = ProgressBar(None, progress, "simulate", unit="step")
+
+    def report(done: int, total: int) -> None:
+        bar.set(done, total)
+        if on_progress is not None:
+            on_progress(done, total)
+
     try:
         out = prep.system.run(
             exc,
@@ -184,11 +196,14 @@ def simulate(
             ramp=r,
             sea=sea,
             drift=drift,
+            progress=report if progress or on_progress is not None else None,
         )
     except NumericalError as err:
         if unstable:  # the right word: not a time-step problem
             raise NumericalError(f"{unstable} ({err})") from None
         raise
+    finally:
+        bar.close()
     if moordyn is not None and moordyn.replaces_catenaries:
         _dynamic_line_columns(out, moordyn.tensions)
     res = _result(

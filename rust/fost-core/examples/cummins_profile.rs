@@ -113,7 +113,8 @@ fn main() {
     let forcing =
         Forcing { excitation: exc.view(), elevation: no_elevation.view(), mean_force: &[], source: None, drift: None };
     let every: usize = args.get(4).and_then(|s| s.parse().ok()).unwrap_or(10);
-    let spec = RunSpec { n_steps: steps, output_every: every, y0: vec![0.0; n], v0: vec![0.0; n], ramp: 20.0 };
+    let spec =
+        RunSpec { n_steps: steps, output_every: every, y0: vec![0.0; n], v0: vec![0.0; n], ramp: 20.0, history: None };
     // On-CPU time of this thread (Linux /proc/thread-self/schedstat, ns): unlike the wall
     // clock it does not count the time other processes hold the core.
     let cpu = || -> Option<f64> {

@@ -1,6 +1,6 @@
 //! Bindings of `fost_core::cummins`: a prepared system (`CumminsSystem`) and its `run`.
 
-use crate::convert::detached;
+use crate::convert::{detached, watched};
 use fost_core::cummins::{
     mooring, run, Connector, Forcing, MemoryKernel, Output, Radiation, RunSpec, Spring, StateSpaceRadiation, System,
     SystemSpec,
@@ -76,9 +76,6 @@ fn connectors(list: Vec<ConnectorTuple>) -> Vec<Connector> {
 pub struct CumminsSystem {
     // pub(crate): the ensemble bindings (rust/fost-py/src/ensemble.rs) run many realisations on it.
     pub(crate) inner: Arc<System>,
-    /// sloshing: the periodic kernel load of tank_model="kernel", whose runs start
-    /// from their periodic steady state (fost_core::slosh::shooting).
-    periodic: Option<Arc<fost_core::slosh::periodic::PeriodicKernelLoad>>,
     /// An external model's Python exception, re-raised by `run` (rust/fost-py/src/coupled.rs).
     external: Option<crate::coupled::ErrorSlot>,
 }
@@ -108,7 +105,7 @@ impl CumminsSystem {
     /// extra `Load`s such as the sloshing models).
     #[allow(dead_code)]
     pub(crate) fn from_system(system: System) -> Self {
-        CumminsSystem { inner: Arc::new(system), periodic: None, external: None }
+        CumminsSystem { inner: Arc::new(system), external: None }
     }
 }
 
@@ -163,8 +160,13 @@ impl CumminsSystem {
             }
         };
         let origins = origins.map(|o| points(&o)).transpose()?.unwrap_or_default();
+        // The two-sided internal kernel of tank_model="kernel": a load whose runs start from their
+        // periodic steady state (fost_core::cummins::run decides).
         let periodic = periodic_kernel
-            .map(|k| fost_core::slosh::periodic::PeriodicKernelLoad::new(k.as_array(), dt).map(Arc::new))
+            .map(|k| {
+                fost_core::slosh::periodic::PeriodicKernelLoad::new(k.as_array(), dt)
+                    .map(|l| Arc::new(l) as Arc<dyn fost_core::cummins::load::Load>)
+            })
             .transpose()
             .map_err(crate::error::to_pyerr)?;
         let spec = SystemSpec {
@@ -179,21 +181,23 @@ impl CumminsSystem {
             catenaries: self::catenaries(catenaries),
             connectors: self::connectors(connectors),
             constant_force: constant_force.map(|c| c.as_array().to_vec()).unwrap_or_else(|| vec![0.0; n]),
-            // sloshing: tank_model="kernel" adds the periodic two-sided convolution.
             loads: periodic
-                .iter()
-                .map(|k| k.clone() as Arc<dyn fost_core::cummins::load::Load>)
+                .into_iter()
                 .chain(external.iter().map(|e| e.inner.clone() as Arc<dyn fost_core::cummins::load::Load>))
                 .collect(),
             dt,
         };
         let inner = System::new(spec).map_err(crate::error::to_pyerr)?;
-        Ok(CumminsSystem { inner: Arc::new(inner), periodic, external: external.map(|e| e.slot.clone()) })
+        Ok(CumminsSystem { inner: Arc::new(inner), external: external.map(|e| e.slot.clone()) })
     }
 
-    /// Integrate one realisation (`drift`: the slow-drift force, streamed); returns a dict of arrays (time, y, v, a, forces, tensions,
-    /// connector_tensions, elevation).
-    #[pyo3(signature = (excitation, elevation, mean_force, *, n_steps, output_every, y0, v0, ramp, sea=None, drift=None))]
+    /// Integrate one realisation (`drift`: the slow-drift force, streamed); returns a dict of arrays
+    /// (time, y, v, a, forces, tensions, connector_tensions, elevation). A system with a periodic
+    /// load starts from its periodic steady state (`fost_core::cummins::run` decides). `progress`:
+    /// a callable `progress(done, total)` (steps) called from this thread every 0.1 s while the run
+    /// goes on, or None.
+    #[pyo3(signature = (excitation, elevation, mean_force, *, n_steps, output_every, y0, v0, ramp, sea=None, drift=None,
+        progress=None))]
     fn run<'py>(
         &self,
         py: Python<'py>,
@@ -207,6 +211,7 @@ impl CumminsSystem {
         ramp: f64,
         sea: Option<PyRef<'py, crate::waves::ChunkedSea>>,
         drift: Option<PyRef<'py, crate::waves::DriftForce>>,
+        progress: Option<Py<PyAny>>,
     ) -> PyResult<Bound<'py, PyDict>> {
         let mean = mean_force.as_array().to_vec();
         let source = sea.map(|s| s.inner.clone());
@@ -214,35 +219,26 @@ impl CumminsSystem {
         let mut forcing = Forcing::table(excitation.as_array(), elevation.as_array(), &mean);
         forcing.source = source.as_deref().map(|s| s as &dyn fost_core::cummins::ForcingSource);
         forcing.drift = drift.as_deref().map(|d| d as &dyn fost_core::cummins::ForcingSource);
-        let spec = RunSpec { n_steps, output_every, y0, v0, ramp };
+        let spec = RunSpec { n_steps, output_every, y0, v0, ramp, history: None };
         let sys = self.inner.clone();
-        let out = match &self.periodic {
-            // sloshing: the two-sided kernel has a periodic steady state only.
-            Some(load) => {
-                if spec.ramp != 0.0 || spec.y0.iter().chain(&spec.v0).any(|&x| x != 0.0) {
-                    return Err(crate::error::to_pyerr(FostError::input(
-                        "tank_model",
-                        "'kernel' runs start from their periodic steady state: no ramp, x0 or v0",
-                    )));
-                }
-                let load = load.clone();
-                detached(py, |cancel| {
-                    fost_core::slosh::shooting::periodic_run(&sys, &load, &forcing, n_steps, output_every, cancel)
-                })?
-            }
-            None => {
-                if let Some(slot) = &self.external {
-                    slot.lock().map(|mut s| s.take()).ok();
-                }
-                let out = detached(py, |cancel| run(&sys, &forcing, &spec, cancel));
-                // An external model's own exception, as it was raised.
-                match (out, &self.external) {
-                    (Err(e), Some(slot)) => return Err(slot.lock().ok().and_then(|mut s| s.take()).unwrap_or(e)),
-                    (out, _) => out?,
-                }
-            }
+        if let Some(slot) = &self.external {
+            slot.lock().map(|mut s| s.take()).ok();
+        }
+        let out = watched(py, progress.as_ref(), |probe| run(&sys, &forcing, &spec, probe));
+        // An external model's own exception, as it was raised.
+        let out = match (out, &self.external) {
+            (Err(e), Some(slot)) => return Err(slot.lock().ok().and_then(|mut s| s.take()).unwrap_or(e)),
+            (out, _) => out?,
         };
         output_dict(py, out)
+    }
+
+    /// True when the system's runs start from their periodic steady state, found by shooting
+    /// (a load that holds only there: the thesis's two-sided internal kernel), rather than march
+    /// from an initial state.
+    #[getter]
+    fn starts_periodic(&self) -> bool {
+        self.inner.starts_periodic()
     }
 
     /// True when each RK4 step is one product with the closed-form step matrix (a linear

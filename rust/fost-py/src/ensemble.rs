@@ -81,7 +81,7 @@ fn run_many<'py>(
         }
     };
     let sys = system.inner.clone();
-    let base = RunSpec { n_steps, output_every, y0, v0, ramp: 0.0 };
+    let base = RunSpec { n_steps, output_every, y0, v0, ramp: 0.0, history: None };
     let state = Progress::default();
     let py_error: Mutex<Option<PyErr>> = Mutex::new(None);
     let job = |i: usize| -> fost_core::Result<Job> {

@@ -201,7 +201,7 @@ impl SteppedLoad {
             return Err(FostError::input("t", "must be increasing"));
         }
         let dt = if nt > 1 { t[1] - t[0] } else { 0.0 };
-        let ctx = LoadContext { n, m: 0, dt, n_steps: nt.saturating_sub(1) };
+        let ctx = LoadContext { n, m: 0, dt, n_steps: nt.saturating_sub(1), history: None };
         let mut model = self.factory.start(&ctx)?;
         let nd = self.dofs();
         let (mut x, mut xd, mut f) = (vec![0.0; nd], vec![0.0; nd], vec![0.0; nd]);
@@ -376,7 +376,7 @@ mod tests {
         let forcing = Forcing::table(empty.view(), eta.view(), &[]);
         let mut y0 = vec![0.0; 6];
         y0[0] = 1.0;
-        let spec = RunSpec { n_steps, output_every: n_steps, y0, v0: vec![0.0; 6], ramp: 0.0 };
+        let spec = RunSpec { n_steps, output_every: n_steps, y0, v0: vec![0.0; 6], ramp: 0.0, history: None };
         let out = run(sys, &forcing, &spec, &|| false).unwrap();
         out.y[[1, 0]]
     }

@@ -5,12 +5,13 @@ use super::load::{Accepted, LoadContext, LoadRun, Stage};
 use super::memory::MemoryRun;
 use super::mooring::{apply_lines, LineOutputs};
 use super::output::Output;
+use super::probe::{Counted, Probe};
 use super::propagator::LinearStep;
 use super::record::{Recorder, Sample, SeriesRecorder};
 use super::source::{ForcingSource, Rows};
 use super::system::{Radiation, System};
 use crate::error::{FostError, Result};
-use ndarray::{ArrayView1, ArrayView2};
+use ndarray::{Array2, ArrayView1, ArrayView2};
 
 /// One wave realisation on the half-step grid t_j = j dt / 2, j = 0 .. 2 n_steps: tables, or
 /// a source that makes their rows a chunk at a time as the run reads them.
@@ -56,6 +57,9 @@ pub struct RunSpec {
     /// Duration (s) of the start-up ramp r(t) = (1 - cos(pi t / T)) / 2 applied to the
     /// excitation, mean and constant forces (0: none).
     pub ramp: f64,
+    /// The hull velocities before t = 0, (N, n) at t = -N dt, .., -dt, for loads that read the
+    /// past (the periodic kernel load reads one period, N = N_P); None: at rest before t = 0.
+    pub history: Option<Array2<f64>>,
 }
 
 /// Steps per block of forces in the closed-form linear loop (rounded up to a multiple of its
@@ -201,16 +205,21 @@ impl Ctx<'_> {
     }
 }
 
-/// Integrate one run and return its whole output. `cancel` is polled every few thousand steps;
-/// when it returns true the run stops with [`FostError::Interrupted`].
-pub fn run(sys: &System, forcing: &Forcing, spec: &RunSpec, cancel: &(dyn Fn() -> bool + Sync)) -> Result<Output> {
+/// March one run forward in time from its initial state and return its whole output (the
+/// marching half of [`super::run`], which every caller uses). `probe` is polled for
+/// cancellation every few thousand steps (a true answer stops the run with
+/// [`FostError::Interrupted`]) and told the steps done at every output sample.
+pub fn march(sys: &System, forcing: &Forcing, spec: &RunSpec, probe: &dyn Probe) -> Result<Output> {
     let s = &sys.spec;
     let names = COMPONENTS.iter().map(|c| c.to_string()).chain(s.loads.iter().map(|l| l.name().to_string())).collect();
     let n_out = spec.n_steps / spec.output_every.max(1) + 1;
     let elevation = forcing.source.map_or(!forcing.elevation.is_empty(), |src| src.has_elevation());
     let lines = s.springs.len() + s.catenaries.len();
     let mut rec = SeriesRecorder::new(n_out, sys.size(), names, lines, s.connectors.len(), elevation)?;
-    run_into(sys, forcing, spec, cancel, &mut rec)?;
+    let every = spec.output_every.max(1);
+    let mut counted = Counted { inner: &mut rec, probe, every, total: spec.n_steps };
+    run_into(sys, forcing, spec, &|| probe.cancelled(), &mut counted)?;
+    probe.progress(spec.n_steps, spec.n_steps);
     Ok(rec.out)
 }
 
@@ -293,11 +302,17 @@ fn run_any(
     if spec.output_every == 0 {
         return Err(FostError::input("output_every", "must be >= 1"));
     }
+    if let Some(past) = &spec.history {
+        if past.ncols() != n {
+            return Err(FostError::input("history", format!("shape {:?}, expected (N, {n})", past.dim())));
+        }
+        crate::validate::finite("history", past.view())?;
+    }
     let nz = match &s.radiation {
         Radiation::StateSpace(ss) => ss.dims().1,
         _ => 0,
     };
-    let ctx = LoadContext { n, m: nn - n, dt: h, n_steps: ns };
+    let ctx = LoadContext { n, m: nn - n, dt: h, n_steps: ns, history: spec.history.as_ref().map(|a| a.view()) };
     let mut loads = s.loads.iter().map(|l| l.start(&ctx)).collect::<Result<Vec<_>>>()?;
     let mut mem = match &s.radiation {
         Radiation::Convolution(k) => Some(k.start()),

@@ -5,6 +5,7 @@
 //! run it makes a mutable [`LoadRun`] that holds the run's own state and history.
 
 use crate::error::Result;
+use ndarray::ArrayView2;
 
 /// One Runge-Kutta stage, as seen by a load.
 #[derive(Debug, Clone, Copy)]
@@ -39,7 +40,7 @@ pub struct Accepted<'a> {
 
 /// What a run tells a load when it starts.
 #[derive(Debug, Clone, Copy)]
-pub struct LoadContext {
+pub struct LoadContext<'a> {
     /// Number of hull DOFs n.
     pub n: usize,
     /// Number of extra coordinates m.
@@ -48,6 +49,20 @@ pub struct LoadContext {
     pub dt: f64,
     /// Number of steps of the run.
     pub n_steps: usize,
+    /// The hull velocities before t = 0, (N, n) at t = -N dt, .., -dt (the run's
+    /// [`crate::cummins::RunSpec::history`]), for loads that read the past; None: rest.
+    pub history: Option<ArrayView2<'a, f64>>,
+}
+
+/// What a load whose runs have a periodic steady state only declares (a two-sided kernel, which
+/// needs the future: [`crate::slosh::periodic`]): such a system's runs start from that steady
+/// state, found by shooting ([`crate::cummins::shooting`]), which needs these two facts.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Periodicity {
+    /// Steps per period N_P (the period is N_P dt).
+    pub steps: usize,
+    /// The hull DOFs whose velocity history over the last period the load reads.
+    pub history_dofs: Vec<usize>,
 }
 
 /// An extra load: prepared once, `Send + Sync`, shared by every run of a system.
@@ -56,6 +71,11 @@ pub trait Load: Send + Sync {
     fn name(&self) -> &str;
     /// Make the per-run state.
     fn start(&self, ctx: &LoadContext) -> Result<Box<dyn LoadRun + '_>>;
+    /// Some when the load holds only in a periodic steady state (its runs then start from it,
+    /// [`crate::cummins::run`]); None (the default) for a causal load.
+    fn periodic(&self) -> Option<Periodicity> {
+        None
+    }
 }
 
 /// The per-run state of a [`Load`].

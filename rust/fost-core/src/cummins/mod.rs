@@ -9,6 +9,10 @@
 //!
 //! integrated by the classical fourth-order Runge-Kutta method at a fixed step `dt`.
 //!
+//! [`run`] is the entry point of every run: it marches from the initial state
+//! ([`march`]), or starts from the periodic steady state found by shooting ([`shooting`]) when a
+//! load holds only there ([`load::Load::periodic`]). Its [`Probe`] cancels and follows it.
+//!
 //! # Design: prepare once, run many
 //! [`System`] is the immutable, `Send + Sync` prepared system (mass inverse, matrices, the
 //! radiation kernel resampled to the step and transformed for the partitioned FFT, or the
@@ -44,14 +48,18 @@
 //!    [`load::LoadRun`] which is asked for its force at every RK stage (stage time, step index,
 //!    stage fraction, the stage's coordinates and velocities) and is told each accepted step
 //!    (time, coordinates, velocities, accelerations) through [`load::LoadRun::accepted`], so it
-//!    can keep whatever history it needs (e.g. the two-sided internal-liquid kernel of the
-//!    thesis for periodic steady states). Its force (n + m entries) is part of the output.
+//!    can keep whatever history it needs; the run's velocity history before t = 0
+//!    ([`RunSpec::history`]) reaches it in [`load::LoadContext::history`]. A load that holds
+//!    only in a periodic steady state (the two-sided internal-liquid kernel of the thesis) says
+//!    so with [`load::Load::periodic`], and [`run`] then shoots for that state. Its force
+//!    (n + m entries) is part of the output.
 //!    From Python, a binding that builds a `SystemSpec` with loads wraps the prepared system with
 //!    `CumminsSystem::from_system` (rust/fost-py/src/cummins.rs); `fost.Body.prepare` builds the
 //!    load-free system.
 
 pub mod catenary;
 pub mod coupled;
+pub mod entry;
 pub mod forced;
 pub mod geometry;
 pub mod integrate;
@@ -59,18 +67,22 @@ pub mod load;
 pub mod memory;
 pub mod mooring;
 pub mod output;
+pub mod probe;
 mod propagator;
 pub mod record;
+pub mod shooting;
 pub mod source;
 pub mod statespace;
 pub mod system;
 
 pub use catenary::CatenaryLine;
-pub use integrate::{run, run_into, Forcing, RunSpec};
-pub use load::{Accepted, Load, LoadRun, Stage};
+pub use entry::run;
+pub use integrate::{march, run_into, Forcing, RunSpec};
+pub use load::{Accepted, Load, LoadRun, Periodicity, Stage};
 pub use memory::MemoryKernel;
 pub use mooring::{Connector, Spring};
 pub use output::Output;
+pub use probe::Probe;
 pub use record::{Recorder, Sample, SeriesRecorder};
 pub use source::{DriftSource, ForcingSource, SeaSource};
 pub use statespace::StateSpaceRadiation;

@@ -46,7 +46,7 @@ fn decay(sys: &System, steps: usize) -> Output {
         source: None,
         drift: None,
     };
-    let spec = RunSpec { n_steps: steps, output_every: 1, y0: vec![0.5], v0: vec![0.1], ramp: 0.0 };
+    let spec = RunSpec { n_steps: steps, output_every: 1, y0: vec![0.5], v0: vec![0.1], ramp: 0.0, history: None };
     run(sys, &forcing, &spec, &|| false).unwrap()
 }
 
@@ -201,6 +201,7 @@ fn closed_form_linear_step_equals_stage_evaluation() {
             y0: vec![0.1, 0.0, -0.2, 0.01, 0.0, 0.02],
             v0: vec![0.0, 0.1, 0.0, 0.0, 0.01, 0.0],
             ramp: 10.0,
+            history: None,
         };
         let fast = run(&closed, &forcing, &rs, &|| false).unwrap();
         let mut staged = closed;
@@ -280,6 +281,7 @@ fn streamed_forcing_equals_the_tables_bit_for_bit() {
             y0: vec![0.1, 0.0, -0.2, 0.01, 0.0, 0.02],
             v0: vec![0.0; 6],
             ramp: 10.0,
+            history: None,
         };
         let table = run(sys, &Forcing::table(exc.view(), eta.view(), &mean), &rs, &|| false).unwrap();
         assert_eq!(table.elevation.len(), table.time.len());
@@ -295,7 +297,7 @@ fn streamed_forcing_equals_the_tables_bit_for_bit() {
     // A streamed forcing takes no tables; a non-finite row is an error.
     let src = TableSource { exc: exc.clone(), eta: eta.clone(), chunk: 100 };
     let both = Forcing { source: Some(&src), ..Forcing::table(exc.view(), eta.view(), &mean) };
-    let rs = RunSpec { n_steps: steps, output_every: 1, y0: vec![0.0; 6], v0: vec![0.0; 6], ramp: 0.0 };
+    let rs = RunSpec { n_steps: steps, output_every: 1, y0: vec![0.0; 6], v0: vec![0.0; 6], ramp: 0.0, history: None };
     assert_eq!(crate::error::input_field(run(&closed, &both, &rs, &|| false)), "excitation");
     let mut bad = exc.clone();
     bad[[2001, 3]] = f64::NAN;
@@ -330,7 +332,14 @@ fn streamed_sea_equals_the_synthesised_tables() {
     let mut staged = coupled_linear_system(3, dt);
     staged.linear = None;
     for (sys, every, chunk) in [(&closed, 10, None), (&closed, 3, Some(333)), (&staged, 1, Some(700))] {
-        let rs = RunSpec { n_steps: steps, output_every: every, y0: vec![0.0; 6], v0: vec![0.0; 6], ramp: 10.0 };
+        let rs = RunSpec {
+            n_steps: steps,
+            output_every: every,
+            y0: vec![0.0; 6],
+            v0: vec![0.0; 6],
+            ramp: 10.0,
+            history: None,
+        };
         let table = run(sys, &Forcing::table(exc.view(), eta.view(), &[]), &rs, &|| false).unwrap();
         let src =
             SeaSource { synth: crate::waves::ChunkedSynthesis::new(c.view(), k0, tr.view(), n_fft, chunk).unwrap() };

@@ -68,6 +68,12 @@ pub fn run_many<F>(
 where
     F: Fn(usize) -> Result<Job> + Sync,
 {
+    if sys.starts_periodic() {
+        return Err(FostError::input(
+            "loads",
+            "an ensemble of seas needs causal loads: this system's runs start from their periodic steady state",
+        ));
+    }
     let dt_out = sys.spec().dt * base.output_every as f64;
     let n = sys.n();
     let cancelled = || progress.cancel.load(Ordering::Relaxed);
@@ -160,7 +166,7 @@ mod tests {
     fn equals_single_runs() {
         let sys = system();
         let ns = 3000;
-        let base = RunSpec { n_steps: ns, output_every: 2, y0: vec![0.1], v0: vec![0.0], ramp: 0.0 };
+        let base = RunSpec { n_steps: ns, output_every: 2, y0: vec![0.1], v0: vec![0.0], ramp: 0.0, history: None };
         let p = Progress::default();
         let series = run_many(&sys, 7, |i| job(i, ns), &base, Keep::Series, Some(2), &p).unwrap();
         assert_eq!(p.done.load(Ordering::Relaxed), 7);
@@ -205,7 +211,7 @@ mod tests {
                 source: None,
                 drift: None,
             };
-            let spec = RunSpec { n_steps: ns, output_every: 1, y0: vec![0.1], v0: vec![0.0], ramp: 0.0 };
+            let spec = RunSpec { n_steps: ns, output_every: 1, y0: vec![0.1], v0: vec![0.0], ramp: 0.0, history: None };
             let mut rec = StatisticsRecorder::new(1, 1.0, 0.01);
             run_into(&sys, &f, &spec, &|| false, &mut rec).unwrap();
             let series = run(&sys, &f, &spec, &|| false).unwrap();
@@ -261,7 +267,7 @@ mod tests {
                 ramp: 5.0,
             })
         };
-        let base = RunSpec { n_steps: ns, output_every: 2, y0: vec![0.0], v0: vec![0.0], ramp: 0.0 };
+        let base = RunSpec { n_steps: ns, output_every: 2, y0: vec![0.0], v0: vec![0.0], ramp: 0.0, history: None };
         let keep = Keep::Statistics { start: 5.0 };
         let a = run_many(&sys, 3, table, &base, keep, Some(2), &Progress::default()).unwrap();
         let b = run_many(&sys, 3, streamed, &base, keep, Some(2), &Progress::default()).unwrap();
@@ -283,7 +289,7 @@ mod tests {
     #[test]
     fn first_error_wins() {
         let sys = system();
-        let base = RunSpec { n_steps: 100, output_every: 1, y0: vec![0.0], v0: vec![0.0], ramp: 0.0 };
+        let base = RunSpec { n_steps: 100, output_every: 1, y0: vec![0.0], v0: vec![0.0], ramp: 0.0, history: None };
         let r = run_many(
             &sys,
             6,

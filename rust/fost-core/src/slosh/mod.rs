@@ -6,8 +6,8 @@
 //! * [`load`] moves loads from the tank frame to the hull's reference point;
 //! * [`modal`] assembles the modes as extra coordinates of the hull's equation of motion (the
 //!   causal model of `tank_model="modal"`) and eliminates them for the frequency domain;
-//! * [`periodic`] is the thesis's two-sided kernel convolution for periodic steady states;
-//! * [`shooting`] finds that convolution's periodic steady state directly (one-period map);
+//! * [`periodic`] is the thesis's two-sided kernel convolution for periodic steady states, a
+//!   load whose runs start from their steady state ([`crate::cummins::shooting`] finds it);
 //! * [`bessel`] provides the Bessel functions the cylinder needs.
 
 pub mod bessel;
@@ -16,7 +16,6 @@ pub mod load;
 pub mod modal;
 pub mod periodic;
 pub mod rectangle;
-pub mod shooting;
 pub mod tank;
 
 pub use load::Placement;

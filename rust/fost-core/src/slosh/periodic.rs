@@ -21,31 +21,17 @@
 //!
 //! The non-causal kernel has no well-posed initial-value problem: integrated forward from rest,
 //! the transient can grow (near the coupled hull-liquid resonances it does). So the periodic
-//! steady state is computed directly by shooting ([`super::shooting`]): a run starts from a
-//! state and a previous period's velocity history ([`with_history`]). Irregular seas and
-//! transients need the causal modal model.
+//! steady state is computed directly by shooting ([`crate::cummins::shooting`]): the load
+//! declares itself periodic ([`Load::periodic`]), and [`crate::cummins::run`] then starts each
+//! run of its system from the steady state; each one-period run of the shooting starts from a
+//! state and a previous period's velocity history ([`crate::cummins::RunSpec::history`]).
+//! Irregular seas and transients need the causal modal model.
 
 use super::load::Placement;
 use super::tank::TankModel;
-use crate::cummins::load::{Accepted, Load, LoadContext, LoadRun, Stage};
+use crate::cummins::load::{Accepted, Load, LoadContext, LoadRun, Periodicity, Stage};
 use crate::error::{FostError, Result};
 use ndarray::{Array2, Array3, ArrayView1, ArrayView3};
-use std::cell::RefCell;
-
-thread_local! {
-    /// The previous period's hull velocities (N_P, n) for runs started on this thread inside
-    /// [`with_history`]; zero history (rest) otherwise.
-    static INITIAL: RefCell<Option<Array2<f64>>> = const { RefCell::new(None) };
-}
-
-/// Run `f` with `history` (N_P, n: the hull velocities at t = -P, .., -dt) as the velocity
-/// history before t = 0 of every [`PeriodicKernelLoad`] run started on this thread inside it.
-pub fn with_history<R>(history: Array2<f64>, f: impl FnOnce() -> R) -> R {
-    let old = INITIAL.with(|c| c.replace(Some(history)));
-    let out = f();
-    INITIAL.with(|c| *c.borrow_mut() = old);
-    out
-}
 
 /// Steps per period, requiring dt to divide P.
 pub fn steps_per_period(period: f64, dt: f64) -> Result<usize> {
@@ -431,16 +417,21 @@ impl Load for PeriodicKernelLoad {
         if (ctx.dt - self.dt).abs() > 1e-12 * self.dt {
             return Err(FostError::input("kernel", format!("prepared for dt = {} s, run with {} s", self.dt, ctx.dt)));
         }
-        let before = INITIAL.with(|c| c.borrow().clone());
-        if let Some(h) = &before {
+        if let Some(h) = ctx.history {
             if h.dim() != (self.np, self.n) {
                 return Err(FostError::input(
                     "history",
-                    format!("shape {:?}, expected ({}, {})", h.dim(), self.np, self.n),
+                    format!("shape {:?}, expected one period ({}, {})", h.dim(), self.np, self.n),
                 ));
             }
         }
+        let before = ctx.history.map(|h| h.to_owned());
         Ok(Box::new(PeriodicRun { load: self, history: Vec::with_capacity(ctx.n_steps + 1), before }))
+    }
+
+    /// The two-sided kernel holds in a periodic steady state only (module docs).
+    fn periodic(&self) -> Option<Periodicity> {
+        Some(Periodicity { steps: self.np, history_dofs: self.history_dofs() })
     }
 }
 
