@@ -69,3 +69,16 @@ def test_a_library_module_imports_nothing_above_it(path):
         assert not target.startswith(ON_TOP), f"{path.name}:{line} imports {target}"
         if mod in NO_FORMAT:
             assert not target.startswith("fost.io"), f"{path.name}:{line} imports {target}"
+
+
+def test_the_split_modules_keep_their_public_import_paths():
+    import fost
+    import fost.body
+    import fost.io.wamit
+
+    assert fost.body.Body is fost.Body and fost.Body.__module__ == "fost.body"
+    for name in ("rao", "drift_table", "mean_offset", "augmented_matrices", "prepare", "kernel"):
+        assert hasattr(fost.Body, name), name
+    assert {"TankLike", "KernelLike", "StateSpaceLike"} <= set(fost.body.__all__)
+    for name in ("read_wamit", "read_wamit_rao", "write_wamit", "PrintedRAO"):
+        assert getattr(fost.io.wamit, name) is getattr(fost, name)
