@@ -42,6 +42,7 @@ __all__ = [
     "SUMMARY_STATS",
     "mooring_stiffness",
     "mooring_lines_force",
+    "LineForces",
     "mooring_lines_stiffness",
     "pierson_moskowitz",
     "random_components",
@@ -644,7 +645,29 @@ def mooring_lines_force(
     catenaries: list[_Catenary],
     origins: NDArray[np.float64],
     x: Sequence[float],
-) -> tuple[NDArray[np.float64], NDArray[np.float64]]: ...
+) -> LineForces:
+    """Return the generalised force and each line's state at the body state ``x`` (n,)."""
+
+@final
+class LineForces:
+    """The force of a set of lines at a body state and each line's state (springs first)."""
+
+    @property
+    def force(self) -> NDArray[np.float64]:
+        """Generalised force (n,) of all lines (N, N m)."""
+    @property
+    def tension(self) -> NDArray[np.float64]:
+        """Fairlead tension per line (N)."""
+    @property
+    def anchor_tension(self) -> NDArray[np.float64]:
+        """Anchor tension per line (N)."""
+    @property
+    def uplift(self) -> NDArray[np.float64]:
+        """Vertical force on the anchor per line (N; > 0: uplift)."""
+    @property
+    def laid(self) -> NDArray[np.float64]:
+        """Length lying on the seabed per line (m)."""
+
 def mooring_lines_stiffness(
     springs: list[_Spring],
     catenaries: list[_Catenary],

@@ -229,17 +229,17 @@ class CatenaryLine:
         exact (zyx, as the time domain's).
         """
         x, o = self._state(displacement, reference_point)
-        g, st = _core.mooring_lines_force([], [self._single()], o, x)
-        t, ta, up, laid = (float(s) for s in st[0])
+        lines = _core.mooring_lines_force([], [self._single()], o, x)
+        g, t = lines.force, float(lines.tension[0])
         return LineSolution(
             force=np.array(g[:3]),
             moment=np.array(g[3:]),
             fairlead_tension=t,
-            anchor_tension=ta,
+            anchor_tension=float(lines.anchor_tension[0]),
             horizontal_tension=float(np.hypot(g[0], g[1])),
             vertical_tension=float(-g[2]),
-            anchor_uplift=up,
-            laid_length=laid,
+            anchor_uplift=float(lines.uplift[0]),
+            laid_length=float(lines.laid[0]),
             utilisation=None if self.mbl is None else t / self.mbl,
         )
 

@@ -222,10 +222,11 @@ class BodyAssembly:
         x = np.zeros(self.n) if offset is None else v.real_array(offset, "offset", (self.n,))
         if not self._line_tuples and not self._cat_tuples:
             return np.zeros(self.n), np.zeros((0, 4))
-        g, st = _core.mooring_lines_force(
+        lines = _core.mooring_lines_force(
             self._line_tuples, self._cat_tuples, self.reference_points, [float(e) for e in x]
         )
-        return np.asarray(g), np.asarray(st)[list(self.line_order)]
+        state = np.column_stack([lines.tension, lines.anchor_tension, lines.uplift, lines.laid])
+        return lines.force, state[list(self.line_order)]
 
     def mean_offset(
         self, mean_force: ArrayLike | None = None, *, tol: float = 1e-9, max_iter: int = 100

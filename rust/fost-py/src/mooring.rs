@@ -5,12 +5,10 @@ use crate::cummins::{catenaries, points, springs, CatenaryTuple};
 use crate::error::to_pyerr;
 use fost_core::cummins::mooring::{check_catenary, lines_force, lines_stiffness, LineOutputs};
 use fost_core::FostError;
-use numpy::{IntoPyArray, PyArray1, PyArray2, PyReadonlyArray2};
+use numpy::{IntoPyArray, PyArray1, PyArray2, PyReadonlyArray2, ToPyArray};
 use pyo3::prelude::*;
 
 type SpringTuple = (usize, [f64; 3], [f64; 3], f64, f64, bool);
-/// The generalised force (n,) and the per-line outputs (n_lines, 4).
-type ForceAndLines<'py> = (Bound<'py, PyArray1<f64>>, Bound<'py, PyArray2<f64>>);
 
 fn checked(cats: Vec<CatenaryTuple>, n_bodies: usize, first: usize) -> PyResult<Vec<fost_core::cummins::CatenaryLine>> {
     let c = catenaries(cats);
@@ -21,17 +19,56 @@ fn checked(cats: Vec<CatenaryTuple>, n_bodies: usize, first: usize) -> PyResult<
     Ok(c)
 }
 
-/// Generalised force (n,) of springs and catenaries at the body state `x` (n,) and each line's
-/// (tension, anchor_tension, uplift, laid) as a (n_lines, 4) array (springs first).
+/// The generalised force of a set of lines at a body state and each line's state, springs
+/// first, then catenaries (`fost_core::cummins::mooring::LineOutputs`).
+#[pyclass(frozen, module = "fost._core")]
+pub struct LineForces {
+    force: Vec<f64>,
+    tension: Vec<f64>,
+    anchor_tension: Vec<f64>,
+    uplift: Vec<f64>,
+    laid: Vec<f64>,
+}
+
+#[pymethods]
+impl LineForces {
+    /// Generalised force (n,) of all lines (N, N m).
+    #[getter]
+    fn force<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
+        self.force.to_pyarray(py)
+    }
+    /// Fairlead tension per line (N).
+    #[getter]
+    fn tension<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
+        self.tension.to_pyarray(py)
+    }
+    /// Anchor tension per line (N).
+    #[getter]
+    fn anchor_tension<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
+        self.anchor_tension.to_pyarray(py)
+    }
+    /// Vertical force on the anchor per line (N; > 0: uplift).
+    #[getter]
+    fn uplift<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
+        self.uplift.to_pyarray(py)
+    }
+    /// Length lying on the seabed per line (m).
+    #[getter]
+    fn laid<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
+        self.laid.to_pyarray(py)
+    }
+}
+
+/// Generalised force and line states ([`LineForces`]) of springs and catenaries at the body
+/// state `x` (n,).
 #[pyfunction]
 #[pyo3(signature = (springs, catenaries, origins, x))]
-fn mooring_lines_force<'py>(
-    py: Python<'py>,
+fn mooring_lines_force(
     springs: Vec<SpringTuple>,
     catenaries: Vec<CatenaryTuple>,
-    origins: PyReadonlyArray2<'py, f64>,
+    origins: PyReadonlyArray2<'_, f64>,
     x: Vec<f64>,
-) -> PyResult<ForceAndLines<'py>> {
+) -> PyResult<LineForces> {
     let o = points(&origins)?;
     let s = self::springs(springs);
     let c = checked(catenaries, o.len(), s.len())?;
@@ -42,12 +79,9 @@ fn mooring_lines_force<'py>(
         )));
     }
     let mut out = LineOutputs::new(s.len(), c.len());
-    let g = lines_force(&s, &c, &o, &x, &mut out);
-    let n = out.tension.len();
-    let st = ndarray::Array2::from_shape_fn((n, 4), |(i, j)| {
-        [out.tension[i], out.anchor_tension[i], out.uplift[i], out.laid[i]][j]
-    });
-    Ok((g.into_pyarray(py), st.into_pyarray(py)))
+    let force = lines_force(&s, &c, &o, &x, &mut out);
+    let LineOutputs { tension, anchor_tension, uplift, laid, .. } = out;
+    Ok(LineForces { force, tension, anchor_tension, uplift, laid })
 }
 
 /// Linear stiffness -dF/dx (n, n) of springs and catenaries about the body state `x0` (n,).
@@ -73,5 +107,6 @@ fn mooring_lines_stiffness<'py>(
 
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(mooring_lines_force, m)?)?;
+    m.add_class::<LineForces>()?;
     m.add_function(wrap_pyfunction!(mooring_lines_stiffness, m)?)
 }
