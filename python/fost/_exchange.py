@@ -1,7 +1,8 @@
 """Methods of the data objects that a file format implements, registered by the format's module.
 
-``HydroData.to_netcdf`` and its kin, and ``StateSpace.to_hydrodyn``, are implemented by the
-readers and writers in :mod:`fost.io`, which import the data objects; so that the data objects
+``HydroData.to_netcdf`` and its kin, ``Kernel.to_netcdf``, ``StateSpace.to_netcdf`` and
+``StateSpace.to_hydrodyn`` (with their ``from_`` readers) are implemented by the readers and
+writers in :mod:`fost.io`, which import the data objects; so that the data objects
 import no file format (the flow runs one way: formats know the data, not the reverse), each
 such method calls the function its format module registered here on import. ``import fost``
 imports :mod:`fost.io`, so every one is registered before a user can call it.

@@ -22,6 +22,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from . import _core
 from . import _validate as v
+from ._exchange import implementation
 from ._memory import require
 from .errors import InputError
 from .hydro import HydroData
@@ -193,16 +194,12 @@ class Kernel:
 
     def to_netcdf(self, path: str | PathLike[str]) -> Path:
         """Write to NetCDF4 (``kernel`` on time x influenced_dof x radiating_dof, CF units)."""
-        from .netcdf import save_kernel
-
-        return save_kernel(self, path)
+        return implementation("Kernel.to_netcdf")(self, path)
 
     @classmethod
     def from_netcdf(cls, path: str | PathLike[str]) -> Kernel:
         """Read a file written by :meth:`to_netcdf` (exactly)."""
-        from .netcdf import load_kernel
-
-        return load_kernel(path)
+        return implementation("Kernel.from_netcdf")(path)
 
     def __repr__(self) -> str:
         return (

@@ -275,16 +275,13 @@ class StateSpace:
 
     def to_netcdf(self, path: str | Path, time: ArrayLike | None = None) -> Path:
         """Write to NetCDF4: the modes exactly, and K_fit on ``time`` (default 0..60 s)."""
-        from .netcdf import save_state_space
-
-        return save_state_space(self, path, None if time is None else np.asarray(time, float))
+        t = None if time is None else np.asarray(time, float)
+        return implementation("StateSpace.to_netcdf")(self, path, t)
 
     @classmethod
     def from_netcdf(cls, path: str | Path) -> StateSpace:
         """Read a file written by :meth:`to_netcdf` (exactly)."""
-        from .netcdf import load_state_space
-
-        return load_state_space(path)
+        return implementation("StateSpace.from_netcdf")(path)
 
     def to_hydrodyn(self, path: str | Path) -> Path:
         """Write an OpenFAST HydroDyn ``.ss`` file (RdtnMod = 2): :func:`fost.write_hydrodyn_ss`."""

@@ -6,7 +6,7 @@ convention ``Re[X e^{i w t}]``; see ``docs/conventions.md``.
 
 from __future__ import annotations
 
-from . import capytaine_write  # noqa: F401 (registers HydroData.to_netcdf and its kin)
+from . import capytaine_write, radiation_netcdf  # noqa: F401 (register the file methods)
 from .aqwa import read_aqwa, read_aqwa_rao
 from .bemio import read_bemio, write_bemio
 from .capytaine import read_capytaine

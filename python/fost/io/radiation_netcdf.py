@@ -14,17 +14,16 @@ from __future__ import annotations
 import json
 from os import PathLike
 from pathlib import Path
-from typing import TYPE_CHECKING, Any
+from typing import Any
 
 import numpy as np
 import xarray as xr
 
-from . import _core
-from .errors import ParseError
-
-if TYPE_CHECKING:
-    from .kernel import Kernel
-    from .statespace import StateSpace
+from .. import _core
+from .._exchange import register
+from ..errors import ParseError
+from ..kernel import Kernel
+from ..statespace import StateSpace
 
 __all__ = ["load_kernel", "load_state_space", "save_kernel", "save_state_space"]
 
@@ -99,8 +98,6 @@ def save_kernel(kernel: Kernel, path: str | PathLike[str]) -> Path:
 
 def load_kernel(path: str | PathLike[str]) -> Kernel:
     """Read a file written by :func:`save_kernel` (:meth:`fost.Kernel.to_netcdf`)."""
-    from .kernel import Kernel
-
     ds = _open(path, "Kernel")
     return Kernel(
         t=np.asarray(ds["time"].values, dtype=float),
@@ -184,8 +181,6 @@ def save_state_space(
 
 def load_state_space(path: str | PathLike[str]) -> StateSpace:
     """Read a file written by :func:`save_state_space` (:meth:`fost.StateSpace.to_netcdf`)."""
-    from .statespace import StateSpace
-
     ds = _open(path, "StateSpace")
     return StateSpace(
         n_dof=int(ds.attrs["n_dof"]),
@@ -197,3 +192,9 @@ def load_state_space(path: str | PathLike[str]) -> StateSpace:
         settings=json.loads(ds.attrs["settings"]),
         dof_names=tuple(json.loads(ds.attrs["dof_names"])),
     )
+
+
+register("Kernel.to_netcdf", save_kernel)
+register("Kernel.from_netcdf", load_kernel)
+register("StateSpace.to_netcdf", save_state_space)
+register("StateSpace.from_netcdf", load_state_space)
