@@ -71,6 +71,25 @@ def test_a_library_module_imports_nothing_above_it(path):
             assert not target.startswith("fost.io"), f"{path.name}:{line} imports {target}"
 
 
+def test_the_library_imports_form_no_cycle():
+    # an edge a -> b for every import of b in a (inside functions and TYPE_CHECKING too): the
+    # flow runs one way, so a depth-first walk never meets a module still on its path
+    graph = {_module(p): {t for _, t in _imports(p) if t.startswith("fost.")} for p in LIBRARY}
+    state: dict[str, int] = {}
+
+    def walk(m: str, path: list[str]) -> None:
+        state[m] = 1
+        for t in sorted(graph.get(m, ())):
+            assert state.get(t) != 1, "import cycle: " + " -> ".join([*path, m, t])
+            if t not in state:
+                walk(t, [*path, m])
+        state[m] = 2
+
+    for m in sorted(graph):
+        if m not in state:
+            walk(m, [])
+
+
 def test_the_split_modules_keep_their_public_import_paths():
     import fost
     import fost.body
