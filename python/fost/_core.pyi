@@ -83,7 +83,8 @@ def rao(
     linear_damping: NDArray[np.float64],
     stiffness: NDArray[np.float64],
     excitation: NDArray[np.complex128],
-) -> NDArray[np.complex128]: ...
+) -> NDArray[np.complex128]:
+    """Return the complex RAO (n_omega, n) of [-w^2 (M + A) + i w (B + B_lin) + C] x = X."""
 
 # --- kernel ----------------------------------------------------------------------------------
 @final
@@ -186,7 +187,9 @@ def kramers_kronig(
     kernel: NDArray[np.float64],
     omega: NDArray[np.float64],
     added_mass_inf: NDArray[np.float64],
-) -> tuple[NDArray[np.float64], NDArray[np.float64]]: ...
+) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+    """Return (A (n_w, n, n), B (n_w, n, n)) rebuilt from the kernel by Kramers-Kronig."""
+
 def estimate_added_mass_inf(
     omega: NDArray[np.float64],
     damping: NDArray[np.float64],
@@ -394,8 +397,12 @@ def internal_retardation_resampled(
     added_mass_inf: NDArray[np.float64],
     t: NDArray[np.float64],
     domega: float,
-) -> NDArray[np.float64]: ...
-def detect_poles(omega: NDArray[np.float64], a_internal: NDArray[np.float64]) -> list[float]: ...
+) -> NDArray[np.float64]:
+    """Return the thesis's resampled trapezoid internal kernel (n_t, n, n)."""
+
+def detect_poles(omega: NDArray[np.float64], a_internal: NDArray[np.float64]) -> list[float]:
+    """Return the poles (rad/s) found in the diagonal of a(w)."""
+
 def heave_correction(
     omega: NDArray[np.float64],
     a33_total: NDArray[np.float64],
@@ -404,7 +411,8 @@ def heave_correction(
     *,
     g: float = 9.81,
     depth: float = ...,
-) -> NDArray[np.float64]: ...
+) -> NDArray[np.float64]:
+    """Return the internal-liquid heave added mass by the heave correction of thesis eq. 4.5."""
 
 # --- waves -----------------------------------------------------------------------------------
 def jonswap(
@@ -414,14 +422,22 @@ def jonswap(
     gamma: float = 3.3,
     sigma_a: float = 0.07,
     sigma_b: float = 0.09,
-) -> NDArray[np.float64]: ...
-def pierson_moskowitz(omega: NDArray[np.float64], hs: float, tp: float) -> NDArray[np.float64]: ...
+) -> NDArray[np.float64]:
+    """Return the JONSWAP spectrum S(w) (m^2 s/rad), DNV-RP-C205 eq. 3.5.5.2."""
+
+def pierson_moskowitz(omega: NDArray[np.float64], hs: float, tp: float) -> NDArray[np.float64]:
+    """Return the Pierson-Moskowitz spectrum S(w) (m^2 s/rad), DNV-RP-C205 eq. 3.5.5.1."""
+
 def random_components(
     spectrum: NDArray[np.float64], dw: float, seed: int
-) -> NDArray[np.complex128]: ...
+) -> NDArray[np.complex128]:
+    """Return the amplitudes sqrt(2 S dw) e^{i phi}, phases from ChaCha20 seeded with seed."""
+
 def interpolate_transfer(
     omega: NDArray[np.float64], x: NDArray[np.complex128], w: NDArray[np.float64]
-) -> NDArray[np.complex128]: ...
+) -> NDArray[np.complex128]:
+    """Return transfer functions (n_w, n) at w (linear in Re/Im; held below, zero above)."""
+
 def synthesize_grid(
     c: NDArray[np.complex128],
     k0: int,
@@ -430,7 +446,9 @@ def synthesize_grid(
     n_samples: int,
     *,
     threads: int | None = None,
-) -> NDArray[np.float64]: ...
+) -> NDArray[np.float64]:
+    """Return Re sum_k c_k T(w_k) e^{i w_k t_j} on the FFT grid (n_samples, n), by inverse FFTs."""
+
 def synthesize_grid_split(
     c: NDArray[np.complex128],
     k0: int,
@@ -440,27 +458,40 @@ def synthesize_grid_split(
     *,
     split: int,
     threads: int | None = None,
-) -> tuple[NDArray[np.float64], NDArray[np.float64]]: ...
-def synthesis_threads(threads: int | None = None) -> int: ...
-def fast_len(n: int) -> int: ...
+) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+    """Return :func:`synthesize_grid`'s first ``split`` channels and the others, apart."""
+
+def synthesis_threads(threads: int | None = None) -> int:
+    """Return the number of threads the synthesis uses for ``threads`` (None: rayon's pool)."""
+
+def fast_len(n: int) -> int:
+    """Return the smallest 2^a 3^b 5^c >= n (the FFT lengths the synthesis uses)."""
+
 def synthesize_direct(
     omega: NDArray[np.float64],
     c: NDArray[np.complex128],
     transfer: NDArray[np.complex128],
     h: float,
     n_samples: int,
-) -> NDArray[np.float64]: ...
+) -> NDArray[np.float64]:
+    """Return Re sum_k c_k T(w_k) e^{i w_k t_j} at t_j = j h by direct summation."""
+
 def filter_record(
     record: NDArray[np.float64], transfer: NDArray[np.complex128], n_fft: int, n_samples: int
-) -> NDArray[np.float64]: ...
+) -> NDArray[np.float64]:
+    """Return a record filtered by transfer functions given on the FFT grid."""
+
 def forced_memory_force(
     t: NDArray[np.float64],
     values: NDArray[np.float64],
     h: float,
     velocity: NDArray[np.float64],
     length: float | None = None,
-) -> NDArray[np.float64]: ...
-def time_derivative(x: NDArray[np.float64], h: float) -> NDArray[np.float64]: ...
+) -> NDArray[np.float64]:
+    """Return the radiation memory force mu (n_t, n) of a prescribed velocity history."""
+
+def time_derivative(x: NDArray[np.float64], h: float) -> NDArray[np.float64]:
+    """Return the time derivative (n_t, n) of a series sampled every h s."""
 
 @final
 class ChunkedSea:
@@ -538,7 +569,9 @@ def difference_components(
     qtf_omega: NDArray[np.float64],
     qtf: NDArray[np.complex128],
     m_max: int,
-) -> NDArray[np.complex128]: ...
+) -> NDArray[np.complex128]:
+    """Return the difference-frequency components b_0 .. b_M (M + 1, n) of a QTF."""
+
 def wave_drift_damping(
     omega: NDArray[np.float64],
     drift: NDArray[np.float64],
@@ -546,7 +579,8 @@ def wave_drift_damping(
     a2: NDArray[np.float64],
     heading: float,
     g: float,
-) -> NDArray[np.float64]: ...
+) -> NDArray[np.float64]:
+    """Return the wave-drift damping matrix (n, n) by Aranha's formula."""
 
 # --- cummins ---------------------------------------------------------------------------------
 _Spring = tuple[int, Sequence[float], Sequence[float], float, float, bool]
@@ -606,7 +640,8 @@ class CumminsSystem:
     @property
     def starts_periodic(self) -> bool:
         """True when runs start from their periodic steady state (found by shooting)."""
-    def is_linear(self) -> bool: ...
+    def is_linear(self) -> bool:
+        """Return whether each RK4 step is one product with the closed-form step matrix."""
 
 @final
 class ExternalLoad:
@@ -634,10 +669,13 @@ class ExternalLoad:
 
 def mooring_stiffness(
     springs: list[_Spring], origins: NDArray[np.float64], n: int
-) -> NDArray[np.float64]: ...
+) -> NDArray[np.float64]:
+    """Return the linear stiffness (n, n) of mooring springs at the reference position."""
+
 def connector_linearisation(
     connectors: list[_Connector], origins: NDArray[np.float64], n: int
-) -> tuple[NDArray[np.float64], NDArray[np.float64]]: ...
+) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+    """Return the linear stiffness and damping (n, n) of connectors at the reference position."""
 
 # --- mooring lines ---------------------------------------------------------------------------
 def mooring_lines_force(
@@ -673,7 +711,8 @@ def mooring_lines_stiffness(
     catenaries: list[_Catenary],
     origins: NDArray[np.float64],
     x0: Sequence[float],
-) -> NDArray[np.float64]: ...
+) -> NDArray[np.float64]:
+    """Return the linear stiffness -dF/dx (n, n) of springs and catenaries about x0."""
 
 # --- slosh -----------------------------------------------------------------------------------
 @final
@@ -747,19 +786,28 @@ class SloshTank:
     def internal_kernel(self, t: NDArray[np.float64]) -> NDArray[np.float64]:
         """Return the closed-form internal kernel (n_t, 6, 6) at times ``t``."""
 
-def j1_prime_zeros(n: int) -> NDArray[np.float64]: ...
+def j1_prime_zeros(n: int) -> NDArray[np.float64]:
+    """Return the first n zeros of J1' (a circular tank's wave numbers times R)."""
+
 def slosh_pole_images(
     poles: list[float], masses: NDArray[np.float64], period: float, dt: float
-) -> NDArray[np.float64]: ...
+) -> NDArray[np.float64]:
+    """Return the periodised pole terms (N_P, n, n) of poles with mass matrices (n_p, n, n)."""
+
 def slosh_pole_kernel(
     poles: list[float], masses: NDArray[np.float64], t: NDArray[np.float64]
-) -> NDArray[np.float64]: ...
+) -> NDArray[np.float64]:
+    """Return the pole part (n_t, n, n) of an internal kernel at times t."""
+
 def slosh_fold_causal(
     t: NDArray[np.float64], values: NDArray[np.float64], period: float, dt: float
-) -> NDArray[np.float64]: ...
+) -> NDArray[np.float64]:
+    """Return a causal (radiation) kernel folded over the wave period (N_P, n, n)."""
+
 def slosh_fold_kernel(
     t: NDArray[np.float64], values: NDArray[np.float64], period: float, dt: float
-) -> NDArray[np.float64]: ...
+) -> NDArray[np.float64]:
+    """Return a kernel sampled at 0, dt, 2 dt, ... folded into its periodic form (N_P, n, n)."""
 
 # --- stats -----------------------------------------------------------------------------------
 def summary(x: NDArray[np.float64], dt: float) -> NDArray[np.float64]:
@@ -767,7 +815,8 @@ def summary(x: NDArray[np.float64], dt: float) -> NDArray[np.float64]:
 
 def welch(
     x: NDArray[np.float64], dt: float, nperseg: int
-) -> tuple[NDArray[np.float64], NDArray[np.float64]]: ...
+) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+    """Return Welch's PSD: (omega (rad/s), S (n_omega, n_ch) in unit^2 s/rad)."""
 
 # --- ensemble and extremes ---------------------------------------------------------
 def run_many(
@@ -793,7 +842,14 @@ def run_many(
     start: float = 0.0,
     workers: int | None = None,
     progress: Callable[[int], None] | None = None,
-) -> list[dict[str, Any]] | dict[str, NDArray[np.float64]]: ...
+) -> list[dict[str, Any]] | dict[str, NDArray[np.float64]]:
+    """Run ``n_runs`` realisations of one system in parallel (``realise(i)`` gives run i's sea).
+
+    ``keep="series"``: a list of output dicts (as :meth:`CumminsSystem.run`);
+    ``keep="statistics"``: a dict of (n_runs, k, 5) summary tables (columns
+    :data:`SUMMARY_STATS`) of motion, velocity, tensions, connector_tensions, elevation
+    (n_runs, 5) and samples (n_runs,).
+    """
 
 @final
 class GumbelFit:
@@ -854,7 +910,8 @@ class RayleighEstimate:
 
 def spectral_moments(
     omega: NDArray[np.float64], s: NDArray[np.float64], orders: Sequence[int]
-) -> NDArray[np.float64]: ...
+) -> NDArray[np.float64]:
+    """Return the moments int w^k S(w) dw (trapezoid) of each column of s: (n_k, n_ch)."""
 
 # --- far_field_drift -------------------------------------------------------------------------
 def far_field_drift(
@@ -867,4 +924,5 @@ def far_field_drift(
     rho: float,
     g: float,
     depth: float,
-) -> NDArray[np.float64]: ...
+) -> NDArray[np.float64]:
+    """Return the far-field mean drift (n_omega, 3): surge, sway, yaw per amplitude squared."""
