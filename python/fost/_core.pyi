@@ -208,19 +208,22 @@ def fit_state_space(
     t: NDArray[np.float64],
     kernel: NDArray[np.float64],
     *,
+    tol: float,
+    freq_tol: float,
+    max_order: int,
+    drop_tol: float,
+    hankel_samples: int,
+    repair_passivity: bool,
     omega: NDArray[np.float64] | None = None,
     damping: NDArray[np.float64] | None = None,
     excess_added_mass: NDArray[np.float64] | None = None,
-    tol: float = 0.01,
-    freq_tol: float = 0.01,
-    max_order: int = 48,
-    drop_tol: float = 1e-2,
-    hankel_samples: int = 240,
     check_added_mass: bool = False,
     exclude: list[int] = ...,
-    repair_passivity: bool = True,
 ) -> ModalFit:
-    """Fit a real modal realisation to every DOF pair of a kernel (``fost_core::statespace``)."""
+    """Fit a real modal realisation to every DOF pair of a kernel (``fost_core::statespace``).
+
+    The tolerances and orders have no default here: :func:`fost.fit_state_space` holds them.
+    """
 
 @final
 class ModalFit:
@@ -265,18 +268,18 @@ def fit_state_space_shared(
     t: NDArray[np.float64],
     kernel: NDArray[np.float64],
     *,
+    motion_tol: float,
+    tol: float,
+    freq_tol: float,
+    max_order: int,
+    drop_tol: float,
+    hankel_samples: int,
     omega: NDArray[np.float64] | None = None,
     damping: NDArray[np.float64] | None = None,
     excess_added_mass: NDArray[np.float64] | None = None,
     mass: NDArray[np.float64] | None = None,
     linear_damping: NDArray[np.float64] | None = None,
     stiffness: NDArray[np.float64] | None = None,
-    motion_tol: float = 0.002,
-    tol: float = 0.01,
-    freq_tol: float = 0.01,
-    max_order: int = 160,
-    drop_tol: float = 1e-2,
-    hankel_samples: int = 240,
     check_added_mass: bool = False,
     exclude: list[int] = ...,
 ) -> SharedFit:
@@ -409,8 +412,8 @@ def heave_correction(
     a33_external: NDArray[np.float64],
     c33_tank: float,
     *,
-    g: float = 9.81,
-    depth: float = ...,
+    g: float,
+    depth: float,
 ) -> NDArray[np.float64]:
     """Return the internal-liquid heave added mass by the heave correction of thesis eq. 4.5."""
 

@@ -374,7 +374,7 @@ fn detect_poles(omega: PyReadonlyArray1<'_, f64>, a_internal: PyReadonlyArray3<'
 
 /// Heave correction of thesis eq. 4.5.
 #[pyfunction]
-#[pyo3(signature = (omega, a33_total, a33_external, c33_tank, *, g=9.81, depth=f64::INFINITY))]
+#[pyo3(signature = (omega, a33_total, a33_external, c33_tank, *, g, depth))]
 fn heave_correction<'py>(
     py: Python<'py>,
     omega: PyReadonlyArray1<'py, f64>,

@@ -99,23 +99,24 @@ const MODE_PARAMS: [&str; 4] = ["re_s", "im_s", "p", "q"];
 
 /// Per-pair modal fit of a kernel ([`ModalFit`]).
 #[pyfunction]
-#[pyo3(signature = (t, kernel, *, omega=None, damping=None, excess_added_mass=None, tol=0.01,
-    freq_tol=0.01, max_order=48, drop_tol=1e-2, hankel_samples=240, check_added_mass=false, exclude=Vec::new(), repair_passivity=true))]
+// no default for a tolerance or an order here: fost.fit_state_space holds them, and passes them
+#[pyo3(signature = (t, kernel, *, tol, freq_tol, max_order, drop_tol, hankel_samples, repair_passivity,
+    omega=None, damping=None, excess_added_mass=None, check_added_mass=false, exclude=Vec::new()))]
 fn fit_state_space<'py>(
     py: Python<'py>,
     t: PyReadonlyArray1<'py, f64>,
     kernel: PyReadonlyArray3<'py, f64>,
-    omega: Option<PyReadonlyArray1<'py, f64>>,
-    damping: Option<PyReadonlyArray3<'py, f64>>,
-    excess_added_mass: Option<PyReadonlyArray3<'py, f64>>,
     tol: f64,
     freq_tol: f64,
     max_order: usize,
     drop_tol: f64,
     hankel_samples: usize,
+    repair_passivity: bool,
+    omega: Option<PyReadonlyArray1<'py, f64>>,
+    damping: Option<PyReadonlyArray3<'py, f64>>,
+    excess_added_mass: Option<PyReadonlyArray3<'py, f64>>,
     check_added_mass: bool,
     exclude: Vec<usize>,
-    repair_passivity: bool,
 ) -> PyResult<ModalFit> {
     let st =
         FitSettings { tol, freq_tol, max_order, drop_tol, hankel_samples, check_added_mass, exclude, repair_passivity };
@@ -210,25 +211,26 @@ impl ModalFit {
 /// Shared-pole (MIMO) realisation of a kernel ([`SharedFit`]), weighted by the body's response
 /// when its matrices are given.
 #[pyfunction]
-#[pyo3(signature = (t, kernel, *, omega=None, damping=None, excess_added_mass=None, mass=None,
-    linear_damping=None, stiffness=None, motion_tol=0.002, tol=0.01, freq_tol=0.01, max_order=160,
-    drop_tol=1e-2, hankel_samples=240, check_added_mass=false, exclude=Vec::new()))]
+// no default for a tolerance or an order here: fost.fit_state_space holds them, and passes them
+#[pyo3(signature = (t, kernel, *, motion_tol, tol, freq_tol, max_order, drop_tol, hankel_samples,
+    omega=None, damping=None, excess_added_mass=None, mass=None, linear_damping=None,
+    stiffness=None, check_added_mass=false, exclude=Vec::new()))]
 fn fit_state_space_shared<'py>(
     py: Python<'py>,
     t: PyReadonlyArray1<'py, f64>,
     kernel: PyReadonlyArray3<'py, f64>,
-    omega: Option<PyReadonlyArray1<'py, f64>>,
-    damping: Option<PyReadonlyArray3<'py, f64>>,
-    excess_added_mass: Option<PyReadonlyArray3<'py, f64>>,
-    mass: Option<PyReadonlyArray2<'py, f64>>,
-    linear_damping: Option<PyReadonlyArray2<'py, f64>>,
-    stiffness: Option<PyReadonlyArray2<'py, f64>>,
     motion_tol: f64,
     tol: f64,
     freq_tol: f64,
     max_order: usize,
     drop_tol: f64,
     hankel_samples: usize,
+    omega: Option<PyReadonlyArray1<'py, f64>>,
+    damping: Option<PyReadonlyArray3<'py, f64>>,
+    excess_added_mass: Option<PyReadonlyArray3<'py, f64>>,
+    mass: Option<PyReadonlyArray2<'py, f64>>,
+    linear_damping: Option<PyReadonlyArray2<'py, f64>>,
+    stiffness: Option<PyReadonlyArray2<'py, f64>>,
     check_added_mass: bool,
     exclude: Vec<usize>,
 ) -> PyResult<SharedFit> {
