@@ -82,7 +82,7 @@ from .io import (
 # isort: split
 from .tanks import CylindricalTank, FrozenTank, RectangularTank, SloshModes, TabulatedTank
 
-# --- study and throughput (issues 6, 7) ------------------------------------------------
+# --- ensembles, extremes and sweeps ----------------------------------------------------
 # isort: split
 from .ensemble import simulate_many, with_seed
 from .extremes import (
@@ -179,7 +179,7 @@ __all__ = [
     "RectangularTank",
     "SloshModes",
     "TabulatedTank",
-    # study
+    # ensembles, extremes and sweeps
     "GumbelFit",
     "RayleighMaximum",
     "SeaStates",
