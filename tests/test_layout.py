@@ -101,3 +101,16 @@ def test_the_split_modules_keep_their_public_import_paths():
     assert {"TankLike", "KernelLike", "StateSpaceLike"} <= set(fost.body.__all__)
     for name in ("read_wamit", "read_wamit_rao", "write_wamit", "PrintedRAO"):
         assert getattr(fost.io.wamit, name) is getattr(fost, name)
+
+
+def test_the_file_methods_are_those_fost_io_registered():
+    import fost
+    from fost import _exchange
+    from fost.io import capytaine_write, hydrodyn, radiation_netcdf
+
+    assert _exchange.implementation("HydroData.to_netcdf") is capytaine_write.write_netcdf
+    assert _exchange.implementation("HydroData.from_netcdf") is fost.read_capytaine
+    assert _exchange.implementation("StateSpace.to_hydrodyn") is hydrodyn.write_hydrodyn_ss
+    assert _exchange.implementation("Kernel.to_netcdf") is radiation_netcdf.save_kernel
+    with pytest.raises(RuntimeError, match="fost.io"):
+        _exchange.implementation("HydroData.to_parquet")
