@@ -69,8 +69,8 @@ class Body(BodyFrequencyDomain, BodyTimeDomain):
     stiffness
         Additional linear stiffness (n, n), e.g. a global mooring matrix.
     kernel
-        Retardation kernel (:class:`KernelLike`); computed with ``fost.retardation`` when needed
-        and not given.
+        Retardation kernel (:class:`KernelLike`); when needed and not given, computed with
+        ``fost.retardation`` at t = 0, 0.05, ..., 60 s (:attr:`kernel`).
     state_space
         Radiation realisation (:class:`StateSpaceLike`); fitted with ``fost.fit_state_space``
         when needed and not given.

@@ -19,7 +19,11 @@ from ..errors import InputError
 from .assembly import BodyAssembly
 from .protocols import KernelLike, StateSpaceLike
 
-__all__ = ["BodyTimeDomain"]
+__all__ = ["DEFAULT_KERNEL_DURATION", "DEFAULT_KERNEL_STEP", "BodyTimeDomain"]
+
+#: Length (s) and step (s) of the kernel a body computes when none is given (:attr:`kernel`).
+DEFAULT_KERNEL_DURATION = 60.0
+DEFAULT_KERNEL_STEP = 0.05
 
 
 @dataclass(frozen=True)
@@ -43,11 +47,17 @@ class BodyTimeDomain(BodyAssembly):
     # ------------------------------------------------------------------ time domain
     @property
     def kernel(self) -> KernelLike:
-        """The retardation kernel (computed on first use with ``fost.retardation``)."""
+        """The retardation kernel: the one given, else computed on first use.
+
+        Computed with ``fost.retardation`` and its default settings at t = 0, 0.05, ..., 60 s
+        (:data:`DEFAULT_KERNEL_DURATION`, :data:`DEFAULT_KERNEL_STEP`); give ``kernel=`` to
+        :class:`~fost.Body` for another length or step (e.g. a hull whose kernel has not
+        decayed by 60 s). The convolution interpolates the kernel to the run's time step.
+        """
         if self._kernel is None:
             from ..kernel import retardation
 
-            t = np.arange(0.0, 60.0 + 1e-9, 0.05)
+            t = np.arange(0.0, DEFAULT_KERNEL_DURATION + 1e-9, DEFAULT_KERNEL_STEP)
             kern: KernelLike = retardation(self.hydro, t)
             self._kernel = kern
             return kern
