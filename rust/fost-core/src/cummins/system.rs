@@ -161,7 +161,13 @@ impl System {
                 }
             }
         }
-        let m = DMatrix::from_fn(nn, nn, |i, j| spec.mass[[i, j]]);
+        let mut m = DMatrix::from_fn(nn, nn, |i, j| spec.mass[[i, j]]);
+        if let Radiation::Convolution(k) = &spec.radiation {
+            // the memory integral's lag-0 end correction (cummins::memory)
+            for (i, j, v) in k.mass_correction() {
+                m[(i, j)] += v;
+            }
+        }
         let inv = m.cholesky().ok_or_else(|| FostError::input("mass", "not positive definite"))?.inverse();
         let dense_d = spec.damping.iter().copied().collect();
         let dense_c = spec.stiffness.iter().copied().collect();

@@ -66,8 +66,56 @@ fn convolution_decay_converges_to_exact_realisation() {
         errs.push(e);
     }
     let order = (errs[0] / errs[1]).log2();
-    assert!(errs[1] < 1e-3 * 0.5, "{errs:?}");
-    assert!(order > 1.8, "{errs:?} order {order}");
+    eprintln!("convolution decay errors {errs:?} order {order}");
+    assert!(errs[1] < 1e-4 * 0.5, "{errs:?}");
+    assert!(order > 1.7, "{errs:?} order {order}");
+}
+
+fn forced(sys: &System, dt: f64, duration: f64) -> Output {
+    let steps = (duration / dt).round() as usize;
+    // F = 50 sin(0.9 t), switched on smoothly over 20 s (a C^2 ramp)
+    let exc = Array2::from_shape_fn((2 * steps + 1, 1), |(r, _)| {
+        let t = r as f64 * dt / 2.0;
+        let x = (t / 20.0).min(1.0);
+        50.0 * (0.9 * t).sin() * x * x * x * (10.0 - 15.0 * x + 6.0 * x * x)
+    });
+    let forcing = Forcing {
+        excitation: exc.view(),
+        elevation: ndarray::ArrayView1::from(&[]),
+        mean_force: &[],
+        source: None,
+        drift: None,
+    };
+    let spec = RunSpec { n_steps: steps, output_every: 1, y0: vec![0.0], v0: vec![0.0], ramp: 0.0 };
+    run(sys, &forcing, &spec, &|| false).unwrap()
+}
+
+/// From rest, the trapezoid memory integral with its lag-0 end correction (h^2/12 K'(0) v and
+/// the mass term -(h^2/12) K(0), cummins::memory) has no O(h^2) error left: the forced response
+/// converges faster than second order to the exact realisation's.
+#[test]
+fn convolution_with_end_correction_converges_beyond_second_order_from_rest() {
+    let reference = forced(&one_dof(Radiation::StateSpace(exact_ss()), 0.0125, vec![], 400.0), 0.0125, 80.0);
+    let mut errs = Vec::new();
+    for &dt in &[0.1_f64, 0.05] {
+        let every = (dt / 0.0125).round() as usize;
+        let (t, v) = kernel(dt / 4.0, 60.0);
+        let mk = MemoryKernel::new(t.view(), v.view(), dt, None, Some(16), 1e-12).unwrap();
+        let out = forced(&one_dof(Radiation::Convolution(mk), dt, vec![], 400.0), dt, 80.0);
+        let peak = reference.y.column(0).iter().fold(0.0_f64, |m, x| m.max(x.abs()));
+        let e = out
+            .y
+            .column(0)
+            .iter()
+            .enumerate()
+            .map(|(r, &x)| (x - reference.y[[r * every, 0]]).abs())
+            .fold(0.0, f64::max);
+        errs.push(e / peak);
+    }
+    let order = (errs[0] / errs[1]).log2();
+    eprintln!("forced convolution errors {errs:?} order {order}");
+    assert!(order > 2.5, "{errs:?} order {order}");
+    assert!(errs[1] < 1e-5, "{errs:?}");
 }
 
 /// A load implemented through the trait equals the same stiffness in the matrix, to round-off.

@@ -10,6 +10,7 @@ pub mod hankel;
 pub mod modal;
 pub mod residues;
 pub mod shared;
+pub mod vector_fit;
 
 pub use fit::{fit, FitSettings, Fits, FrequencyData, PairFit};
 pub use modal::Mode;

@@ -233,8 +233,11 @@ pub struct SharedFit {
     pub converged: bool,
     /// Right-half-plane poles reflected in the kept model.
     pub reflected: usize,
-    /// Order of the ERA model before balanced truncation.
+    /// Order of the model before balanced truncation (ERA's, or the vector fit's).
     pub era_order: usize,
+    /// How the poles were found: `"era"` (eigensystem realisation of the impulse response) or
+    /// `"vector_fit"` (vector fitting of its transform, where ERA met no tolerance).
+    pub method: &'static str,
     /// Hankel singular values of the block Hankel matrix, relative to the largest.
     pub hankel_sv: Vec<f64>,
     /// DOFs that take part (the others are excluded or have no kernel).
@@ -264,6 +267,8 @@ struct Problem {
 
 struct MotionGrid {
     omega: Vec<f64>,
+    /// the body's resonances inside the band ([`resonances`])
+    natural: Vec<f64>,
     /// L(w) = W Z(w)^-1 E_hull S^-1 (nn x na) for each w
     left: Vec<DMatrix<Complex64>>,
     /// right scaling S^-1 W^-1 restricted to the active DOFs (na)
@@ -289,7 +294,7 @@ fn era_candidate(
     prob: &Problem,
 ) -> Option<(Realisation, usize)> {
     let ad = DMatrix::from_fn(r, r, |i, j| w[(i, j)] / (sv[i] * sv[j]).sqrt());
-    to_modal(&ad, min_decay, &prob.h, &prob.th, |l| {
+    to_modal(&ad, min_decay, Residues::Time(&prob.h, &prob.th), |l| {
         // no continuous counterpart / decays by 100 in one sample
         if (l.im.abs() < 1e-12 && l.re <= 0.0) || l.norm() < 1e-2 {
             None
@@ -312,19 +317,53 @@ fn era_candidate(
 fn to_modal(
     a: &DMatrix<f64>,
     min_decay: f64,
-    h: &Array3<f64>,
-    th: &[f64],
+    data: Residues,
     map: impl Fn(Complex64) -> Option<Complex64>,
 ) -> Option<(Realisation, usize)> {
     let r = a.nrows();
-    let na = h.shape()[1];
     let fa = faer::Mat::<f64>::from_fn(r, r, |i, j| a[(i, j)]);
-    let eig = fa.eigenvalues().ok()?;
+    let eig: Vec<Complex64> = fa.eigenvalues().ok()?;
+    from_poles(&eig, min_decay, data, map)
+}
+
+/// Where the residues of a modal realisation are fitted by linear least squares.
+#[derive(Clone, Copy)]
+enum Residues<'a> {
+    /// Kernel samples h (N, na, na) at the times th.
+    Time(&'a Array3<f64>, &'a [f64]),
+    /// Samples of the kernel's transform with row weights (vector fitting).
+    Frequency(&'a FreqSamples),
+}
+
+impl Residues<'_> {
+    fn na(&self) -> usize {
+        match self {
+            Residues::Time(h, _) => h.shape()[1],
+            Residues::Frequency(f) => f.h.shape()[1],
+        }
+    }
+}
+
+/// The scaled kernel's transform K^(i w) (nw, na, na) on the vector-fitting grid.
+struct FreqSamples {
+    omega: Vec<f64>,
+    weight: Vec<f64>,
+    h: Array3<Complex64>,
+}
+
+/// [`to_modal`] from a list of eigenvalues (each complex pair once or twice, repeated poles
+/// repeated).
+fn from_poles(
+    eig: &[Complex64],
+    min_decay: f64,
+    data: Residues,
+    map: impl Fn(Complex64) -> Option<Complex64>,
+) -> Option<(Realisation, usize)> {
+    let na = data.na();
     // (pole, multiplicity): real poles have w = 0
     let mut clusters: Vec<(f64, f64, usize)> = Vec::new();
     let mut reflected = 0;
-    for l in eig {
-        let l: Complex64 = l;
+    for &l in eig {
         let tiny = 1e-9 * l.norm().max(1e-300);
         if l.im < -tiny {
             continue; // listed with its conjugate
@@ -355,31 +394,63 @@ fn to_modal(
     if clusters.is_empty() {
         return None;
     }
-    // least squares for the residues: one design matrix, na^2 right-hand sides
+    // least squares for the residues: one design matrix, na^2 right-hand sides; the columns
+    // are the terms e^{sigma t} (P cos wt + Q sin wt) (Q = 0 for a real pole) or their
+    // transforms (i w - sigma) / ((i w - sigma)^2 + w_n^2) and w_n / ((i w - sigma)^2 + w_n^2)
     let ncol: usize = clusters.iter().map(|c| if c.1 == 0.0 { 1 } else { 2 }).sum();
-    let nh = th.len();
-    let phi = DMatrix::from_fn(nh, ncol, |k, col| {
-        let mut q = 0;
-        for c in &clusters {
-            let e = (c.0 * th[k]).exp();
-            if c.1 == 0.0 {
-                if q == col {
-                    return e;
+    let (phi, y) = match data {
+        Residues::Time(h, th) => {
+            let phi = DMatrix::from_fn(th.len(), ncol, |k, col| {
+                let mut q = 0;
+                for c in &clusters {
+                    let e = (c.0 * th[k]).exp();
+                    if c.1 == 0.0 {
+                        if q == col {
+                            return e;
+                        }
+                        q += 1;
+                    } else {
+                        if q == col {
+                            return e * (c.1 * th[k]).cos();
+                        }
+                        if q + 1 == col {
+                            return e * (c.1 * th[k]).sin();
+                        }
+                        q += 2;
+                    }
                 }
-                q += 1;
-            } else {
-                if q == col {
-                    return e * (c.1 * th[k]).cos();
-                }
-                if q + 1 == col {
-                    return e * (c.1 * th[k]).sin();
-                }
-                q += 2;
-            }
+                0.0
+            });
+            (phi, DMatrix::from_fn(th.len(), na * na, |k, ij| h[[k, ij / na, ij % na]]))
         }
-        0.0
-    });
-    let y = DMatrix::from_fn(nh, na * na, |k, ij| h[[k, ij / na, ij % na]]);
+        Residues::Frequency(fs) => {
+            let nw = fs.omega.len();
+            let cols: Vec<Vec<Complex64>> = fs
+                .omega
+                .iter()
+                .map(|&w| {
+                    let mut row = Vec::with_capacity(ncol);
+                    for c in &clusters {
+                        let z = Complex64::new(-c.0, w);
+                        if c.1 == 0.0 {
+                            row.push(1.0 / z);
+                        } else {
+                            let d = 1.0 / (z * z + c.1 * c.1);
+                            row.push(z * d);
+                            row.push(c.1 * d);
+                        }
+                    }
+                    row
+                })
+                .collect();
+            let part = |z: Complex64, row: usize| if row < nw { z.re } else { z.im };
+            let phi = DMatrix::from_fn(2 * nw, ncol, |row, col| part(cols[row % nw][col] * fs.weight[row % nw], row));
+            let y = DMatrix::from_fn(2 * nw, na * na, |row, ij| {
+                part(fs.h[[row % nw, ij / na, ij % na]] * fs.weight[row % nw], row)
+            });
+            (phi, y)
+        }
+    };
     let svd = phi.svd(true, true);
     let eps = 1e-13 * svd.singular_values.max();
     let coef = svd.solve(&y, eps).ok()?;
@@ -630,8 +701,7 @@ fn sqrt_factor(g: &DMatrix<f64>) -> DMatrix<f64> {
 /// Balanced truncations of a stable modal realisation: a closure giving the order-k model.
 fn balanced<'p>(
     real: &Realisation,
-    h: &'p Array3<f64>,
-    th: &'p [f64],
+    data: Residues<'p>,
 ) -> Option<impl Fn(usize, f64) -> Option<(Realisation, usize)> + 'p> {
     let r = real.order();
     let b = DMatrix::from_fn(r, real.b.ncols(), |i, j| real.b[[i, j]]);
@@ -660,7 +730,7 @@ fn balanced<'p>(
             (0..r).map(|m| u[(m, q)] * lq[(j, m)]).sum::<f64>() / s[q].sqrt()
         });
         let ak = &ti * &a * &t;
-        to_modal(&ak, min_decay, h, th, Some)
+        to_modal(&ak, min_decay, data, Some)
     })
 }
 
@@ -730,6 +800,7 @@ pub fn fit_shared(
         converged: true,
         reflected: 0,
         era_order: 0,
+        method: "era",
         hankel_sv,
         dofs: dofs.clone(),
     };
@@ -806,7 +877,7 @@ pub fn fit_shared(
             best = Some((real, refl, e, Problem::score(&e)));
         }
     }
-    let converged = chosen.is_some() || first_accurate.is_some();
+    let mut converged = chosen.is_some() || first_accurate.is_some();
     let (mut real, mut refl, mut err) = match (chosen, first_accurate, best) {
         (Some(c), _, _) => c,
         (None, Some(f), _) => (f.0, f.1, f.2),
@@ -819,7 +890,7 @@ pub fn fit_shared(
     let era_order = real.order();
     // balanced truncation to the smallest order that still meets the tolerances
     if converged && real.order() > 1 {
-        if let Some(reduce) = balanced(&real, &prob.h, &prob.th) {
+        if let Some(reduce) = balanced(&real, Residues::Time(&prob.h, &prob.th)) {
             let need_passive = err.min_damping >= -1e-3;
             for kk in 1..real.order() {
                 let Some((mut red, rr)) = reduce(kk, min_decay) else { continue };
@@ -837,6 +908,39 @@ pub fn fit_shared(
                         break;
                     }
                 }
+            }
+        }
+    }
+    let mut era_order = era_order;
+    let mut method = "era";
+    if !(converged && err.min_damping >= -1e-3) {
+        // ERA found no accurate passive model (BEM kernels with fast initial decays): vector
+        // fitting of the kernel's transform
+        let w_top = prob.freq.as_ref().map_or(std::f64::consts::PI / (4.0 * dt), |f| f.0[f.0.len() - 1]);
+        let natural = prob.motion.as_ref().map_or(vec![], |m| m.natural.clone());
+        let mut fs = vf_samples(&prob.tfull, &prob.kfull, w_top, &natural);
+        if let Some(m) = &motion {
+            // weight each frequency by how much a kernel error there moves the body, so that
+            // the fit is tight at the lightly damped resonances (motion_error's tolerance)
+            // and no looser than the unit weight elsewhere (the K and B tolerances)
+            let sens = motion_sensitivity(m, &dofs, &scale, &fs);
+            let ratio = st.tol / m.tol;
+            for (w, s) in fs.weight.iter_mut().zip(sens) {
+                *w = (ratio * s).max(1.0);
+            }
+        }
+        // poles faster than this are slowed to it: RK4 at the kernel's step stays well inside
+        // its stability region (|s dt| <= 1 against 2.78)
+        let max_decay = (4.0 * w_top).min(1.0 / dt);
+        if let Some((vr, vrefl, ve, vorder)) = vf_search(&prob, &fs, st, min_decay, max_decay) {
+            let passive = ve.min_damping >= -1e-3;
+            if passive || !converged {
+                real = vr;
+                refl = vrefl;
+                err = ve;
+                era_order = vorder;
+                converged = true;
+                method = "vector_fit";
             }
         }
     }
@@ -860,9 +964,76 @@ pub fn fit_shared(
         converged,
         reflected: refl,
         era_order,
+        method,
         hankel_sv,
         dofs,
     })
+}
+
+/// Vector-fitting candidates ([`super::vector_fit`]): common poles of the scaled kernel's
+/// transform from 4, 6, 8, 10, 12 and 16 starting pairs (12 relocations each), every pole's
+/// residue matrix fitted at full rank by least squares on the transform, then balanced
+/// truncation to the smallest order that meets the tolerances, its residues refitted on the
+/// transform. The first accurate passive model (fewest starting pairs) is returned, else the
+/// smallest accurate one, with its order before truncation.
+fn vf_search(
+    prob: &Problem,
+    fs: &FreqSamples,
+    st: &FitSettings,
+    min_decay: f64,
+    max_decay: f64,
+) -> Option<(Realisation, usize, SharedError, usize)> {
+    let na = prob.na;
+    let responses: Vec<Vec<Complex64>> = (0..na)
+        .flat_map(|a| (a..na).map(move |b| (a, b)))
+        .filter(|&(a, b)| prob.kfull.index_axis(ndarray::Axis(2), b).column(a).iter().any(|v| v.abs() > 1e-6))
+        .map(|(a, b)| (0..fs.omega.len()).map(|r| fs.h[[r, a, b]]).collect())
+        .collect();
+    if responses.is_empty() {
+        return None;
+    }
+    let mut fallback: Option<(Realisation, usize, SharedError, usize)> = None;
+    for n_pairs in [4, 6, 8, 10, 12, 16] {
+        let Some(poles) = super::vector_fit::common_poles(&fs.omega, &fs.weight, &responses, n_pairs, 12, max_decay)
+        else {
+            continue;
+        };
+        // each pole at full rank: na copies, which the clustering keeps as one pole of
+        // multiplicity na
+        let eig: Vec<Complex64> = poles.iter().flat_map(|&p| std::iter::repeat_n(p, na)).collect();
+        let Some((full, refl)) = from_poles(&eig, min_decay, Residues::Frequency(fs), Some) else { continue };
+        let e = prob.evaluate(&full, true, false);
+        if !prob.accurate(&e, st) {
+            continue;
+        }
+        let mut pick = None;
+        if let Some(reduce) = balanced(&full, Residues::Frequency(fs)) {
+            for k in 1..full.order().min(st.max_order + 1) {
+                let Some((red, rr)) = reduce(k, min_decay) else { continue };
+                if red.order() > st.max_order {
+                    break;
+                }
+                let e = prob.evaluate(&red, true, false);
+                if prob.accurate(&e, st) {
+                    pick = Some((red, rr));
+                    break;
+                }
+            }
+        }
+        let (model, rr) = match pick {
+            Some(p) => p,
+            None if full.order() <= st.max_order => (full.clone(), refl),
+            None => continue,
+        };
+        let e = prob.evaluate(&model, true, true);
+        if e.min_damping >= -1e-3 {
+            return Some((model, rr, e, full.order()));
+        }
+        if fallback.is_none() {
+            fallback = Some((model, rr, e, full.order()));
+        }
+    }
+    fallback
 }
 
 /// The data of the candidate evaluation (scaled, active DOFs).
@@ -904,8 +1075,136 @@ fn problem(
     Ok(Problem { na, h, th, kfull: kfull.clone(), tfull, freq: freq_s, motion: motion_grid, passivity_grid, bscale })
 }
 
-/// The motion grid: the data band (300 points up to `w_top`) and the body's undamped natural
-/// frequencies below it; Z^-1 and the sampled kernel's transform at each.
+/// Transform of the sampled kernel over its length (scaled DOFs, (na, na)): the trapezoid rule
+/// with the Euler-Maclaurin end correction -dt^2/12 (f'(T) - f'(0)), f = K e^{-iwt},
+/// f'(0) = K'(0) - i w K(0) (K' by the one-sided second-order difference; f'(T) ~ 0 for a
+/// kernel that has decayed), so that it is O(dt^4), not O(dt^2).
+fn sampled_transform(t: &[f64], kfull: &Array3<f64>, w: f64) -> DMatrix<Complex64> {
+    let (nt, na) = (t.len(), kfull.shape()[1]);
+    let dt = if nt > 1 { t[1] - t[0] } else { 1.0 };
+    let mut kh = DMatrix::<Complex64>::zeros(na, na);
+    if nt >= 3 {
+        for a in 0..na {
+            for b in 0..na {
+                let (k0, k1, k2) = (kfull[[0, a, b]], kfull[[1, a, b]], kfull[[2, a, b]]);
+                let dk0 = (-3.0 * k0 + 4.0 * k1 - k2) / (2.0 * dt);
+                kh[(a, b)] += Complex64::new(dk0, -w * k0) * (dt * dt / 12.0);
+            }
+        }
+    }
+    for r in 0..nt {
+        let wt = if r == 0 || r == nt - 1 { 0.5 * dt } else { dt };
+        let e = Complex64::from_polar(wt, -w * t[r]);
+        for a in 0..na {
+            for b in 0..na {
+                let v = kfull[[r, a, b]];
+                if v != 0.0 {
+                    kh[(a, b)] += e * v;
+                }
+            }
+        }
+    }
+    kh
+}
+
+/// The vector-fitting grid: 40 log-spaced points from pi / T (T the kernel's length) to
+/// w_top / 300, 300 uniform ones up to w_top (the data band), 79 log-spaced ones up to
+/// 10 w_top (at most the kernel's Nyquist frequency: the sampled kernel's fast initial decay
+/// lives there), and the body's natural frequencies with shoulders; unit row weights.
+fn vf_samples(t: &[f64], kfull: &Array3<f64>, w_top: f64, extra: &[f64]) -> FreqSamples {
+    let nt = t.len();
+    let dt = if nt > 1 { t[1] - t[0] } else { 1.0 };
+    let t_end = t[nt - 1].max(dt);
+    let geom = |a: f64, b: f64, n: usize, k: usize| a * (b / a).powf(k as f64 / n as f64);
+    let w0 = std::f64::consts::PI / t_end;
+    let mut omega: Vec<f64> = Vec::new();
+    if w0 < w_top / 300.0 {
+        omega.extend((0..40).map(|k| geom(w0, w_top / 300.0, 40, k)));
+    }
+    omega.extend((1..=300).map(|k| w_top * k as f64 / 300.0));
+    let w_max = (10.0 * w_top).min(std::f64::consts::PI / dt);
+    if w_max > w_top {
+        omega.extend((1..80).map(|k| geom(w_top, w_max, 79, k)));
+    }
+    // each resonance with shoulders at 0.1 % to 10 % (a lightly damped peak is narrow)
+    for &wn in extra.iter().filter(|&&w| w > 0.0 && w < w_max) {
+        omega.extend([0.9, 0.97, 0.99, 0.997, 0.999, 1.0, 1.001, 1.003, 1.01, 1.03, 1.1].map(|f| f * wn));
+    }
+    omega.sort_by(f64::total_cmp);
+    let na = kfull.shape()[1];
+    let mut h = Array3::<Complex64>::zeros((omega.len(), na, na));
+    for (r, &w) in omega.iter().enumerate() {
+        let kh = sampled_transform(t, kfull, w);
+        for a in 0..na {
+            for b in 0..na {
+                h[[r, a, b]] = kh[(a, b)];
+            }
+        }
+    }
+    FreqSamples { weight: vec![1.0; omega.len()], omega, h }
+}
+
+/// max_j (S^-1 W^-1)_j w ||W Z(w)^-1 E_hull S^-1||_F at one frequency (the bound of
+/// motion_error per unit kernel error, module docs), with Z from the body's matrices and the
+/// scaled kernel transform `kh` (na, na) at w.
+fn sensitivity_at(m: &Motion, dofs: &[usize], scale: &[f64], kh: impl Fn(usize, usize) -> Complex64, w: f64) -> f64 {
+    let nn = m.mass.nrows();
+    let wdiag = |i: usize| m.mass[[i, i]].abs().sqrt().max(f64::MIN_POSITIVE);
+    let right = dofs.iter().enumerate().map(|(a, &i)| 1.0 / (scale[a] * wdiag(i))).fold(0.0, f64::max);
+    let mut z = DMatrix::<Complex64>::from_fn(nn, nn, |i, j| {
+        Complex64::new(m.stiffness[[i, j]] - w * w * m.mass[[i, j]], w * m.damping[[i, j]])
+    });
+    for (a, &i) in dofs.iter().enumerate() {
+        for (b, &j) in dofs.iter().enumerate() {
+            z[(i, j)] += Complex64::new(0.0, w) * kh(a, b) / (scale[a] * scale[b]);
+        }
+    }
+    let Some(zi) = z.try_inverse() else { return 0.0 };
+    let mut l2 = 0.0;
+    for i in 0..nn {
+        for (a, &j) in dofs.iter().enumerate() {
+            l2 += (zi[(i, j)] * wdiag(i) / scale[a]).norm_sqr();
+        }
+    }
+    w * l2.sqrt() * right
+}
+
+/// [`sensitivity_at`] at every frequency of `fs`.
+fn motion_sensitivity(m: &Motion, dofs: &[usize], scale: &[f64], fs: &FreqSamples) -> Vec<f64> {
+    fs.omega.iter().enumerate().map(|(r, &w)| sensitivity_at(m, dofs, scale, |a, b| fs.h[[r, a, b]], w)).collect()
+}
+
+/// The body's resonances: near each undamped natural frequency w_n of (M, C) (A_inf in M), the
+/// peak of [`sensitivity_at`] on a fine scan over [0.8, 1.2] w_n, refined by golden-section
+/// search. The kernel's added mass A(w) - A_inf and the damping move the peak off w_n, and a
+/// lightly damped peak is far narrower than any fixed grid.
+fn resonances(t: &[f64], kfull: &Array3<f64>, dofs: &[usize], scale: &[f64], m: &Motion, natural: &[f64]) -> Vec<f64> {
+    let sens = |w: f64| {
+        let kh = sampled_transform(t, kfull, w);
+        sensitivity_at(m, dofs, scale, |a, b| kh[(a, b)], w)
+    };
+    let mut out = Vec::new();
+    for &wn in natural {
+        let grid: Vec<f64> = (0..=80).map(|k| wn * (0.8 + 0.4 * k as f64 / 80.0)).collect();
+        let vals: Vec<f64> = grid.iter().map(|&w| sens(w)).collect();
+        let Some(k) = (0..vals.len()).max_by(|&a, &b| vals[a].total_cmp(&vals[b])) else { continue };
+        let (mut lo, mut hi) = (grid[k.saturating_sub(1)], grid[(k + 1).min(grid.len() - 1)]);
+        let g = 0.5 * (5.0_f64.sqrt() - 1.0);
+        for _ in 0..30 {
+            let (x1, x2) = (hi - g * (hi - lo), lo + g * (hi - lo));
+            if sens(x1) > sens(x2) {
+                hi = x2;
+            } else {
+                lo = x1;
+            }
+        }
+        out.push(0.5 * (lo + hi));
+    }
+    out
+}
+
+/// The motion grid: the data band (300 points up to `w_top`) and the body's resonances below it
+/// ([`resonances`], with shoulders); Z^-1 and the sampled kernel's transform at each.
 fn motion_grid(
     t: &[f64],
     kfull: &Array3<f64>,
@@ -920,49 +1219,28 @@ fn motion_grid(
     let stiff = DMatrix::from_fn(nn, nn, |i, j| m.stiffness[[i, j]]);
     let damp = DMatrix::from_fn(nn, nn, |i, j| m.damping[[i, j]]);
     let mut omega: Vec<f64> = (1..=300).map(|k| w_top * k as f64 / 300.0).collect();
+    let mut natural = Vec::new();
     if let Some(inv) = mass.clone().try_inverse() {
         for l in (&inv * &stiff).complex_eigenvalues().iter() {
             if l.re > 0.0 && l.im.abs() < 1e-6 * l.re {
                 let wn = l.re.sqrt();
                 if wn < w_top {
-                    omega.push(wn);
+                    natural.push(wn);
                 }
             }
         }
     }
+    let natural = resonances(t, kfull, dofs, scale, m, &natural);
+    // each resonance with shoulders at 0.1 %, 0.3 %, 1 % and 3 %
+    for &wn in &natural {
+        omega.extend([0.97, 0.99, 0.997, 0.999, 1.0, 1.001, 1.003, 1.01, 1.03].map(|f| f * wn));
+    }
     omega.sort_by(f64::total_cmp);
     let wdiag: Vec<f64> = (0..nn).map(|i| mass[(i, i)].abs().sqrt().max(f64::MIN_POSITIVE)).collect();
-    let nt = t.len();
-    let dt = if nt > 1 { t[1] - t[0] } else { 1.0 };
     let mut left = Vec::with_capacity(omega.len());
     let mut kref = Vec::with_capacity(omega.len());
     for &w in &omega {
-        // transform of the sampled kernel over its length (scaled DOFs): the trapezoid rule
-        // with the Euler-Maclaurin end correction -dt^2/12 (f'(T) - f'(0)), f = K e^{-iwt},
-        // f'(0) = K'(0) - i w K(0) (K' by the one-sided second-order difference; f'(T) ~ 0
-        // for a kernel that has decayed), so that the reference is O(dt^4), not O(dt^2).
-        let mut kh = DMatrix::<Complex64>::zeros(na, na);
-        if nt >= 3 {
-            for a in 0..na {
-                for b in 0..na {
-                    let (k0, k1, k2) = (kfull[[0, a, b]], kfull[[1, a, b]], kfull[[2, a, b]]);
-                    let dk0 = (-3.0 * k0 + 4.0 * k1 - k2) / (2.0 * dt);
-                    kh[(a, b)] += Complex64::new(dk0, -w * k0) * (dt * dt / 12.0);
-                }
-            }
-        }
-        for r in 0..nt {
-            let wt = if r == 0 || r == nt - 1 { 0.5 * dt } else { dt };
-            let e = Complex64::from_polar(wt, -w * t[r]);
-            for a in 0..na {
-                for b in 0..na {
-                    let v = kfull[[r, a, b]];
-                    if v != 0.0 {
-                        kh[(a, b)] += e * v;
-                    }
-                }
-            }
-        }
+        let kh = sampled_transform(t, kfull, w);
         // Z = C - w^2 M + i w D + i w K^ (physical units, hull block from the scaled kernel)
         let mut z = DMatrix::<Complex64>::from_fn(nn, nn, |i, j| {
             Complex64::new(stiff[(i, j)] - w * w * mass[(i, j)], w * damp[(i, j)])
@@ -983,7 +1261,7 @@ fn motion_grid(
         kref.push(kh);
     }
     let right: Vec<f64> = dofs.iter().enumerate().map(|(a, &i)| 1.0 / (scale[a] * wdiag[i])).collect();
-    Ok(MotionGrid { omega, left, right, kref, tol: m.tol })
+    Ok(MotionGrid { omega, natural, left, right, kref, tol: m.tol })
 }
 
 #[cfg(test)]
@@ -1082,7 +1360,7 @@ mod tests {
         sys.c = ndarray::concatenate![ndarray::Axis(1), sys.c, extra_c];
         let t: Vec<f64> = (0..400).map(|k| k as f64 * 0.1).collect();
         let h = sys.impulse(&t);
-        let reduce = balanced(&sys, &h, &t).unwrap();
+        let reduce = balanced(&sys, Residues::Time(&h, &t)).unwrap();
         let (red, _) = reduce(5, 0.0).unwrap();
         assert_eq!(red.order(), 5);
         assert!(red.poles.iter().all(|p| p.decay() > 0.0));
