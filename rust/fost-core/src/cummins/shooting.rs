@@ -390,6 +390,16 @@ mod tests {
         assert_eq!(log.polls.load(Ordering::Relaxed), d + 3);
     }
 
+    /// An ensemble of seas needs causal loads: a periodic system is refused before any run.
+    #[test]
+    fn an_ensemble_refuses_a_periodic_system() {
+        use crate::ensemble::{run_many, Job, Keep, Progress};
+        let (sys, _, _) = pole_system(5.0, 40, 2, true);
+        let job = |_| -> Result<Job> { panic!("no run may start") };
+        let r = run_many(&sys, 2, job, &rest(80), Keep::Series, Some(1), &Progress::default());
+        assert_eq!(input_field(r), "loads");
+    }
+
     /// A cancelled shooting stops at its next one-period run.
     #[test]
     fn shooting_is_cancelled_between_one_period_runs() {

@@ -1,0 +1,160 @@
+"""Progress of one long run: the steps of a marching run, the one-period runs of a shooting
+(``tank_model="kernel"``), reported from the core without holding the GIL in its loop."""
+
+from __future__ import annotations
+
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+import pytest
+from closed_form import hull6, kernel
+
+import fost
+import fost.examples
+import fost.progress
+
+
+@pytest.fixture(scope="module")
+def filled():
+    return fost.examples.fost_tank(0.4, "filled")
+
+
+@pytest.fixture(scope="module")
+def hull():
+    hd, terms = hull6()
+    return fost.Body(
+        hd,
+        kernel=kernel(terms, 6, np.arange(0, 60.0001, 0.05)),
+        moorings=[fost.MooringStiffness(np.diag([2e5, 2e5, 0, 0, 0, 3e7]))],
+    )
+
+
+def _check(calls: list[tuple[int, int]]) -> None:
+    """Reports were made, done never falls, never exceeds the total, and ends at it."""
+    assert calls, "no progress reported"
+    dones = [d for d, _ in calls]
+    assert dones == sorted(dones), calls
+    assert all(d <= t for d, t in calls), calls
+    assert calls[-1][0] == calls[-1][1], calls
+
+
+def test_a_marching_run_reports_its_steps(filled):
+    """40 000 steps (about 0.7 s here, the reports every 0.1 s): the count moves during the run
+    and ends at the run's steps."""
+    calls: list[tuple[int, int]] = []
+    fost.simulate(
+        filled,
+        fost.RegularWave(0.5, 9.0),
+        2000.0,
+        0.05,
+        on_progress=lambda d, t: calls.append((d, t)),
+    )
+    _check(calls)
+    assert calls[-1] == (40000, 40000)
+    assert {t for _, t in calls} == {40000}
+    assert len(calls) >= 2 and 0 < calls[0][0] < 40000, calls
+
+
+def test_a_shooting_run_reports_its_one_period_runs(filled):
+    """The kernel model's run: the shooting's one-period runs (40 steps each: the first, one per
+    unknown of the periodic state, at least N_P of them, one per Newton step) and the final run's
+    80 steps, out of a total that may grow (the exact mooring geometry asks a second Newton
+    step) and is reached at the end."""
+    calls: list[tuple[int, int]] = []
+    res = fost.simulate(
+        filled,
+        fost.RegularWave(0.05, 8.0),
+        16.0,
+        0.2,
+        tank_model="kernel",
+        second_order=None,
+        on_progress=lambda d, t: calls.append((d, t)),
+    )
+    _check(calls)
+    n_p, n_steps = 40, 80
+    assert calls[-1][1] >= (n_p + 2) * n_p + n_steps
+    assert (calls[-1][1] - n_steps) % n_p == 0  # whole one-period runs
+    assert res.time.size == n_steps + 1
+
+
+def test_simulate_shows_a_bar_of_steps(hull, capsys):
+    fost.simulate(hull, fost.RegularWave(1.0, 9.0), 50.0, 0.05, progress=True)
+    err = capsys.readouterr().err
+    assert "simulate" in err and "1000/1000" in err and "step" in err
+
+
+def test_rao_time_domain_bar_moves_inside_each_period(filled, monkeypatch):
+    """The per-period bar takes fractional values during a period's run (the shooting's)."""
+    seen: list[float] = []
+    call = fost.progress.ProgressBar.__call__
+
+    def spy(self, done):  # type: ignore[no-untyped-def]
+        seen.append(done)
+        call(self, done)
+
+    monkeypatch.setattr(fost.progress.ProgressBar, "__call__", spy)
+    fost.rao_time_domain(filled, [8.0], 0.05, dt=0.2, tank_model="kernel", n_fit=1, progress=True)
+    assert seen[-1] == 1
+    assert any(0 < x < 1 for x in seen), seen
+    assert seen == sorted(seen)
+
+
+class _Stop(Exception):
+    pass
+
+
+def test_an_exception_from_the_progress_callback_stops_the_run(hull):
+    """A callback that raises stops a 100-hour run at its first report (about 0.1 s) and its
+    exception is raised (the path Ctrl-C takes too)."""
+
+    def stop(done: int, total: int) -> None:
+        raise _Stop(done, total)
+
+    t0 = time.perf_counter()
+    with pytest.raises(_Stop) as err:
+        fost.simulate(hull, None, 3.6e5, 0.05, output_dt=100.0, on_progress=stop)
+    assert time.perf_counter() - t0 < 30.0
+    done, total = err.value.args
+    assert total == 7_200_000 and 0 < done < total
+
+
+SCRIPT = r"""
+import sys, time
+sys.path.insert(0, {tests!r})
+import numpy as np, fost
+from closed_form import hull6, kernel
+hd, terms = hull6()
+body = fost.Body(hd, kernel=kernel(terms, 6, np.arange(0, 60.0001, 0.05)),
+                 moorings=[fost.MooringStiffness(np.diag([2e5, 2e5, 0, 0, 0, 3e7]))])
+body.prepare(0.05)
+print("ready", flush=True)
+t0 = time.perf_counter()
+try:
+    fost.simulate(body, None, 3.6e6, 0.05, output_dt=100.0, on_progress=lambda d, t: None)
+except KeyboardInterrupt:
+    print(f"interrupted after {{time.perf_counter() - t0:.2f}} s", flush=True)
+"""
+
+
+@pytest.mark.resources
+@pytest.mark.skipif(sys.platform == "win32", reason="POSIX signals")
+def test_ctrl_c_interrupts_a_run_that_reports_progress(sigint_handled):
+    """With a progress callback the run is on a worker thread: Ctrl-C still stops it."""
+    code = SCRIPT.format(tests=str(Path(__file__).parent))
+    proc = subprocess.Popen([sys.executable, "-c", code], stdout=subprocess.PIPE, text=True)
+    try:
+        assert proc.stdout is not None
+        assert proc.stdout.readline().strip() == "ready"
+        time.sleep(0.5)
+        proc.send_signal(signal.SIGINT)
+        out, _ = proc.communicate(timeout=60)
+        assert proc.returncode == 0
+        assert out.startswith("interrupted after")
+    finally:  # never leave the 1000-hour run behind, whatever failed above
+        if proc.poll() is None:
+            proc.kill()
+            proc.wait()
