@@ -224,7 +224,7 @@ pub fn march(sys: &System, forcing: &Forcing, spec: &RunSpec, probe: &dyn Probe)
 }
 
 /// Integrate one run, feeding each output sample to `rec` (the one integrator behind both
-/// [`run`] and the ensemble's streaming statistics).
+/// [`march`] and the ensemble's streaming statistics).
 pub fn run_into(
     sys: &System,
     forcing: &Forcing,
