@@ -158,3 +158,19 @@ def test_ctrl_c_interrupts_a_run_that_reports_progress(sigint_handled):
         if proc.poll() is None:
             proc.kill()
             proc.wait()
+
+
+def test_the_prepared_system_says_whether_its_runs_start_periodic(filled):
+    """The kernel model's system starts periodic (its load says so to the core); the modal and
+    frozen ones, and the kernel model of a body without tanks, march. tank_model is checked in
+    one place (fost.tank_models)."""
+    assert filled.prepare(0.2, tank_model="kernel", wave_period=8.0).system.starts_periodic
+    for model in ("modal", "frozen"):
+        assert not filled.prepare(0.2, tank_model=model, wave_period=8.0).system.starts_periodic
+    hd, terms = hull6()
+    bare = fost.Body(hd, kernel=kernel(terms, 6, np.arange(0, 60.0001, 0.2)))
+    assert not bare.prepare(0.2, tank_model="kernel").system.starts_periodic
+    with pytest.raises(fost.InputError, match="expected 'modal', 'kernel' or 'frozen'"):
+        fost.simulate(filled, fost.RegularWave(0.05, 8.0), 16.0, 0.2, tank_model="kernal")
+    with pytest.raises(fost.InputError, match="regular waves"):
+        filled.prepare(0.2, tank_model="kernel")
