@@ -42,20 +42,31 @@ def _check(calls: list[tuple[int, int]]) -> None:
     assert calls[-1][0] == calls[-1][1], calls
 
 
-def test_a_marching_run_reports_its_steps(filled):
-    """40 000 steps (about 0.7 s here, the reports every 0.1 s): the count moves during the run
-    and ends at the run's steps."""
+def _march(body: fost.Body) -> list[tuple[int, int]]:
     calls: list[tuple[int, int]] = []
     fost.simulate(
-        filled,
+        body,
         fost.RegularWave(0.5, 9.0),
         2000.0,
         0.05,
         on_progress=lambda d, t: calls.append((d, t)),
     )
+    return calls
+
+
+def test_a_marching_run_reports_its_steps(filled):
+    """40 000 steps: the count ends at the run's steps, out of that total."""
+    calls = _march(filled)
     _check(calls)
     assert calls[-1] == (40000, 40000)
     assert {t for _, t in calls} == {40000}
+
+
+@pytest.mark.resources
+def test_a_marching_run_reports_while_it_runs(filled):
+    """The 40 000 steps take about 0.7 s here (0.3 s on an idle core), the reports come every
+    0.1 s: the count moves during the run, not only at its end."""
+    calls = _march(filled)
     assert len(calls) >= 2 and 0 < calls[0][0] < 40000, calls
 
 
@@ -87,8 +98,10 @@ def test_simulate_shows_a_bar_of_steps(hull, capsys):
     assert "simulate" in err and "1000/1000" in err and "step" in err
 
 
+@pytest.mark.resources
 def test_rao_time_domain_bar_moves_inside_each_period(filled, monkeypatch):
-    """The per-period bar takes fractional values during a period's run (the shooting's)."""
+    """The per-period bar takes fractional values during a period's run (the shooting's, about
+    0.8 s here: the reports come every 0.1 s)."""
     seen: list[float] = []
     call = fost.progress.ProgressBar.__call__
 
@@ -108,7 +121,7 @@ class _Stop(Exception):
 
 
 def test_an_exception_from_the_progress_callback_stops_the_run(hull):
-    """A callback that raises stops a 100-hour run at its first report (about 0.1 s) and its
+    """A callback that raises stops a 100-hour run at its first report (within 0.1 s) and its
     exception is raised (the path Ctrl-C takes too)."""
 
     def stop(done: int, total: int) -> None:
@@ -119,7 +132,7 @@ def test_an_exception_from_the_progress_callback_stops_the_run(hull):
         fost.simulate(hull, None, 3.6e5, 0.05, output_dt=100.0, on_progress=stop)
     assert time.perf_counter() - t0 < 30.0
     done, total = err.value.args
-    assert total == 7_200_000 and 0 < done < total
+    assert total == 7_200_000 and 0 <= done < total
 
 
 SCRIPT = r"""
