@@ -188,6 +188,12 @@ def test_a_shared_fit_from_its_pole_table_is_the_closed_form():
     # the statistics are read by name; those not given are NaN or zero
     assert (fit.k_error, fit.converged, fit.era_order, fit.reflected) == (1e-3, False, 7, 0)
     assert np.isnan(fit.b_error) and np.isnan(fit.motion_error) and fit.hankel_sv.size == 0
+    assert fit.method == "era" and _core.SharedFit(table, b, c, method="vector_fit").method == (
+        "vector_fit"
+    )
+    with pytest.raises(fost.InputError) as err:
+        _core.SharedFit(table, b, c, method="prony")
+    assert err.value.field == "method"
     with pytest.raises(fost.InputError) as err:
         _core.SharedFit(table, b[:2], c)
     assert err.value.field == "b/c"
@@ -217,6 +223,7 @@ def test_a_shared_state_space_pickles_and_saves_by_name(tmp_path):
     ss.save(tmp_path / "ss.npz")
     read = fost.SharedStateSpace.load(tmp_path / "ss.npz")
     assert (read.k_error, read.era_order, read.converged) == (ss.k_error, ss.era_order, True)
+    assert read.pole_method == ss.pole_method in ("era", "vector_fit")
     assert np.array_equal(read.frequency_response([0.5]), ss.frequency_response([0.5]))
 
 

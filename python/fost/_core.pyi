@@ -312,6 +312,7 @@ class SharedFit:
         converged: bool = True,
         reflected: int = 0,
         era_order: int = 0,
+        method: Literal["era", "vector_fit"] = "era",
         hankel_sv: list[float] = ...,
     ) -> SharedFit: ...
     @property
@@ -352,7 +353,10 @@ class SharedFit:
         """Right-half-plane poles reflected in the kept model."""
     @property
     def era_order(self) -> int:
-        """Order of the ERA model before balanced truncation."""
+        """Order of the model before balanced truncation (ERA's, or the vector fit's)."""
+    @property
+    def method(self) -> Literal["era", "vector_fit"]:
+        """How the poles were found: ERA, or vector fitting where ERA met no tolerance."""
     @property
     def hankel_sv(self) -> NDArray[np.float64]:
         """Singular values of the block Hankel matrix relative to the largest."""

@@ -456,7 +456,8 @@ def fit_state_space(
             "kernel": dict(kernel.settings),
             "excluded": exclude,
             "motion_tol": motion_tol if body_matrices is not None else None,
-            "method": "shared poles: block-Hankel ERA + balanced truncation, real modal form",
+            "method": "shared poles: block-Hankel ERA (vector fitting where it fails) + balanced "
+            "truncation, real modal form",
         }
         return SharedStateSpace._of(core_fit, settings_s, kernel.dof_names)
     if method != "per_pair":

@@ -40,6 +40,8 @@ _STATS = (
     "reflected",
     "era_order",
 )
+# how the poles were found, as a report names it
+_POLE_METHODS = {"era": "ERA", "vector_fit": "vector fitting"}
 # the core realisation of each SharedStateSpace, kept beside it (not in it, so that pickles and
 # fingerprints see arrays): made from the fields on first use, or the fit itself
 _REALISATIONS: weakref.WeakKeyDictionary[SharedStateSpace, _core.SharedFit] = (
@@ -75,7 +77,10 @@ class SharedStateSpace:
     reflected
         Reflected (right-half-plane) poles.
     era_order
-        The ERA order before balanced truncation.
+        The order before balanced truncation (ERA's, or the vector fit's).
+    pole_method
+        How the poles were found: ``"era"`` (eigensystem realisation of K(t)) or
+        ``"vector_fit"`` (vector fitting of its transform, where ERA met no tolerance).
     settings, dof_names
         The options used and the DOF names.
 
@@ -94,6 +99,7 @@ class SharedStateSpace:
     converged: bool
     reflected: int
     era_order: int
+    pole_method: str = "era"
     settings: dict[str, Any] = field(default_factory=dict)
     dof_names: tuple[str, ...] = ()
 
@@ -116,6 +122,7 @@ class SharedStateSpace:
             converged=fit.converged,
             reflected=fit.reflected,
             era_order=fit.era_order,
+            pole_method=fit.method,
             settings=settings,
             dof_names=dof_names,
         )
@@ -131,6 +138,7 @@ class SharedStateSpace:
                 np.ascontiguousarray(self.b, dtype=float),
                 np.ascontiguousarray(self.c, dtype=float),
                 **{name: getattr(self, name) for name in _STATS},
+                method="vector_fit" if self.pole_method == "vector_fit" else "era",
                 hankel_sv=[float(x) for x in self.hankel_sv],
             )
         return fit
@@ -193,7 +201,8 @@ class SharedStateSpace:
         )
         return (
             f"shared-pole realisation: {self.order} states ({self.era_order} from "
-            f"ERA before balanced truncation), errors {errs}, "
+            f"{_POLE_METHODS.get(self.pole_method, self.pole_method)} before balanced "
+            f"truncation), errors {errs}, "
             f"{'passive' if self.passive else 'NOT passive'}"
             + ("" if self.converged else " (tolerances not met)")
         )
@@ -211,6 +220,7 @@ class SharedStateSpace:
             "dof_names": np.array(self.dof_names, dtype=str),
         }
         arrays.update({name: np.array(getattr(self, name)) for name in _STATS})
+        arrays["pole_method"] = np.array(self.pole_method)
         np.savez(Path(path), **arrays)
 
     @classmethod
@@ -237,6 +247,7 @@ class SharedStateSpace:
                 converged=bool(stats["converged"]),
                 reflected=int(stats["reflected"]),
                 era_order=int(stats["era_order"]),
+                pole_method=str(z["pole_method"]) if "pole_method" in z else "era",
                 settings=ast.literal_eval(str(z["settings"])),
                 dof_names=tuple(str(s) for s in z["dof_names"]),
             )

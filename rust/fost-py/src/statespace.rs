@@ -263,6 +263,7 @@ fn fit_state_space_shared<'py>(
         converged: fit.converged,
         reflected: fit.reflected,
         era_order: fit.era_order,
+        method: fit.method,
         hankel_sv: fit.hankel_sv,
     })
 }
@@ -309,6 +310,7 @@ pub struct SharedFit {
     converged: bool,
     reflected: usize,
     era_order: usize,
+    method: &'static str,
     hankel_sv: Vec<f64>,
 }
 
@@ -319,7 +321,7 @@ impl SharedFit {
     #[new]
     #[pyo3(signature = (pole_table, b, c, *, k_error=f64::NAN, b_error=f64::NAN, a_error=f64::NAN,
         motion_error=f64::NAN, min_damping=f64::NAN, converged=true, reflected=0, era_order=0,
-        hankel_sv=Vec::new()))]
+        method="era", hankel_sv=Vec::new()))]
     #[allow(clippy::too_many_arguments)]
     fn new(
         pole_table: PyReadonlyArray2<'_, f64>,
@@ -333,8 +335,19 @@ impl SharedFit {
         converged: bool,
         reflected: usize,
         era_order: usize,
+        method: &str,
         hankel_sv: Vec<f64>,
     ) -> PyResult<Self> {
+        let method = match method {
+            "era" => "era",
+            "vector_fit" => "vector_fit",
+            other => {
+                return Err(to_pyerr(FostError::input(
+                    "method",
+                    format!("expected 'era' or 'vector_fit', got {other:?}"),
+                )))
+            }
+        };
         let realisation = realisation(pole_table.as_array(), b.as_array(), c.as_array()).map_err(to_pyerr)?;
         Ok(SharedFit {
             n: realisation.b.ncols(),
@@ -343,6 +356,7 @@ impl SharedFit {
             converged,
             reflected,
             era_order,
+            method,
             hankel_sv,
         })
     }
@@ -406,10 +420,16 @@ impl SharedFit {
     fn reflected(&self) -> usize {
         self.reflected
     }
-    /// Order of the ERA model before balanced truncation.
+    /// Order of the model before balanced truncation (ERA's, or the vector fit's).
     #[getter]
     fn era_order(&self) -> usize {
         self.era_order
+    }
+    /// How the poles were found: "era" (eigensystem realisation of the impulse response) or
+    /// "vector_fit" (vector fitting of its transform, where ERA met no tolerance).
+    #[getter]
+    fn method(&self) -> &'static str {
+        self.method
     }
     /// Singular values of the block Hankel matrix relative to the largest.
     #[getter]
