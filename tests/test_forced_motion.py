@@ -19,7 +19,10 @@ def sphere() -> fost.HydroData:
 
 
 def _trapezoid_memory(k: np.ndarray, v: np.ndarray, dt: float) -> np.ndarray:
-    """mu_k = dt [sum_{l=0}^{k} K_l v_{k-l} - K_0 v_k / 2 - K_k v_0 / 2] for k < len(K)."""
+    """mu_k = dt [sum_{l=0}^{k} K_l v_{k-l} - K_0 v_k / 2 - K_k v_0 / 2] for k < len(K), plus
+    the lag-0 end correction (dt^2/12) (K'(0) v_k - K(0) v'_k) (Euler-Maclaurin; K'(0) by the
+    one-sided second-order difference, v' by second-order differences, the kernel sampled at
+    dt)."""
     nt, n = v.shape
     mu = np.zeros((nt, n))
     for kk in range(nt):
@@ -29,7 +32,9 @@ def _trapezoid_memory(k: np.ndarray, v: np.ndarray, dt: float) -> np.ndarray:
         if kk == 0:
             w[:] = 0.0
         mu[kk] = dt * np.einsum("l,lij,lj->i", w, k[: kk + 1], v[kk::-1])
-    return mu
+    dk0 = (-3.0 * k[0] + 4.0 * k[1] - k[2]) / (2.0 * dt)
+    acc = np.gradient(v, dt, axis=0, edge_order=2)
+    return mu + dt**2 / 12.0 * (v @ dk0.T - acc @ k[0].T)
 
 
 def test_memory_force_is_the_numpy_convolution_of_its_own_kernel(sphere):

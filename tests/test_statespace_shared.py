@@ -6,9 +6,8 @@
 - stability and passivity;
 - state-space runs agree with convolution runs on the standard deviation of every DOF within
   0.5 % (30-minute JONSWAP runs, the fit weighted by the body's own response): the fully
-  coupled hull (fast) and the FOST solid and filled (slow; the per-pair fit, which ``"auto"``
-  falls back to there); OC3 and RM3 are marked xfail: on their BEM kernels the shared fit does
-  not meet its tolerances yet and the per-pair fallback misses 0.5 %.
+  coupled hull (fast; ERA), the OC3 spar and RM3 as two bodies (slow; shared data; vector
+  fitting, where ERA meets no tolerance) and the FOST solid and filled (slow).
 """
 
 from __future__ import annotations
@@ -127,27 +126,18 @@ def _oc3(shared):
     return fost.Body(hd, [props], hydrostatics=restoring, moorings=[fost.MooringStiffness(k)])
 
 
-NOT_YET = pytest.mark.xfail(
-    reason="the shared fit does not yet meet its tolerances on this BEM kernel, so the body "
-    "falls back to the per-pair fit, whose error is not weighted by the motion",
-    strict=False,
-)
-
-
 @pytest.mark.slow
-@NOT_YET
 @pytest.mark.shared_data
 def test_oc3_spar_runs_agree_on_every_std(shared_data):
     body = _oc3(shared_data)
     ss = body.state_space
-    assert ss.stable, ss.report()
+    assert isinstance(ss, fost.SharedStateSpace) and ss.converged and ss.passive, ss.report()
     wave = fost.Jonswap(4.0, 10.0, gamma=1.0, seed=2)
     err = _std_agreement(body, wave, 1800.0)
     assert err < 5e-3, (err, ss.report())
 
 
 @pytest.mark.slow
-@NOT_YET
 @pytest.mark.shared_data
 def test_rm3_two_bodies_runs_agree_on_every_std(shared_data):
     from test_sim_rm3_two_body import _system

@@ -184,6 +184,13 @@ def test_extreme_values_of_a_sweep(body):
     )
     ev = fost.extreme_values(ds, method="moments", probability=0.95)
     assert ev["max_mpm"].dims == ("case", "dof")
+    # sway in head seas: maxima without spread have the degenerate fit (value, scale 0)
+    maxima = ds["max"].values
+    flat = maxima.max(axis=1) == maxima.min(axis=1)
+    assert flat.any()
+    np.testing.assert_array_equal(ev["max_mpm"].values[flat], maxima[:, 0][flat])
+    np.testing.assert_array_equal(ev["max_p"].values[flat], maxima[:, 0][flat])
+    assert (ev["max_scale"].values[flat] == 0).all() and (ev["max_scale"].values[~flat] > 0).all()
     for c in range(2):
         f = fost.fit_gumbel(ds["max"].values[c, :, 2], method="moments")
         assert ev["max_mpm"].values[c, 2] == f.most_probable

@@ -271,8 +271,18 @@ def extreme_values(
                 continue
             raise InputError(f"{name}: {arr.shape[-1]} runs per sea state; a fit needs >= 3")
         flat = np.ascontiguousarray(sign * arr.reshape(-1, arr.shape[-1]))
-        fits = _core.gumbel_fits(flat, method=m)
-        t = _fit_table(fits, float(probability), float(confidence), arr.shape[:-1])
+        # a series without spread (a DOF the sea does not excite, e.g. sway in head seas)
+        # has a degenerate distribution: every estimate is its value, the scale zero
+        spread = flat.max(axis=1) > flat.min(axis=1)
+        fits = (
+            _core.gumbel_fits(np.ascontiguousarray(flat[spread]), method=m) if spread.any() else []
+        )
+        fitted = _fit_table(fits, float(probability), float(confidence), (int(spread.sum()),))
+        t = {}
+        for key, val in fitted.items():
+            col = np.where(spread, 0.0, 0.0 if key == "scale" else flat[:, 0])
+            col[spread] = val
+            t[key] = col.reshape(arr.shape[:-1])
         if sign < 0:
             # a minimum is the maximum of -x: its bounds swap when the sign is restored
             t["mpm_lower"], t["mpm_upper"] = t["mpm_upper"], t["mpm_lower"]

@@ -8,7 +8,8 @@ integrating the body.
     F_rad(t) = -A_inf x''(t) - mu(t),   mu(t) = int_{t_0}^{t} K(t - s) x'(s) ds
 
 (Cummins 1962), split into its two parts. The memory integral is the simulator's own
-discretisation (trapezoid rule on the grid, computed in Rust, ``fost_core::cummins::forced``),
+discretisation (trapezoid rule on the grid with its Euler-Maclaurin end correction at lag 0,
+(dt^2/12) (K'(0) x'(t) - K(0) x''(t)), computed in Rust, ``fost_core::cummins::forced``),
 and the body is at rest before the first sample (no ramp: the motion is the user's). Missing
 derivatives are taken by second-order finite differences (Rust).
 
@@ -19,7 +20,8 @@ forces the body (same synthesis), but without a start-up ramp.
 ``Conv_Rdtn_CalcOutput``) sums, at time t_n, the velocity history that
 ``Conv_Rdtn_UpdateDiscState`` saved up to the *previous* step (``MaxInd = IndRdtn``, "from the
 previous time-step"), with the same trapezoid weights (halved first and last terms). Its memory
-force at t_n is therefore exactly fost's trapezoid sum of the same kernel at t_{n-1}:
+force at t_n is therefore exactly fost's trapezoid sum of the same kernel at t_{n-1}, without
+fost's end correction (an O(dt^2) term):
 ``F_HD(t_n) = -mu(t_{n-1})``, a one-step lag (a phase lag w dt for a sinusoid of frequency w).
 A sample-by-sample comparison of fost's ``memory_force`` with HydroDyn's radiation channels for
 the same prescribed motion must shift HydroDyn's by one step (or compare as dt -> 0).
@@ -158,7 +160,7 @@ def radiation_force(
         coords={"time": ("time", t, {"units": "s"}), "dof": names},
         attrs={
             "start": "at rest before time[0]; no ramp",
-            "memory_integral": "trapezoid rule on the time grid",
+            "memory_integral": "trapezoid rule on the time grid, with its lag-0 end correction",
             "kernel_length_s": float(kernel.t[-1]),
             "kernel_method": str(kernel.settings.get("method", "")),
             "rotations": "rad",

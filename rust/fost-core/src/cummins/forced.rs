@@ -3,8 +3,10 @@
 //!
 //! The memory force is the same discretisation the simulator uses ([`super::memory`]):
 //! mu(t_k) = int_0^{t_k} K(t_k - s) v(s) ds by the trapezoid rule on the step grid,
-//! h [sum_{l=0}^{k} K(l h) v_{k-l} - K(t_k) v_0 / 2 - K(0) v_k / 2], the motion at rest before
-//! t_0 (Cummins 1962; Davis & Rabinowitz 1984, sec. 2.1.4).
+//! h [sum_{l=0}^{k} K(l h) v_{k-l} - K(t_k) v_0 / 2 - K(0) v_k / 2], plus the lag-0 end
+//! correction (h^2/12) (K'(0) v_k - K(0) v'_k) (Euler-Maclaurin; the simulator puts its second
+//! term in the mass matrix; here v' is [`derivative`] of the prescribed velocity), the motion
+//! at rest before t_0 (Cummins 1962; Davis & Rabinowitz 1984, sec. 2.9).
 
 use super::memory::MemoryKernel;
 use crate::error::{FostError, Result};
@@ -26,6 +28,7 @@ pub fn memory_force(
     if n != mk.n() {
         return Err(FostError::input("velocity", format!("{n} columns for a kernel of {} DOFs", mk.n())));
     }
+    let acc = if nt >= 2 { derivative(velocity, h)? } else { Array2::zeros((nt, n)) };
     let mut run = mk.start();
     let mut out = Array2::<f64>::zeros((nt, n));
     let mut mu = vec![0.0; n];
@@ -33,6 +36,10 @@ pub fn memory_force(
         let v: Vec<f64> = velocity.row(k).to_vec();
         run.accept(k, &v)?;
         run.stage(0, &v, &mut mu);
+        // the end correction's acceleration term, -(h^2/12) K(0) v' (in the mass matrix of a run)
+        for (i, j, m) in mk.mass_correction() {
+            mu[i] += m * acc[[k, j]];
+        }
         out.row_mut(k).iter_mut().zip(&mu).for_each(|(o, m)| *o = *m);
     }
     Ok(out)
@@ -74,8 +81,10 @@ mod tests {
     use ndarray::{Array1, Array3};
 
     #[test]
-    fn memory_force_is_the_trapezoid_convolution() {
-        // K(t) = e^{-t} on the step grid, v = cos(t): exact trapezoid sums by hand
+    fn memory_force_is_the_corrected_trapezoid_convolution() {
+        // K(t) = e^{-t} on the step grid, v = cos(t): exact trapezoid sums by hand, plus the
+        // lag-0 end correction (h^2/12) (K'(0) v_k - K(0) v'_k) with K'(0) by the one-sided
+        // second-order difference and v' = derivative(v)
         let h = 0.1;
         let nk = 400;
         let t = Array1::from_iter((0..nk).map(|k| k as f64 * h));
@@ -86,14 +95,16 @@ mod tests {
         let nt = 300;
         let v = Array2::from_shape_fn((nt, 1), |(k, _)| (k as f64 * h).cos());
         let mu = memory_force(t.view(), kv.view(), h, None, v.view()).unwrap();
-        assert_eq!(mu[[0, 0]], 0.0); // an empty interval
-        for k in [1usize, 7, 150, 299] {
+        let acc = derivative(v.view(), h).unwrap();
+        let dk0 = (-3.0 + 4.0 * (-h).exp() - (-2.0 * h).exp()) / (2.0 * h);
+        for k in [0usize, 1, 7, 150, 299] {
             let mut s = 0.0;
             for l in 0..=k {
                 let w = if l == 0 || l == k { 0.5 } else { 1.0 };
-                s += w * kv[[l, 0, 0]] * v[[k - l, 0]];
+                s += if k == 0 { 0.0 } else { w * kv[[l, 0, 0]] * v[[k - l, 0]] };
             }
-            assert!((mu[[k, 0]] - h * s).abs() < 1e-12 * (1.0 + s.abs()), "k = {k}");
+            let want = h * s + h * h / 12.0 * (dk0 * v[[k, 0]] - acc[[k, 0]]);
+            assert!((mu[[k, 0]] - want).abs() < 1e-12 * (1.0 + want.abs()), "k = {k}");
         }
     }
 

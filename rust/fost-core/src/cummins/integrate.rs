@@ -191,6 +191,12 @@ impl Ctx<'_> {
                 w.comp[2][i] = r * spec.constant_force[i];
                 w.comp[3][i] = -w.mu[i];
             }
+            if let Radiation::Convolution(k) = &spec.radiation {
+                // the memory integral's end correction that the mass matrix carries
+                for (i, j, m) in k.mass_correction() {
+                    w.comp[3][i] -= m * acc[j];
+                }
+            }
             let (dd, cc) = (&self.sys.dense_d, &self.sys.dense_c);
             for i in 0..nn {
                 let (mut sd, mut sc) = (0.0, 0.0);
