@@ -255,33 +255,38 @@ impl CatenaryLine {
         }
         // A fairlead below the seabed (only in a diverging run) is taken as on it.
         let (x, z) = (x.max(0.0), z.max(0.0));
-        let sol = match self.limit(x, z, &p) {
+        // The RK stages' path: away from the closed-form limits, warm, and converged from the
+        // predictor in one or two evaluations ([`CatenaryLine::iterate`]).
+        if warm.valid && !self.maybe_limit(x, z, &p) {
+            let (dx, dz) = (x - warm.x, z - warm.z);
+            let h = warm.h + warm.k[0][0] * dx + warm.k[0][1] * dz;
+            let v = warm.v + warm.k[1][0] * dx + warm.k[1][1] * dz;
+            let (h, v) =
+                (if h > 0.2 * warm.h { h } else { 0.2 * warm.h }, if v > 0.2 * warm.v { v } else { 0.2 * warm.v });
+            if let Some(sol) = self.iterate(x, z, h, v, &p, true) {
+                *warm = Warm { valid: sol.h > 0.0 && sol.v > 0.0, x, z, h: sol.h, v: sol.v, k: sol.stiffness };
+                return sol;
+            }
+        }
+        self.solve_cold(x, z, warm, &p)
+    }
+
+    /// [`CatenaryLine::solve`] at a closed-form limit, without a warm start or where the warm
+    /// start failed to converge.
+    #[inline(never)]
+    fn solve_cold(&self, x: f64, z: f64, warm: &mut Warm, p: &Params) -> Solution {
+        let sol = match self.limit(x, z, p) {
             Some(s) => s,
             None => {
-                let guess = if warm.valid && warm.h > 0.0 && warm.v > 0.0 {
-                    let (dx, dz) = (x - warm.x, z - warm.z);
-                    let h = warm.h + warm.k[0][0] * dx + warm.k[0][1] * dz;
-                    let v = warm.v + warm.k[1][0] * dx + warm.k[1][1] * dz;
-                    Some((
-                        if h > 0.2 * warm.h { h } else { 0.2 * warm.h },
-                        if v > 0.2 * warm.v { v } else { 0.2 * warm.v },
-                    ))
-                } else {
-                    None
-                };
-                let first =
-                    guess.and_then(|(h, v)| self.one_step(x, z, h, v, &p).or_else(|| self.newton(x, z, h, v, &p)));
                 // Cold: Newton from Peyrot and Goulois's starting values (1979, *Analysis of
                 // cable structures*, Computers & Structures 10, as MAP++ and MoorPy), then the
                 // bracketed solve.
-                match first.or_else(|| {
-                    let (h, v) = peyrot_guess(x, z, &p);
-                    self.newton(x, z, h, v, &p)
-                }) {
+                let (h, v) = peyrot_guess(x, z, p);
+                match self.newton(x, z, h, v, p) {
                     Some(s) => s,
                     None => {
-                        let (h, v) = self.bracketed(x, z, &p);
-                        let mut s = self.newton(x, z, h, v, &p).unwrap_or_else(|| self.finish(h, v, &p, 0));
+                        let (h, v) = self.bracketed(x, z, p);
+                        let mut s = self.newton(x, z, h, v, p).unwrap_or_else(|| self.finish(h, v, p, 0));
                         s.iterations += 100;
                         s
                     }
@@ -292,12 +297,20 @@ impl CatenaryLine {
         sol
     }
 
+    /// Whether (x, z) may be at a closed-form limit (false: it is not). Not slack and not
+    /// vertical, without the square root of L_h in [`CatenaryLine::limit`]: L_h >= z / (1 + z
+    /// w / (2 EA)) >= z (1 - z w / (2 EA)), so x > L - z + z^2 w / (2 EA) is never slack
+    /// (multiplied by EA > 0, so without a division).
+    #[inline]
+    fn maybe_limit(&self, x: f64, z: f64, p: &Params) -> bool {
+        let Params { l, w, ea, .. } = *p;
+        !(z > 1e-12 * l && x > 1e-12 * l && (x - l + z) * ea > 0.5 * z * z * w)
+    }
+
     /// The closed-form limits: the line wholly on the seabed, slack (H = 0), vertical.
     fn limit(&self, x: f64, z: f64, p: &Params) -> Option<Solution> {
         let Params { l, w, ea, cb, .. } = *p;
-        // Not slack and not vertical, without the square root of L_h below: L_h >= z / (1 + z w
-        // / (2 EA)) >= z (1 - z w / (2 EA)), so x > L - z + z^2 w / (2 EA) is never slack.
-        if z > 1e-12 * l && x > 1e-12 * l && x > l - z + 0.5 * z * z * w / ea {
+        if !self.maybe_limit(x, z, p) {
             return None;
         }
         if z <= 1e-12 * l {
@@ -359,24 +372,22 @@ impl CatenaryLine {
         Solution { h, v, ha: e.ha, va: e.va, laid: e.laid, stiffness: k, iterations }
     }
 
-    /// One Newton step from a warm guess, accepted when it is small ([`ONE_STEP`]).
-    #[inline]
-    fn one_step(&self, x: f64, z: f64, h: f64, v: f64, p: &Params) -> Option<Solution> {
-        let e = eval(h, v, p);
-        let (rx, rz) = (e.x - x, e.z - z);
-        let k = inv2(&e.j)?;
-        let dh = -(k[0][0] * rx + k[0][1] * rz);
-        let dv = -(k[1][0] * rx + k[1][1] * rz);
-        if !(dh.abs() <= ONE_STEP * h && dv.abs() <= ONE_STEP * v) {
-            return None;
-        }
-        let (h, v) = (h + dh, v + dv);
-        let (ha, va, laid) = ends(h, v, p);
-        Some(Solution { h, v, ha, va, laid, stiffness: k, iterations: 1 })
+    /// Newton on (h, v) from a guess with h, v > 0; None when it does not converge.
+    fn newton(&self, x: f64, z: f64, h: f64, v: f64, p: &Params) -> Option<Solution> {
+        self.iterate(x, z, h, v, p, false)
     }
 
-    /// Newton on (h, v) from a guess with h, v > 0; None when it does not converge.
-    fn newton(&self, x: f64, z: f64, mut h: f64, mut v: f64, p: &Params) -> Option<Solution> {
+    /// Newton on (h, v) from a guess with h, v > 0, converged when the end separation is
+    /// within [`CatenaryLine::tol`] of (x, z); with `small_step`, also when a correction moves
+    /// H and V by at most [`ONE_STEP`] of themselves, which is then applied without another
+    /// evaluation (Newton's error after it is of the order of its square). The warm start
+    /// uses that: its predictor is usually within 1e-5, so one evaluation suffices, and where
+    /// it is not the iteration goes on from the corrected point. The stiffness returned with
+    /// an accepted step is the one at the point it was taken from (a relative difference of
+    /// the step's size, below 1e-5; it serves the next predictor). None when it does not
+    /// converge.
+    #[inline]
+    fn iterate(&self, x: f64, z: f64, mut h: f64, mut v: f64, p: &Params, small_step: bool) -> Option<Solution> {
         let tol = self.tol();
         for it in 0..MAX_NEWTON {
             let e = eval(h, v, p);
@@ -387,6 +398,11 @@ impl CatenaryLine {
             }
             let dh = -(k[0][0] * rx + k[0][1] * rz);
             let dv = -(k[1][0] * rx + k[1][1] * rz);
+            if small_step && dh.abs() <= ONE_STEP * h && dv.abs() <= ONE_STEP * v {
+                let (h, v) = (h + dh, v + dv);
+                let (ha, va, laid) = ends(h, v, p);
+                return Some(Solution { h, v, ha, va, laid, stiffness: k, iterations: it + 1 });
+            }
             // Keep h and v positive: at most 90 % of the way to zero.
             let mut a: f64 = 1.0;
             if dh < 0.0 {

@@ -259,3 +259,50 @@ fn analytic_stiffness_matches_central_differences() {
         }
     }
 }
+
+/// The RK stages' fast path (warm predictor, accepted small Newton corrections) gives the
+/// fairlead force of the full solve (cold, Newton converged to 1e-11 L in the end
+/// separation) to 1e-9 of the tension plus the full solve's own tolerance in force (its
+/// stiffness times 1e-11 L, which is about 2e-9 of the tension on a taut line), over a slow-drift-like motion at the stages of an RK4
+/// step of 0.05 s: a slow surge of +-17 m (period 200 s) with a wave-frequency surge of 1.2 m
+/// (9 s) and heave of 0.6 m, so that the line goes from slack (H = 0) through touchdown to
+/// taut with anchor uplift and back, with and without seabed friction.
+#[test]
+fn fast_path_equals_the_full_solve_from_slack_to_taut() {
+    let (l, w, ea, z0) = (180.0, 1100.0, 7e8, 28.0);
+    for cb in [0.0, 0.6] {
+        let c = line(l, w, ea, cb);
+        let mut warm = Warm::default();
+        let (mut slack, mut touchdown, mut uplift, mut fast) = (0, 0, 0, 0);
+        let mut worst: f64 = 0.0;
+        let dt = 0.05;
+        for n in 0..8000 {
+            for frac in [0.0, 0.5, 0.5, 1.0] {
+                let t = (n as f64 + frac) * dt;
+                let x = 162.0 + 17.0 * (std::f64::consts::TAU * t / 200.0).sin() + 1.2 * (0.7 * t).sin();
+                let z = z0 + 0.6 * (0.7 * t + 0.4).sin();
+                let was_warm = warm.valid;
+                let a = c.solve(x, z, &mut warm);
+                let b = c.solve(x, z, &mut Warm::default());
+                // 1e-9 of the tension, plus the force the full solve's own tolerance allows
+                // (its stiffness times 1e-11 L: about 2e-9 of the tension when taut).
+                let tension = b.h.hypot(b.v);
+                let k = b.stiffness;
+                let allowed =
+                    1e-9 * tension + (k[0][0].abs() + k[0][1].abs() + k[1][0].abs() + k[1][1].abs()) * 1e-11 * l;
+                let d = (a.h - b.h).hypot(a.v - b.v);
+                worst = worst.max(d / allowed);
+                assert!(d <= allowed, "cb {cb} t {t} x {x} z {z}: {a:?} {b:?}");
+                assert!((a.ha - b.ha).abs() <= allowed && (a.va - b.va).abs() <= allowed);
+                slack += usize::from(b.h == 0.0);
+                touchdown += usize::from(b.h > 0.0 && b.laid > 0.0);
+                uplift += usize::from(b.va > 0.0);
+                fast += usize::from(was_warm && a.iterations <= 2);
+            }
+        }
+        // Every regime is visited, and nearly all stages away from slack take the fast path.
+        assert!(slack > 1000 && touchdown > 1000 && uplift > 1000, "{slack} {touchdown} {uplift}");
+        assert!(fast as f64 > 0.99 * (32000 - slack) as f64, "{fast} of {}", 32000 - slack);
+        eprintln!("cb {cb}: worst force difference {worst:.2} of the allowed; {slack} slack, {touchdown} touchdown, {uplift} uplift, {fast} fast");
+    }
+}
