@@ -7,7 +7,7 @@ Hs = 3 m, Tp = 9 s, dt = 0.05 s, 3 hours, `keep="statistics"` as the study runs 
 thread, streamed sea). Times are process CPU seconds, best of `--repeat`, both cases in the
 same process, so the ratio is the cost of the catenaries.
 
-Run: python benches/bench_catenary.py [--hours 3] [--repeat 3]
+Run: python benches/bench_catenary.py [--hours 3] [--repeat 3] [--hs 3 --tp 9]
 """
 
 from __future__ import annotations
@@ -43,10 +43,12 @@ def main() -> None:
     ap = argparse.ArgumentParser()
     ap.add_argument("--hours", type=float, default=3.0)
     ap.add_argument("--repeat", type=int, default=3)
+    ap.add_argument("--hs", type=float, default=3.0, help="significant wave height (m)")
+    ap.add_argument("--tp", type=float, default=9.0, help="peak period (s)")
     args = ap.parse_args()
     lines, sizing = fost.examples.fost_chain_spread()
     print(sizing.summary())
-    wave = fost.Jonswap(3.0, 9.0, seed=1)
+    wave = fost.Jonswap(args.hs, args.tp, seed=1)
     # The line solves themselves: warm-started, one evaluation per stage.
     ln = lines[0]
     t0 = time.perf_counter()

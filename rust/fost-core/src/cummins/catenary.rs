@@ -257,18 +257,38 @@ impl CatenaryLine {
         let (x, z) = (x.max(0.0), z.max(0.0));
         // The RK stages' path: away from the closed-form limits, warm, and converged from the
         // predictor in one or two evaluations ([`CatenaryLine::iterate`]).
-        if warm.valid && !self.maybe_limit(x, z, &p) {
-            let (dx, dz) = (x - warm.x, z - warm.z);
-            let h = warm.h + warm.k[0][0] * dx + warm.k[0][1] * dz;
-            let v = warm.v + warm.k[1][0] * dx + warm.k[1][1] * dz;
-            let (h, v) =
-                (if h > 0.2 * warm.h { h } else { 0.2 * warm.h }, if v > 0.2 * warm.v { v } else { 0.2 * warm.v });
-            if let Some(sol) = self.iterate(x, z, h, v, &p, true) {
-                *warm = Warm { valid: sol.h > 0.0 && sol.v > 0.0, x, z, h: sol.h, v: sol.v, k: sol.stiffness };
-                return sol;
-            }
+        match self.predict(x, z, warm, &p) {
+            Some((h, v)) => self.finish_warm(x, z, h, v, eval(h, v, &p), warm, &p),
+            None => self.solve_cold(x, z, warm, &p),
         }
-        self.solve_cold(x, z, warm, &p)
+    }
+
+    /// The warm start's guess at (x, z): the previous solution plus the previous stiffness
+    /// times the change of (X, Z), at least a fifth of the previous tensions; None without a
+    /// previous solution or where (x, z) may be at a closed-form limit.
+    #[inline]
+    fn predict(&self, x: f64, z: f64, warm: &Warm, p: &Params) -> Option<(f64, f64)> {
+        if !warm.valid || self.maybe_limit(x, z, p) {
+            return None;
+        }
+        let (dx, dz) = (x - warm.x, z - warm.z);
+        let h = warm.h + warm.k[0][0] * dx + warm.k[0][1] * dz;
+        let v = warm.v + warm.k[1][0] * dx + warm.k[1][1] * dz;
+        Some((if h > 0.2 * warm.h { h } else { 0.2 * warm.h }, if v > 0.2 * warm.v { v } else { 0.2 * warm.v }))
+    }
+
+    /// Newton from the predictor (h, v) with its evaluation `e`, or the cold solve where it
+    /// does not converge; the solution is left in `warm`.
+    #[inline]
+    #[allow(clippy::too_many_arguments)]
+    fn finish_warm(&self, x: f64, z: f64, h: f64, v: f64, e: Eval, warm: &mut Warm, p: &Params) -> Solution {
+        match self.iterate_from(x, z, h, v, e, p, true) {
+            Some(sol) => {
+                *warm = Warm { valid: sol.h > 0.0 && sol.v > 0.0, x, z, h: sol.h, v: sol.v, k: sol.stiffness };
+                sol
+            }
+            None => self.solve_cold(x, z, warm, p),
+        }
     }
 
     /// [`CatenaryLine::solve`] at a closed-form limit, without a warm start or where the warm
@@ -387,10 +407,29 @@ impl CatenaryLine {
     /// the step's size, below 1e-5; it serves the next predictor). None when it does not
     /// converge.
     #[inline]
-    fn iterate(&self, x: f64, z: f64, mut h: f64, mut v: f64, p: &Params, small_step: bool) -> Option<Solution> {
+    fn iterate(&self, x: f64, z: f64, h: f64, v: f64, p: &Params, small_step: bool) -> Option<Solution> {
+        self.iterate_from(x, z, h, v, eval(h, v, p), p, small_step)
+    }
+
+    /// [`CatenaryLine::iterate`] with the evaluation at the guess already made.
+    #[inline]
+    #[allow(clippy::too_many_arguments)]
+    fn iterate_from(
+        &self,
+        x: f64,
+        z: f64,
+        mut h: f64,
+        mut v: f64,
+        first: Eval,
+        p: &Params,
+        small_step: bool,
+    ) -> Option<Solution> {
         let tol = self.tol();
+        let mut e = first;
         for it in 0..MAX_NEWTON {
-            let e = eval(h, v, p);
+            if it > 0 {
+                e = eval(h, v, p);
+            }
             let (rx, rz) = (e.x - x, e.z - z);
             let k = inv2(&e.j)?;
             if rx.abs() + rz.abs() <= tol {
@@ -500,15 +539,28 @@ impl CatenaryLine {
     /// Solve the line for the body state `x` and add its force on the body to `g` (n entries);
     /// `rots` holds each body's rotation ([`super::geometry::body_rotations`]).
     pub fn apply(&self, origins: &[V3], rots: &[M3], x: &[f64], warm: &mut Warm, g: &mut [f64]) -> LineState {
+        let s = self.span(origins, rots, x);
+        let sol = self.solve(s.x, s.z, warm);
+        self.add_force(&s, &sol, g)
+    }
+
+    /// The fairlead's arm and the anchor-to-fairlead spans at the body state `x`.
+    #[inline]
+    fn span(&self, origins: &[V3], rots: &[M3], x: &[f64]) -> Span {
         let b = 6 * self.body;
         let (pos, arm) = self.fairlead_position(origins[self.body], &rots[self.body], &x[b..b + 6]);
         let (dx, dy) = (self.anchor[0] - pos[0], self.anchor[1] - pos[1]);
-        let xh = (dx * dx + dy * dy).sqrt();
-        let s = self.solve(xh, pos[2] - self.anchor[2], warm);
-        // Horizontal force towards the anchor; H = 0 whenever xh = 0 (the limits).
-        let (fx, fy) = if xh > 0.0 { (s.h * dx / xh, s.h * dy / xh) } else { (0.0, 0.0) };
-        add_point_force(&mut g[b..b + 6], arm, [fx, fy, -s.v]);
-        LineState { tension: s.tension(), anchor_tension: s.anchor_tension(), uplift: s.va, laid: s.laid }
+        Span { arm, dx, dy, x: (dx * dx + dy * dy).sqrt(), z: pos[2] - self.anchor[2] }
+    }
+
+    /// Add the force of the solution `sol` at the span `s` on the line's body to `g`.
+    #[inline]
+    fn add_force(&self, s: &Span, sol: &Solution, g: &mut [f64]) -> LineState {
+        let b = 6 * self.body;
+        // Horizontal force towards the anchor; H = 0 whenever the span is 0 (the limits).
+        let (fx, fy) = if s.x > 0.0 { (sol.h * s.dx / s.x, sol.h * s.dy / s.x) } else { (0.0, 0.0) };
+        add_point_force(&mut g[b..b + 6], s.arm, [fx, fy, -sol.v]);
+        LineState { tension: sol.tension(), anchor_tension: sol.anchor_tension(), uplift: sol.va, laid: sol.laid }
     }
 
     /// Add the line's linear stiffness -dg/dx (row-major, `n` x `n` with `n` = `x.len()`) at
@@ -601,6 +653,51 @@ impl CatenaryLine {
             o[2] + self.fairlead[2] - self.anchor[2],
         ];
         (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt()
+    }
+}
+
+/// A line's fairlead arm about its body's displaced reference point, the horizontal vector
+/// (dx, dy) from the fairlead to the anchor, and the spans x (horizontal) and z (vertical).
+struct Span {
+    arm: V3,
+    dx: f64,
+    dy: f64,
+    x: f64,
+    z: f64,
+}
+
+/// [`CatenaryLine::apply`] for every line, `warm[k]` the warm start of `lines[k]`, with the
+/// states handed to `put(k, state)`: the same solutions and forces, formed four lines at a
+/// time with each phase (spans, the predictors' evaluations, the Newton corrections and
+/// forces) done for the four before the next, so that their independent square roots,
+/// logarithms and divisions overlap in the processor instead of following one another.
+pub fn apply_all(
+    lines: &[CatenaryLine],
+    origins: &[V3],
+    rots: &[M3],
+    x: &[f64],
+    warm: &mut [Warm],
+    g: &mut [f64],
+    mut put: impl FnMut(usize, LineState),
+) {
+    const B: usize = 4;
+    for (c, (group, warms)) in lines.chunks(B).zip(warm.chunks_mut(B)).enumerate() {
+        let spans: [Option<Span>; B] = std::array::from_fn(|i| group.get(i).map(|ln| ln.span(origins, rots, x)));
+        let params: [Option<Params>; B] = std::array::from_fn(|i| group.get(i).map(|ln| ln.params()));
+        let guesses: [Option<(f64, f64, Eval)>; B] = std::array::from_fn(|i| match (&spans[i], &params[i]) {
+            (Some(s), Some(p)) if s.x.is_finite() && s.z.is_finite() => {
+                group[i].predict(s.x.max(0.0), s.z.max(0.0), &warms[i], p).map(|(h, v)| (h, v, eval(h, v, p)))
+            }
+            _ => None,
+        });
+        for (i, (ln, guess)) in group.iter().zip(guesses).enumerate() {
+            let (s, p) = (spans[i].as_ref().unwrap(), params[i].as_ref().unwrap());
+            let sol = match guess {
+                Some((h, v, e)) => ln.finish_warm(s.x.max(0.0), s.z.max(0.0), h, v, e, &mut warms[i], p),
+                None => ln.solve(s.x, s.z, &mut warms[i]),
+            };
+            put(c * B + i, ln.add_force(s, &sol, g));
+        }
     }
 }
 

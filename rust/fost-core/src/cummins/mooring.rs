@@ -8,7 +8,7 @@
 //! current line between the points, so they are exact for finite motions
 //! (the rotation of body points is exact, see [`super::geometry`]).
 
-use super::catenary::{CatenaryLine, LineState, Warm};
+use super::catenary::{apply_all, CatenaryLine, LineState, Warm};
 use super::geometry::{add_point_force, apply, point, rotations, M3, V3};
 
 /// A linear mooring line from a fairlead on a body to an anchor.
@@ -168,10 +168,9 @@ pub fn apply_lines(
         let st = s.state(origins, rots, x, g);
         out.put(k, st);
     }
-    for (k, c) in catenaries.iter().enumerate() {
-        let st = c.apply(origins, rots, x, &mut out.warm[k], g);
-        out.put(ns + k, st);
-    }
+    let mut warm = std::mem::take(&mut out.warm);
+    apply_all(catenaries, origins, rots, x, &mut warm, g, |k, st| out.put(ns + k, st));
+    out.warm = warm;
 }
 
 impl LineOutputs {

@@ -306,3 +306,63 @@ fn fast_path_equals_the_full_solve_from_slack_to_taut() {
         eprintln!("cb {cb}: worst force difference {worst:.2} of the allowed; {slack} slack, {touchdown} touchdown, {uplift} uplift, {fast} fast");
     }
 }
+
+/// The grouped evaluation of a stage's lines ([`apply_all`]) gives, bit for bit, the forces,
+/// states and warm starts of solving the lines one after another ([`CatenaryLine::apply`]):
+/// six lines (a group of four and one of two) on two bodies, one of them slack at times,
+/// through a moving sequence of states.
+#[test]
+fn grouped_lines_equal_lines_one_by_one() {
+    let origins = [[0.0, 0.0, 0.0], [60.0, 0.0, 0.0]];
+    let mk = |body, fairlead, anchor, length| CatenaryLine {
+        body,
+        fairlead,
+        anchor,
+        length,
+        weight: 1200.0,
+        ea: 6e8,
+        friction: 0.3,
+    };
+    let lines = [
+        mk(0, [10.0, 10.0, 0.0], [150.0, 150.0, -30.0], 205.0),
+        mk(0, [-10.0, 10.0, 0.0], [-150.0, 150.0, -30.0], 205.0),
+        mk(0, [-10.0, -10.0, 0.0], [-150.0, -150.0, -30.0], 220.0),
+        mk(0, [10.0, -10.0, 0.0], [150.0, -150.0, -30.0], 199.0),
+        mk(1, [5.0, 0.0, -2.0], [240.0, 0.0, -30.0], 210.0),
+        mk(1, [-5.0, 0.0, -2.0], [-60.0, 0.0, -30.0], 140.0),
+    ];
+    let (mut wa, mut wb) = (vec![Warm::default(); 6], vec![Warm::default(); 6]);
+    let mut slack = 0;
+    for n in 0..2000 {
+        let t = 0.025 * n as f64;
+        let mut x = vec![0.0; 12];
+        x[..6].copy_from_slice(&[
+            6.0 * (0.05 * t).sin(),
+            0.5 * (0.7 * t).cos(),
+            0.4 * (0.8 * t).sin(),
+            0.02,
+            0.05 * (0.7 * t).sin(),
+            0.01,
+        ]);
+        x[6..].copy_from_slice(&[
+            -9.0 * (0.05 * t).sin(),
+            0.2,
+            -0.3 * (0.8 * t).sin(),
+            0.0,
+            -0.03 * (0.7 * t).cos(),
+            0.0,
+        ]);
+        let rots = crate::cummins::geometry::rotations(&x);
+        let (mut ga, mut gb) = (vec![0.0; 12], vec![0.0; 12]);
+        let mut sa = [LineState::default(); 6];
+        apply_all(&lines, &origins, &rots, &x, &mut wa, &mut ga, |k, st| sa[k] = st);
+        for (k, ln) in lines.iter().enumerate() {
+            let sb = ln.apply(&origins, &rots, &x, &mut wb[k], &mut gb);
+            assert_eq!(sa[k], sb, "line {k} at {t}");
+            slack += usize::from(sb.tension > 0.0 && sb.laid > 0.0 && wb[k] == Warm::default());
+        }
+        assert_eq!(ga, gb, "{t}");
+        assert_eq!(wa, wb, "{t}");
+    }
+    let _ = slack;
+}
