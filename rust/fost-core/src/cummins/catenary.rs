@@ -34,11 +34,15 @@
 //! The equations are solved by Newton's method on (H, V) with the analytic Jacobian (the
 //! compliance matrix, symmetric without friction), warm-started from the previous solution of
 //! the same line with a first-order predictor (the previous stiffness times the change of
-//! `X`, `Z`). At an RK stage the predictor is within about 1e-8 of the solution, so one
-//! evaluation and its Newton correction suffice: the correction is accepted without a second
+//! `X`, `Z`). At an RK stage the predictor is usually within 1e-5 of the solution, so one
+//! evaluation and its Newton correction suffice: a correction is accepted without another
 //! evaluation when it is below 1e-5 of the tensions (Newton's error is then of the order of
-//! its square); otherwise Newton iterates to 1e-11 L in the end separation. Without a
-//! previous solution Newton starts from Peyrot and Goulois's values, and where it does not
+//! its square), and none is made when the residual already meets the tolerance; otherwise
+//! Newton goes on from the corrected point until a correction is that small or the end
+//! separation is within 1e-11 L (on the FOST's chain spread in a 3 m sea: 29 % of the
+//! stages need no correction, 51 % one, 20 % two). The cold solves (no previous solution, a
+//! closed-form limit, a design call) converge Newton to 1e-11 L. Without a previous
+//! solution Newton starts from Peyrot and Goulois's values, and where it does not
 //! converge a bracketed solve that cannot fail is used: for each `H` the vertical equation is
 //! monotone in `V` and solved by safeguarded Newton, and the horizontal one is monotone in `H`
 //! and solved likewise.
@@ -89,8 +93,9 @@ pub struct Solution {
     pub laid: f64,
     /// Stiffness [[dH/dX, dH/dZ], [dV/dX, dV/dZ]] (N/m) of the fairlead tensions.
     pub stiffness: [[f64; 2]; 2],
-    /// Newton evaluations after the first (0 for the closed-form limits and an accepted
-    /// one-step correction counts 1; the bracketed fallback adds 100).
+    /// Newton corrections made (0 for the closed-form limits and for a warm predictor that
+    /// meets the tolerance; an accepted small correction counts 1 although no evaluation
+    /// follows it; the bracketed fallback adds 100).
     pub iterations: u32,
 }
 
