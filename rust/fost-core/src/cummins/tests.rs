@@ -86,7 +86,7 @@ fn forced(sys: &System, dt: f64, duration: f64) -> Output {
         source: None,
         drift: None,
     };
-    let spec = RunSpec { n_steps: steps, output_every: 1, y0: vec![0.0], v0: vec![0.0], ramp: 0.0 };
+    let spec = RunSpec { n_steps: steps, output_every: 1, y0: vec![0.0], v0: vec![0.0], ramp: 0.0, history: None };
     run(sys, &forcing, &spec, &|| false).unwrap()
 }
 
