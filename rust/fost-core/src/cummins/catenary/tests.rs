@@ -359,10 +359,11 @@ fn grouped_lines_equal_lines_one_by_one() {
         for (k, ln) in lines.iter().enumerate() {
             let sb = ln.apply(&origins, &rots, &x, &mut wb[k], &mut gb);
             assert_eq!(sa[k], sb, "line {k} at {t}");
-            slack += usize::from(sb.tension > 0.0 && sb.laid > 0.0 && wb[k] == Warm::default());
         }
         assert_eq!(ga, gb, "{t}");
         assert_eq!(wa, wb, "{t}");
+        // The last line is slack (H = 0, no warm start) part of the time.
+        slack += usize::from(!wb[5].valid);
     }
-    let _ = slack;
+    assert!(slack > 100 && slack < 1900, "{slack}");
 }
