@@ -971,9 +971,9 @@ pub fn fit_shared(
 }
 
 /// Vector-fitting candidates ([`super::vector_fit`]): common poles of the scaled kernel's
-/// transform from 4, 6, 8, 10, 12 and 16 starting pairs (12 relocations each), every pole's
+/// transform from 4, 6, 8, 10, 12, 16 and 20 starting pairs (12 relocations each), every pole's
 /// residue matrix fitted at full rank by least squares on the transform, then balanced
-/// truncation to the smallest order that meets the tolerances, its residues refitted on the
+/// truncation to the smallest order that meets the tolerances (bisection), its residues refitted on the
 /// transform. The first accurate passive model (fewest starting pairs) is returned, else the
 /// smallest accurate one, with its order before truncation.
 fn vf_search(
@@ -993,7 +993,7 @@ fn vf_search(
         return None;
     }
     let mut fallback: Option<(Realisation, usize, SharedError, usize)> = None;
-    for n_pairs in [4, 6, 8, 10, 12, 16] {
+    for n_pairs in [4, 6, 8, 10, 12, 16, 20] {
         let Some(poles) = super::vector_fit::common_poles(&fs.omega, &fs.weight, &responses, n_pairs, 12, max_decay)
         else {
             continue;
@@ -1006,17 +1006,26 @@ fn vf_search(
         if !prob.accurate(&e, st) {
             continue;
         }
+        // the smallest accurate truncation, by bisection on the order (the error of a balanced
+        // truncation falls with its order, Enns 1984: bounded by twice the discarded Hankel
+        // singular values)
         let mut pick = None;
         if let Some(reduce) = balanced(&full, Residues::Frequency(fs)) {
-            for k in 1..full.order().min(st.max_order + 1) {
-                let Some((red, rr)) = reduce(k, min_decay) else { continue };
-                if red.order() > st.max_order {
-                    break;
-                }
-                let e = prob.evaluate(&red, true, false);
-                if prob.accurate(&e, st) {
-                    pick = Some((red, rr));
-                    break;
+            let try_k = |k: usize| {
+                let (red, rr) = reduce(k, min_decay)?;
+                let ok = red.order() <= st.max_order && prob.accurate(&prob.evaluate(&red, true, false), st);
+                ok.then_some((red, rr))
+            };
+            let (mut lo, mut hi) = (0, full.order().min(st.max_order + 1));
+            // invariant: no model of order <= lo found accurate; hi is accurate or the cap
+            while hi - lo > 1 {
+                let mid = (lo + hi) / 2;
+                match try_k(mid) {
+                    Some(m) => {
+                        hi = mid;
+                        pick = Some(m);
+                    }
+                    None => lo = mid,
                 }
             }
         }
