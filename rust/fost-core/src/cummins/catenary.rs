@@ -34,11 +34,15 @@
 //! The equations are solved by Newton's method on (H, V) with the analytic Jacobian (the
 //! compliance matrix, symmetric without friction), warm-started from the previous solution of
 //! the same line with a first-order predictor (the previous stiffness times the change of
-//! `X`, `Z`). At an RK stage the predictor is within about 1e-8 of the solution, so one
-//! evaluation and its Newton correction suffice: the correction is accepted without a second
+//! `X`, `Z`). At an RK stage the predictor is usually within 1e-5 of the solution, so one
+//! evaluation and its Newton correction suffice: a correction is accepted without another
 //! evaluation when it is below 1e-5 of the tensions (Newton's error is then of the order of
-//! its square); otherwise Newton iterates to 1e-11 L in the end separation. Without a
-//! previous solution Newton starts from Peyrot and Goulois's values, and where it does not
+//! its square), and none is made when the residual already meets the tolerance; otherwise
+//! Newton goes on from the corrected point until a correction is that small or the end
+//! separation is within 1e-11 L (on the FOST's chain spread in a 3 m sea: 29 % of the
+//! stages need no correction, 51 % one, 20 % two). The cold solves (no previous solution, a
+//! closed-form limit, a design call) converge Newton to 1e-11 L. Without a previous
+//! solution Newton starts from Peyrot and Goulois's values, and where it does not
 //! converge a bracketed solve that cannot fail is used: for each `H` the vertical equation is
 //! monotone in `V` and solved by safeguarded Newton, and the horizontal one is monotone in `H`
 //! and solved likewise.
@@ -89,8 +93,9 @@ pub struct Solution {
     pub laid: f64,
     /// Stiffness [[dH/dX, dH/dZ], [dV/dX, dV/dZ]] (N/m) of the fairlead tensions.
     pub stiffness: [[f64; 2]; 2],
-    /// Newton evaluations after the first (0 for the closed-form limits and an accepted
-    /// one-step correction counts 1; the bracketed fallback adds 100).
+    /// Newton corrections made (0 for the closed-form limits and for a warm predictor that
+    /// meets the tolerance; an accepted small correction counts 1 although no evaluation
+    /// follows it; the bracketed fallback adds 100).
     pub iterations: u32,
 }
 
@@ -255,33 +260,58 @@ impl CatenaryLine {
         }
         // A fairlead below the seabed (only in a diverging run) is taken as on it.
         let (x, z) = (x.max(0.0), z.max(0.0));
-        let sol = match self.limit(x, z, &p) {
+        // The RK stages' path: away from the closed-form limits, warm, and converged from the
+        // predictor in one or two evaluations ([`CatenaryLine::iterate`]).
+        match self.predict(x, z, warm, &p) {
+            Some((h, v)) => self.finish_warm(x, z, h, v, eval(h, v, &p), warm, &p),
+            None => self.solve_cold(x, z, warm, &p),
+        }
+    }
+
+    /// The warm start's guess at (x, z): the previous solution plus the previous stiffness
+    /// times the change of (X, Z), at least a fifth of the previous tensions; None without a
+    /// previous solution or where (x, z) may be at a closed-form limit.
+    #[inline]
+    fn predict(&self, x: f64, z: f64, warm: &Warm, p: &Params) -> Option<(f64, f64)> {
+        if !warm.valid || self.maybe_limit(x, z, p) {
+            return None;
+        }
+        let (dx, dz) = (x - warm.x, z - warm.z);
+        let h = warm.h + warm.k[0][0] * dx + warm.k[0][1] * dz;
+        let v = warm.v + warm.k[1][0] * dx + warm.k[1][1] * dz;
+        Some((if h > 0.2 * warm.h { h } else { 0.2 * warm.h }, if v > 0.2 * warm.v { v } else { 0.2 * warm.v }))
+    }
+
+    /// Newton from the predictor (h, v) with its evaluation `e`, or the cold solve where it
+    /// does not converge; the solution is left in `warm`.
+    #[inline]
+    #[allow(clippy::too_many_arguments)]
+    fn finish_warm(&self, x: f64, z: f64, h: f64, v: f64, e: Eval, warm: &mut Warm, p: &Params) -> Solution {
+        match self.iterate_from(x, z, h, v, e, p, true) {
+            Some(sol) => {
+                *warm = Warm { valid: sol.h > 0.0 && sol.v > 0.0, x, z, h: sol.h, v: sol.v, k: sol.stiffness };
+                sol
+            }
+            None => self.solve_cold(x, z, warm, p),
+        }
+    }
+
+    /// [`CatenaryLine::solve`] at a closed-form limit, without a warm start or where the warm
+    /// start failed to converge.
+    #[inline(never)]
+    fn solve_cold(&self, x: f64, z: f64, warm: &mut Warm, p: &Params) -> Solution {
+        let sol = match self.limit(x, z, p) {
             Some(s) => s,
             None => {
-                let guess = if warm.valid && warm.h > 0.0 && warm.v > 0.0 {
-                    let (dx, dz) = (x - warm.x, z - warm.z);
-                    let h = warm.h + warm.k[0][0] * dx + warm.k[0][1] * dz;
-                    let v = warm.v + warm.k[1][0] * dx + warm.k[1][1] * dz;
-                    Some((
-                        if h > 0.2 * warm.h { h } else { 0.2 * warm.h },
-                        if v > 0.2 * warm.v { v } else { 0.2 * warm.v },
-                    ))
-                } else {
-                    None
-                };
-                let first =
-                    guess.and_then(|(h, v)| self.one_step(x, z, h, v, &p).or_else(|| self.newton(x, z, h, v, &p)));
                 // Cold: Newton from Peyrot and Goulois's starting values (1979, *Analysis of
                 // cable structures*, Computers & Structures 10, as MAP++ and MoorPy), then the
                 // bracketed solve.
-                match first.or_else(|| {
-                    let (h, v) = peyrot_guess(x, z, &p);
-                    self.newton(x, z, h, v, &p)
-                }) {
+                let (h, v) = peyrot_guess(x, z, p);
+                match self.newton(x, z, h, v, p) {
                     Some(s) => s,
                     None => {
-                        let (h, v) = self.bracketed(x, z, &p);
-                        let mut s = self.newton(x, z, h, v, &p).unwrap_or_else(|| self.finish(h, v, &p, 0));
+                        let (h, v) = self.bracketed(x, z, p);
+                        let mut s = self.newton(x, z, h, v, p).unwrap_or_else(|| self.finish(h, v, p, 0));
                         s.iterations += 100;
                         s
                     }
@@ -292,12 +322,20 @@ impl CatenaryLine {
         sol
     }
 
+    /// Whether (x, z) may be at a closed-form limit (false: it is not). Not slack and not
+    /// vertical, without the square root of L_h in [`CatenaryLine::limit`]: L_h >= z / (1 + z
+    /// w / (2 EA)) >= z (1 - z w / (2 EA)), so x > L - z + z^2 w / (2 EA) is never slack
+    /// (multiplied by EA > 0, so without a division).
+    #[inline]
+    fn maybe_limit(&self, x: f64, z: f64, p: &Params) -> bool {
+        let Params { l, w, ea, .. } = *p;
+        !(z > 1e-12 * l && x > 1e-12 * l && (x - l + z) * ea > 0.5 * z * z * w)
+    }
+
     /// The closed-form limits: the line wholly on the seabed, slack (H = 0), vertical.
     fn limit(&self, x: f64, z: f64, p: &Params) -> Option<Solution> {
         let Params { l, w, ea, cb, .. } = *p;
-        // Not slack and not vertical, without the square root of L_h below: L_h >= z / (1 + z w
-        // / (2 EA)) >= z (1 - z w / (2 EA)), so x > L - z + z^2 w / (2 EA) is never slack.
-        if z > 1e-12 * l && x > 1e-12 * l && x > l - z + 0.5 * z * z * w / ea {
+        if !self.maybe_limit(x, z, p) {
             return None;
         }
         if z <= 1e-12 * l {
@@ -359,27 +397,44 @@ impl CatenaryLine {
         Solution { h, v, ha: e.ha, va: e.va, laid: e.laid, stiffness: k, iterations }
     }
 
-    /// One Newton step from a warm guess, accepted when it is small ([`ONE_STEP`]).
-    #[inline]
-    fn one_step(&self, x: f64, z: f64, h: f64, v: f64, p: &Params) -> Option<Solution> {
-        let e = eval(h, v, p);
-        let (rx, rz) = (e.x - x, e.z - z);
-        let k = inv2(&e.j)?;
-        let dh = -(k[0][0] * rx + k[0][1] * rz);
-        let dv = -(k[1][0] * rx + k[1][1] * rz);
-        if !(dh.abs() <= ONE_STEP * h && dv.abs() <= ONE_STEP * v) {
-            return None;
-        }
-        let (h, v) = (h + dh, v + dv);
-        let (ha, va, laid) = ends(h, v, p);
-        Some(Solution { h, v, ha, va, laid, stiffness: k, iterations: 1 })
+    /// Newton on (h, v) from a guess with h, v > 0; None when it does not converge.
+    fn newton(&self, x: f64, z: f64, h: f64, v: f64, p: &Params) -> Option<Solution> {
+        self.iterate(x, z, h, v, p, false)
     }
 
-    /// Newton on (h, v) from a guess with h, v > 0; None when it does not converge.
-    fn newton(&self, x: f64, z: f64, mut h: f64, mut v: f64, p: &Params) -> Option<Solution> {
+    /// Newton on (h, v) from a guess with h, v > 0, converged when the end separation is
+    /// within [`CatenaryLine::tol`] of (x, z); with `small_step`, also when a correction moves
+    /// H and V by at most [`ONE_STEP`] of themselves, which is then applied without another
+    /// evaluation (Newton's error after it is of the order of its square). The warm start
+    /// uses that: its predictor is usually within 1e-5, so one evaluation suffices, and where
+    /// it is not the iteration goes on from the corrected point. The stiffness returned with
+    /// an accepted step is the one at the point it was taken from (a relative difference of
+    /// the step's size, below 1e-5; it serves the next predictor). None when it does not
+    /// converge.
+    #[inline]
+    fn iterate(&self, x: f64, z: f64, h: f64, v: f64, p: &Params, small_step: bool) -> Option<Solution> {
+        self.iterate_from(x, z, h, v, eval(h, v, p), p, small_step)
+    }
+
+    /// [`CatenaryLine::iterate`] with the evaluation at the guess already made.
+    #[inline]
+    #[allow(clippy::too_many_arguments)]
+    fn iterate_from(
+        &self,
+        x: f64,
+        z: f64,
+        mut h: f64,
+        mut v: f64,
+        first: Eval,
+        p: &Params,
+        small_step: bool,
+    ) -> Option<Solution> {
         let tol = self.tol();
+        let mut e = first;
         for it in 0..MAX_NEWTON {
-            let e = eval(h, v, p);
+            if it > 0 {
+                e = eval(h, v, p);
+            }
             let (rx, rz) = (e.x - x, e.z - z);
             let k = inv2(&e.j)?;
             if rx.abs() + rz.abs() <= tol {
@@ -387,6 +442,11 @@ impl CatenaryLine {
             }
             let dh = -(k[0][0] * rx + k[0][1] * rz);
             let dv = -(k[1][0] * rx + k[1][1] * rz);
+            if small_step && dh.abs() <= ONE_STEP * h && dv.abs() <= ONE_STEP * v {
+                let (h, v) = (h + dh, v + dv);
+                let (ha, va, laid) = ends(h, v, p);
+                return Some(Solution { h, v, ha, va, laid, stiffness: k, iterations: it + 1 });
+            }
             // Keep h and v positive: at most 90 % of the way to zero.
             let mut a: f64 = 1.0;
             if dh < 0.0 {
@@ -484,15 +544,28 @@ impl CatenaryLine {
     /// Solve the line for the body state `x` and add its force on the body to `g` (n entries);
     /// `rots` holds each body's rotation ([`super::geometry::body_rotations`]).
     pub fn apply(&self, origins: &[V3], rots: &[M3], x: &[f64], warm: &mut Warm, g: &mut [f64]) -> LineState {
+        let s = self.span(origins, rots, x);
+        let sol = self.solve(s.x, s.z, warm);
+        self.add_force(&s, &sol, g)
+    }
+
+    /// The fairlead's arm and the anchor-to-fairlead spans at the body state `x`.
+    #[inline]
+    fn span(&self, origins: &[V3], rots: &[M3], x: &[f64]) -> Span {
         let b = 6 * self.body;
         let (pos, arm) = self.fairlead_position(origins[self.body], &rots[self.body], &x[b..b + 6]);
         let (dx, dy) = (self.anchor[0] - pos[0], self.anchor[1] - pos[1]);
-        let xh = (dx * dx + dy * dy).sqrt();
-        let s = self.solve(xh, pos[2] - self.anchor[2], warm);
-        // Horizontal force towards the anchor; H = 0 whenever xh = 0 (the limits).
-        let (fx, fy) = if xh > 0.0 { (s.h * dx / xh, s.h * dy / xh) } else { (0.0, 0.0) };
-        add_point_force(&mut g[b..b + 6], arm, [fx, fy, -s.v]);
-        LineState { tension: s.tension(), anchor_tension: s.anchor_tension(), uplift: s.va, laid: s.laid }
+        Span { arm, dx, dy, x: (dx * dx + dy * dy).sqrt(), z: pos[2] - self.anchor[2] }
+    }
+
+    /// Add the force of the solution `sol` at the span `s` on the line's body to `g`.
+    #[inline]
+    fn add_force(&self, s: &Span, sol: &Solution, g: &mut [f64]) -> LineState {
+        let b = 6 * self.body;
+        // Horizontal force towards the anchor; H = 0 whenever the span is 0 (the limits).
+        let (fx, fy) = if s.x > 0.0 { (sol.h * s.dx / s.x, sol.h * s.dy / s.x) } else { (0.0, 0.0) };
+        add_point_force(&mut g[b..b + 6], s.arm, [fx, fy, -sol.v]);
+        LineState { tension: sol.tension(), anchor_tension: sol.anchor_tension(), uplift: sol.va, laid: sol.laid }
     }
 
     /// Add the line's linear stiffness -dg/dx (row-major, `n` x `n` with `n` = `x.len()`) at
@@ -585,6 +658,51 @@ impl CatenaryLine {
             o[2] + self.fairlead[2] - self.anchor[2],
         ];
         (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt()
+    }
+}
+
+/// A line's fairlead arm about its body's displaced reference point, the horizontal vector
+/// (dx, dy) from the fairlead to the anchor, and the spans x (horizontal) and z (vertical).
+struct Span {
+    arm: V3,
+    dx: f64,
+    dy: f64,
+    x: f64,
+    z: f64,
+}
+
+/// [`CatenaryLine::apply`] for every line, `warm[k]` the warm start of `lines[k]`, with the
+/// states handed to `put(k, state)`: the same solutions and forces, formed four lines at a
+/// time with each phase (spans, the predictors' evaluations, the Newton corrections and
+/// forces) done for the four before the next, so that their independent square roots,
+/// logarithms and divisions overlap in the processor instead of following one another.
+pub fn apply_all(
+    lines: &[CatenaryLine],
+    origins: &[V3],
+    rots: &[M3],
+    x: &[f64],
+    warm: &mut [Warm],
+    g: &mut [f64],
+    mut put: impl FnMut(usize, LineState),
+) {
+    const B: usize = 4;
+    for (c, (group, warms)) in lines.chunks(B).zip(warm.chunks_mut(B)).enumerate() {
+        let spans: [Option<Span>; B] = std::array::from_fn(|i| group.get(i).map(|ln| ln.span(origins, rots, x)));
+        let params: [Option<Params>; B] = std::array::from_fn(|i| group.get(i).map(|ln| ln.params()));
+        let guesses: [Option<(f64, f64, Eval)>; B] = std::array::from_fn(|i| match (&spans[i], &params[i]) {
+            (Some(s), Some(p)) if s.x.is_finite() && s.z.is_finite() => {
+                group[i].predict(s.x.max(0.0), s.z.max(0.0), &warms[i], p).map(|(h, v)| (h, v, eval(h, v, p)))
+            }
+            _ => None,
+        });
+        for (i, (ln, guess)) in group.iter().zip(guesses).enumerate() {
+            let (s, p) = (spans[i].as_ref().unwrap(), params[i].as_ref().unwrap());
+            let sol = match guess {
+                Some((h, v, e)) => ln.finish_warm(s.x.max(0.0), s.z.max(0.0), h, v, e, &mut warms[i], p),
+                None => ln.solve(s.x, s.z, &mut warms[i]),
+            };
+            put(c * B + i, ln.add_force(s, &sol, g));
+        }
     }
 }
 

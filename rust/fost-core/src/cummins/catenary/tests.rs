@@ -259,3 +259,111 @@ fn analytic_stiffness_matches_central_differences() {
         }
     }
 }
+
+/// The RK stages' fast path (warm predictor, accepted small Newton corrections) gives the
+/// fairlead force of the full solve (cold, Newton converged to 1e-11 L in the end
+/// separation) to 1e-9 of the tension plus the full solve's own tolerance in force (its
+/// stiffness times 1e-11 L, which is about 2e-9 of the tension on a taut line), over a slow-drift-like motion at the stages of an RK4
+/// step of 0.05 s: a slow surge of +-17 m (period 200 s) with a wave-frequency surge of 1.2 m
+/// (9 s) and heave of 0.6 m, so that the line goes from slack (H = 0) through touchdown to
+/// taut with anchor uplift and back, with and without seabed friction.
+#[test]
+fn fast_path_equals_the_full_solve_from_slack_to_taut() {
+    let (l, w, ea, z0) = (180.0, 1100.0, 7e8, 28.0);
+    for cb in [0.0, 0.6] {
+        let c = line(l, w, ea, cb);
+        let mut warm = Warm::default();
+        let (mut slack, mut touchdown, mut uplift, mut fast) = (0, 0, 0, 0);
+        let mut worst: f64 = 0.0;
+        let dt = 0.05;
+        for n in 0..8000 {
+            for frac in [0.0, 0.5, 0.5, 1.0] {
+                let t = (n as f64 + frac) * dt;
+                let x = 162.0 + 17.0 * (std::f64::consts::TAU * t / 200.0).sin() + 1.2 * (0.7 * t).sin();
+                let z = z0 + 0.6 * (0.7 * t + 0.4).sin();
+                let was_warm = warm.valid;
+                let a = c.solve(x, z, &mut warm);
+                let b = c.solve(x, z, &mut Warm::default());
+                // 1e-9 of the tension, plus the force the full solve's own tolerance allows
+                // (its stiffness times 1e-11 L: about 2e-9 of the tension when taut).
+                let tension = b.h.hypot(b.v);
+                let k = b.stiffness;
+                let allowed =
+                    1e-9 * tension + (k[0][0].abs() + k[0][1].abs() + k[1][0].abs() + k[1][1].abs()) * 1e-11 * l;
+                let d = (a.h - b.h).hypot(a.v - b.v);
+                worst = worst.max(d / allowed);
+                assert!(d <= allowed, "cb {cb} t {t} x {x} z {z}: {a:?} {b:?}");
+                assert!((a.ha - b.ha).abs() <= allowed && (a.va - b.va).abs() <= allowed);
+                slack += usize::from(b.h == 0.0);
+                touchdown += usize::from(b.h > 0.0 && b.laid > 0.0);
+                uplift += usize::from(b.va > 0.0);
+                fast += usize::from(was_warm && a.iterations <= 2);
+            }
+        }
+        // Every regime is visited, and nearly all stages away from slack take the fast path.
+        assert!(slack > 1000 && touchdown > 1000 && uplift > 1000, "{slack} {touchdown} {uplift}");
+        assert!(fast as f64 > 0.99 * (32000 - slack) as f64, "{fast} of {}", 32000 - slack);
+        eprintln!("cb {cb}: worst force difference {worst:.2} of the allowed; {slack} slack, {touchdown} touchdown, {uplift} uplift, {fast} fast");
+    }
+}
+
+/// The grouped evaluation of a stage's lines ([`apply_all`]) gives, bit for bit, the forces,
+/// states and warm starts of solving the lines one after another ([`CatenaryLine::apply`]):
+/// six lines (a group of four and one of two) on two bodies, one of them slack at times,
+/// through a moving sequence of states.
+#[test]
+fn grouped_lines_equal_lines_one_by_one() {
+    let origins = [[0.0, 0.0, 0.0], [60.0, 0.0, 0.0]];
+    let mk = |body, fairlead, anchor, length| CatenaryLine {
+        body,
+        fairlead,
+        anchor,
+        length,
+        weight: 1200.0,
+        ea: 6e8,
+        friction: 0.3,
+    };
+    let lines = [
+        mk(0, [10.0, 10.0, 0.0], [150.0, 150.0, -30.0], 205.0),
+        mk(0, [-10.0, 10.0, 0.0], [-150.0, 150.0, -30.0], 205.0),
+        mk(0, [-10.0, -10.0, 0.0], [-150.0, -150.0, -30.0], 220.0),
+        mk(0, [10.0, -10.0, 0.0], [150.0, -150.0, -30.0], 199.0),
+        mk(1, [5.0, 0.0, -2.0], [240.0, 0.0, -30.0], 210.0),
+        mk(1, [-5.0, 0.0, -2.0], [-60.0, 0.0, -30.0], 140.0),
+    ];
+    let (mut wa, mut wb) = (vec![Warm::default(); 6], vec![Warm::default(); 6]);
+    let mut slack = 0;
+    for n in 0..2000 {
+        let t = 0.025 * n as f64;
+        let mut x = vec![0.0; 12];
+        x[..6].copy_from_slice(&[
+            6.0 * (0.05 * t).sin(),
+            0.5 * (0.7 * t).cos(),
+            0.4 * (0.8 * t).sin(),
+            0.02,
+            0.05 * (0.7 * t).sin(),
+            0.01,
+        ]);
+        x[6..].copy_from_slice(&[
+            -9.0 * (0.05 * t).sin(),
+            0.2,
+            -0.3 * (0.8 * t).sin(),
+            0.0,
+            -0.03 * (0.7 * t).cos(),
+            0.0,
+        ]);
+        let rots = crate::cummins::geometry::rotations(&x);
+        let (mut ga, mut gb) = (vec![0.0; 12], vec![0.0; 12]);
+        let mut sa = [LineState::default(); 6];
+        apply_all(&lines, &origins, &rots, &x, &mut wa, &mut ga, |k, st| sa[k] = st);
+        for (k, ln) in lines.iter().enumerate() {
+            let sb = ln.apply(&origins, &rots, &x, &mut wb[k], &mut gb);
+            assert_eq!(sa[k], sb, "line {k} at {t}");
+        }
+        assert_eq!(ga, gb, "{t}");
+        assert_eq!(wa, wb, "{t}");
+        // The last line is slack (H = 0, no warm start) part of the time.
+        slack += usize::from(!wb[5].valid);
+    }
+    assert!(slack > 100 && slack < 1900, "{slack}");
+}
