@@ -319,8 +319,8 @@ def fit_state_space(
 
     ``method="shared"`` realises the whole kernel matrix at once with shared poles
     (:class:`~fost.SharedStateSpace`: block-Hankel ERA or vector fitting, then balanced
-    truncation to the smallest order that meets the tolerances); ``method="per_pair"`` fits each DOF pair on its own
-    (:class:`StateSpace`); ``method="auto"`` (default) takes the shared realisation when it
+    truncation to the smallest order that meets the tolerances); ``method="per_pair"`` fits
+    each DOF pair on its own (:class:`StateSpace`); ``method="auto"`` (default) takes the shared realisation when it
     meets every tolerance and is passive, else the per-pair fit. The shared poles come from
     ERA of the impulse response or, where that meets no tolerance (real BEM kernels, whose fast
     initial decays ERA drops), from vector fitting of the kernel's transform, weighted by the
