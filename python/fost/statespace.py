@@ -319,17 +319,17 @@ def fit_state_space(
 
     ``method="shared"`` realises the whole kernel matrix at once with shared poles
     (:class:`~fost.SharedStateSpace`: block-Hankel ERA or vector fitting, then balanced
-    truncation to the smallest order that meets the tolerances); ``method="per_pair"`` fits
-    each DOF pair on its own (:class:`StateSpace`); ``method="auto"`` (default) takes the shared realisation when it
-    meets every tolerance and is passive, else the per-pair fit. The shared poles come from
-    ERA of the impulse response or, where that meets no tolerance (real BEM kernels, whose fast
-    initial decays ERA drops), from vector fitting of the kernel's transform, weighted by the
-    body's response when ``body_matrices`` are given (the OC3 spar: 60 states, passive; RM3 and
-    the FOST box do not yet give a passive shared model, so ``"auto"`` falls back there). The shared
-    realisation is smaller whenever pairs share modes (a fully coupled hull, several bodies,
-    when it converges); the per-pair fit can be smaller for a kernel whose few
-    non-zero pairs have unrelated poles, and repairs the passivity of a diagonal pair (the shared
-    fit reports it).
+    truncation to the smallest order that meets the tolerances); ``method="per_pair"`` fits each
+    DOF pair on its own (:class:`StateSpace`); ``method="auto"`` (default) takes the shared
+    realisation when it meets every tolerance and is passive, else the per-pair fit. The shared
+    poles come from ERA of the impulse response or, where that meets no tolerance (real BEM
+    kernels, whose fast initial decays ERA drops), from vector fitting of the kernel's
+    transform, weighted by the body's response when ``body_matrices`` are given (the OC3 spar:
+    60 states, passive; RM3 and the FOST box do not yet give a passive shared model, so
+    ``"auto"`` falls back there). The shared realisation is smaller whenever pairs share modes
+    (a fully coupled hull, several bodies, when it converges); the per-pair fit can be smaller
+    for a kernel whose few non-zero pairs have unrelated poles, and repairs the passivity of a
+    diagonal pair (the shared fit reports it).
 
     Parameters
     ----------
