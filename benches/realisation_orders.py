@@ -35,7 +35,7 @@ def main() -> None:
         took = time.perf_counter() - t0
         err = f"K {sh.stat('k_error'):.1e}, B {sh.stat('b_error'):.1e}"
         ok = ("converged" if sh.converged else "NOT converged") + (", passive" if sh.passive else ", not passive")
-        print(f"| {rel} | {pp.order} | {sh.order} ({err}; {ok}) | {sh.method} | {took:.1f} s |", flush=True)
+        print(f"| {rel} | {pp.order} | {sh.order} ({err}; {ok}) | {sh.pole_method} | {took:.1f} s |", flush=True)
 
 
 if __name__ == "__main__":

@@ -37,8 +37,8 @@ fn one_dof(radiation: Radiation, dt: f64, loads: Vec<Arc<dyn Load>>, k_matrix: f
     System::new(SystemSpec { radiation, loads, ..SystemSpec::one_dof(100.0, 2.0, k_matrix, dt) }).unwrap()
 }
 
-fn decay(sys: &System, steps: usize) -> Output {
-    let exc = Array2::zeros((2 * steps + 1, 1));
+/// A one-DOF run of `exc` (its rows on the dt/2 grid) from (y0, v0), every step recorded.
+fn run_table(sys: &System, exc: &Array2<f64>, y0: f64, v0: f64) -> Output {
     let forcing = Forcing {
         excitation: exc.view(),
         elevation: ndarray::ArrayView1::from(&[]),
@@ -46,8 +46,13 @@ fn decay(sys: &System, steps: usize) -> Output {
         source: None,
         drift: None,
     };
-    let spec = RunSpec { n_steps: steps, output_every: 1, y0: vec![0.5], v0: vec![0.1], ramp: 0.0, history: None };
+    let n_steps = (exc.nrows() - 1) / 2;
+    let spec = RunSpec { n_steps, output_every: 1, y0: vec![y0], v0: vec![v0], ramp: 0.0, history: None };
     run(sys, &forcing, &spec, &|| false).unwrap()
+}
+
+fn decay(sys: &System, steps: usize) -> Output {
+    run_table(sys, &Array2::zeros((2 * steps + 1, 1)), 0.5, 0.1)
 }
 
 /// Convolution (trapezoid memory) converges to the exact state-space solution at second order.
@@ -79,15 +84,7 @@ fn forced(sys: &System, dt: f64, duration: f64) -> Output {
         let x = (t / 20.0).min(1.0);
         50.0 * (0.9 * t).sin() * x * x * x * (10.0 - 15.0 * x + 6.0 * x * x)
     });
-    let forcing = Forcing {
-        excitation: exc.view(),
-        elevation: ndarray::ArrayView1::from(&[]),
-        mean_force: &[],
-        source: None,
-        drift: None,
-    };
-    let spec = RunSpec { n_steps: steps, output_every: 1, y0: vec![0.0], v0: vec![0.0], ramp: 0.0, history: None };
-    run(sys, &forcing, &spec, &|| false).unwrap()
+    run_table(sys, &exc, 0.0, 0.0)
 }
 
 /// From rest, the trapezoid memory integral with its lag-0 end correction (h^2/12 K'(0) v and
