@@ -34,8 +34,10 @@ def main() -> None:
         sh = fost.fit_state_space(hd, method="shared")
         took = time.perf_counter() - t0
         err = f"K {sh.stat('k_error'):.1e}, B {sh.stat('b_error'):.1e}"
-        ok = ("converged" if sh.converged else "NOT converged") + (", passive" if sh.passive else ", not passive")
-        print(f"| {rel} | {pp.order} | {sh.order} ({err}; {ok}) | {sh.pole_method} | {took:.1f} s |", flush=True)
+        ok = "converged" if sh.converged else "NOT converged"
+        ok += ", passive" if sh.passive else ", not passive"
+        row = f"| {rel} | {pp.order} | {sh.order} ({err}; {ok}) | {sh.pole_method} | {took:.1f} s |"
+        print(row, flush=True)
 
 
 if __name__ == "__main__":
