@@ -20,9 +20,12 @@ def _module(path: Path) -> str:
 
 
 def _is_module(dotted: str) -> bool:
+    # the extension module is known by its stub: a non-editable install (CI's) leaves no
+    # compiled file in the source tree
     p = ROOT.parent.joinpath(*dotted.split("."))
     return (
         p.with_suffix(".py").is_file()
+        or p.with_suffix(".pyi").is_file()
         or (p / "__init__.py").is_file()
         or any(p.parent.glob(p.name + ".*.so"))
     )
