@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import pickle
+
 import numpy as np
 import pytest
 import scipy.stats
@@ -50,6 +52,15 @@ def test_interval_width_is_the_asymptotic_standard_error():
     se = f.scale / np.sqrt(50) * np.sqrt(1 + 6 * (y + 1 - GAMMA) ** 2 / np.pi**2)
     lo, hi = f.interval(0.9, confidence=0.95)
     assert (hi - lo) / 2 == pytest.approx(1.959963984540054 * se, rel=1e-12)
+
+
+def test_maxima_without_spread_give_the_degenerate_fit():
+    f = fost.fit_gumbel([2.5, 2.5, 2.5])
+    assert (f.location, f.scale, f.most_probable, f.quantile(0.9)) == (2.5, 0.0, 2.5, 2.5)
+    assert f.interval(0.9) == (2.5, 2.5)
+    np.testing.assert_array_equal(f.cdf([2.4, 2.5, 2.6]), [0.0, 1.0, 1.0])
+    g = pickle.loads(pickle.dumps(f))
+    assert (g.location, g.scale, g.quantile(0.9)) == (2.5, 0.0, 2.5)
 
 
 def test_bad_input():

@@ -3,11 +3,7 @@
 
 from __future__ import annotations
 
-import signal
-import subprocess
-import sys
 import time
-from pathlib import Path
 
 import numpy as np
 import pytest
@@ -133,44 +129,6 @@ def test_an_exception_from_the_progress_callback_stops_the_run(hull):
     assert time.perf_counter() - t0 < 30.0
     done, total = err.value.args
     assert total == 7_200_000 and 0 <= done < total
-
-
-SCRIPT = r"""
-import sys, time
-sys.path.insert(0, {tests!r})
-import numpy as np, fost
-from closed_form import hull6, kernel
-hd, terms = hull6()
-body = fost.Body(hd, kernel=kernel(terms, 6, np.arange(0, 60.0001, 0.05)),
-                 moorings=[fost.MooringStiffness(np.diag([2e5, 2e5, 0, 0, 0, 3e7]))])
-body.prepare(0.05)
-print("ready", flush=True)
-t0 = time.perf_counter()
-try:
-    fost.simulate(body, None, 3.6e6, 0.05, output_dt=100.0, on_progress=lambda d, t: None)
-except KeyboardInterrupt:
-    print(f"interrupted after {{time.perf_counter() - t0:.2f}} s", flush=True)
-"""
-
-
-@pytest.mark.resources
-@pytest.mark.skipif(sys.platform == "win32", reason="POSIX signals")
-def test_ctrl_c_interrupts_a_run_that_reports_progress(sigint_handled):
-    """With a progress callback the run is on a worker thread: Ctrl-C still stops it."""
-    code = SCRIPT.format(tests=str(Path(__file__).parent))
-    proc = subprocess.Popen([sys.executable, "-c", code], stdout=subprocess.PIPE, text=True)
-    try:
-        assert proc.stdout is not None
-        assert proc.stdout.readline().strip() == "ready"
-        time.sleep(0.5)
-        proc.send_signal(signal.SIGINT)
-        out, _ = proc.communicate(timeout=60)
-        assert proc.returncode == 0
-        assert out.startswith("interrupted after")
-    finally:  # never leave the 1000-hour run behind, whatever failed above
-        if proc.poll() is None:
-            proc.kill()
-            proc.wait()
 
 
 def test_the_prepared_system_says_whether_its_runs_start_periodic(filled):

@@ -1,4 +1,5 @@
-"""Ctrl-C stops a long run cleanly (the Rust loop polls Python's signal handler)."""
+"""Ctrl-C stops a long run cleanly: the Rust loop polls Python's signal handler, and with a
+progress callback (the run then on a worker thread) the waiting Python thread does."""
 
 from __future__ import annotations
 
@@ -23,7 +24,7 @@ body.prepare(0.05)
 print("ready", flush=True)
 t0 = time.perf_counter()
 try:
-    fost.simulate(body, None, 3.6e6, 0.05, output_dt=100.0)  # 1000 hours
+    fost.simulate(body, None, 3.6e6, 0.05, output_dt=100.0{progress})  # 1000 hours
 except KeyboardInterrupt:
     print(f"interrupted after {{time.perf_counter() - t0:.2f}} s", flush=True)
 """
@@ -31,8 +32,11 @@ except KeyboardInterrupt:
 
 @pytest.mark.resources
 @pytest.mark.skipif(sys.platform == "win32", reason="POSIX signals")
-def test_ctrl_c_interrupts_a_run(sigint_handled):
-    code = SCRIPT.format(tests=str(Path(__file__).parent))
+@pytest.mark.parametrize(
+    "progress", ["", ", on_progress=lambda d, t: None"], ids=["plain", "progress"]
+)
+def test_ctrl_c_interrupts_a_run(sigint_handled, progress):
+    code = SCRIPT.format(tests=str(Path(__file__).parent), progress=progress)
     proc = subprocess.Popen([sys.executable, "-c", code], stdout=subprocess.PIPE, text=True)
     try:
         assert proc.stdout is not None
@@ -62,4 +66,4 @@ def test_signal_tests_skip_when_sigint_is_ignored():
         [sys.executable, "-c", code], capture_output=True, text=True, timeout=120, check=False
     )
     assert r.returncode == 0, r.stdout + r.stderr
-    assert "1 skipped" in r.stdout
+    assert "2 skipped" in r.stdout

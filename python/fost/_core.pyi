@@ -870,7 +870,7 @@ class GumbelFit:
         """Location mu: the mode, i.e. the most probable maximum."""
     @property
     def scale(self) -> float:
-        """Scale beta > 0."""
+        """Scale beta > 0 (0 for maxima without spread: the degenerate distribution)."""
     @property
     def n(self) -> int:
         """Number of maxima fitted."""

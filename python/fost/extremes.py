@@ -55,7 +55,8 @@ class GumbelFit:
     Attributes
     ----------
     location, scale
-        mu (the mode: the most probable maximum) and beta > 0, in the unit of the maxima.
+        mu (the mode: the most probable maximum) and beta > 0, in the unit of the maxima
+        (beta = 0 for maxima without spread: the degenerate distribution, a step at mu).
     n
         Number of maxima fitted.
     method
@@ -92,9 +93,11 @@ class GumbelFit:
         return self.location
 
     def cdf(self, x: ArrayLike) -> NDArray[np.float64]:
-        """F(x) = exp(-exp(-(x - mu) / beta))."""
-        z = (np.asarray(x, dtype=float) - self.location) / self.scale
-        return np.exp(-np.exp(-z))
+        """F(x) = exp(-exp(-(x - mu) / beta)); a step at mu for the degenerate fit (beta = 0)."""
+        x = np.asarray(x, dtype=float)
+        if self.scale == 0.0:
+            return np.where(x >= self.location, 1.0, 0.0)
+        return np.exp(-np.exp(-(x - self.location) / self.scale))
 
     def quantile(self, probability: float) -> float:
         """Return the p-quantile mu - beta ln(-ln p) (p = e^-1 gives the mode)."""
@@ -270,18 +273,10 @@ def extreme_values(
                 continue
             raise InputError(f"{name}: {arr.shape[-1]} runs per sea state; a fit needs >= 3")
         flat = np.ascontiguousarray(sign * arr.reshape(-1, arr.shape[-1]))
-        # a series without spread (a DOF the sea does not excite, e.g. sway in head seas)
-        # has a degenerate distribution: every estimate is its value, the scale zero
-        spread = flat.max(axis=1) > flat.min(axis=1)
-        fits = (
-            _core.gumbel_fits(np.ascontiguousarray(flat[spread]), method=m) if spread.any() else []
+        # maxima without spread (a DOF the sea does not excite) get the core's degenerate fit
+        t = _fit_table(
+            _core.gumbel_fits(flat, method=m), float(probability), float(confidence), arr.shape[:-1]
         )
-        fitted = _fit_table(fits, float(probability), float(confidence), (int(spread.sum()),))
-        t = {}
-        for key, val in fitted.items():
-            col = np.where(spread, 0.0, 0.0 if key == "scale" else flat[:, 0])
-            col[spread] = val
-            t[key] = col.reshape(arr.shape[:-1])
         if sign < 0:
             # a minimum is the maximum of -x: its bounds swap when the sign is restored
             t["mpm_lower"], t["mpm_upper"] = t["mpm_upper"], t["mpm_lower"]

@@ -221,24 +221,15 @@ impl PyGumbelFit {
     #[new]
     #[pyo3(signature = (location, scale, n, method))]
     fn new(location: f64, scale: f64, n: usize, method: &str) -> PyResult<Self> {
-        let method = self::method(method)?;
-        if !(location.is_finite() && scale.is_finite() && scale > 0.0) {
-            return Err(to_pyerr(FostError::input(
-                "scale",
-                format!("location {location} must be finite and scale {scale} finite and > 0"),
-            )));
-        }
-        if n < 3 {
-            return Err(to_pyerr(FostError::input("n", format!("a fit needs >= 3 maxima, got {n}"))));
-        }
-        Ok(PyGumbelFit { inner: GumbelFit { location, scale, n, method } })
+        let inner = GumbelFit::new(location, scale, n, self::method(method)?).map_err(to_pyerr)?;
+        Ok(PyGumbelFit { inner })
     }
     /// Location mu: the mode, i.e. the most probable maximum.
     #[getter]
     fn location(&self) -> f64 {
         self.inner.location
     }
-    /// Scale beta > 0.
+    /// Scale beta > 0 (0 for maxima without spread: the degenerate distribution).
     #[getter]
     fn scale(&self) -> f64 {
         self.inner.scale

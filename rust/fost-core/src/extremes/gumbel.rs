@@ -20,6 +20,10 @@
 //!   mu = -beta ln(mean e^{-x/beta}). The inverse Fisher information per observation is
 //!   (6 beta^2 / pi^2) [[(1 - gamma)^2 + pi^2/6, 1 - gamma], [1 - gamma, 1]], so
 //!   Var(x_p) = beta^2 / n (1 + 6 (y_p + 1 - gamma)^2 / pi^2).
+//!
+//! Maxima without spread (a DOF the sea does not excite, e.g. sway in head seas) have the
+//! degenerate distribution, the limit beta -> 0: a step at their value, every quantile and its
+//! interval equal to it, the scale zero.
 
 use super::normal::normal_quantile;
 use crate::error::{FostError, Result};
@@ -46,7 +50,7 @@ pub enum GumbelMethod {
 pub struct GumbelFit {
     /// Location mu: the mode, i.e. the most probable maximum.
     pub location: f64,
-    /// Scale beta > 0.
+    /// Scale beta > 0 (0 for maxima without spread: the degenerate distribution).
     pub scale: f64,
     /// Number of maxima fitted.
     pub n: usize,
@@ -62,8 +66,25 @@ fn reduced(p: f64) -> Result<f64> {
 }
 
 impl GumbelFit {
+    /// A fit given by its parameters (as fitted before: nothing is refitted).
+    pub fn new(location: f64, scale: f64, n: usize, method: GumbelMethod) -> Result<Self> {
+        if !(location.is_finite() && scale.is_finite() && scale >= 0.0) {
+            return Err(FostError::input(
+                "scale",
+                format!("location {location} must be finite and scale {scale} finite and >= 0"),
+            ));
+        }
+        if n < 3 {
+            return Err(FostError::input("n", format!("a fit needs >= 3 maxima, got {n}")));
+        }
+        Ok(GumbelFit { location, scale, n, method })
+    }
+
     /// Cumulative distribution F(x).
     pub fn cdf(&self, x: f64) -> f64 {
+        if self.scale == 0.0 {
+            return if x >= self.location { 1.0 } else { 0.0 };
+        }
         (-(-(x - self.location) / self.scale).exp()).exp()
     }
 
@@ -129,7 +150,8 @@ fn score(x: &[f64], mean: f64, c: f64, beta: f64) -> (f64, f64, f64) {
     (beta - (mean - c) + r, 1.0 + var_w / (beta * beta), (sw / x.len() as f64).ln())
 }
 
-/// Fit a Gumbel distribution to the maxima `x` (at least 3, not all equal, finite).
+/// Fit a Gumbel distribution to the maxima `x` (at least 3, finite); maxima without spread (all
+/// equal, or a sample standard deviation below 1e-14 of their mean) give the degenerate fit.
 pub fn fit_gumbel(x: &[f64], method: GumbelMethod) -> Result<GumbelFit> {
     if x.len() < 3 {
         return Err(FostError::input("maxima", format!("need at least 3 values, got {}", x.len())));
@@ -138,11 +160,12 @@ pub fn fit_gumbel(x: &[f64], method: GumbelMethod) -> Result<GumbelFit> {
         return Err(FostError::input("maxima", "non-finite value"));
     }
     let (mean, s) = moments(x);
+    let n = x.len();
     if s <= 1e-14 * mean.abs().max(f64::MIN_POSITIVE) {
-        return Err(FostError::input("maxima", "all values are equal: no spread to fit"));
+        let all_equal = x.iter().all(|&v| v == x[0]);
+        return Ok(GumbelFit { location: if all_equal { x[0] } else { mean }, scale: 0.0, n, method });
     }
     let beta_m = s * 6f64.sqrt() / PI;
-    let n = x.len();
     if method == GumbelMethod::Moments {
         return Ok(GumbelFit { location: mean - EULER_GAMMA * beta_m, scale: beta_m, n, method });
     }
@@ -261,11 +284,23 @@ mod tests {
     }
 
     #[test]
+    fn maxima_without_spread_give_the_degenerate_fit() {
+        for m in [GumbelMethod::Moments, GumbelMethod::MaximumLikelihood] {
+            let f = fit_gumbel(&[0.3, 0.3, 0.3, 0.3], m).unwrap();
+            assert_eq!((f.location, f.scale, f.n), (0.3, 0.0, 4));
+            assert_eq!(f.quantile(0.9).unwrap(), 0.3);
+            assert_eq!(f.quantile_interval(0.9, 0.95).unwrap(), (0.3, 0.3));
+            assert_eq!((f.cdf(0.3), f.cdf(0.2999)), (1.0, 0.0));
+        }
+    }
+
+    #[test]
     fn bad_input() {
         assert_eq!(input_field(fit_gumbel(&[1.0, 2.0], GumbelMethod::Moments)), "maxima");
-        assert_eq!(input_field(fit_gumbel(&[1.0, 1.0, 1.0], GumbelMethod::MaximumLikelihood)), "maxima");
         assert_eq!(input_field(fit_gumbel(&[1.0, f64::NAN, 2.0], GumbelMethod::Moments)), "maxima");
         let f = fit_gumbel(&[1.0, 2.0, 4.0], GumbelMethod::Moments).unwrap();
+        assert_eq!(input_field(GumbelFit::new(1.0, -1.0, 3, GumbelMethod::Moments)), "scale");
+        assert_eq!(input_field(GumbelFit::new(1.0, 1.0, 2, GumbelMethod::Moments)), "n");
         assert_eq!(input_field(f.quantile(1.0)), "probability");
         assert_eq!(input_field(f.quantile_interval(0.5, 1.0)), "confidence");
     }
