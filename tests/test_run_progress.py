@@ -145,3 +145,10 @@ def test_the_prepared_system_says_whether_its_runs_start_periodic(filled):
         fost.simulate(filled, fost.RegularWave(0.05, 8.0), 16.0, 0.2, tank_model="kernal")
     with pytest.raises(fost.InputError, match="regular waves"):
         filled.prepare(0.2, tank_model="kernel")
+
+
+def test_a_fractional_bar_shows_a_fixed_point_count(capsys):
+    with fost.progress.ProgressBar(2000, True, "periods", unit="period", fractional=True) as bar:
+        bar(1234.56)
+    err = capsys.readouterr().err
+    assert "1234.6/2000" in err and "e+" not in err

@@ -31,9 +31,9 @@ class ProgressBar:
             from tqdm.auto import tqdm
 
             # fractional: the count moves inside each unit (``bar(k + done / total)``), shown
-            # with three significant digits (2, 1.53)
+            # to a tenth (1.5, 1234.5: fixed point, never an exponent)
             fmt = (
-                "{l_bar}{bar}| {n:.3g}/{total_fmt} [{elapsed}<{remaining}{postfix}]"
+                "{l_bar}{bar}| {n:.1f}/{total_fmt} [{elapsed}<{remaining}{postfix}]"
                 if fractional
                 else None
             )
