@@ -7,7 +7,8 @@
 - state-space runs agree with convolution runs on the standard deviation of every DOF within
   0.5 % (30-minute JONSWAP runs, the fit weighted by the body's own response): the fully
   coupled hull (fast; ERA), the OC3 spar and RM3 as two bodies (slow; shared data; vector
-  fitting, where ERA meets no tolerance) and the FOST solid and filled (slow).
+  fitting, where ERA meets no tolerance) and the FOST solid and filled, with first-order waves
+  and with its slow drift (slow).
 """
 
 from __future__ import annotations
@@ -152,12 +153,15 @@ def test_rm3_two_bodies_runs_agree_on_every_std(shared_data):
 
 @pytest.mark.slow
 @pytest.mark.parametrize("case", ["solid", "filled"])
-def test_fost_runs_agree_on_every_std(case):
-    """First-order waves. (With the FOST's own Newman slow drift, its default since the hull
-    holds Kochin functions, the surge lives at the 72 s mooring mode, at the low end of the
-    data where the fit's error is not weighted by the motion: 1.6 % and 1.7 % measured.)"""
+@pytest.mark.parametrize("second_order", [None, "auto"], ids=["first_order", "slow_drift"])
+def test_fost_runs_agree_on_every_std(case, second_order):
+    """First-order waves, and the FOST's own Newman slow drift (its default, since the hull
+    holds Kochin functions), whose surge lives at the 63 s mode on the lines, below the BEM
+    data: the per-pair fit holds the kernel's transform there (anchors at the body's natural
+    frequencies, lines linearised). Without the anchors: 1.6 % (solid) and 1.7 % (filled)."""
     body = fost.examples.fost_tank(0.4, case)
     ss = body.state_space
     assert ss.stable, ss.report()
-    err = _std_agreement(body, fost.Jonswap(3.0, 9.0, seed=1), 1200.0, second_order=None)
+    assert ss.settings.get("anchors"), ss.report()
+    err = _std_agreement(body, fost.Jonswap(3.0, 9.0, seed=1), 1200.0, second_order=second_order)
     assert err < 5e-3, (err, ss.report())

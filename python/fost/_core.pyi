@@ -219,10 +219,12 @@ def fit_state_space(
     excess_added_mass: NDArray[np.float64] | None = None,
     check_added_mass: bool = False,
     exclude: list[int] = ...,
+    anchors: list[float] = ...,
 ) -> ModalFit:
     """Fit a real modal realisation to every DOF pair of a kernel (``fost_core::statespace``).
 
     The tolerances and orders have no default here: :func:`fost.fit_state_space` holds them.
+    ``anchors`` (rad/s): frequencies where each pair's transform is held to the kernel's.
     """
 
 @final

@@ -300,6 +300,25 @@ def _default_times(hd: HydroData, duration: float) -> NDArray[np.float64]:
     return np.linspace(0.0, duration, n)
 
 
+# where about a natural frequency w_n the response peak lies: the kernel's added mass
+# A(w) - A_inf (mostly > 0 below the data) lowers it, the damping widens it
+_ANCHOR_FACTORS = (0.6, 0.7, 0.8, 0.9, 1.0, 1.1)
+
+
+def _anchors(body_matrices: tuple[NDArray[np.float64], ...], n: int) -> list[float]:
+    """Return the per-pair fit's anchor frequencies (rad/s).
+
+    About each undamped natural frequency of the hull block (the first ``n`` DOFs, those of the
+    kernel) of the body's (M + A_inf, C): the generalised symmetric eigenproblem C v = w^2 M v.
+    """
+    import scipy.linalg
+
+    mm, kk = body_matrices[0][:n, :n], body_matrices[2][:n, :n]
+    ev = scipy.linalg.eigh(0.5 * (kk + kk.T), 0.5 * (mm + mm.T), eigvals_only=True)
+    wn = np.unique(np.sqrt(ev[ev > 1e-12 * max(1.0, float(np.abs(ev).max()))]).round(10))
+    return sorted({float(f * w) for w in wn for f in _ANCHOR_FACTORS})
+
+
 def fit_state_space(
     source: Kernel | HydroData,
     *,
@@ -370,7 +389,12 @@ def fit_state_space(
         ``motion_tol`` on the relative change of the body's response caused by the fit's error,
         max_w ||W Z^-1 i w (K_fit^ - K^) W^-1||_F over the data band and the body's natural
         frequencies (Z the impedance, W = diag(sqrt(M_ii)), K^ the transform of the sampled
-        kernel). :class:`fost.Body` passes them when it fits its own realisation.
+        kernel). :class:`fost.Body` passes them when it fits its own realisation, with its lines
+        and connectors linearised (:meth:`fost.Body.linearised_matrices`). Per-pair fit: each
+        pair's transform is held to the kernel's at 0.6 to 1.1 times each undamped natural
+        frequency (anchors, ``settings["anchors"]``): a lightly damped mode below the data (the
+        FOST's 63 s surge on its lines) responds to the kernel's transform there, which the
+        time-domain fit alone leaves free (22 % off in surge damping without them).
     motion_tol
         Tolerance on that motion-weighted error.
 
@@ -426,6 +450,7 @@ def fit_state_space(
             hankel_samples=hankel_samples,
             repair_passivity=repair_passivity,
             method="per_pair",
+            body_matrices=body_matrices,
         )
     if method == "shared":
         mo = 160 if max_order is None else int(max_order)
@@ -464,6 +489,7 @@ def fit_state_space(
     if method != "per_pair":
         raise InputError(f"method: expected 'auto', 'shared' or 'per_pair', got {method!r}")
     max_order = 48 if max_order is None else max_order
+    anchors = [] if body_matrices is None else _anchors(body_matrices, kernel.n_dof)
     fit = _core.fit_state_space(
         kernel.t,
         kernel.values,
@@ -474,6 +500,7 @@ def fit_state_space(
         hankel_samples=int(hankel_samples),
         exclude=exclude,
         repair_passivity=bool(repair_passivity),
+        anchors=anchors,
         **freq,
     )
     settings = {
@@ -485,6 +512,7 @@ def fit_state_space(
         "kernel": dict(kernel.settings),
         "excluded": exclude,
         "repair_passivity": repair_passivity,
+        "anchors": anchors,
         "method": "Kung Hankel-SVD poles + least-squares amplitudes, real modal blocks per pair",
     }
     ss = StateSpace(

@@ -125,10 +125,7 @@ def instability(body: Any, tank_model: str, names: Any = ()) -> str | None:
     import scipy.linalg
 
     try:
-        mm, _, kk = body.augmented_matrices(tank_model)
-        kk = kk.copy()
-        n = body.n
-        kk[:n, :n] += body.line_stiffness + body.connector_linearisation[0]
+        mm, _, kk = body.linearised_matrices(tank_model)
         ev, vec = scipy.linalg.eigh(0.5 * (kk + kk.T), mm)
     except Exception:  # noqa: BLE001 - a diagnosis only; the caller's error stands
         return None

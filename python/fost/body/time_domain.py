@@ -76,9 +76,10 @@ class BodyTimeDomain(BodyAssembly):
                     "state_space: fost.fit_state_space fits a fost.Kernel; with "
                     "another kernel= pass state_space= as well"
                 )
-            # shared poles, with the error weighted by this body's own response
+            # shared poles, with the error weighted by this body's own response (its lines and
+            # connectors linearised: a line-moored body's slow modes are where it responds)
             ss: StateSpaceLike = fit_state_space(
-                kern, body_matrices=self.augmented_matrices("modal")
+                kern, body_matrices=self.linearised_matrices("modal")
             )
             self._state_space = ss
             return ss
@@ -89,6 +90,20 @@ class BodyTimeDomain(BodyAssembly):
         if self.added_mass_inf is None:
             raise InputError("added_mass_inf: not given and the HydroData carries none")
         return self.mass + self.added_mass_inf
+
+    def linearised_matrices(self, tank_model: str = "modal") -> tuple[NDArray[np.float64], ...]:
+        """Return :meth:`augmented_matrices` with the lines and connectors linearised.
+
+        The mooring lines and connectors linearised about the reference position
+        (:attr:`line_stiffness`, :attr:`connector_linearisation`) are added to the hull block:
+        the linear system whose natural frequencies the body has.
+        """
+        mm, dd, kk = self.augmented_matrices(tank_model)
+        n = self.n
+        k_conn, d_conn = self.connector_linearisation
+        kk[:n, :n] += self.line_stiffness + k_conn
+        dd[:n, :n] += d_conn
+        return mm, dd, kk
 
     def augmented_matrices(self, tank_model: str = "modal") -> tuple[NDArray[np.float64], ...]:
         """Mass, linear damping and stiffness of ``y = [x, q]`` (n + m each) for the run.
@@ -128,10 +143,7 @@ class BodyTimeDomain(BodyAssembly):
         """Undamped natural periods (s) of the linearised system with A_inf, ascending."""
         import scipy.linalg
 
-        mm, _, kk = self.augmented_matrices(tank_model)
-        n = self.n
-        kk = kk.copy()
-        kk[:n, :n] += self.line_stiffness + self.connector_linearisation[0]
+        mm, _, kk = self.linearised_matrices(tank_model)
         ev = scipy.linalg.eigh(0.5 * (kk + kk.T), mm, eigvals_only=True)
         ev = ev[ev > 1e-12 * max(1.0, float(np.abs(ev).max()))]
         return np.sort(2 * np.pi / np.sqrt(ev))

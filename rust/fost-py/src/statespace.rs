@@ -101,7 +101,8 @@ const MODE_PARAMS: [&str; 4] = ["re_s", "im_s", "p", "q"];
 #[pyfunction]
 // no default for a tolerance or an order here: fost.fit_state_space holds them, and passes them
 #[pyo3(signature = (t, kernel, *, tol, freq_tol, max_order, drop_tol, hankel_samples, repair_passivity,
-    omega=None, damping=None, excess_added_mass=None, check_added_mass=false, exclude=Vec::new()))]
+    omega=None, damping=None, excess_added_mass=None, check_added_mass=false, exclude=Vec::new(),
+    anchors=Vec::new()))]
 fn fit_state_space<'py>(
     py: Python<'py>,
     t: PyReadonlyArray1<'py, f64>,
@@ -117,9 +118,19 @@ fn fit_state_space<'py>(
     excess_added_mass: Option<PyReadonlyArray3<'py, f64>>,
     check_added_mass: bool,
     exclude: Vec<usize>,
+    anchors: Vec<f64>,
 ) -> PyResult<ModalFit> {
-    let st =
-        FitSettings { tol, freq_tol, max_order, drop_tol, hankel_samples, check_added_mass, exclude, repair_passivity };
+    let st = FitSettings {
+        tol,
+        freq_tol,
+        max_order,
+        drop_tol,
+        hankel_samples,
+        check_added_mass,
+        exclude,
+        repair_passivity,
+        anchors,
+    };
     let (tt, k) = (t.as_array(), kernel.as_array());
     let freq = frequency_data(&omega, &damping, &excess_added_mass)?;
     let fits = detached(py, |_| statespace::fit(tt, k, freq, &st))?;
@@ -243,6 +254,7 @@ fn fit_state_space_shared<'py>(
         check_added_mass,
         exclude,
         repair_passivity: false,
+        anchors: Vec::new(),
     };
     let (tt, k) = (t.as_array(), kernel.as_array());
     let freq = frequency_data(&omega, &damping, &excess_added_mass)?;

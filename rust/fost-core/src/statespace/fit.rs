@@ -13,6 +13,13 @@
 //! tolerances; else up to four more orders are tried, else the violation is reported in
 //! `min_damping` (typically inherited from data whose own damping is negative, e.g. near
 //! irregular frequencies).
+//! Anchors (`FitSettings::anchors`: the body's natural frequencies, where a lightly damped
+//! mode's response is set by the kernel's transform there): the amplitudes' least squares also
+//! holds K_fit^(w_a) to the sampled kernel's transform K^(w_a) (trapezoid rule with its end
+//! correction, as the convolution integrates it), each anchor weighted as if its relative error
+//! were made at every kernel sample: weight sqrt(N_t) max|K| / max(|K^(w_a)|, 1e-2 dt sum|K|).
+//! Below the BEM data (a line-moored hull's slow surge) the time-domain fit alone leaves the
+//! transform free: the FOST's surge damping at its 63 s mode was 22 % low without anchors.
 //! Stability is guaranteed by construction: poles found in the right half-plane are reflected
 //! (s -> -conj(s)), which keeps |K^(i w)| of that mode and only changes its phase (Perez &
 //! Fossen 2009, "A Matlab toolbox for parametric identification of radiation-force models");
@@ -21,9 +28,10 @@
 
 use super::hankel::Hankel;
 use super::modal::Mode;
-use super::residues::{damping_row, fit_amplitudes, fit_amplitudes_with};
+use super::residues::{damping_row, fit_amplitudes_with, transfer_row};
+use super::shared::sampled_transform;
 use crate::error::{FostError, Result};
-use ndarray::{ArrayView1, ArrayView3};
+use ndarray::{Array3, ArrayView1, ArrayView3};
 use num_complex::Complex64;
 use rayon::prelude::*;
 
@@ -49,6 +57,8 @@ pub struct FitSettings {
     /// Also require the added-mass error below `freq_tol` (off by default: BEM data are
     /// often not Kramers-Kronig consistent with their own A_inf, see `kernel::ainf`).
     pub check_added_mass: bool,
+    /// Frequencies (rad/s) where every pair's transform is held to the kernel's (module docs).
+    pub anchors: Vec<f64>,
 }
 
 impl Default for FitSettings {
@@ -62,6 +72,7 @@ impl Default for FitSettings {
             check_added_mass: false,
             exclude: Vec::new(),
             repair_passivity: true,
+            anchors: Vec::new(),
         }
     }
 }
@@ -225,6 +236,30 @@ fn fit_pair(t: &[f64], y: &[f64], dt: f64, freq: PairFreq, diagonal: bool, st: &
     };
     let passive = |c: &Candidate| c.min_damping.nan_or_ge(-1e-3);
     let score = |c: &Candidate| c.k_error + if c.b_error.is_nan() { 0.0 } else { c.b_error };
+    // anchors (module docs): K^(w_a) of this pair's samples and each anchor's weight
+    let kabs = dt * y.iter().map(|v| v.abs()).sum::<f64>();
+    let samples = Array3::from_shape_vec((y.len(), 1, 1), y.to_vec()).expect("one pair's samples");
+    // each anchor as heavy as the whole series: a weight shared among the anchors
+    // (sqrt(N_t / N_anchors)) left the FOST's surge damping 10 to 15 % off at its 63 s mode
+    let anchor_weight = (t.len() as f64).sqrt();
+    let anchors: Vec<(f64, Complex64, f64)> = st
+        .anchors
+        .iter()
+        .filter(|&&w| w > 0.0 && w.is_finite())
+        .map(|&w| {
+            let target = sampled_transform(t, &samples, w)[(0, 0)];
+            (w, target, anchor_weight * scale / target.norm().max(1e-2 * kabs).max(f64::MIN_POSITIVE))
+        })
+        .collect();
+    let anchor_rows = |poles: &[Complex64]| -> Vec<(Vec<f64>, f64)> {
+        let mut rows = Vec::with_capacity(2 * anchors.len());
+        for &(w, target, wt) in &anchors {
+            let row = transfer_row(poles, w);
+            rows.push((row.iter().map(|c| c.re * wt).collect(), target.re * wt));
+            rows.push((row.iter().map(|c| c.im * wt).collect(), target.im * wt));
+        }
+        rows
+    };
     let mut best: Option<Candidate> = None;
     let mut first_accurate: Option<(Candidate, usize)> = None;
     let rmax = hk.max_order().min(st.max_order);
@@ -235,7 +270,7 @@ fn fit_pair(t: &[f64], y: &[f64], dt: f64, freq: PairFreq, diagonal: bool, st: &
             }
         }
         let (poles, reflected) = stabilise(&hk.poles(r), min_decay);
-        let modes = fit_amplitudes(t, y, &poles);
+        let modes = fit_amplitudes_with(t, y, &poles, &anchor_rows(&poles));
         if modes.is_empty() || modes.iter().map(Mode::order).sum::<usize>() > st.max_order {
             continue;
         }
@@ -263,8 +298,9 @@ fn fit_pair(t: &[f64], y: &[f64], dt: f64, freq: PairFreq, diagonal: bool, st: &
                             extra.push((damping_row(&poles, w), 0.0));
                         }
                     }
-                    let rows: Vec<(Vec<f64>, f64)> =
+                    let mut rows: Vec<(Vec<f64>, f64)> =
                         extra.iter().map(|(row, tg)| (row.iter().map(|v| v * weight).collect(), tg * weight)).collect();
+                    rows.extend(anchor_rows(&poles));
                     current = fit_amplitudes_with(t, y, &poles, &rows);
                     if current.is_empty() {
                         break;
@@ -371,4 +407,35 @@ pub fn fit(t: ArrayView1<f64>, k: ArrayView3<f64>, freq: Option<FrequencyData>, 
         })
         .collect();
     Ok(Fits { n, pairs, dropped })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use ndarray::Array1;
+
+    /// A kernel with a slow tail of 0.5 % of its peak (inside the 1 % tolerance, so a fit on
+    /// K(t) alone may drop it) that carries a third of the transform at w = 0.05 rad/s:
+    /// K = e^{-t} cos 2t + 0.005 e^{-0.05 t}, whose sampled transform at w (trapezoid with the
+    /// end correction, as the convolution integrates it) is the anchor's target.
+    #[test]
+    fn anchors_hold_the_transform_at_a_slow_mode() {
+        // 200 s: the tail has decayed to e^-10 of itself, so the sampled transform is the modes'
+        let t: Array1<f64> = Array1::linspace(0.0, 200.0, 4001);
+        let k = Array3::from_shape_fn((t.len(), 1, 1), |(r, _, _)| {
+            (-t[r]).exp() * (2.0 * t[r]).cos() + 0.005 * (-0.05 * t[r]).exp()
+        });
+        let w = 0.05;
+        let target = sampled_transform(t.as_slice().unwrap(), &k, w)[(0, 0)];
+        let rel = |st: &FitSettings| {
+            let fits = fit(t.view(), k.view(), None, st).unwrap();
+            let p = &fits.pairs[0];
+            assert!(p.converged && p.k_error <= st.tol, "{p:?}");
+            ((p.transfer(w) - target).norm() / target.norm(), p.order())
+        };
+        let (plain, order_plain) = rel(&FitSettings::default());
+        let (anchored, order) = rel(&FitSettings { anchors: vec![0.8 * w, w, 1.2 * w], ..FitSettings::default() });
+        assert!(plain > 0.1, "without anchors the tail's transform is lost: {plain:.3e} ({order_plain} states)");
+        assert!(anchored < 1e-3, "anchored relative error {anchored:.3e} ({order} states)");
+    }
 }

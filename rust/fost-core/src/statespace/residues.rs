@@ -13,21 +13,25 @@ pub fn fit_amplitudes(t: &[f64], k: &[f64], poles: &[Complex64]) -> Vec<Mode> {
     fit_amplitudes_with(t, k, poles, &[])
 }
 
-/// Re K^(w) of each basis function (same column order as the amplitudes): the row of the
-/// linear map from amplitudes to the damping of the fit at w.
-pub fn damping_row(poles: &[Complex64], w: f64) -> Vec<f64> {
+/// K^(w) of each basis function (same column order as the amplitudes): the row of the linear
+/// map from amplitudes to the fit's transform at w.
+pub fn transfer_row(poles: &[Complex64], w: f64) -> Vec<Complex64> {
     let mut row = Vec::new();
     for p in poles {
         if p.im > 0.0 {
-            let cos = Mode::Pair { sigma: p.re, w: p.im, p: 1.0, q: 0.0 }.transfer(w).re;
-            let sin = Mode::Pair { sigma: p.re, w: p.im, p: 0.0, q: 1.0 }.transfer(w).re;
-            row.push(cos);
-            row.push(sin);
+            row.push(Mode::Pair { sigma: p.re, w: p.im, p: 1.0, q: 0.0 }.transfer(w));
+            row.push(Mode::Pair { sigma: p.re, w: p.im, p: 0.0, q: 1.0 }.transfer(w));
         } else {
-            row.push(Mode::Real { s: p.re, r: 1.0 }.transfer(w).re);
+            row.push(Mode::Real { s: p.re, r: 1.0 }.transfer(w));
         }
     }
     row
+}
+
+/// Re K^(w) of each basis function: the row of the linear map from amplitudes to the damping
+/// of the fit at w.
+pub fn damping_row(poles: &[Complex64], w: f64) -> Vec<f64> {
+    transfer_row(poles, w).iter().map(|c| c.re).collect()
 }
 
 /// As [`fit_amplitudes`], with extra weighted rows (row, target) appended to the least-squares

@@ -1098,7 +1098,7 @@ fn problem(
 /// with the Euler-Maclaurin end correction -dt^2/12 (f'(T) - f'(0)), f = K e^{-iwt},
 /// f'(0) = K'(0) - i w K(0) (K' by the one-sided second-order difference; f'(T) ~ 0 for a
 /// kernel that has decayed), so that it is O(dt^4), not O(dt^2).
-fn sampled_transform(t: &[f64], kfull: &Array3<f64>, w: f64) -> DMatrix<Complex64> {
+pub(super) fn sampled_transform(t: &[f64], kfull: &Array3<f64>, w: f64) -> DMatrix<Complex64> {
     let (nt, na) = (t.len(), kfull.shape()[1]);
     let dt = if nt > 1 { t[1] - t[0] } else { 1.0 };
     let mut kh = DMatrix::<Complex64>::zeros(na, na);
