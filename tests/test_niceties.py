@@ -86,7 +86,7 @@ def test_rao_time_domain_shows_progress(body, capsys):
     steps, or for tank_model="kernel" the shooting and its steps per period."""
     fost.rao_time_domain(body, [8.0, 9.0], transient=50.0, n_fit=2, progress=True)
     err = capsys.readouterr().err
-    assert "rao_time_domain" in err and "2/2" in err
+    assert "rao_time_domain" in err and "2.0/2" in err
     assert "T = 8 s: 1440 steps" in err  # (7 transient + 2 fitted periods) x 160 steps
     filled = fost.examples.fost_tank(0.4, "filled")
     fost.rao_time_domain(filled, [8.0], 0.05, dt=0.2, tank_model="kernel", n_fit=1, progress=True)
