@@ -20,6 +20,9 @@
 //! were made at every kernel sample: weight sqrt(N_t) max|K| / max(|K^(w_a)|, 1e-2 dt sum|K|).
 //! Below the BEM data (a line-moored hull's slow surge) the time-domain fit alone leaves the
 //! transform free: the FOST's surge damping at its 63 s mode was 22 % low without anchors.
+//! A pair is refitted with its anchors only where its plain fit misses the damping Re K^ or the
+//! added-mass part Im K^ at one of them by more than `tol` of that part's own value there (at
+//! least 1e-3 of its largest at the anchors): anchors cost states.
 //! Stability is guaranteed by construction: poles found in the right half-plane are reflected
 //! (s -> -conj(s)), which keeps |K^(i w)| of that mode and only changes its phase (Perez &
 //! Fossen 2009, "A Matlab toolbox for parametric identification of radiation-force models");
@@ -210,7 +213,49 @@ fn evaluate(
     Candidate { modes, k_error, b_error, a_error, min_damping, reflected }
 }
 
+/// One pair's fit on K(t); where it misses the sampled kernel's transform at the anchors (module
+/// docs), refitted with the anchors held.
 fn fit_pair(t: &[f64], y: &[f64], dt: f64, freq: PairFreq, diagonal: bool, st: &FitSettings) -> (Candidate, bool) {
+    let plain = fit_pair_anchored(t, y, dt, freq, diagonal, st, &[]);
+    if st.anchors.is_empty() {
+        return plain;
+    }
+    let samples = Array3::from_shape_vec((y.len(), 1, 1), y.to_vec()).expect("one pair's samples");
+    let targets: Vec<(f64, Complex64)> =
+        st.anchors.iter().map(|&w| (w, sampled_transform(t, &samples, w)[(0, 0)])).collect();
+    // damping (Re) and added mass (Im) apart: at a slow mode |K^| is mostly added mass, and a
+    // damping error there, small beside it, is what sets the resonant response
+    let fitted: Vec<Complex64> =
+        targets.iter().map(|&(w, _)| plain.0.modes.iter().map(|m| m.transfer(w)).sum()).collect();
+    let part_miss = |part: fn(&Complex64) -> f64| {
+        let size = targets.iter().map(|(_, k)| part(k).abs()).fold(0.0, f64::max).max(f64::MIN_POSITIVE);
+        fitted
+            .iter()
+            .zip(&targets)
+            .map(|(f, (_, k))| (part(f) - part(k)).abs() / part(k).abs().max(1e-3 * size))
+            .fold(0.0, f64::max)
+    };
+    if part_miss(|c| c.re) <= st.tol && part_miss(|c| c.im) <= st.tol {
+        return plain;
+    }
+    let anchored = fit_pair_anchored(t, y, dt, freq, diagonal, st, &st.anchors);
+    if anchored.1 || !plain.1 {
+        anchored
+    } else {
+        plain
+    }
+}
+
+#[allow(clippy::too_many_arguments)]
+fn fit_pair_anchored(
+    t: &[f64],
+    y: &[f64],
+    dt: f64,
+    freq: PairFreq,
+    diagonal: bool,
+    st: &FitSettings,
+    anchor_freqs: &[f64],
+) -> (Candidate, bool) {
     let scale = y.iter().fold(0.0_f64, |m, v| m.max(v.abs()));
     // the part of the kernel that carries information: up to where |K| has fallen below 1e-4
     let last = y.iter().rposition(|v| v.abs() > 1e-4 * scale).unwrap_or(0);
@@ -242,8 +287,7 @@ fn fit_pair(t: &[f64], y: &[f64], dt: f64, freq: PairFreq, diagonal: bool, st: &
     // each anchor as heavy as the whole series: a weight shared among the anchors
     // (sqrt(N_t / N_anchors)) left the FOST's surge damping 10 to 15 % off at its 63 s mode
     let anchor_weight = (t.len() as f64).sqrt();
-    let anchors: Vec<(f64, Complex64, f64)> = st
-        .anchors
+    let anchors: Vec<(f64, Complex64, f64)> = anchor_freqs
         .iter()
         .filter(|&&w| w > 0.0 && w.is_finite())
         .map(|&w| {
