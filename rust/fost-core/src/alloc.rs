@@ -28,17 +28,36 @@ pub fn with_capacity<T>(what: &str, count: usize) -> Result<Vec<T>> {
     Ok(v)
 }
 
-/// A zeroed (rows, cols) array, its memory reserved first.
+/// `count` zeros, from the allocator's zeroed memory (`calloc`), so that a large buffer whose
+/// pages are never written is never touched either (the kernel maps them to its zero page and
+/// backs a page only when it is first written), unlike [`filled`], which writes every element.
+pub fn zeroed(what: &str, count: usize) -> Result<Vec<f64>> {
+    let need = bytes(what, &[count], std::mem::size_of::<f64>())?;
+    if count == 0 {
+        return Ok(Vec::new());
+    }
+    let layout = std::alloc::Layout::array::<f64>(count).map_err(|_| FostError::memory(what, need as f64))?;
+    // SAFETY: the layout has a non-zero size (count > 0).
+    let ptr = unsafe { std::alloc::alloc_zeroed(layout) }.cast::<f64>();
+    if ptr.is_null() {
+        return Err(FostError::memory(what, need as f64));
+    }
+    // SAFETY: `ptr` comes from the global allocator (Vec's own) with the layout of `count` f64s,
+    // which is the layout a Vec<f64> of capacity `count` frees with; all-zero bytes are 0.0.
+    Ok(unsafe { Vec::from_raw_parts(ptr, count, count) })
+}
+
+/// A zeroed (rows, cols) array, its memory reserved first ([`zeroed`]).
 pub fn zeros2(what: &str, rows: usize, cols: usize) -> Result<Array2<f64>> {
     let count = rows.checked_mul(cols).ok_or_else(|| FostError::memory(what, f64::INFINITY))?;
-    let v = filled(what, count, 0.0)?;
+    let v = zeroed(what, count)?;
     Array2::from_shape_vec((rows, cols), v).map_err(|e| FostError::input(what, e.to_string()))
 }
 
 /// A zeroed (a, b, c) array, its memory reserved first.
 pub fn zeros3(what: &str, a: usize, b: usize, c: usize) -> Result<Array3<f64>> {
     let count = bytes(what, &[a, b, c], 1)?;
-    let v = filled(what, count, 0.0)?;
+    let v = zeroed(what, count)?;
     Array3::from_shape_vec((a, b, c), v).map_err(|e| FostError::input(what, e.to_string()))
 }
 

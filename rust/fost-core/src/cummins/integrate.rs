@@ -221,12 +221,32 @@ pub fn march(sys: &System, forcing: &Forcing, spec: &RunSpec, probe: &dyn Probe)
     let n_out = spec.n_steps / spec.output_every.max(1) + 1;
     let elevation = forcing.source.map_or(!forcing.elevation.is_empty(), |src| src.has_elevation());
     let lines = s.springs.len() + s.catenaries.len();
-    let mut rec = SeriesRecorder::new(n_out, sys.size(), names, lines, s.connectors.len(), elevation)?;
+    let mut rec = SeriesRecorder::new(n_out, sys.size(), names, lines, s.connectors.len(), elevation)?
+        .with_zero_components(zero_components(sys, forcing).to_vec());
     let every = spec.output_every.max(1);
     let mut counted = Counted { inner: &mut rec, probe, every, total: spec.n_steps };
     run_into(sys, forcing, spec, &|| probe.cancelled(), &mut counted)?;
     probe.progress(spec.n_steps, spec.n_steps);
     Ok(rec.out)
+}
+
+/// Which of the built-in [`COMPONENTS`] are identically zero in a run of `sys` under
+/// `forcing` (each is a sum of terms that the system or the forcing lacks), so that the
+/// recorder need not write them.
+fn zero_components(sys: &System, forcing: &Forcing) -> [bool; 9] {
+    let s = &sys.spec;
+    let none = |v: &[f64]| v.iter().all(|&x| x == 0.0);
+    [
+        forcing.source.is_none() && forcing.excitation.is_empty(),
+        none(forcing.mean_force) && forcing.drift.is_none(),
+        none(&s.constant_force),
+        matches!(s.radiation, Radiation::None),
+        none(&sys.dense_d),
+        s.quadratic_damping.is_none(),
+        none(&sys.dense_c),
+        s.springs.is_empty() && s.catenaries.is_empty(),
+        s.connectors.is_empty(),
+    ]
 }
 
 /// Integrate one run, feeding each output sample to `rec` (the one integrator behind both
@@ -446,8 +466,8 @@ fn run_linear(
     let mut x = x0;
     let mut xr = vec![0.0; nx];
     let mut next = vec![0.0; lin.single().padded_len()];
-    let mut rates = vec![0.0; nx];
-    let mut no_loads: Vec<Box<dyn LoadRun + '_>> = Vec::new();
+    // [a | -mu | -D v | -C y] at output times (`LinearStep::observe`).
+    let mut obs = vec![0.0; lin.observe().padded_len()];
     // The forces g_j = r(t_j) (F_exc + F_mean + F_drift + F_const) of `Ctx::eval` (the radiation is in
     // the step matrix) on the half-step grid, a block of steps at a time (a multiple of m, so
     // that no composed step straddles two blocks): step k reads rows 2k and 2k + 1, m steps
@@ -483,19 +503,22 @@ fn run_linear(
             }
         }
         if k % spec.output_every == 0 {
+            let g0 = &gbuf[2 * kb * n..(2 * kb + 1) * n];
             xr.copy_from_slice(&x);
-            lin.shift(&mut xr, &gbuf[2 * kb * n..(2 * kb + 1) * n], 1.0);
-            let st = Stage { t, step: k, fraction: 0.0, y: &xr[..nn], v: &xr[nn..2 * nn] };
-            ev.eval(&st, rows.exc(2 * k), drift.exc(2 * k), &xr, None, &mut no_loads, w, &mut rates, true);
-            rec.record(&sample(
-                k / spec.output_every,
-                t,
-                &xr[..nn],
-                &xr[nn..2 * nn],
-                &rates[nn..2 * nn],
-                w,
-                rows.eta(2 * k),
-            ));
+            lin.shift(&mut xr, g0, 1.0);
+            lin.observe().apply(&x, g0, &mut obs);
+            // The components of `Ctx::eval`'s recording (the others are zero here).
+            let r = ramp(t, ev.ramp);
+            let (exc, fd) = (rows.exc(2 * k), drift.exc(2 * k));
+            for i in 0..n {
+                w.comp[0][i] = r * exc[i];
+                w.comp[1][i] = r * (ev.mean[i] + fd[i]);
+                w.comp[2][i] = r * constant[i];
+            }
+            for (c, part) in [(3, 1), (4, 2), (6, 3)] {
+                w.comp[c].copy_from_slice(&obs[part * nn..(part + 1) * nn]);
+            }
+            rec.record(&sample(k / spec.output_every, t, &xr[..nn], &xr[nn..2 * nn], &obs[..nn], w, rows.eta(2 * k)));
         }
         if k == ns {
             break;

@@ -33,6 +33,13 @@
 //!
 //! whose inputs are consecutive rows of the half-step force table, so m steps cost one product
 //! with nx + 2 m n columns instead of m products with nx + 2 n columns.
+//!
+//! Output. What a run records besides X and the forces g is linear in (X, g0) as well: the
+//! acceleration a = A_v X + B_v g0 (the velocity rows of A and B), the radiation force -mu =
+//! -(Cs z + Ds v), the linear damping -D v and the restoring force -C y. With X = X~ + Q2 g0
+//! they are one product of [O | O Q2 + F] with [X~; g0] (O, F: those rows), register-blocked
+//! like the step, instead of a stage evaluation at each output time; the result equals the
+//! stage evaluation to rounding (a test holds them to 1e-12 of each series' largest value).
 
 use super::system::{Radiation, System};
 use std::sync::{Arc, Mutex};
@@ -54,6 +61,8 @@ pub(crate) struct LinearStep {
     n: usize,
     /// [P | G]: one step.
     single: Product,
+    /// [O | O Q2 + F]: the recorded quantities at output times ([`LinearStep::observe`]).
+    observe: Product,
     /// The m-step composition for output every `output_every` steps, built on demand by
     /// [`LinearStep::composed`].
     p: Vec<f64>,
@@ -160,7 +169,15 @@ impl LinearStep {
         let single = Product::new(nx, &[&p, &g], &[nx, 2 * n]);
         let q2v = q2[nn * n..2 * nn * n].to_vec();
         debug_assert!(q2.iter().enumerate().all(|(k, &q)| q == 0.0 || (nn * n..2 * nn * n).contains(&k)));
-        Some(LinearStep { nx, n, single, p, g, q2v, nn, composed: Mutex::new(Vec::new()) })
+        let observe = observation(sys, ss.as_ref(), &a, &b, &q2, nx);
+        Some(LinearStep { nx, n, single, observe, p, g, q2v, nn, composed: Mutex::new(Vec::new()) })
+    }
+
+    /// The recorded quantities at an output time from the shifted state X~ and the force g0
+    /// (module docs, "Output"): out[..OBSERVED * nn] = [a | -mu | -D v | -C y] (the last three
+    /// as the `radiation`, `linear_damping` and `restoring` components, n + m each).
+    pub(crate) fn observe(&self) -> &Product {
+        &self.observe
     }
 
     /// The m-step product for output every `every` steps: m the largest divisor of `every` up
@@ -229,7 +246,7 @@ impl LinearStep {
 #[derive(Debug, Clone, PartialEq)]
 pub(crate) struct Product {
     nx: usize,
-    /// Padded column length (a multiple of LANES, >= nx).
+    /// Padded column length (a multiple of LANES, >= the rows).
     ld: usize,
     /// Columns of ld / LANES chunks each: the nx state columns, then the input columns.
     mat: Vec<[f64; LANES]>,
@@ -241,12 +258,18 @@ pub(crate) struct Product {
 impl Product {
     /// From row-major blocks of nx rows and the given widths, side by side.
     fn new(nx: usize, blocks: &[&[f64]], widths: &[usize]) -> Self {
-        let ld = nx.div_ceil(LANES) * LANES;
+        Self::with_rows(nx, nx, blocks, widths)
+    }
+
+    /// From row-major blocks of `rows` rows and the given widths, side by side, the first nx
+    /// columns multiplying the state.
+    fn with_rows(rows: usize, nx: usize, blocks: &[&[f64]], widths: &[usize]) -> Self {
+        let ld = rows.div_ceil(LANES) * LANES;
         let ncol: usize = widths.iter().sum();
         let mut mat = vec![0.0; ld * ncol];
         let mut first = 0;
         for (blk, &w) in blocks.iter().zip(widths) {
-            for i in 0..nx {
+            for i in 0..rows {
                 for j in 0..w {
                     mat[(first + j) * ld + i] = blk[i * w + j];
                 }
@@ -425,6 +448,49 @@ impl Product {
             }
         }
     }
+}
+
+/// Rows of the observation in [`LinearStep::observe`], in blocks of nn = n + m.
+pub(crate) const OBSERVED: usize = 4;
+
+/// The observation [O | O Q2 + F] of [`LinearStep::observe`]: with X = X~ + Q2 g0, every
+/// recorded quantity is linear in (X, g0), out = O X + F g0, read off the rates of
+/// `Ctx::eval`: a = A_v X + B_v g0 (the velocity rows of A and B), mu = Cs z + Ds v (the
+/// realisation's output, n rows; rows n .. nn zero), D v and C y, the last three negated.
+fn observation(
+    sys: &System,
+    ss: Option<&crate::cummins::statespace::DenseRealisation>,
+    a: &[f64],
+    b: &[f64],
+    q2: &[f64],
+    nx: usize,
+) -> Product {
+    let (n, nn) = (sys.spec.n, sys.size());
+    let rows = OBSERVED * nn;
+    let mut o = vec![0.0; rows * nx];
+    let mut f = vec![0.0; rows * n];
+    for i in 0..nn {
+        o[i * nx..(i + 1) * nx].copy_from_slice(&a[(nn + i) * nx..(nn + i + 1) * nx]);
+        f[i * n..(i + 1) * n].copy_from_slice(&b[(nn + i) * n..(nn + i + 1) * n]);
+        for j in 0..nn {
+            o[(2 * nn + i) * nx + nn + j] = -sys.dense_d[i * nn + j];
+            o[(3 * nn + i) * nx + j] = -sys.dense_c[i * nn + j];
+        }
+    }
+    if let Some(d) = ss {
+        for i in 0..n {
+            for j in 0..n {
+                o[(nn + i) * nx + nn + j] = -d.d[i * n + j];
+            }
+            for j in 0..d.nz {
+                o[(nn + i) * nx + 2 * nn + j] = -d.c[i * d.nz + j];
+            }
+        }
+    }
+    // [O | O Q2 + F] on the shifted state.
+    let oq2 = matmul(&o, q2, nx, n);
+    f.iter_mut().zip(&oq2).for_each(|(fi, qi)| *fi += qi);
+    Product::with_rows(rows, nx, &[&o, &f], &[nx, n])
 }
 
 /// c I (n x n, row-major).

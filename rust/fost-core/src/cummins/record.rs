@@ -39,6 +39,9 @@ pub trait Recorder {
 #[derive(Debug)]
 pub struct SeriesRecorder {
     pub out: Output,
+    /// Per force component: true when it is identically zero for the run's system (no such
+    /// force), so that its zeroed buffer is never written (and its pages never touched).
+    zero: Vec<bool>,
 }
 
 /// A zeroed (rows, cols) array whose buffer the kernel is asked to back with transparent huge
@@ -103,7 +106,17 @@ impl SeriesRecorder {
                 connector_tensions: crate::alloc::zeros2("run output: connector tensions", n_out, connectors)?,
                 elevation: crate::alloc::with_capacity("run output: elevation", if elevation { n_out } else { 0 })?,
             },
+            zero: Vec::new(),
         })
+    }
+
+    /// Marks the force components that are identically zero for the run (`zero[c]` for
+    /// component c of [`Output::forces`]): their buffers, zeroed from the start, are left
+    /// unwritten. The caller guarantees that every sample of such a component is 0 (a sign of
+    /// zero aside).
+    pub fn with_zero_components(mut self, zero: Vec<bool>) -> Self {
+        self.zero = zero;
+        self
     }
 }
 
@@ -127,8 +140,10 @@ impl Recorder for SeriesRecorder {
         put(&mut out.y, r, s.y);
         put(&mut out.v, r, s.v);
         put(&mut out.a, r, s.a);
-        for ((_, arr), comp) in out.forces.iter_mut().zip(s.forces) {
-            put(arr, r, comp);
+        for (c, ((_, arr), comp)) in out.forces.iter_mut().zip(s.forces).enumerate() {
+            if !self.zero.get(c).copied().unwrap_or(false) {
+                put(arr, r, comp);
+            }
         }
         put(&mut out.tensions, r, s.tensions);
         put(&mut out.anchor_tensions, r, s.anchor_tensions);

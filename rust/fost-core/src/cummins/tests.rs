@@ -268,6 +268,61 @@ fn closed_form_linear_step_equals_stage_evaluation() {
     }
 }
 
+/// Output every step and every k steps agree at their common samples (k = 10 composes ten
+/// steps per product, 7 composes seven, 17 none) to 1e-12 of each series' largest value, in
+/// every series, on the closed-form loop and the four-stage one; the components that the
+/// system lacks (quadratic damping, mooring, connector) are exact zeros in both.
+#[test]
+fn output_every_step_equals_output_every_k_steps_at_common_samples() {
+    let (n, dt, steps) = (6, 0.05, 1700);
+    let exc =
+        Array2::from_shape_fn((2 * steps + 1, n), |(j, i)| 1e3 * (0.37 * j as f64 * dt * (1.0 + 0.2 * i as f64)).sin());
+    let mean = [1.0, 2.0, 3.0, 4.0, 5.0, 6.0];
+    let closed = coupled_linear_system(5, dt);
+    let mut staged = coupled_linear_system(5, dt);
+    staged.linear = None;
+    for sys in [&closed, &staged] {
+        let spec = |every: usize| RunSpec {
+            n_steps: steps,
+            output_every: every,
+            y0: vec![0.1, 0.0, -0.2, 0.01, 0.0, 0.02],
+            v0: vec![0.0, 0.1, 0.0, 0.0, 0.01, 0.0],
+            ramp: 10.0,
+            history: None,
+        };
+        let forcing = Forcing::table(exc.view(), ndarray::ArrayView1::from(&[]), &mean);
+        let all = run(sys, &forcing, &spec(1), &|| false).unwrap();
+        assert_eq!(all.time.len(), steps + 1);
+        for k in [10, 7, 17] {
+            let some = run(sys, &forcing, &spec(k), &|| false).unwrap();
+            assert_eq!(some.time.len(), steps / k + 1);
+            let close = |x: &Array2<f64>, y: &Array2<f64>, what: &str| {
+                let scale = x.iter().fold(0.0_f64, |m, v| m.max(v.abs()));
+                let diff = y
+                    .outer_iter()
+                    .enumerate()
+                    .flat_map(|(r, row)| row.iter().zip(x.row(r * k)).map(|(p, q)| (p - q).abs()).collect::<Vec<_>>())
+                    .fold(0.0_f64, f64::max);
+                assert!(diff <= 1e-12 * scale.max(1e-300), "every {k}, {what}: {diff:e} of {scale:e}");
+            };
+            for (r, &t) in some.time.iter().enumerate() {
+                assert_eq!(t, all.time[r * k]);
+            }
+            close(&all.y, &some.y, "y");
+            close(&all.v, &some.v, "v");
+            close(&all.a, &some.a, "a");
+            for ((name, p), (_, q)) in all.forces.iter().zip(&some.forces) {
+                close(p, q, name);
+                if ["quadratic_damping", "mooring", "connector"].contains(&name.as_str()) {
+                    assert!(p.iter().chain(q.iter()).all(|&x| x == 0.0), "{name}");
+                } else {
+                    assert!(p.iter().any(|&x| x != 0.0), "{name}");
+                }
+            }
+        }
+    }
+}
+
 /// Non-linear forces take the stage-by-stage path.
 #[test]
 fn nonlinear_systems_evaluate_the_stages() {
