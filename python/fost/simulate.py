@@ -387,6 +387,20 @@ def _lines(arr: Any, prep: Any) -> Any:
     return arr[..., order, :] if arr.ndim == 3 else arr[:, order] if order else arr
 
 
+def _times_minus(x: Any, m: Any, out: Any) -> None:
+    """Write ``-x @ m.T`` into ``out`` (rows of time samples times a small matrix).
+
+    In blocks of rows whose product stays below OpenBLAS's threading threshold (m n k <=
+    65536 x GEMM_MULTITHREAD_THRESHOLD, 4 by default, in its interface/gemm.c): one long
+    product would start its thread pool, whose idle threads then spin after the call and add a
+    quarter of a fast run's process CPU. The numbers are those of one product.
+    """
+    mt = -np.asarray(m, dtype=float).T
+    step = max(1, 131072 // max(1, mt.shape[0] * mt.shape[1]))
+    for i in range(0, x.shape[0], step):
+        np.matmul(x[i : i + step], mt, out=out[i : i + step])
+
+
 def _result(
     out: dict[str, Any], prep: Any, dt: float, attrs: dict[str, Any], body: Body | None = None
 ) -> Result:
@@ -401,7 +415,7 @@ def _result(
     if wdd is not None and "linear_damping" in forces:
         # The wave-drift damping sits in the run's linear damping: report it apart.
         f = np.zeros_like(forces["linear_damping"])
-        f[:, :n] = -vel[:, :n] @ np.asarray(wdd).T
+        _times_minus(vel[:, :n], wdd, f[:, :n])
         forces["wave_drift_damping"] = f
         forces["linear_damping"] = forces["linear_damping"] - f
     ainf = getattr(prep, "added_mass_inf", None)
@@ -409,7 +423,7 @@ def _result(
         # The A_inf part of the radiation force, -A_inf x'' (it sits in the mass matrix while
         # integrating): "radiation" + "radiation_added_mass" is HydroDyn's radiation force.
         f = np.zeros_like(forces["radiation"])
-        f[:, :n] = -acc[:, :n] @ np.asarray(ainf).T
+        _times_minus(acc[:, :n], ainf, f[:, :n])
         forces["radiation_added_mass"] = f
     if "ramp" in attrs:
         attrs = {

@@ -156,13 +156,17 @@ def flag_result(res: Any, body: Any) -> dict[str, Any]:
     n = res.motion.shape[1]
     notes = []
     if n % 6 == 0 and res.motion.shape[0]:
-        peak = np.rad2deg(np.abs(res.motion).max(axis=0))
-        for i in range(n):
-            if i % 6 in (3, 4) and peak[i] > ROTATION_LIMIT_DEG:
-                notes.append(f"{res.dof_names[i]} reaches {peak[i]:.3g} deg")
-        flags["max_rotation_deg"] = {
-            res.dof_names[i]: float(peak[i]) for i in range(n) if i % 6 in (3, 4)
+        # |x| max of the rotations only, column by column (no |motion| copy)
+        x = res.motion
+        peak = {
+            i: float(np.rad2deg(max(x[:, i].max(), -x[:, i].min())))
+            for i in range(n)
+            if i % 6 in (3, 4)
         }
+        for i in peak:
+            if peak[i] > ROTATION_LIMIT_DEG:
+                notes.append(f"{res.dof_names[i]} reaches {peak[i]:.3g} deg")
+        flags["max_rotation_deg"] = {res.dof_names[i]: peak[i] for i in peak}
     if notes:
         flags["beyond_linear_range"] = notes
         warnings.warn(
