@@ -6,10 +6,14 @@ Cases (3-hour JONSWAP, dt = 0.05 s, whole runs including the wave synthesis and 
 the run, the realisation fitted once per body beforehand and reported on its own):
 - a fully coupled 6-DOF hull (closed-form kernels, all 36 pairs non-zero, linear mooring):
   state space and convolution, output every step (the default) and every 10 steps;
+- RM3's float alone (WAMIT data, linear mooring stiffness): state space, output every step and
+  every 10 steps (a second linear case for the cost of output);
 - RM3 as two bodies (12 DOF, WAMIT data, PTO and guide connectors: geometrically exact, so the
   four-stage RK4 path);
 - the FOST with its four exact mooring lines, oil frozen ("solid") and sloshing ("filled").
-Times are process CPU times, best of N (the machine is shared).
+Times are process CPU times, best of N (the machine is shared). OpenBLAS runs on one thread
+(OPENBLAS_NUM_THREADS=1 unless set): its idle threads spin after a threaded numpy call and would
+be counted as the process's time, on both sides.
 
 Run: python benches/bench_coupled.py [--hours 3] [--reference-seconds 120] [--repeat 3]
 """
@@ -17,14 +21,17 @@ Run: python benches/bench_coupled.py [--hours 3] [--reference-seconds 120] [--re
 from __future__ import annotations
 
 import argparse
+import os
 import sys
 import time
 from pathlib import Path
 
-import numpy as np
+os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")  # before numpy loads OpenBLAS
 
-import fost
-import fost.examples
+import numpy as np  # noqa: E402
+
+import fost  # noqa: E402
+import fost.examples  # noqa: E402
 
 HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE.parents[0] / "tests"))
@@ -92,7 +99,7 @@ def main() -> None:
     ap.add_argument("--hours", type=float, default=3.0)
     ap.add_argument("--reference-seconds", type=float, default=120.0)
     ap.add_argument("--repeat", type=int, default=3)
-    ap.add_argument("--only", default="hull,rm3,fost")
+    ap.add_argument("--only", default="hull,rm3float,rm3,fost")
     args = ap.parse_args()
     only = args.only.split(",")
     wave = fost.Jonswap(3.0, 9.0, seed=1)
@@ -126,6 +133,23 @@ def main() -> None:
                 ("convolution", None),
                 ("convolution", 10 * DT),
             ],
+            ref,
+        )
+
+    if "rm3float" in only:
+        from test_sim_rm3 import _float
+
+        hd = fost.read_wamit(SHARED / "wecsim" / "rm3_wamit" / "rm3.out", rho=1000.0)
+        body = _float(hd)
+        kern = body.kernel
+        sea = fost.Jonswap(2.0, 8.0, seed=1)
+        ref = reference_per_second(body, kern.t, kern.values, sea, args.reference_seconds)
+        report(
+            "RM3 float alone (6 DOF, linear mooring)",
+            body,
+            sea,
+            args,
+            [("state_space", None), ("state_space", 10 * DT)],
             ref,
         )
 

@@ -48,6 +48,10 @@ use std::sync::{Arc, Mutex};
 /// registers.
 const LANES: usize = 8;
 
+/// Chunks of rows accumulated at once by the AVX product: 2 registers each, 12 of the 16.
+#[cfg(target_arch = "x86_64")]
+const AVX_GROUP: usize = 6;
+
 /// Largest number of steps composed into one product (the matrix has nx + 2 m n columns).
 const MAX_STEPS: usize = 16;
 
@@ -412,16 +416,43 @@ impl Product {
     }
 
     /// [`Product::apply_fixed`] with the accumulators in AVX registers (the compiler keeps the
-    /// portable version's accumulator in memory). Separate multiply and add in the same order
-    /// as the portable loop, so both give identical results.
+    /// portable version's accumulator in memory), [`AVX_GROUP`] chunks of rows at a time so
+    /// that the accumulators of a group fit in the 16 registers. Separate multiply and add, each
+    /// output accumulating the columns in the same order as the portable loop, so both give
+    /// identical results.
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx")]
     unsafe fn apply_avx<const C: usize>(&self, x: &[f64], g: &[f64], out: &mut [f64]) {
+        let mut first = 0;
+        while first + AVX_GROUP <= C {
+            self.apply_avx_rows::<C, AVX_GROUP>(first, x, g, out);
+            first += AVX_GROUP;
+        }
+        match C - first {
+            1 => self.apply_avx_rows::<C, 1>(first, x, g, out),
+            2 => self.apply_avx_rows::<C, 2>(first, x, g, out),
+            3 => self.apply_avx_rows::<C, 3>(first, x, g, out),
+            4 => self.apply_avx_rows::<C, 4>(first, x, g, out),
+            5 => self.apply_avx_rows::<C, 5>(first, x, g, out),
+            _ => {}
+        }
+    }
+
+    /// Chunks `first .. first + G` of the output of [`Product::apply_avx`] (C chunks per column).
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx")]
+    unsafe fn apply_avx_rows<const C: usize, const G: usize>(
+        &self,
+        first: usize,
+        x: &[f64],
+        g: &[f64],
+        out: &mut [f64],
+    ) {
         use std::arch::x86_64::{
             __m256d, _mm256_add_pd, _mm256_loadu_pd, _mm256_mul_pd, _mm256_set1_pd, _mm256_setzero_pd, _mm256_storeu_pd,
         };
         #[inline(always)]
-        fn madd<const C: usize>(acc: &mut [[__m256d; 2]; C], col: &[[f64; LANES]; C], s: f64) {
+        fn madd<const G: usize>(acc: &mut [[__m256d; 2]; G], col: &[[f64; LANES]], s: f64) {
             // SAFETY: AVX is enabled in the only caller; each chunk holds 8 doubles (two
             // unaligned 4-lane loads).
             unsafe {
@@ -433,14 +464,15 @@ impl Product {
                 }
             }
         }
-        let mut acc: [[__m256d; 2]; C] = [[_mm256_setzero_pd(); 2]; C];
+        let part = |j: usize| &self.mat[j * C + first..j * C + first + G];
+        let mut acc: [[__m256d; 2]; G] = [[_mm256_setzero_pd(); 2]; G];
         for &j in &self.active_state {
-            madd(&mut acc, self.column(j), x[j]);
+            madd(&mut acc, part(j), x[j]);
         }
         for &j in &self.active_input {
-            madd(&mut acc, self.column(j), g[j - self.nx]);
+            madd(&mut acc, part(j), g[j - self.nx]);
         }
-        for (o, a) in out.chunks_exact_mut(LANES).zip(&acc) {
+        for (o, a) in out.chunks_exact_mut(LANES).skip(first).zip(&acc) {
             // SAFETY: each output chunk holds 8 doubles.
             unsafe {
                 _mm256_storeu_pd(o.as_mut_ptr(), a[0]);
