@@ -100,6 +100,10 @@ pub struct Solution {
 }
 
 impl Solution {
+    /// The line's reported state: fairlead and anchor tension, uplift, laid length.
+    pub fn state(&self) -> LineState {
+        LineState { tension: self.tension(), anchor_tension: self.anchor_tension(), uplift: self.va, laid: self.laid }
+    }
     /// Fairlead tension sqrt(H^2 + V^2) (N).
     pub fn tension(&self) -> f64 {
         (self.h * self.h + self.v * self.v).sqrt()
@@ -121,7 +125,7 @@ pub struct LineState {
 }
 
 /// Line constants in the solver's form.
-#[derive(Debug, Clone, Copy)]
+#[derive(Debug, Clone, Copy, Default)]
 struct Params {
     l: f64,
     w: f64,
@@ -134,6 +138,7 @@ struct Params {
 
 /// Residual-free evaluation: the end separation (x, z) the tensions (h, v) give, the Jacobian
 /// d(x, z)/d(h, v) (rows x, z; columns h, v), the anchor tensions and the laid length.
+#[derive(Clone, Copy, Default)]
 struct Eval {
     x: f64,
     z: f64,
@@ -179,8 +184,12 @@ fn eval(h: f64, v: f64, p: &Params) -> Eval {
     } else {
         // Touching down (Jonkman eq. 2-3), laid length lb.
         let lb = -va * iw;
-        let lg = ((v + t) / h).ln();
-        let (it, ith) = (1.0 / t, 1.0 / (t + h));
+        // 1/h, 1/t and 1/(t + h) from one division (h t (t + h) is 1e-9 .. 1e27 for tensions
+        // of 1e-3 .. 1e9 N: no overflow or underflow).
+        let (th, tph) = (t * h, t + h);
+        let r = 1.0 / (th * tph);
+        let (it, ith) = (h * tph * r, th * r);
+        let lg = ((v + t) * (t * tph * r)).ln();
         let mut x = lb + h * iw * lg + h * l * iea;
         let vv = v * v * iw;
         let z = vv * ith + 0.5 * vv * iea;
@@ -546,7 +555,8 @@ impl CatenaryLine {
     pub fn apply(&self, origins: &[V3], rots: &[M3], x: &[f64], warm: &mut Warm, g: &mut [f64]) -> LineState {
         let s = self.span(origins, rots, x);
         let sol = self.solve(s.x, s.z, warm);
-        self.add_force(&s, &sol, g)
+        self.add_force(&s, &sol, g);
+        sol.state()
     }
 
     /// The fairlead's arm and the anchor-to-fairlead spans at the body state `x`.
@@ -560,12 +570,16 @@ impl CatenaryLine {
 
     /// Add the force of the solution `sol` at the span `s` on the line's body to `g`.
     #[inline]
-    fn add_force(&self, s: &Span, sol: &Solution, g: &mut [f64]) -> LineState {
+    fn add_force(&self, s: &Span, sol: &Solution, g: &mut [f64]) {
         let b = 6 * self.body;
         // Horizontal force towards the anchor; H = 0 whenever the span is 0 (the limits).
-        let (fx, fy) = if s.x > 0.0 { (sol.h * s.dx / s.x, sol.h * s.dy / s.x) } else { (0.0, 0.0) };
+        let (fx, fy) = if s.x > 0.0 {
+            let hx = sol.h / s.x;
+            (hx * s.dx, hx * s.dy)
+        } else {
+            (0.0, 0.0)
+        };
         add_point_force(&mut g[b..b + 6], s.arm, [fx, fy, -sol.v]);
-        LineState { tension: sol.tension(), anchor_tension: sol.anchor_tension(), uplift: sol.va, laid: sol.laid }
     }
 
     /// Add the line's linear stiffness -dg/dx (row-major, `n` x `n` with `n` = `x.len()`) at
@@ -663,6 +677,7 @@ impl CatenaryLine {
 
 /// A line's fairlead arm about its body's displaced reference point, the horizontal vector
 /// (dx, dy) from the fairlead to the anchor, and the spans x (horizontal) and z (vertical).
+#[derive(Clone, Copy, Default)]
 struct Span {
     arm: V3,
     dx: f64,
@@ -672,10 +687,13 @@ struct Span {
 }
 
 /// [`CatenaryLine::apply`] for every line, `warm[k]` the warm start of `lines[k]`, with the
-/// states handed to `put(k, state)`: the same solutions and forces, formed four lines at a
+/// states handed to `put(k, state)` when `report` (an output time; the tensions' square roots
+/// are not formed otherwise): the same solutions and forces, formed four lines at a
 /// time with each phase (spans, the predictors' evaluations, the Newton corrections and
 /// forces) done for the four before the next, so that their independent square roots,
 /// logarithms and divisions overlap in the processor instead of following one another.
+#[inline]
+#[allow(clippy::too_many_arguments)]
 pub fn apply_all(
     lines: &[CatenaryLine],
     origins: &[V3],
@@ -683,25 +701,45 @@ pub fn apply_all(
     x: &[f64],
     warm: &mut [Warm],
     g: &mut [f64],
+    report: bool,
     mut put: impl FnMut(usize, LineState),
 ) {
     const B: usize = 4;
     for (c, (group, warms)) in lines.chunks(B).zip(warm.chunks_mut(B)).enumerate() {
-        let spans: [Option<Span>; B] = std::array::from_fn(|i| group.get(i).map(|ln| ln.span(origins, rots, x)));
-        let params: [Option<Params>; B] = std::array::from_fn(|i| group.get(i).map(|ln| ln.params()));
-        let guesses: [Option<(f64, f64, Eval)>; B] = std::array::from_fn(|i| match (&spans[i], &params[i]) {
-            (Some(s), Some(p)) if s.x.is_finite() && s.z.is_finite() => {
-                group[i].predict(s.x.max(0.0), s.z.max(0.0), &warms[i], p).map(|(h, v)| (h, v, eval(h, v, p)))
+        // Plain arrays (no Option wrappers moved between the phases); `warm_ok[i]`: line i
+        // takes the warm path with the predictor (h[i], v[i]) and its evaluation e[i].
+        let mut spans = [Span::default(); B];
+        let (mut h, mut v, mut warm_ok) = ([0.0; B], [0.0; B], [false; B]);
+        let mut e = [Eval::default(); B];
+        let mut ps = [Params::default(); B];
+        for (i, ln) in group.iter().enumerate() {
+            spans[i] = ln.span(origins, rots, x);
+            ps[i] = ln.params();
+        }
+        for (i, ln) in group.iter().enumerate() {
+            let (s, p) = (&spans[i], ps[i]);
+            if s.x.is_finite() && s.z.is_finite() {
+                if let Some((hp, vp)) = ln.predict(s.x.max(0.0), s.z.max(0.0), &warms[i], &p) {
+                    (h[i], v[i], warm_ok[i]) = (hp, vp, true);
+                }
             }
-            _ => None,
-        });
-        for (i, (ln, guess)) in group.iter().zip(guesses).enumerate() {
-            let (s, p) = (spans[i].as_ref().unwrap(), params[i].as_ref().unwrap());
-            let sol = match guess {
-                Some((h, v, e)) => ln.finish_warm(s.x.max(0.0), s.z.max(0.0), h, v, e, &mut warms[i], p),
-                None => ln.solve(s.x, s.z, &mut warms[i]),
+        }
+        for i in 0..group.len() {
+            if warm_ok[i] {
+                e[i] = eval(h[i], v[i], &ps[i]);
+            }
+        }
+        for (i, ln) in group.iter().enumerate() {
+            let (s, p) = (&spans[i], ps[i]);
+            let sol = if warm_ok[i] {
+                ln.finish_warm(s.x.max(0.0), s.z.max(0.0), h[i], v[i], e[i], &mut warms[i], &p)
+            } else {
+                ln.solve(s.x, s.z, &mut warms[i])
             };
-            put(c * B + i, ln.add_force(s, &sol, g));
+            ln.add_force(s, &sol, g);
+            if report {
+                put(c * B + i, sol.state());
+            }
         }
     }
 }

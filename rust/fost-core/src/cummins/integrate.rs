@@ -165,7 +165,8 @@ impl Ctx<'_> {
                 // One rotation per body and stage, shared by its points.
                 body_rotations(y, &mut w.rot);
             }
-            apply_lines(&spec.springs, &spec.catenaries, &spec.origins, &w.rot, y, &mut w.lines, &mut w.comp[7]);
+            let lo = &mut w.lines;
+            apply_lines(&spec.springs, &spec.catenaries, &spec.origins, &w.rot, y, lo, &mut w.comp[7], record);
             for (k, c) in spec.connectors.iter().enumerate() {
                 w.ctens[k] = c.apply(&spec.origins, &w.rot, y, v, &mut w.comp[8]);
             }

@@ -152,8 +152,12 @@ impl LineOutputs {
     }
 }
 
-/// Add the forces of every mooring line at the body state `x` to `g` and leave the lines'
-/// states in `out` (springs first, then catenaries); `rots` holds each body's rotation.
+/// Add the forces of every mooring line at the body state `x` to `g` and, with `report`, leave
+/// the lines' states in `out` (springs first, then catenaries; without it only the catenaries'
+/// warm starts are updated); `rots` holds each body's rotation. Inlined into the integrator's
+/// stage, so that it is compiled for the processor features the stage is (AVX2).
+#[inline(always)]
+#[allow(clippy::too_many_arguments)]
 pub fn apply_lines(
     springs: &[Spring],
     catenaries: &[CatenaryLine],
@@ -162,15 +166,64 @@ pub fn apply_lines(
     x: &[f64],
     out: &mut LineOutputs,
     g: &mut [f64],
+    report: bool,
 ) {
     let ns = springs.len();
-    for (k, s) in springs.iter().enumerate() {
-        let st = s.state(origins, rots, x, g);
-        out.put(k, st);
-    }
+    apply_springs(springs, origins, rots, x, g, |k, st| {
+        if report {
+            out.put(k, st)
+        }
+    });
     let mut warm = std::mem::take(&mut out.warm);
-    apply_all(catenaries, origins, rots, x, &mut warm, g, |k, st| out.put(ns + k, st));
+    apply_all(catenaries, origins, rots, x, &mut warm, g, report, |k, st| out.put(ns + k, st));
     out.warm = warm;
+}
+
+/// [`Spring::state`] of every spring, handed to `put(k, state)`, four springs at a time: the
+/// arms and the spans first, then the four lengths' square roots and tensions' divisions side
+/// by side (independent, so they overlap instead of following one another, and vectorise
+/// where the target has the lanes), then the forces added to `g` in the springs' order. The
+/// same operations per spring, so the same forces and states bit for bit.
+#[inline]
+pub fn apply_springs(
+    springs: &[Spring],
+    origins: &[V3],
+    rots: &[M3],
+    x: &[f64],
+    g: &mut [f64],
+    mut put: impl FnMut(usize, LineState),
+) {
+    const B: usize = 4;
+    for (c, group) in springs.chunks(B).enumerate() {
+        let (mut arm, mut d) = ([[0.0; 3]; B], [[0.0; 3]; B]);
+        // Unused lanes: unit length, zero tension.
+        let (mut l2, mut k, mut l0) = ([1.0; B], [0.0; B], [1.0; B]);
+        for (i, s) in group.iter().enumerate() {
+            let (o, x6) = (origins[s.body], &x[6 * s.body..6 * s.body + 6]);
+            arm[i] = apply(&rots[s.body], s.fairlead);
+            let pos = [o[0] + x6[0] + arm[i][0], o[1] + x6[1] + arm[i][1], o[2] + x6[2] + arm[i][2]];
+            d[i] = [s.anchor[0] - pos[0], s.anchor[1] - pos[1], s.anchor[2] - pos[2]];
+            l2[i] = d[i][0] * d[i][0] + d[i][1] * d[i][1] + d[i][2] * d[i][2];
+            (k[i], l0[i]) = (s.stiffness, s.rest_length);
+        }
+        let l: [f64; B] = std::array::from_fn(|i| l2[i].sqrt());
+        let mut t: [f64; B] = std::array::from_fn(|i| k[i] * (l[i] - l0[i]));
+        for (i, s) in group.iter().enumerate() {
+            if s.tension_only && t[i] < 0.0 {
+                t[i] = 0.0;
+            }
+        }
+        let tl: [f64; B] = std::array::from_fn(|i| t[i] / l[i]);
+        for (i, s) in group.iter().enumerate() {
+            let mut uplift = 0.0;
+            if l[i] > 0.0 {
+                let f = [tl[i] * d[i][0], tl[i] * d[i][1], tl[i] * d[i][2]];
+                add_point_force(&mut g[6 * s.body..6 * s.body + 6], arm[i], f);
+                uplift = -f[2];
+            }
+            put(c * B + i, LineState { tension: t[i], anchor_tension: t[i], uplift, laid: 0.0 });
+        }
+    }
 }
 
 impl LineOutputs {
@@ -211,7 +264,7 @@ pub fn lines_force(
     out: &mut LineOutputs,
 ) -> Vec<f64> {
     let mut g = vec![0.0; x.len()];
-    apply_lines(springs, catenaries, origins, &rotations(x), x, out, &mut g);
+    apply_lines(springs, catenaries, origins, &rotations(x), x, out, &mut g, true);
     g
 }
 
@@ -357,6 +410,45 @@ mod tests {
         assert!((km[0] - k).abs() < 1e-4 * k, "{}", km[0]);
         assert!((km[7] - t0 / l).abs() < 1e-4 * t0 / l, "{}", km[7]);
         assert!((km[14] - t0 / l).abs() < 1e-4 * t0 / l);
+    }
+
+    /// The springs formed four at a time give each spring's own force and state, bit for bit
+    /// (six springs on two bodies, one tension-only and slack, one with zero length).
+    #[test]
+    fn grouped_springs_equal_springs_one_by_one() {
+        let origins = [[0.0, 0.0, 0.0], [30.0, 0.0, -2.0]];
+        let spring = |body: usize, fairlead: V3, anchor: V3, rest_length: f64, tension_only: bool| Spring {
+            body,
+            fairlead,
+            anchor,
+            stiffness: 1e5,
+            rest_length,
+            tension_only,
+        };
+        let springs = [
+            spring(0, [10.0, 0.0, -1.0], [60.0, 0.0, -30.0], 50.0, false),
+            spring(0, [-10.0, 5.0, -1.0], [-60.0, 20.0, -30.0], 55.0, true),
+            spring(0, [0.0, -10.0, 0.0], [0.0, -60.0, -30.0], 70.0, true),
+            spring(1, [5.0, 5.0, 1.0], [80.0, 40.0, -30.0], 60.0, false),
+            spring(1, [0.0, 0.0, 0.0], [30.0, 0.0, -2.0], 1.0, false),
+            spring(1, [-5.0, 0.0, 0.0], [-40.0, 0.0, -30.0], 20.0, false),
+        ];
+        for t in 0..50 {
+            let t = t as f64 * 0.37;
+            let mut x = [0.0; 12];
+            for (i, xi) in x.iter_mut().enumerate() {
+                *xi = if i % 6 < 3 { 2.0 * (0.3 * t + i as f64).sin() } else { 0.1 * (0.5 * t + i as f64).cos() };
+            }
+            x[6..12].fill(0.0);
+            let rots = rotations(&x);
+            let (mut ga, mut gb) = (vec![0.0; 12], vec![0.0; 12]);
+            let mut sa = [LineState::default(); 6];
+            apply_springs(&springs, &origins, &rots, &x, &mut ga, |k, st| sa[k] = st);
+            for (k, s) in springs.iter().enumerate() {
+                assert_eq!(sa[k], s.state(&origins, &rots, &x, &mut gb), "spring {k} at {t}");
+            }
+            assert_eq!(ga, gb, "{t}");
+        }
     }
 
     #[test]

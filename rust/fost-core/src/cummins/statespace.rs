@@ -75,6 +75,10 @@ struct Mode {
 #[derive(Debug, Clone, PartialEq)]
 struct Blocks {
     blocks: Vec<Mode>,
+    /// (output, first block, end) of each run of consecutive blocks that feed the same force
+    /// (a per-pair fit's pair), so that the run's force is summed in a register, in the
+    /// blocks' order, and stored once (not through memory at every block).
+    runs: Vec<(usize, usize, usize)>,
 }
 
 impl Blocks {
@@ -115,23 +119,35 @@ impl Blocks {
             blocks.push(Mode { first: i, size, a: m, input, b: bv, output, c: cv });
             i += size;
         }
-        Some(Blocks { blocks })
+        let mut runs: Vec<(usize, usize, usize)> = Vec::new();
+        for (k, m) in blocks.iter().enumerate() {
+            match runs.last_mut() {
+                Some(r) if r.0 == m.output => r.2 = k + 1,
+                _ => runs.push((m.output, k, k + 1)),
+            }
+        }
+        Some(Blocks { blocks, runs })
     }
 
     /// dz = A z + B v; mu += C z.
     #[inline(always)]
     fn eval(&self, z: &[f64], v: &[f64], dz: &mut [f64], mu: &mut [f64]) {
-        for m in &self.blocks {
-            let (i, u) = (m.first, v[m.input]);
-            if m.size == 2 {
-                let (z0, z1) = (z[i], z[i + 1]);
-                dz[i] = m.a[0] * z0 + m.a[1] * z1 + m.b[0] * u;
-                dz[i + 1] = m.a[2] * z0 + m.a[3] * z1 + m.b[1] * u;
-                mu[m.output] += m.c[0] * z0 + m.c[1] * z1;
-            } else {
-                dz[i] = m.a[0] * z[i] + m.b[0] * u;
-                mu[m.output] += m.c[0] * z[i];
+        for &(output, start, end) in &self.runs {
+            // The same additions in the same order as mu[output] += .. block by block.
+            let mut acc = mu[output];
+            for m in &self.blocks[start..end] {
+                let (i, u) = (m.first, v[m.input]);
+                if m.size == 2 {
+                    let (z0, z1) = (z[i], z[i + 1]);
+                    dz[i] = m.a[0] * z0 + m.a[1] * z1 + m.b[0] * u;
+                    dz[i + 1] = m.a[2] * z0 + m.a[3] * z1 + m.b[1] * u;
+                    acc += m.c[0] * z0 + m.c[1] * z1;
+                } else {
+                    dz[i] = m.a[0] * z[i] + m.b[0] * u;
+                    acc += m.c[0] * z[i];
+                }
             }
+            mu[output] = acc;
         }
     }
 }

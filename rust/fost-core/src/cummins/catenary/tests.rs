@@ -355,7 +355,7 @@ fn grouped_lines_equal_lines_one_by_one() {
         let rots = crate::cummins::geometry::rotations(&x);
         let (mut ga, mut gb) = (vec![0.0; 12], vec![0.0; 12]);
         let mut sa = [LineState::default(); 6];
-        apply_all(&lines, &origins, &rots, &x, &mut wa, &mut ga, |k, st| sa[k] = st);
+        apply_all(&lines, &origins, &rots, &x, &mut wa, &mut ga, true, |k, st| sa[k] = st);
         for (k, ln) in lines.iter().enumerate() {
             let sb = ln.apply(&origins, &rots, &x, &mut wb[k], &mut gb);
             assert_eq!(sa[k], sb, "line {k} at {t}");
