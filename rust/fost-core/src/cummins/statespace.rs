@@ -132,15 +132,25 @@ impl Blocks {
     /// dz = A z + B v; mu += C z.
     #[inline(always)]
     fn eval(&self, z: &[f64], v: &[f64], dz: &mut [f64], mu: &mut [f64]) {
+        let nz = dz.len().min(z.len());
         for &(output, start, end) in &self.runs {
             // The same additions in the same order as mu[output] += .. block by block.
             let mut acc = mu[output];
             for m in &self.blocks[start..end] {
                 let (i, u) = (m.first, v[m.input]);
-                if m.size == 2 {
+                // Every block as a 2 x 2 one (a 1 x 1 block's a01, a10, a11, b1, c1 are 0),
+                // without a branch on its size that the mixed real and complex poles of a fit
+                // make unpredictable: a 1 x 1 block adds exact zeros (0 z[i + 1]) to its sums,
+                // so its rate and force are unchanged, and the 0 it writes to dz[i + 1] is
+                // overwritten by the next block, which starts there. (A non-finite z[i + 1]
+                // would spread to dz[i]; the run stops on a non-finite state anyway.) The
+                // last state's 1 x 1 block has no z[i + 1].
+                if i + 1 < nz {
                     let (z0, z1) = (z[i], z[i + 1]);
-                    dz[i] = m.a[0] * z0 + m.a[1] * z1 + m.b[0] * u;
-                    dz[i + 1] = m.a[2] * z0 + m.a[3] * z1 + m.b[1] * u;
+                    let d0 = m.a[0] * z0 + m.a[1] * z1 + m.b[0] * u;
+                    let d1 = m.a[2] * z0 + m.a[3] * z1 + m.b[1] * u;
+                    dz[i] = d0;
+                    dz[i + 1] = d1;
                     acc += m.c[0] * z0 + m.c[1] * z1;
                 } else {
                     dz[i] = m.a[0] * z[i] + m.b[0] * u;
@@ -324,6 +334,43 @@ mod tests {
             assert!((d1[k] - d2[k]).abs() < 1e-15);
         }
         assert_eq!(m1, m2);
+    }
+
+    /// Mixed 1 x 1 and 2 x 2 blocks (a real pole first, between and last, two pairs feeding
+    /// one force) give the sparse form's rates bit for bit, and its forces to round-off (the
+    /// two forms sum a force's terms in another grouping: block by block against row by row).
+    #[test]
+    fn mixed_blocks_equal_sparse_form_exactly() {
+        let a = array![
+            [-0.7, 0.0, 0.0, 0.0, 0.0, 0.0],
+            [0.0, -0.3, 1.0, 0.0, 0.0, 0.0],
+            [0.0, -1.0, -0.3, 0.0, 0.0, 0.0],
+            [0.0, 0.0, 0.0, -2.0, 0.0, 0.0],
+            [0.0, 0.0, 0.0, 0.0, -0.2, 0.6],
+            [0.0, 0.0, 0.0, 0.0, -0.6, -0.2]
+        ];
+        let mut a = a.clone();
+        let last = array![[-1.3]];
+        let mut big = ndarray::Array2::zeros((7, 7));
+        big.slice_mut(ndarray::s![..6, ..6]).assign(&a);
+        big.slice_mut(ndarray::s![6.., 6..]).assign(&last);
+        a = big;
+        let b = array![[0.3, 0.0], [1.0, 0.0], [0.2, 0.0], [0.0, 0.5], [0.0, -0.4], [0.0, 0.9], [0.7, 0.0]];
+        let c = array![[2.0, 0.1, 3.0, 0.0, 0.0, 0.0, 0.0], [0.0, 0.0, 0.0, -0.5, 0.6, 0.2, 1.1]];
+        let d = array![[0.0, 0.0], [0.0, 0.0]];
+        let ss = StateSpaceRadiation::new(a.view(), b.view(), c.view(), d.view()).unwrap();
+        assert_eq!(ss.blocks.as_ref().unwrap().blocks.len(), 5);
+        let mut general = ss.clone();
+        (general.blocks, general.modal) = (None, None);
+        let (z, v) = ([0.3, -0.2, 0.7, 1.1, -0.4, 0.25, -0.9], [1.5, -0.5]);
+        let (mut d1, mut d2, mut m1, mut m2) = ([0.0; 7], [0.0; 7], [0.0; 2], [0.0; 2]);
+        ss.eval(&z, &v, &mut d1, &mut m1);
+        general.eval(&z, &v, &mut d2, &mut m2);
+        assert_eq!(d1, d2);
+        for k in 0..2 {
+            // |mu| ~ 1, terms ~ 1: a few ulps.
+            assert!((m1[k] - m2[k]).abs() <= 1e-15, "{m1:?} {m2:?}");
+        }
     }
 
     /// The modal form with dense B and C (shared poles) gives the sparse form's rates.
