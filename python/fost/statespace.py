@@ -320,13 +320,15 @@ def fit_state_space(
     ``method="shared"`` realises the whole kernel matrix at once with shared poles
     (:class:`~fost.SharedStateSpace`: block-Hankel ERA or vector fitting, then balanced
     truncation to the smallest order that meets the tolerances); ``method="per_pair"`` fits each
-    DOF pair on its own (:class:`StateSpace`); ``method="auto"`` (default) takes the shared
-    realisation when it meets every tolerance and is passive, else the per-pair fit. The shared
+    DOF pair on its own (:class:`StateSpace`); ``method="auto"`` (default) fits both and takes
+    the one with fewer states among those that meet every tolerance and are passive (the shared
+    one on a tie), else the per-pair fit. The shared
     poles come from ERA of the impulse response or, where that meets no tolerance (real BEM
     kernels, whose fast initial decays ERA drops), from vector fitting of the kernel's
-    transform, weighted by the body's response when ``body_matrices`` are given (the OC3 spar:
-    60 states, passive; RM3 and the FOST box do not yet give a passive shared model, so
-    ``"auto"`` falls back there). The shared realisation is smaller whenever pairs share modes
+    transform, weighted by the body's response when ``body_matrices`` are given; an accurate
+    vector fit that is not passive has its residues perturbed until it is (least weighted
+    change, Gustavsen & Semlyen 2001) and is kept if it still meets the tolerances. The
+    shared realisation is smaller whenever pairs share modes
     (a fully coupled hull, several bodies, when it converges); the per-pair fit can be smaller
     for a kernel whose few non-zero pairs have unrelated poles, and repairs the passivity of a
     diagonal pair (the shared fit reports it).
@@ -414,9 +416,7 @@ def fit_state_space(
             body_matrices=body_matrices,
             motion_tol=motion_tol,
         )
-        if shared.converged and shared.passive:
-            return shared
-        return fit_state_space(
+        per_pair = fit_state_space(
             kernel,
             hd=hd,
             tol=tol,
@@ -427,6 +427,12 @@ def fit_state_space(
             repair_passivity=repair_passivity,
             method="per_pair",
         )
+        # the smaller of the accurate passive models (the shared one on a tie); per pair when
+        # neither is both
+        good = [m for m in (shared, per_pair) if m.converged and m.passive]
+        if good:
+            return min(good, key=lambda m: m.order)
+        return per_pair
     if method == "shared":
         mo = 160 if max_order is None else int(max_order)
         # a DOF whose own kernel is rounding noise (e.g. the yaw of an axisymmetric body, 1e-16

@@ -8,6 +8,7 @@
 pub mod fit;
 pub mod hankel;
 pub mod modal;
+pub mod passivity;
 pub mod residues;
 pub mod shared;
 pub mod vector_fit;

@@ -165,6 +165,24 @@ impl Realisation {
     /// K^(w) = C (i w I - A)^{-1} B (n, n).
     pub fn transfer(&self, w: f64) -> Array2<Complex64> {
         let (r, n) = self.b.dim();
+        let x = self.resolvent(w);
+        let mut out = Array2::<Complex64>::zeros((n, n));
+        for i in 0..n {
+            for m in 0..r {
+                let cim = self.c[[i, m]];
+                if cim != 0.0 {
+                    for j in 0..n {
+                        out[[i, j]] += cim * x[[m, j]];
+                    }
+                }
+            }
+        }
+        out
+    }
+
+    /// X(w) = (i w I - A)^{-1} B (r, n), block by block; K^(w) = C X(w).
+    pub fn resolvent(&self, w: f64) -> Array2<Complex64> {
+        let (r, n) = self.b.dim();
         let mut x = Array2::<Complex64>::zeros((r, n));
         let iw = Complex64::new(0.0, w);
         let mut k = 0;
@@ -190,18 +208,7 @@ impl Realisation {
                 }
             }
         }
-        let mut out = Array2::<Complex64>::zeros((n, n));
-        for i in 0..n {
-            for m in 0..r {
-                let cim = self.c[[i, m]];
-                if cim != 0.0 {
-                    for j in 0..n {
-                        out[[i, j]] += cim * x[[m, j]];
-                    }
-                }
-            }
-        }
-        out
+        x
     }
 }
 
@@ -618,19 +625,43 @@ impl Problem {
         }
         let mut min_damping = f64::NAN;
         if passivity {
-            let scale = self.bscale.unwrap_or_else(|| {
-                self.passivity_grid
-                    .iter()
-                    .map(|&w| {
-                        let tr = real.transfer(w);
-                        max_sym_eig(&DMatrix::from_fn(self.na, self.na, |i, j| tr[[i, j]].re))
-                    })
-                    .fold(0.0, f64::max)
-            });
+            let scale = self.damping_scale(real);
             let m = self.passivity_grid.iter().map(|&w| min_herm_eig(&real.transfer(w))).fold(f64::INFINITY, f64::min);
             min_damping = m / scale.max(f64::MIN_POSITIVE);
         }
         SharedError { k_error, b_error, a_error, motion_error, min_damping }
+    }
+
+    /// The largest eigenvalue of the damping: of the data's B(w) where given, else of the
+    /// model's own Re K^(w) on the passivity grid (what `min_damping` is relative to).
+    fn damping_scale(&self, real: &Realisation) -> f64 {
+        self.bscale.unwrap_or_else(|| {
+            self.passivity_grid
+                .iter()
+                .map(|&w| {
+                    let tr = real.transfer(w);
+                    max_sym_eig(&DMatrix::from_fn(self.na, self.na, |i, j| tr[[i, j]].re))
+                })
+                .fold(0.0, f64::max)
+        })
+    }
+
+    /// The model with its residues perturbed until it is passive ([`super::passivity`]): on the
+    /// passivity grid refined twice and the vector-fitting samples, violations lifted to
+    /// 1e-4 of the damping scale, the change weighted like the fit (`fs`). None when the
+    /// enforcement does not reach passivity in 20 steps.
+    fn make_passive(&self, real: &Realisation, fs: &FreqSamples) -> Option<Realisation> {
+        let scale = self.damping_scale(real).max(f64::MIN_POSITIVE);
+        let top = self.passivity_grid.last().copied().unwrap_or(0.0);
+        let mut grid: Vec<f64> = (1..=2 * self.passivity_grid.len())
+            .map(|k| top * k as f64 / (2 * self.passivity_grid.len()) as f64)
+            .chain(fs.omega.iter().copied())
+            .collect();
+        grid.sort_by(f64::total_cmp);
+        grid.dedup();
+        let gram = super::passivity::frequency_gram(real, &fs.omega, &fs.weight);
+        let out = super::passivity::enforce(real, &grid, &gram, 1e-4 * scale, 20)?;
+        (out.min_eig >= -1e-6 * scale).then_some(out.realisation)
     }
 
     fn accurate(&self, e: &SharedError, st: &FitSettings) -> bool {
@@ -928,12 +959,12 @@ pub fn fit_shared(
         // fitting of the kernel's transform
         let w_top = prob.freq.as_ref().map_or(std::f64::consts::PI / (4.0 * dt), |f| f.0[f.0.len() - 1]);
         let natural = prob.motion.as_ref().map_or(vec![], |m| m.natural.clone());
-        let mut fs = vf_samples(&prob.tfull, &prob.kfull, w_top, &natural);
-        if let Some(m) = &motion {
+        let mut fs = vf_samples(&prob.tfull, &prob.kfull, w_top, &natural, prob.motion.as_ref());
+        if let (Some(m), Some(mg)) = (&motion, &prob.motion) {
             // weight each frequency by how much a kernel error there moves the body, so that
             // the fit is tight at the lightly damped resonances (motion_error's tolerance)
             // and no looser than the unit weight elsewhere (the K and B tolerances)
-            let sens = motion_sensitivity(m, &dofs, &scale, &fs);
+            let sens = motion_sensitivity(m, &dofs, &scale, &fs, mg);
             let ratio = st.tol / m.tol;
             for (w, s) in fs.weight.iter_mut().zip(sens) {
                 *w = (ratio * s).max(1.0);
@@ -1048,6 +1079,13 @@ fn vf_search(
         if e.min_damping >= -1e-3 {
             return Some((model, rr, e, full.order()));
         }
+        // accurate but not passive: perturb its residues, kept if still accurate
+        if let Some(p) = prob.make_passive(&model, fs) {
+            let ep = prob.evaluate(&p, true, true);
+            if prob.accurate(&ep, st) && ep.min_damping >= -1e-3 {
+                return Some((p, rr, ep, full.order()));
+            }
+        }
         if fallback.is_none() {
             fallback = Some((model, rr, e, full.order()));
         }
@@ -1130,7 +1168,7 @@ fn sampled_transform(t: &[f64], kfull: &Array3<f64>, w: f64) -> DMatrix<Complex6
 /// w_top / 300, 300 uniform ones up to w_top (the data band), 79 log-spaced ones up to
 /// 10 w_top (at most the kernel's Nyquist frequency: the sampled kernel's fast initial decay
 /// lives there), and the body's natural frequencies with shoulders; unit row weights.
-fn vf_samples(t: &[f64], kfull: &Array3<f64>, w_top: f64, extra: &[f64]) -> FreqSamples {
+fn vf_samples(t: &[f64], kfull: &Array3<f64>, w_top: f64, extra: &[f64], known: Option<&MotionGrid>) -> FreqSamples {
     let nt = t.len();
     let dt = if nt > 1 { t[1] - t[0] } else { 1.0 };
     let t_end = t[nt - 1].max(dt);
@@ -1153,7 +1191,16 @@ fn vf_samples(t: &[f64], kfull: &Array3<f64>, w_top: f64, extra: &[f64]) -> Freq
     let na = kfull.shape()[1];
     let mut h = Array3::<Complex64>::zeros((omega.len(), na, na));
     for (r, &w) in omega.iter().enumerate() {
-        let kh = sampled_transform(t, kfull, w);
+        // the band and the resonances are on the motion grid already (the same expressions)
+        let cached = known.and_then(|mg| mg.index_of(w).map(|k| &mg.kref[k]));
+        let fresh;
+        let kh = match cached {
+            Some(k) => k,
+            None => {
+                fresh = sampled_transform(t, kfull, w);
+                &fresh
+            }
+        };
         for a in 0..na {
             for b in 0..na {
                 h[[r, a, b]] = kh[(a, b)];
@@ -1163,13 +1210,17 @@ fn vf_samples(t: &[f64], kfull: &Array3<f64>, w_top: f64, extra: &[f64]) -> Freq
     FreqSamples { weight: vec![1.0; omega.len()], omega, h }
 }
 
-/// max_j (S^-1 W^-1)_j w ||W Z(w)^-1 E_hull S^-1||_F at one frequency (the bound of
-/// motion_error per unit kernel error, module docs), with Z from the body's matrices and the
-/// scaled kernel transform `kh` (na, na) at w.
-fn sensitivity_at(m: &Motion, dofs: &[usize], scale: &[f64], kh: impl Fn(usize, usize) -> Complex64, w: f64) -> f64 {
+/// L(w) = W Z(w)^-1 E_hull S^-1 (nn x na), with Z = C - w^2 M + i w D + i w K^ (module docs;
+/// physical units, the hull block from the scaled kernel transform `kh` (na, na) at w) and
+/// W = diag(sqrt(M_ii)); None where Z is singular.
+fn weighted_inverse(
+    m: &Motion,
+    dofs: &[usize],
+    scale: &[f64],
+    kh: impl Fn(usize, usize) -> Complex64,
+    w: f64,
+) -> Option<DMatrix<Complex64>> {
     let nn = m.mass.nrows();
-    let wdiag = |i: usize| m.mass[[i, i]].abs().sqrt().max(f64::MIN_POSITIVE);
-    let right = dofs.iter().enumerate().map(|(a, &i)| 1.0 / (scale[a] * wdiag(i))).fold(0.0, f64::max);
     let mut z = DMatrix::<Complex64>::from_fn(nn, nn, |i, j| {
         Complex64::new(m.stiffness[[i, j]] - w * w * m.mass[[i, j]], w * m.damping[[i, j]])
     });
@@ -1178,19 +1229,45 @@ fn sensitivity_at(m: &Motion, dofs: &[usize], scale: &[f64], kh: impl Fn(usize, 
             z[(i, j)] += Complex64::new(0.0, w) * kh(a, b) / (scale[a] * scale[b]);
         }
     }
-    let Some(zi) = z.try_inverse() else { return 0.0 };
-    let mut l2 = 0.0;
-    for i in 0..nn {
-        for (a, &j) in dofs.iter().enumerate() {
-            l2 += (zi[(i, j)] * wdiag(i) / scale[a]).norm_sqr();
-        }
-    }
-    w * l2.sqrt() * right
+    let zi = z.try_inverse()?;
+    Some(DMatrix::from_fn(nn, dofs.len(), |i, a| zi[(i, dofs[a])] * mass_weight(m, i) / scale[a]))
 }
 
-/// [`sensitivity_at`] at every frequency of `fs`.
-fn motion_sensitivity(m: &Motion, dofs: &[usize], scale: &[f64], fs: &FreqSamples) -> Vec<f64> {
-    fs.omega.iter().enumerate().map(|(r, &w)| sensitivity_at(m, dofs, scale, |a, b| fs.h[[r, a, b]], w)).collect()
+/// W_ii = sqrt(M_ii) (the energy weight of coordinate i).
+fn mass_weight(m: &Motion, i: usize) -> f64 {
+    m.mass[[i, i]].abs().sqrt().max(f64::MIN_POSITIVE)
+}
+
+/// The right scaling S^-1 W^-1 of the active DOFs (na).
+fn right_scaling(m: &Motion, dofs: &[usize], scale: &[f64]) -> Vec<f64> {
+    dofs.iter().enumerate().map(|(a, &i)| 1.0 / (scale[a] * mass_weight(m, i))).collect()
+}
+
+/// max_j (S^-1 W^-1)_j w ||L(w)||_F ([`weighted_inverse`]) at one frequency: the bound of
+/// motion_error per unit kernel error (module docs); 0 where Z is singular.
+fn sensitivity_at(m: &Motion, dofs: &[usize], scale: &[f64], kh: impl Fn(usize, usize) -> Complex64, w: f64) -> f64 {
+    let right = right_scaling(m, dofs, scale).into_iter().fold(0.0, f64::max);
+    weighted_inverse(m, dofs, scale, kh, w).map_or(0.0, |l| w * l.norm() * right)
+}
+
+/// [`sensitivity_at`] at every frequency of `fs` (from the motion grid's L(w) where it has w).
+fn motion_sensitivity(m: &Motion, dofs: &[usize], scale: &[f64], fs: &FreqSamples, known: &MotionGrid) -> Vec<f64> {
+    let right = known.right.iter().copied().fold(0.0, f64::max);
+    fs.omega
+        .iter()
+        .enumerate()
+        .map(|(r, &w)| match known.index_of(w) {
+            Some(k) => w * known.left[k].norm() * right,
+            None => sensitivity_at(m, dofs, scale, |a, b| fs.h[[r, a, b]], w),
+        })
+        .collect()
+}
+
+impl MotionGrid {
+    /// The index of the frequency w on this grid (exactly), if it is there.
+    fn index_of(&self, w: f64) -> Option<usize> {
+        self.omega.binary_search_by(|x| x.total_cmp(&w)).ok()
+    }
 }
 
 /// The body's resonances: near each undamped natural frequency w_n of (M, C) (A_inf in M), the
@@ -1208,13 +1285,21 @@ fn resonances(t: &[f64], kfull: &Array3<f64>, dofs: &[usize], scale: &[f64], m: 
         let vals: Vec<f64> = grid.iter().map(|&w| sens(w)).collect();
         let Some(k) = (0..vals.len()).max_by(|&a, &b| vals[a].total_cmp(&vals[b])) else { continue };
         let (mut lo, mut hi) = (grid[k.saturating_sub(1)], grid[(k + 1).min(grid.len() - 1)]);
+        // golden section: one new interior point per step, the other kept
         let g = 0.5 * (5.0_f64.sqrt() - 1.0);
+        let (mut x1, mut x2) = (hi - g * (hi - lo), lo + g * (hi - lo));
+        let (mut f1, mut f2) = (sens(x1), sens(x2));
         for _ in 0..30 {
-            let (x1, x2) = (hi - g * (hi - lo), lo + g * (hi - lo));
-            if sens(x1) > sens(x2) {
+            if f1 > f2 {
                 hi = x2;
+                (x2, f2) = (x1, f1);
+                x1 = hi - g * (hi - lo);
+                f1 = sens(x1);
             } else {
                 lo = x1;
+                (x1, f1) = (x2, f2);
+                x2 = lo + g * (hi - lo);
+                f2 = sens(x2);
             }
         }
         out.push(0.5 * (lo + hi));
@@ -1233,10 +1318,8 @@ fn motion_grid(
     w_top: f64,
 ) -> Result<MotionGrid> {
     let nn = m.mass.nrows();
-    let na = dofs.len();
     let mass = DMatrix::from_fn(nn, nn, |i, j| m.mass[[i, j]]);
     let stiff = DMatrix::from_fn(nn, nn, |i, j| m.stiffness[[i, j]]);
-    let damp = DMatrix::from_fn(nn, nn, |i, j| m.damping[[i, j]]);
     let mut omega: Vec<f64> = (1..=300).map(|k| w_top * k as f64 / 300.0).collect();
     let mut natural = Vec::new();
     if let Some(inv) = mass.clone().try_inverse() {
@@ -1255,31 +1338,20 @@ fn motion_grid(
         omega.extend([0.97, 0.99, 0.997, 0.999, 1.0, 1.001, 1.003, 1.01, 1.03].map(|f| f * wn));
     }
     omega.sort_by(f64::total_cmp);
-    let wdiag: Vec<f64> = (0..nn).map(|i| mass[(i, i)].abs().sqrt().max(f64::MIN_POSITIVE)).collect();
     let mut left = Vec::with_capacity(omega.len());
     let mut kref = Vec::with_capacity(omega.len());
     for &w in &omega {
         let kh = sampled_transform(t, kfull, w);
-        // Z = C - w^2 M + i w D + i w K^ (physical units, hull block from the scaled kernel)
-        let mut z = DMatrix::<Complex64>::from_fn(nn, nn, |i, j| {
-            Complex64::new(stiff[(i, j)] - w * w * mass[(i, j)], w * damp[(i, j)])
-        });
-        for (a, &i) in dofs.iter().enumerate() {
-            for (b, &j) in dofs.iter().enumerate() {
-                z[(i, j)] += Complex64::new(0.0, w) * kh[(a, b)] / (scale[a] * scale[b]);
-            }
-        }
-        let zi = z.try_inverse().ok_or_else(|| {
+        let l = weighted_inverse(m, dofs, scale, |a, b| kh[(a, b)], w).ok_or_else(|| {
             FostError::input(
                 "motion",
                 format!("the impedance is singular at {w:.4} rad/s (free body with no damping?)"),
             )
         })?;
-        // L = W Z^-1 E_hull S^-1 (nn x na)
-        left.push(DMatrix::from_fn(nn, na, |i, a| zi[(i, dofs[a])] * wdiag[i] / scale[a]));
+        left.push(l);
         kref.push(kh);
     }
-    let right: Vec<f64> = dofs.iter().enumerate().map(|(a, &i)| 1.0 / (scale[a] * wdiag[i])).collect();
+    let right = right_scaling(m, dofs, scale);
     Ok(MotionGrid { omega, natural, left, right, kref, tol: m.tol })
 }
 
