@@ -15,8 +15,10 @@
 //!   resonances).
 //! - An eigenvalue lambda of H(w) with unit eigenvector u moves, to first order, by
 //!   d lambda = Re(u^H dC X(w) u) = sum_{i,m} dC_im Re(conj(u_i) (X(w) u)_m) (Hellmann-Feynman;
-//!   H is linear in C). Every eigenvalue on the check grid below three times the margin
-//!   `target` is constrained to end at least at the margin, lambda + d lambda >= target.
+//!   H is linear in C). At each local minimum along the check grid of each (ascending)
+//!   eigenvalue below the margin `target`, the eigenvalue is constrained to end at least at
+//!   the margin, lambda + d lambda >= target (the minima of the violation bands, as in
+//!   Grivet-Talocia 2004).
 //! - With G = L L^T (L = V S^{1/2} from G's eigen-decomposition) and z_i = L^T dC_i^T (dC_i the
 //!   i-th row), the problem is the least-distance program min ||z||^2 subject to A z >= b
 //!   (Lawson & Hanson, "Solving Least Squares Problems", 1974, ch. 23), solved through the
@@ -67,7 +69,14 @@ pub fn frequency_gram(real: &Realisation, omega: &[f64], weight: &[f64]) -> DMat
 /// infeasible or not finite.
 fn least_distance(a: &DMatrix<f64>, b: &DVector<f64>) -> Option<DVector<f64>> {
     let m = a.nrows();
-    let mut ete = a * a.transpose();
+    // z = s z' with s the distance of the worst single constraint, so that ||z'|| ~ 1 and the
+    // NNLS residual r_{n+1} = -1 / (1 + ||z'||^2) stays well away from zero
+    let s = (0..m).map(|i| b[i].max(0.0) / a.row(i).norm().max(f64::MIN_POSITIVE)).fold(0.0, f64::max);
+    if s == 0.0 {
+        return Some(DVector::zeros(a.ncols()));
+    }
+    let a = a * s;
+    let mut ete = &a * a.transpose();
     for i in 0..m {
         for j in 0..m {
             ete[(i, j)] += b[i] * b[j];
@@ -75,10 +84,10 @@ fn least_distance(a: &DMatrix<f64>, b: &DVector<f64>) -> Option<DVector<f64>> {
     }
     let u = nnls_normal(&ete, b)?;
     let den = 1.0 - b.dot(&u); // -r_{n+1}
-    if !(den > 1e-12) {
+    if den.is_nan() || den <= 1e-12 {
         return None;
     }
-    let z = a.transpose() * u / den;
+    let z = a.transpose() * u * (s / den);
     z.iter().all(|v| v.is_finite()).then_some(z)
 }
 
@@ -166,7 +175,7 @@ pub fn enforce(
     let sym = (gram + gram.transpose()) * 0.5;
     let eg = sym.symmetric_eigen();
     let smax = eg.eigenvalues.iter().copied().fold(0.0, f64::max);
-    if !(smax > 0.0) {
+    if smax.is_nan() || smax <= 0.0 {
         return None;
     }
     let isq = DVector::from_iterator(r, eg.eigenvalues.iter().map(|&s| 1.0 / s.max(1e-12 * smax).sqrt()));
@@ -182,10 +191,13 @@ pub fn enforce(
         // constraint rows a (na r, in z) and right-hand sides: a . z >= target - lambda
         let mut rows: Vec<DVector<f64>> = Vec::new();
         let mut rhs: Vec<f64> = Vec::new();
-        for x in &xs {
-            let (lam, u) = herm_eigen(&c, x);
+        let eig: Vec<(Vec<f64>, DMatrix<Complex64>)> = xs.iter().map(|x| herm_eigen(&c, x)).collect();
+        for (k, x) in xs.iter().enumerate() {
+            let (lam, u) = &eig[k];
             for (q, &l) in lam.iter().enumerate() {
-                if l >= 3.0 * target {
+                // the local minima along w of each (ascending) eigenvalue below the margin
+                let lower = |kk: usize| eig[kk].0[q] < l;
+                if l >= target || (k > 0 && lower(k - 1)) || (k + 1 < xs.len() && lower(k + 1)) {
                     continue;
                 }
                 let uq = u.column(q);

@@ -33,7 +33,11 @@
 //! sqrt(max|K_ii| max|K_jj|) (and likewise for B(w)). Passivity of a MIMO kernel: the Hermitian
 //! part of K^(i w) positive semi-definite at every w (for a reciprocal kernel, the symmetric
 //! damping matrix B(w)); `min_damping` is its smallest eigenvalue over a dense grid relative to
-//! the largest eigenvalue of the damping. Congruence with S keeps its sign.
+//! the largest eigenvalue of the damping. Congruence with S keeps its sign. An accurate vector
+//! fit that is not passive has its residues perturbed until it is ([`super::passivity`]), and
+//! is kept when it still meets the tolerances (where the data's own transform is not passive,
+//! e.g. RM3 as two bodies, whose sampled kernel has eigenvalues down to -2.5 % of the damping
+//! scale, the passive model cannot stay within them).
 //!
 //! *Motion-weighted error* ([`Motion`]): with the body's own mass (M + A_inf and any extra
 //! coordinates), damping and stiffness, the impedance Z(w) = C - w^2 M + i w D + i w K^(w)
@@ -648,8 +652,9 @@ impl Problem {
 
     /// The model with its residues perturbed until it is passive ([`super::passivity`]): on the
     /// passivity grid refined twice and the vector-fitting samples, violations lifted to
-    /// 1e-4 of the damping scale, the change weighted like the fit (`fs`). None when the
-    /// enforcement does not reach passivity in 20 steps.
+    /// 1e-4 of the damping scale, the change weighted like the fit (`fs`, plus the check grid
+    /// at the samples' root-mean-square weight). None when the
+    /// enforcement does not reach passivity in 30 steps.
     fn make_passive(&self, real: &Realisation, fs: &FreqSamples) -> Option<Realisation> {
         let scale = self.damping_scale(real).max(f64::MIN_POSITIVE);
         let top = self.passivity_grid.last().copied().unwrap_or(0.0);
@@ -659,8 +664,12 @@ impl Problem {
             .collect();
         grid.sort_by(f64::total_cmp);
         grid.dedup();
-        let gram = super::passivity::frequency_gram(real, &fs.omega, &fs.weight);
-        let out = super::passivity::enforce(real, &grid, &gram, 1e-4 * scale, 20)?;
+        // the fit's weighted samples, plus the check grid at the samples' mean weight (so that
+        // no direction of C is free where the model is checked)
+        let mut gram = super::passivity::frequency_gram(real, &fs.omega, &fs.weight);
+        let mean = (fs.weight.iter().map(|w| w * w).sum::<f64>() / fs.weight.len().max(1) as f64).sqrt();
+        gram += super::passivity::frequency_gram(real, &grid, &vec![mean; grid.len()]);
+        let out = super::passivity::enforce(real, &grid, &gram, 1e-4 * scale, 30)?;
         (out.min_eig >= -1e-6 * scale).then_some(out.realisation)
     }
 
