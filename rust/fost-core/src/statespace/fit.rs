@@ -216,13 +216,18 @@ fn evaluate(
 /// One pair's fit on K(t); where it misses the sampled kernel's transform at the anchors (module
 /// docs), refitted with the anchors held.
 fn fit_pair(t: &[f64], y: &[f64], dt: f64, freq: PairFreq, diagonal: bool, st: &FitSettings) -> (Candidate, bool) {
-    let plain = fit_pair_anchored(t, y, dt, freq, diagonal, st, &[]);
-    if st.anchors.is_empty() {
+    let hk = pair_hankel(y, dt, freq, st);
+    let plain = fit_pair_anchored(t, y, dt, &hk, freq, diagonal, st, &[]);
+    let samples = Array3::from_shape_vec((y.len(), 1, 1), y.to_vec()).expect("one pair's samples");
+    let targets: Vec<(f64, Complex64)> = st
+        .anchors
+        .iter()
+        .filter(|&&w| w > 0.0 && w.is_finite())
+        .map(|&w| (w, sampled_transform(t, &samples, w)[(0, 0)]))
+        .collect();
+    if targets.is_empty() {
         return plain;
     }
-    let samples = Array3::from_shape_vec((y.len(), 1, 1), y.to_vec()).expect("one pair's samples");
-    let targets: Vec<(f64, Complex64)> =
-        st.anchors.iter().map(|&w| (w, sampled_transform(t, &samples, w)[(0, 0)])).collect();
     // damping (Re) and added mass (Im) apart: at a slow mode |K^| is mostly added mass, and a
     // damping error there, small beside it, is what sets the resonant response
     let fitted: Vec<Complex64> =
@@ -238,7 +243,7 @@ fn fit_pair(t: &[f64], y: &[f64], dt: f64, freq: PairFreq, diagonal: bool, st: &
     if part_miss(|c| c.re) <= st.tol && part_miss(|c| c.im) <= st.tol {
         return plain;
     }
-    let anchored = fit_pair_anchored(t, y, dt, freq, diagonal, st, &st.anchors);
+    let anchored = fit_pair_anchored(t, y, dt, &hk, freq, diagonal, st, &targets);
     if anchored.1 || !plain.1 {
         anchored
     } else {
@@ -246,16 +251,8 @@ fn fit_pair(t: &[f64], y: &[f64], dt: f64, freq: PairFreq, diagonal: bool, st: &
     }
 }
 
-#[allow(clippy::too_many_arguments)]
-fn fit_pair_anchored(
-    t: &[f64],
-    y: &[f64],
-    dt: f64,
-    freq: PairFreq,
-    diagonal: bool,
-    st: &FitSettings,
-    anchor_freqs: &[f64],
-) -> (Candidate, bool) {
+/// Kung's Hankel matrix of one pair's informative samples (decimated, never aliasing the data).
+fn pair_hankel(y: &[f64], dt: f64, freq: PairFreq, st: &FitSettings) -> Hankel {
     let scale = y.iter().fold(0.0_f64, |m, v| m.max(v.abs()));
     // the part of the kernel that carries information: up to where |K| has fallen below 1e-4
     let last = y.iter().rposition(|v| v.abs() > 1e-4 * scale).unwrap_or(0);
@@ -266,7 +263,22 @@ fn fit_pair_anchored(
     let max_factor = ((std::f64::consts::PI / (2.0 * w_hi)) / dt).floor().max(1.0) as usize;
     let factor = n_eff.div_ceil(st.hankel_samples).clamp(1, max_factor).max(n_eff.div_ceil(1000));
     let h: Vec<f64> = (0..n_eff).step_by(factor).map(|k| y[k]).collect();
-    let hk = Hankel::new(&h, dt * factor as f64);
+    Hankel::new(&h, dt * factor as f64)
+}
+
+/// One pair's fit, its amplitudes also held to `targets` (anchor frequency, K^ there).
+#[allow(clippy::too_many_arguments)]
+fn fit_pair_anchored(
+    t: &[f64],
+    y: &[f64],
+    dt: f64,
+    hk: &Hankel,
+    freq: PairFreq,
+    diagonal: bool,
+    st: &FitSettings,
+    targets: &[(f64, Complex64)],
+) -> (Candidate, bool) {
+    let scale = y.iter().fold(0.0_f64, |m, v| m.max(v.abs()));
     let t_end = t[t.len() - 1];
     let min_decay = 0.5 / t_end.max(dt);
     // Passivity grid: 600 points up to 1.25 times the highest data frequency (or a quarter of
@@ -281,19 +293,14 @@ fn fit_pair_anchored(
     };
     let passive = |c: &Candidate| c.min_damping.nan_or_ge(-1e-3);
     let score = |c: &Candidate| c.k_error + if c.b_error.is_nan() { 0.0 } else { c.b_error };
-    // anchors (module docs): K^(w_a) of this pair's samples and each anchor's weight
+    // anchors (module docs): each anchor as heavy as the whole series (a weight shared among
+    // the anchors, sqrt(N_t / N_anchors), left the FOST's surge damping 10 to 15 % off at its
+    // 63 s mode)
     let kabs = dt * y.iter().map(|v| v.abs()).sum::<f64>();
-    let samples = Array3::from_shape_vec((y.len(), 1, 1), y.to_vec()).expect("one pair's samples");
-    // each anchor as heavy as the whole series: a weight shared among the anchors
-    // (sqrt(N_t / N_anchors)) left the FOST's surge damping 10 to 15 % off at its 63 s mode
     let anchor_weight = (t.len() as f64).sqrt();
-    let anchors: Vec<(f64, Complex64, f64)> = anchor_freqs
+    let anchors: Vec<(f64, Complex64, f64)> = targets
         .iter()
-        .filter(|&&w| w > 0.0 && w.is_finite())
-        .map(|&w| {
-            let target = sampled_transform(t, &samples, w)[(0, 0)];
-            (w, target, anchor_weight * scale / target.norm().max(1e-2 * kabs).max(f64::MIN_POSITIVE))
-        })
+        .map(|&(w, target)| (w, target, anchor_weight * scale / target.norm().max(1e-2 * kabs).max(f64::MIN_POSITIVE)))
         .collect();
     let anchor_rows = |poles: &[Complex64]| -> Vec<(Vec<f64>, f64)> {
         let mut rows = Vec::with_capacity(2 * anchors.len());

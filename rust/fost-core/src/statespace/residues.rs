@@ -7,12 +7,6 @@ use super::modal::Mode;
 use nalgebra::{DMatrix, DVector};
 use num_complex::Complex64;
 
-/// Modes with amplitudes fitted to (t, k) for the given stable poles (one entry per real pole
-/// or per complex pair, with Im > 0).
-pub fn fit_amplitudes(t: &[f64], k: &[f64], poles: &[Complex64]) -> Vec<Mode> {
-    fit_amplitudes_with(t, k, poles, &[])
-}
-
 /// K^(w) of each basis function (same column order as the amplitudes): the row of the linear
 /// map from amplitudes to the fit's transform at w.
 pub fn transfer_row(poles: &[Complex64], w: f64) -> Vec<Complex64> {
@@ -34,8 +28,9 @@ pub fn damping_row(poles: &[Complex64], w: f64) -> Vec<f64> {
     transfer_row(poles, w).iter().map(|c| c.re).collect()
 }
 
-/// As [`fit_amplitudes`], with extra weighted rows (row, target) appended to the least-squares
-/// system (soft linear constraints, e.g. on the damping of the fit).
+/// Modes with amplitudes fitted to (t, k) for the given stable poles (one entry per real pole
+/// or per complex pair, with Im > 0), with extra weighted rows (row, target) appended to the
+/// least-squares system (soft linear constraints: the fit's damping, its transform at anchors).
 pub fn fit_amplitudes_with(t: &[f64], k: &[f64], poles: &[Complex64], extra: &[(Vec<f64>, f64)]) -> Vec<Mode> {
     let cols: usize = poles.iter().map(|p| if p.im > 0.0 { 2 } else { 1 }).sum();
     if cols == 0 {
