@@ -1,23 +1,37 @@
 //! Components on the FFT grid synthesised one time chunk at a time, so that a run holds
 //! O(K + P) numbers instead of its whole realisation.
 //!
-//! With w_k = (k0 + k) dw, dw = 2 pi / (N h), W = e^{2 pi i / N} and d_k = c_k T(w_k), the
-//! samples j = j0 + q, q < P, of x_j = Re sum_{k<K} d_k W^{(k0 + k) j} are
+//! With w_k = (k0 + k) dw, dw = 2 pi / (N h), W = e^{2 pi i / N} and d_k = c_k T(w_k), a channel
+//! is x_j = Re sum_{k<K} d_k W^{(k0 + k) j}. Two real channels a, b travel in one complex series
+//! (the real-pair trick: Brigham 1988, "The fast Fourier transform and its applications", sec.
+//! 9.3; Press et al. 2007, "Numerical Recipes", 3rd ed., sec. 12.3.2):
 //!
-//!   x_{j0+q} = Re[ W^{k0 q} y_q ],  y_q = sum_k D_k W^{k q},  D_k = d_k W^{(k0 + k) j0},
+//!   x_a + i x_b = sum_b Z_b W^{b j},  Z_{k0+k} = (d_a + i d_b) / 2,  Z_{-(k0+k)} = (conj d_a + i conj d_b) / 2,
 //!
-//! a chirp-z transform of the K values D_k on the arc W^q (Rabiner, Schafer & Rader 1969, "The
+//! (k0 = 0: Z_0 = Re d_a + i Re d_b), a complex series on the S = 2 (k0 + K) - 1 contiguous bins
+//! b = s0 + i, i < S, s0 = -(k0 + K - 1). A channel alone (an odd one, or an analytic signal) is
+//! the same with its d_k at the bins k0 + k and zeros elsewhere. The samples j = j0 + q, q < P,
+//! of z_j = sum_i Z_i W^{(s0 + i) j} are
+//!
+//!   z_{j0+q} = W^{s0 q} y_q,  y_q = sum_i E_i W^{i q},  E_i = Z_i W^{(s0 + i) j0},
+//!
+//! a chirp-z transform of the S values E_i on the arc W^q (Rabiner, Schafer & Rader 1969, "The
 //! chirp z-transform algorithm", IEEE Trans. Audio Electroacoust. 17(2), eqs. 9-12). With
-//! k q = (k^2 + q^2 - (q - k)^2) / 2 (Bluestein 1970):
+//! i q = (i^2 + q^2 - (q - i)^2) / 2 (Bluestein 1970):
 //!
-//!   y_q = W^{q^2/2} sum_k (D_k W^{k^2/2}) W^{-(q-k)^2/2},
+//!   y_q = W^{q^2/2} sum_i (E_i W^{i^2/2}) W^{-(q-i)^2/2},
 //!
-//! a linear convolution of K values with the chirp b_m = W^{-m^2/2}, m = -(K-1) .. P-1, done as a
-//! circular one of length M >= K + P - 1 by FFT: O(M log M) per chunk and channel, exact to
-//! rounding. Every phase is W^{n/2} = e^{2 pi i n / (2N)} with the integer n reduced modulo 2N
-//! exactly (k^2, q^2, (k0 + k) j0 in integers), never a large floating-point angle. The chirps
-//! independent of j0 (W^{k^2/2} folded into c_k T_k, W^{k0 q} W^{q^2/2}, and the transform of
-//! b / M) are made once.
+//! a linear convolution of S values with the chirp b_m = W^{-m^2/2}, m = -(S-1) .. P-1, done as a
+//! circular one of length M >= S + P - 1 by FFT: two FFTs of M points per chunk and pair of
+//! channels, exact to rounding. Every phase is W^{n/2} = e^{2 pi i n / (2N)} with the integer n
+//! reduced modulo 2N exactly (i^2 + 2 (s0 + i) j0 per input, q^2 + 2 s0 q per output, in
+//! integers), never a large floating-point angle. The chirps independent of j0 (W^{s0 q}
+//! W^{q^2/2} and the transform of b / M) are made once; the FFT buffers are kept between chunks.
+//!
+//! Cost per row and pair: 2 M log M / P with M ~ 2K + P against 2 x 2 M' log M' / P, M' ~ K + P,
+//! for two channels alone, so chunks of P >> K halve the work (the automatic chunk,
+//! [`AUTO_SPAN_FACTOR`]). Without a pair (one active channel, or [`ChunkedSynthesis::analytic`])
+//! the arc is the K bins from k0 (S = K, s0 = k0).
 
 use super::polyphase::Twiddles;
 use crate::error::{FostError, Result};
@@ -25,11 +39,17 @@ use ndarray::{ArrayView1, ArrayView2, ArrayViewMut2};
 use num_complex::Complex64;
 use rayon::prelude::*;
 use rustfft::{Fft, FftPlanner};
-use std::sync::Arc;
+use std::sync::{Arc, Mutex};
 
-/// Smallest chunk chosen automatically (rows), and chunks of at least 3 K rows, so that the
-/// transform of M = K + P - 1 points yields P >= 3/4 M rows.
-const MIN_CHUNK: usize = 16_384;
+/// Smallest transform chosen automatically (points): chunks of P >= 16384 rows for arcs of
+/// S <= 16385 inputs.
+const MIN_TRANSFORM: usize = 32_768;
+
+/// The automatic transform is the smallest power of two M >= 4 S (and >= `MIN_TRANSFORM`): P =
+/// M - S + 1 >= 3/4 M rows per chunk. Powers of two are the fastest lengths per point; larger
+/// M leave the 512 KiB L2 cache and grow the window (`docs/performance.md`, Streamed
+/// synthesis).
+pub const AUTO_SPAN_FACTOR: usize = 4;
 
 /// A sea's components, ready to fill any rows [j0, j0 + rows) of all its channels.
 pub struct ChunkedSynthesis {
@@ -39,11 +59,15 @@ pub struct ChunkedSynthesis {
     nch: usize,
     chunk: usize,
     m: usize,
-    /// c_k T_ch(w_k) W^{k^2/2} of the active channels, channel after channel (K each).
-    pre: Vec<Complex64>,
+    /// Inputs of the arc S, and its first bin s0 (module docs): paired, S = 2 (k0 + K) - 1 and
+    /// s0 = -(k0 + K - 1); alone, S = K and s0 = k0.
+    span: usize,
+    paired: bool,
+    /// c_k T_ch(w_k) of the active channels, channel after channel (K each).
+    d: Vec<Complex64>,
     /// For each channel its index among the active ones (None: identically zero).
     src: Vec<Option<usize>>,
-    /// W^{k0 q} W^{q^2/2}, q < P.
+    /// W^{s0 q} W^{q^2/2}, q < P.
     chirp_out: Vec<Complex64>,
     /// FFT_M(b) / M, b the chirp W^{-m^2/2} laid out circularly.
     kernel: Vec<Complex64>,
@@ -51,6 +75,15 @@ pub struct ChunkedSynthesis {
     inv: Arc<dyn Fft<f64>>,
     /// e^{2 pi i n / (2N)}, n < 2N.
     tw: Twiddles,
+    /// FFT buffers (M points and the FFTs' scratch), one per thread that filled at once, kept
+    /// for the next chunk.
+    work: Mutex<Vec<Work>>,
+}
+
+/// One transform's buffer and the FFTs' scratch.
+struct Work {
+    buf: Vec<Complex64>,
+    scratch: Vec<Complex64>,
 }
 
 impl std::fmt::Debug for ChunkedSynthesis {
@@ -60,6 +93,8 @@ impl std::fmt::Debug for ChunkedSynthesis {
             .field("k0", &self.k0)
             .field("components", &self.nk)
             .field("channels", &self.nch)
+            .field("active", &self.active())
+            .field("paired", &self.paired)
             .field("chunk", &self.chunk)
             .field("transform", &self.m)
             .finish()
@@ -86,17 +121,62 @@ pub fn fast_len(n: usize) -> usize {
     best
 }
 
+/// Where a transform's result goes: column pointers (first row) and row strides into the
+/// caller's blocks, for the real and (paired) imaginary parts.
+#[derive(Clone, Copy)]
+struct Column {
+    ptr: *mut f64,
+    stride: usize,
+}
+
+// SAFETY: the columns point into blocks that `fill_into` borrows mutably for the whole call;
+// every active channel has its own column, written by the one transform that carries it, so
+// transforms on different threads write disjoint elements and nothing reads them meanwhile.
+unsafe impl Send for Column {}
+unsafe impl Sync for Column {}
+
+/// One transform of a chunk: active channels `a` (and `b`, paired).
+#[derive(Clone, Copy)]
+struct Unit {
+    a: usize,
+    b: Option<usize>,
+}
+
 impl ChunkedSynthesis {
     /// The components w_k = (k0 + k) dw, k < K, of amplitudes `c` (K) and transfer functions
     /// `transfer` (K, n_ch) on the grid of `n_fft` (k0 + K <= n_fft / 2, as
-    /// [`super::synthesize_grid`]). `chunk`: rows per fill (None: at least 16384 and 3 K, the
-    /// rest of a fast transform length).
+    /// [`super::synthesize_grid`]), for real rows ([`Self::fill_into`]): two active channels per
+    /// transform. `chunk`: rows per fill (None: the rest of the smallest power of two >= 32768
+    /// and >= [`AUTO_SPAN_FACTOR`] times the arc, at least 3/4 of it).
     pub fn new(
         c: ArrayView1<Complex64>,
         k0: usize,
         transfer: ArrayView2<Complex64>,
         n_fft: usize,
         chunk: Option<usize>,
+    ) -> Result<Self> {
+        Self::build(c, k0, transfer, n_fft, chunk, true)
+    }
+
+    /// As [`Self::new`], for analytic series ([`Self::fill_analytic`]): one channel per
+    /// transform on the arc of the K bins alone (real rows work too, at one transform each).
+    pub fn analytic(
+        c: ArrayView1<Complex64>,
+        k0: usize,
+        transfer: ArrayView2<Complex64>,
+        n_fft: usize,
+        chunk: Option<usize>,
+    ) -> Result<Self> {
+        Self::build(c, k0, transfer, n_fft, chunk, false)
+    }
+
+    fn build(
+        c: ArrayView1<Complex64>,
+        k0: usize,
+        transfer: ArrayView2<Complex64>,
+        n_fft: usize,
+        chunk: Option<usize>,
+        pairs: bool,
     ) -> Result<Self> {
         let nk = c.len();
         let (nt, nch) = transfer.dim();
@@ -112,39 +192,41 @@ impl ChunkedSynthesis {
         if c.iter().chain(transfer.iter()).any(|z| !(z.re.is_finite() && z.im.is_finite())) {
             return Err(FostError::input("components", "non-finite amplitude or transfer function"));
         }
-        let (m, chunk) = match chunk {
-            Some(p) => (fast_len(nk + p - 1), p),
-            None => {
-                let m = fast_len(nk + MIN_CHUNK.max(3 * nk) - 1);
-                (m, m + 1 - nk.max(1))
-            }
-        };
-        let two_n = 2 * n_fft as u128;
-        // e^{2 pi i n / (2N)} for the integer n reduced mod 2N.
-        let tw = Twiddles::new(2 * n_fft);
-        let at = |n: u128| tw.at((n % two_n) as usize);
-        let chirp_in: Vec<Complex64> = (0..nk).map(|k| at((k * k) as u128)).collect();
-        let mut pre = Vec::new();
+        let mut d = Vec::new();
         let mut src = Vec::with_capacity(nch);
         for ch in 0..nch {
-            let d: Vec<Complex64> = (0..nk).map(|k| c[k] * transfer[[k, ch]]).collect();
-            if d.iter().any(|z| *z != Complex64::new(0.0, 0.0)) {
-                src.push(Some(pre.len() / nk));
-                pre.extend(d.iter().zip(&chirp_in).map(|(d, w)| d * w));
+            let dc: Vec<Complex64> = (0..nk).map(|k| c[k] * transfer[[k, ch]]).collect();
+            if dc.iter().any(|z| *z != Complex64::new(0.0, 0.0)) {
+                src.push(Some(d.len() / nk));
+                d.extend(dc);
             } else {
                 src.push(None);
             }
         }
-        // W^{k0 q} W^{q^2/2} = e^{2 pi i (2 k0 q + q^2) / (2N)}.
-        let chirp_out = (0..chunk).map(|q| at(2 * k0 as u128 * q as u128 + (q as u128) * (q as u128))).collect();
+        let paired = pairs && d.len() >= 2 * nk.max(1);
+        let span = if paired { 2 * (k0 + nk) - 1 } else { nk.max(1) };
+        let (m, chunk) = match chunk {
+            Some(p) => (fast_len(span + p - 1), p),
+            None => {
+                let m = (AUTO_SPAN_FACTOR * span).max(MIN_TRANSFORM).next_power_of_two();
+                (m, m + 1 - span)
+            }
+        };
+        let (n, two_n) = (n_fft as u128, 2 * n_fft as u128);
+        // e^{2 pi i n / (2N)} for the integer n reduced mod 2N.
+        let tw = Twiddles::new(2 * n_fft);
+        let at = |e: u128| tw.at((e % two_n) as usize);
+        // W^{s0 q} W^{q^2/2} = e^{2 pi i (q^2 + 2 (s0 mod N) q) / (2N)}.
+        let s0 = if paired { n - (k0 + nk - 1) as u128 } else { k0 as u128 };
+        let chirp_out = (0..chunk as u128).map(|q| at(q * q + 2 * s0 * q)).collect();
         let mut planner = FftPlanner::<f64>::new();
         let (fwd, inv) = (planner.plan_fft_forward(m), planner.plan_fft_inverse(m));
-        // b_m = W^{-m^2/2} at m = 0 .. P-1 (index m) and m = -(K-1) .. -1 (index M + m).
+        // b_m = W^{-m^2/2} at m = 0 .. P-1 (index m) and m = -(S-1) .. -1 (index M + m).
         let mut kernel = vec![Complex64::new(0.0, 0.0); m];
         for (i, b) in kernel.iter_mut().enumerate() {
             let lag = if i < chunk {
                 i
-            } else if i + nk > m {
+            } else if i + span > m {
                 m - i
             } else {
                 continue;
@@ -155,7 +237,24 @@ impl ChunkedSynthesis {
         fwd.process_with_scratch(&mut kernel, &mut scratch);
         let scale = 1.0 / m as f64;
         kernel.iter_mut().for_each(|z| *z *= scale);
-        Ok(Self { n_fft, k0, nk, nch, chunk, m, pre, src, chirp_out, kernel, fwd, inv, tw })
+        Ok(Self {
+            n_fft,
+            k0,
+            nk,
+            nch,
+            chunk,
+            m,
+            span,
+            paired,
+            d,
+            src,
+            chirp_out,
+            kernel,
+            fwd,
+            inv,
+            tw,
+            work: Mutex::new(Vec::new()),
+        })
     }
 
     /// Rows filled per call at most.
@@ -168,14 +267,26 @@ impl ChunkedSynthesis {
         self.nch
     }
 
-    /// Numbers held (complex counted as two): the components, chirps and transform.
+    /// Points of each transform (M).
+    pub fn transform_len(&self) -> usize {
+        self.m
+    }
+
+    /// Whether two channels share a transform.
+    pub fn paired(&self) -> bool {
+        self.paired
+    }
+
+    /// Numbers held (complex counted as two): the components, chirps and transform, and the FFT
+    /// buffers kept (one per thread that filled at once, once a fill has run).
     pub fn held_len(&self) -> usize {
-        2 * (self.pre.len() + self.chirp_out.len() + self.kernel.len())
+        let work: usize = self.pool().iter().map(|w| w.buf.len() + w.scratch.len()).sum();
+        2 * (self.d.len() + self.chirp_out.len() + self.kernel.len() + work)
     }
 
     /// Rows [j0, j0 + rows) of every channel into row-major blocks (rows, width) whose widths
     /// sum to n_ch (rows <= [`Self::chunk`]); every element is written, a zero channel as
-    /// exact zeros. The active channels run on rayon's threads, or serially on a rayon worker
+    /// exact zeros. The transforms run on rayon's threads, or serially on a rayon worker
     /// (an ensemble's run), with the same numbers.
     pub fn fill_into(&self, j0: usize, out: &mut [ArrayViewMut2<f64>]) -> Result<()> {
         let rows = out.first().map_or(0, |b| b.nrows());
@@ -190,101 +301,183 @@ impl ChunkedSynthesis {
         if rows > self.chunk {
             return Err(FostError::input("rows", format!("{rows} rows, at most {} per fill", self.chunk)));
         }
-        let shift = self.shift(j0);
-        // Each active channel's rows (on rayon's threads unless already on a worker, as in an
-        // ensemble; the same numbers either way), then written into the blocks' columns.
-        let series: Vec<Vec<f64>> = if super::grid_threads(None) > 1 && self.active() > 1 {
-            (0..self.active()).into_par_iter().map(|a| self.series(a, &shift, rows)).collect()
-        } else {
-            (0..self.active()).map(|a| self.series(a, &shift, rows)).collect()
-        };
+        // The zero channels' columns, then each active channel's column pointer.
         let mut ch = 0;
         for block in out.iter_mut() {
-            let width = block.ncols();
-            let flat = block.as_slice_mut().expect("row-major, checked");
-            for col in 0..width {
-                let column = flat.iter_mut().skip(col).step_by(width);
-                match self.src[ch] {
-                    None => column.for_each(|x| *x = 0.0),
-                    Some(a) => column.zip(&series[a]).for_each(|(x, &v)| *x = v),
+            for mut column in block.columns_mut() {
+                if self.src[ch].is_none() {
+                    column.fill(0.0);
                 }
                 ch += 1;
             }
         }
+        if rows == 0 || self.active() == 0 {
+            return Ok(());
+        }
+        let mut cols = vec![Column { ptr: std::ptr::null_mut(), stride: 0 }; self.active()];
+        let mut ch = 0;
+        for block in out.iter_mut() {
+            let (width, base) = (block.ncols(), block.as_mut_ptr());
+            for col in 0..width {
+                if let Some(a) = self.src[ch] {
+                    cols[a] = Column { ptr: base.wrapping_add(col), stride: width };
+                }
+                ch += 1;
+            }
+        }
+        let shift = self.shift(j0);
+        self.run(&self.units(self.paired), &shift, |u, buf| {
+            let (ca, cb) = (cols[u.a], u.b.map(|b| cols[b]));
+            for (q, (z, w)) in buf[..rows].iter().zip(&self.chirp_out).enumerate() {
+                let v = z * w;
+                // SAFETY: q < rows, the rows of the column's block (`Column`).
+                unsafe {
+                    *ca.ptr.add(q * ca.stride) = v.re;
+                    if let Some(cb) = cb {
+                        *cb.ptr.add(q * cb.stride) = v.im;
+                    }
+                }
+            }
+        });
         Ok(())
     }
 
     /// The complex series z_j = sum_k c_k T_ch(w_k) W^{(k0 + k) j} of every channel (whose
     /// real part [`Self::fill_into`] writes; its imaginary part the Hilbert transform's), rows
-    /// [j0, j0 + rows), one vector per channel (a zero channel: empty). The same transforms as
-    /// `fill_into`, so an analytic signal costs one channel, not two.
+    /// [j0, j0 + rows), one vector per channel (a zero channel: empty). One transform per
+    /// channel (cheapest when made by [`Self::analytic`]).
     pub fn fill_analytic(&self, j0: usize, rows: usize) -> Result<Vec<Vec<Complex64>>> {
         if rows > self.chunk {
             return Err(FostError::input("rows", format!("{rows} rows, at most {} per fill", self.chunk)));
         }
-        let shift = self.shift(j0);
-        let series: Vec<Vec<Complex64>> = if super::grid_threads(None) > 1 && self.active() > 1 {
-            (0..self.active()).into_par_iter().map(|a| self.series_c(a, &shift, rows)).collect()
-        } else {
-            (0..self.active()).map(|a| self.series_c(a, &shift, rows)).collect()
-        };
-        Ok(self.src.iter().map(|s| s.map_or_else(Vec::new, |a| series[a].clone())).collect())
+        let mut series = vec![vec![Complex64::new(0.0, 0.0); rows]; self.active()];
+        if rows > 0 {
+            let shift = self.shift(j0);
+            let cols: Vec<Column> =
+                series.iter_mut().map(|s| Column { ptr: s.as_mut_ptr().cast(), stride: 2 }).collect();
+            self.run(&self.units(false), &shift, |u, buf| {
+                let c = cols[u.a];
+                for (q, (z, w)) in buf[..rows].iter().zip(&self.chirp_out).enumerate() {
+                    let v = z * w;
+                    // SAFETY: the series has `rows` complex values (2 rows doubles); q < rows.
+                    unsafe {
+                        *c.ptr.add(2 * q) = v.re;
+                        *c.ptr.add(2 * q + 1) = v.im;
+                    }
+                }
+            });
+        }
+        let mut series = series.into_iter();
+        Ok(self.src.iter().map(|s| s.map_or_else(Vec::new, |_| series.next().expect("one per active"))).collect())
     }
 
-    /// W^{(k0 + k) j0} = e^{2 pi i 2 ((k0 + k) j0 mod N) / (2N)}, k < K, the exponent stepped
-    /// by j0 mod N in integers.
+    fn active(&self) -> usize {
+        self.d.len() / self.nk.max(1)
+    }
+
+    /// The transforms of a chunk: pairs of consecutive active channels (the last alone when
+    /// their number is odd), or every channel alone.
+    fn units(&self, paired: bool) -> Vec<Unit> {
+        let na = self.active();
+        if paired && self.paired {
+            (0..na.div_ceil(2)).map(|u| Unit { a: 2 * u, b: (2 * u + 1 < na).then_some(2 * u + 1) }).collect()
+        } else {
+            (0..na).map(|a| Unit { a, b: None }).collect()
+        }
+    }
+
+    fn pool(&self) -> std::sync::MutexGuard<'_, Vec<Work>> {
+        self.work.lock().unwrap_or_else(|e| e.into_inner())
+    }
+
+    /// Every unit's transform (on rayon's threads unless on a worker or one unit), `emit`
+    /// reading its convolution y_q (the first rows of the buffer).
+    fn run(&self, units: &[Unit], shift: &[Complex64], emit: impl Fn(&Unit, &[Complex64]) + Sync) {
+        let one = |u: &Unit| {
+            let mut w = self.pool().pop().unwrap_or_else(|| Work {
+                buf: vec![Complex64::new(0.0, 0.0); self.m],
+                scratch: vec![
+                    Complex64::new(0.0, 0.0);
+                    self.fwd.get_inplace_scratch_len().max(self.inv.get_inplace_scratch_len())
+                ],
+            });
+            self.convolve(u, shift, &mut w);
+            emit(u, &w.buf);
+            self.pool().push(w);
+        };
+        if super::grid_threads(None) > 1 && units.len() > 1 {
+            units.par_iter().for_each(one);
+        } else {
+            units.iter().for_each(one);
+        }
+    }
+
+    /// W^{i^2/2} W^{(s0 + i) j0} = e^{2 pi i (i^2 + 2 ((s0 + i) j0 mod N)) / (2N)}, i < S, the
+    /// exponents stepped in integers.
     fn shift(&self, j0: usize) -> Vec<Complex64> {
-        let (nk, n) = (self.nk, self.n_fft as u64);
+        let n = self.n_fft as u64;
+        let two_n = 2 * n;
         let step = j0 as u64 % n;
-        let mut e = ((self.k0 as u128 * j0 as u128) % n as u128) as u64;
-        let mut shift = Vec::with_capacity(nk);
-        for _ in 0..nk {
-            shift.push(self.tw.at(2 * e as usize));
-            e += step;
-            if e >= n {
-                e -= n;
+        let s0 = if self.paired { n - (self.k0 + self.nk - 1) as u64 } else { self.k0 as u64 };
+        // 2 (s0 + i) j0 mod 2N and i^2 mod 2N.
+        let mut lin = 2 * ((s0 as u128 * step as u128) % n as u128) as u64;
+        let mut sq = 0u64;
+        let mut shift = Vec::with_capacity(self.span);
+        for i in 0..self.span as u64 {
+            let e = sq + lin;
+            shift.push(self.tw.at((if e >= two_n { e - two_n } else { e }) as usize));
+            lin += 2 * step;
+            if lin >= two_n {
+                lin -= two_n;
             }
+            sq = (sq + 2 * i + 1) % two_n;
         }
         shift
     }
 
-    /// As [`Self::series`], the complex W^{k0 q} W^{q^2/2} (a * b)_q.
-    fn series_c(&self, a: usize, shift: &[Complex64], rows: usize) -> Vec<Complex64> {
+    /// The inputs E_i W^{i^2/2} of unit `u` (module docs) into `w.buf`, zero-padded to M, and
+    /// their circular convolution with the chirp, by FFT; y_q in `w.buf[..P]`.
+    fn convolve(&self, u: &Unit, shift: &[Complex64], w: &mut Work) {
         let (nk, zero) = (self.nk, Complex64::new(0.0, 0.0));
-        let mut buf = vec![zero; self.m];
-        let mut scratch = vec![zero; self.fwd.get_inplace_scratch_len().max(self.inv.get_inplace_scratch_len())];
-        for ((b, p), s) in buf.iter_mut().zip(&self.pre[a * nk..(a + 1) * nk]).zip(shift) {
-            *b = p * s;
+        let da = &self.d[u.a * nk..(u.a + 1) * nk];
+        let buf = &mut w.buf;
+        if self.paired {
+            // Bin k0 + k at index B + k0 + k, bin -(k0 + k) at B - k0 - k, B = k0 + K - 1; the
+            // gap between -k0 and k0 and the padding zero.
+            let b0 = self.k0 + nk - 1;
+            buf.fill(zero);
+            match u.b {
+                Some(b) => {
+                    let db = &self.d[b * nk..(b + 1) * nk];
+                    for (bin, (x, y)) in (self.k0..).zip(da.iter().zip(db)) {
+                        // (d_a + i d_b) / 2 and (conj d_a + i conj d_b) / 2 (module docs).
+                        let zp = Complex64::new(0.5 * (x.re - y.im), 0.5 * (x.im + y.re));
+                        let zm = Complex64::new(0.5 * (x.re + y.im), 0.5 * (y.re - x.im));
+                        if bin == 0 {
+                            buf[b0] = Complex64::new(x.re, y.re) * shift[b0];
+                        } else {
+                            buf[b0 + bin] = zp * shift[b0 + bin];
+                            buf[b0 - bin] = zm * shift[b0 - bin];
+                        }
+                    }
+                }
+                None => {
+                    for (bin, x) in (self.k0..).zip(da) {
+                        buf[b0 + bin] = x * shift[b0 + bin];
+                    }
+                }
+            }
+        } else {
+            for ((b, x), s) in buf.iter_mut().zip(da).zip(shift) {
+                *b = x * s;
+            }
+            buf[self.span..].fill(zero);
         }
-        self.fwd.process_with_scratch(&mut buf, &mut scratch);
+        self.fwd.process_with_scratch(buf, &mut w.scratch);
         for (b, k) in buf.iter_mut().zip(&self.kernel) {
             *b *= k;
         }
-        self.inv.process_with_scratch(&mut buf, &mut scratch);
-        buf.truncate(rows);
-        buf.iter_mut().zip(&self.chirp_out).for_each(|(b, w)| *b *= w);
-        buf
-    }
-
-    fn active(&self) -> usize {
-        self.pre.len() / self.nk.max(1)
-    }
-
-    /// Rows q < `rows` of active channel `a`: Re[W^{k0 q} W^{q^2/2} (a * b)_q], the convolution
-    /// of a_k = c_k T_k W^{k^2/2} W^{(k0 + k) j0} (`shift`) with the chirp, by FFT.
-    fn series(&self, a: usize, shift: &[Complex64], rows: usize) -> Vec<f64> {
-        let (nk, zero) = (self.nk, Complex64::new(0.0, 0.0));
-        let mut buf = vec![zero; self.m];
-        let mut scratch = vec![zero; self.fwd.get_inplace_scratch_len().max(self.inv.get_inplace_scratch_len())];
-        for ((b, p), s) in buf.iter_mut().zip(&self.pre[a * nk..(a + 1) * nk]).zip(shift) {
-            *b = p * s;
-        }
-        self.fwd.process_with_scratch(&mut buf, &mut scratch);
-        for (b, k) in buf.iter_mut().zip(&self.kernel) {
-            *b *= k;
-        }
-        self.inv.process_with_scratch(&mut buf, &mut scratch);
-        buf[..rows].iter().zip(&self.chirp_out).map(|(b, w)| b.re * w.re - b.im * w.im).collect()
+        self.inv.process_with_scratch(buf, &mut w.scratch);
     }
 }
 
@@ -347,25 +540,121 @@ mod tests {
     }
 
     /// A 3-hour sea at dt/2 = 0.025 s (n_fft = 437400, K = 7289 components from bin 1, 7
-    /// channels, 2 zero): chunks across the whole range equal the full polyphase synthesis to
-    /// 1e-12 of the largest value.
+    /// channels, 2 zero): chunks across the whole range, paired, equal the full polyphase
+    /// synthesis to 1e-14 of the largest value (1.3e-15 measured).
     #[test]
     fn chunks_equal_the_full_synthesis_on_a_three_hour_sea() {
         let (n_fft, ns, k0, nk) = (437_400, 432_001, 1, 7289);
         let (c, t) = case(nk, 7, &[2, 4], 7);
         let full = synthesize_grid(c.view(), k0, t.view(), n_fft, ns).unwrap();
         let syn = ChunkedSynthesis::new(c.view(), k0, t.view(), n_fft, None).unwrap();
-        assert!(syn.chunk() >= MIN_CHUNK && syn.chunk() >= 3 * nk, "{syn:?}");
+        assert!(syn.paired() && syn.chunk() >= 3 * (2 * nk + 1) && syn.transform_len() == 1 << 16, "{syn:?}");
         let got = chunked(&syn, 0, ns);
         let err = max_rel(got.view(), full.view());
-        assert!(err < 1e-12, "{err:e}");
+        assert!(err < 1e-14, "{err:e}");
         assert!(got.column(4).iter().all(|&v| v == 0.0));
         // A chunk starting at an arbitrary row equals the same rows of the full series.
         let mid = chunked(&syn, 300_001, 5000);
-        assert!(max_rel(mid.view(), full.slice(s![300_001..305_001, ..])) < 1e-12);
+        assert!(max_rel(mid.view(), full.slice(s![300_001..305_001, ..])) < 1e-14);
         // Serial (on a rayon worker) and on the pool's threads: the same numbers.
         let pool = rayon::ThreadPoolBuilder::new().num_threads(2).build().unwrap();
         assert_eq!(pool.install(|| chunked(&syn, 100_000, 50_000)), chunked(&syn, 100_000, 50_000));
+    }
+
+    /// Channels of (n_ch, zero channels) with 0 to 7 active: even and odd counts, a lone one,
+    /// none.
+    const LAYOUTS: [(usize, &[usize]); 9] =
+        [(1, &[]), (2, &[]), (3, &[]), (4, &[1]), (5, &[]), (6, &[0, 5]), (7, &[2, 4]), (7, &[]), (3, &[0, 1, 2])];
+
+    /// The paired transforms (two channels each, the last alone when odd) and the single-channel
+    /// path ([`ChunkedSynthesis::analytic`], one transform per channel) equal the polyphase
+    /// table to 1e-14 of the largest value, zero channels exact zeros: k0 = 0 and > 0, even
+    /// and odd n_fft, chunks of 1 row to all rows and the automatic one, starts j0 > 0 and past
+    /// the period.
+    #[test]
+    fn pairs_equal_single_channels_and_the_table() {
+        for (n_fft, k0, nk, ns) in [(360, 0, 40, 353), (1024, 3, 29, 1000), (243, 30, 90, 200), (1001, 1, 499, 1001)] {
+            for (nch, zero) in LAYOUTS {
+                let (c, t) = case(nk, nch, zero, 0x9e37_79b9_7f4a_7c15 + nch as u64);
+                let table = synthesize_grid(c.view(), k0, t.view(), n_fft, n_fft).unwrap();
+                let active = nch - zero.len();
+                for chunk in [Some(1), Some(13), Some(ns), None] {
+                    let paired = ChunkedSynthesis::new(c.view(), k0, t.view(), n_fft, chunk).unwrap();
+                    let single = ChunkedSynthesis::analytic(c.view(), k0, t.view(), n_fft, chunk).unwrap();
+                    assert_eq!(paired.paired(), active >= 2);
+                    assert!(!single.paired());
+                    for j0 in [0, 17, n_fft - 5 + n_fft] {
+                        let len = ns.min(n_fft - j0 % n_fft);
+                        let want = table.slice(s![j0 % n_fft..j0 % n_fft + len, ..]);
+                        for syn in [&paired, &single] {
+                            let got = chunked(syn, j0, len);
+                            for &z in zero {
+                                assert!(got.column(z).iter().all(|&v| v == 0.0));
+                            }
+                            if active > 0 {
+                                let err = max_rel(got.view(), want);
+                                assert!(err < 1e-14, "n_fft {n_fft} {syn:?} chunk {chunk:?} j0 {j0}: {err:e}");
+                            }
+                        }
+                    }
+                }
+            }
+        }
+    }
+
+    /// x_j = Re sum_k d_k e^{2 pi i m / N} and its analytic Im part, m = (k0 + k) j mod N in
+    /// integers: every angle below 2 pi.
+    fn exact_sum(d: &[Complex64], k0: usize, n_fft: usize, j: usize) -> Complex64 {
+        d.iter()
+            .enumerate()
+            .map(|(k, dk)| {
+                let m = ((k0 + k) as u128 * j as u128 % n_fft as u128) as f64;
+                dk * Complex64::from_polar(1.0, std::f64::consts::TAU * m / n_fft as f64)
+            })
+            .sum()
+    }
+
+    /// A few components on the 3-hour grid (n_fft = 437400) at bins from 0 and from 3000 (a wide
+    /// gap between the mirrored bins), rows from 0, mid-record and across the period: real rows
+    /// (paired and alone) and analytic series (both constructors) equal the direct sum of
+    /// cosines with exactly reduced phases to 1e-13 of the largest value.
+    #[test]
+    fn chunks_equal_a_closed_form_sum() {
+        let n_fft = 437_400;
+        for k0 in [0, 3000] {
+            let (c, t) = case(5, 3, &[], 11 + k0 as u64);
+            let d: Vec<Vec<Complex64>> = (0..3).map(|ch| (0..5).map(|k| c[k] * t[[k, ch]]).collect()).collect();
+            for j0 in [0, 300_001, n_fft - 40] {
+                let rows = 80;
+                let want: Vec<Vec<Complex64>> =
+                    d.iter().map(|dc| (0..rows).map(|q| exact_sum(dc, k0, n_fft, j0 + q)).collect()).collect();
+                let scale = want.iter().flatten().fold(0.0f64, |m, z| m.max(z.re.abs()).max(z.im.abs()));
+                for chunk in [Some(7), Some(rows), None] {
+                    for syn in [
+                        ChunkedSynthesis::new(c.view(), k0, t.view(), n_fft, chunk).unwrap(),
+                        ChunkedSynthesis::analytic(c.view(), k0, t.view(), n_fft, chunk).unwrap(),
+                    ] {
+                        let got = chunked(&syn, j0, rows);
+                        let mut analytic = vec![Vec::new(); 3];
+                        let mut j = 0;
+                        while j < rows {
+                            let r = syn.chunk().min(rows - j);
+                            for (a, part) in analytic.iter_mut().zip(syn.fill_analytic(j0 + j, r).unwrap()) {
+                                a.extend(part);
+                            }
+                            j += r;
+                        }
+                        for ch in 0..3 {
+                            for q in 0..rows {
+                                let w = want[ch][q];
+                                assert!((got[[q, ch]] - w.re).abs() < 1e-13 * scale, "{syn:?} j {}", j0 + q);
+                                assert!((analytic[ch][q] - w).norm() < 1e-13 * scale, "{syn:?} j {}", j0 + q);
+                            }
+                        }
+                    }
+                }
+            }
+        }
     }
 
     #[test]

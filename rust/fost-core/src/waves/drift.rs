@@ -220,7 +220,7 @@ impl DriftSynthesis {
                 tr[[k, 1 + a]] = Complex64::new(d[[k, i]], 0.0);
             }
         }
-        let synth = ChunkedSynthesis::new(c, k0, tr.view(), n_fft, chunk)?;
+        let synth = ChunkedSynthesis::analytic(c, k0, tr.view(), n_fft, chunk)?;
         Ok(Self { n, kind: Kind::Newman { synth, dofs } })
     }
 
