@@ -45,10 +45,14 @@ use std::sync::{Arc, Mutex};
 /// S <= 16385 inputs.
 const MIN_TRANSFORM: usize = 32_768;
 
-/// The automatic transform is the smallest power of two M >= 4 S (and >= `MIN_TRANSFORM`): P =
-/// M - S + 1 >= 3/4 M rows per chunk. Powers of two are the fastest lengths per point; larger
-/// M leave the 512 KiB L2 cache and grow the window (`docs/performance.md`, Streamed
-/// synthesis).
+/// Largest transform chosen automatically while it holds twice the arc (points): 1 MiB of
+/// buffer, and P <= 65536 rows of window.
+const MAX_TRANSFORM: usize = 65_536;
+
+/// The automatic transform is the smallest power of two M >= 4 S (P = M - S + 1 >= 3/4 M rows
+/// per chunk), within [`MIN_TRANSFORM`, `MAX_TRANSFORM`] unless 2 S needs more (P >= M / 2).
+/// Powers of two are the fastest lengths per point; larger M leave the 512 KiB L2 cache and
+/// grow the window with the duration (`docs/performance.md`, Streamed synthesis).
 pub const AUTO_SPAN_FACTOR: usize = 4;
 
 /// A sea's components, ready to fill any rows [j0, j0 + rows) of all its channels.
@@ -146,8 +150,8 @@ impl ChunkedSynthesis {
     /// The components w_k = (k0 + k) dw, k < K, of amplitudes `c` (K) and transfer functions
     /// `transfer` (K, n_ch) on the grid of `n_fft` (k0 + K <= n_fft / 2, as
     /// [`super::synthesize_grid`]), for real rows ([`Self::fill_into`]): two active channels per
-    /// transform. `chunk`: rows per fill (None: the rest of the smallest power of two >= 32768
-    /// and >= [`AUTO_SPAN_FACTOR`] times the arc, at least 3/4 of it).
+    /// transform. `chunk`: rows per fill (None: the rest of a power-of-two transform,
+    /// [`AUTO_SPAN_FACTOR`]).
     pub fn new(
         c: ArrayView1<Complex64>,
         k0: usize,
@@ -208,7 +212,8 @@ impl ChunkedSynthesis {
         let (m, chunk) = match chunk {
             Some(p) => (fast_len(span + p - 1), p),
             None => {
-                let m = (AUTO_SPAN_FACTOR * span).max(MIN_TRANSFORM).next_power_of_two();
+                let cap = MAX_TRANSFORM.max((2 * span).next_power_of_two());
+                let m = (AUTO_SPAN_FACTOR * span).next_power_of_two().clamp(MIN_TRANSFORM, cap);
                 (m, m + 1 - span)
             }
         };
