@@ -57,8 +57,9 @@ def test_streamed_run_memory_does_not_grow_with_the_duration():
     # 3 more hours of realisation on the dt/2 grid (elevation and 6 forces, 432000 rows) are
     # 24 MB (50 MB measured with the synthesis' temporaries); streamed, what grows is O(K):
     # the 21900 more components' transfer functions (2.5 MB as complex K x 7), their products
-    # held by the synthesis (1.4 MB for 4 active channels) and the sea's set-up arrays in
-    # Python (2.7 to 5.1 MB measured in all).
+    # held by the synthesis (1.4 MB for 4 active channels), the chunk (which follows the arc
+    # up to a 65536-point transform) and the sea's set-up arrays in Python (5.4 MB measured in
+    # all).
     table, streamed = _growth(True), _growth(False)
     assert table > 30_000, table
     assert streamed < 8_000, (streamed, table)

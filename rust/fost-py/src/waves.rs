@@ -199,7 +199,8 @@ impl ChunkedSea {
         self.inner.synth.chunk()
     }
 
-    /// Bytes of components, chirps and transform held.
+    /// Bytes of components, chirps and transform held, and of the FFT buffers kept once rows
+    /// have been filled.
     #[getter]
     fn held_bytes(&self) -> usize {
         8 * self.inner.synth.held_len()
