@@ -78,8 +78,13 @@ def report(name, body, wave, args, cases, ref_per_s):
     t0 = time.process_time()
     ss = body.state_space
     t_fit = time.process_time() - t0
-    linear = body.prepare(DT, radiation="state_space").system.is_linear()
-    path = "linear, closed-form step" if linear else "non-linear, four RK4 stages"
+    system = body.prepare(DT, radiation="state_space").system
+    loops = {e: "closed-form step" if system.closed_form(e) else "four stages" for e in (1, 10)}
+    path = (
+        f"linear: {loops[1]} (output every step), {loops[10]} (every 10)"
+        if system.is_linear()
+        else "non-linear, four RK4 stages"
+    )
     print(
         f"{name}: {ss.order} states ({type(ss).__name__}, fit {t_fit:.2f} s), {path}; "
         f"numpy reference {ref:.1f} s per {args.hours:g} h run "

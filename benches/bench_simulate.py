@@ -192,7 +192,7 @@ def main() -> None:
             )
             t_str = min(t_str, time.process_time() - t0)
             t_str_wall = min(t_str_wall, time.perf_counter() - w0)
-        path = "closed-form linear step" if prep.system.is_linear() else "four RK4 stages"
+        path = "closed-form linear step" if prep.system.closed_form(10) else "four RK4 stages"
         key = mode if b is body else f"{mode} + 4 lines"
         timings[key] = (t_prep, t_syn, t_int, t_wall, t_str, t_str_wall)
         if b is body:

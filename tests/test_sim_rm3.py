@@ -106,6 +106,16 @@ def test_rm3_float_fitted_state_space_against_convolution(rm3):
         s_c, s_s = conv.motion[:, i].std(), ss.motion[:, i].std()
         assert abs(s_s / s_c - 1) < 5e-3, (i, s_c, s_s)
         assert np.abs(conv.motion[:, i] - ss.motion[:, i]).max() < 0.03 * s_c
+    # The float's 98-state realisation recorded every step takes the four stages (cheaper than
+    # its dense one-step matrix), every 10 steps the closed form: same RK4 answer to rounding.
+    system = body.prepare(0.05, radiation="state_space").system
+    assert system.is_linear() and not system.closed_form(1) and system.closed_form(10)
+    with pytest.raises(fost.InputError, match="output_every"):
+        system.closed_form(0)
+    every = fost.simulate(body, wave, 300.0, 0.05, radiation="state_space")
+    tenth = fost.simulate(body, wave, 300.0, 0.05, output_dt=0.5, radiation="state_space")
+    scale = np.abs(tenth.motion).max(axis=0)
+    assert np.all(np.abs(every.motion[::10] - tenth.motion) <= 1e-11 * scale)
     td = fost.rao_time_domain(body, PERIODS, dt=0.025, radiation="state_space")
     fd = _kernel_model(body, td.omega).rao(td.omega)
     for i in (0, 2, 4):

@@ -240,11 +240,18 @@ impl CumminsSystem {
         self.inner.starts_periodic()
     }
 
-    /// True when each RK4 step is one product with the closed-form step matrix (a linear
-    /// system: no springs, connectors, quadratic damping or extra loads; state-space or no
-    /// radiation), false when the four stages are evaluated.
+    /// True when the system is linear (no springs, connectors, quadratic damping or extra
+    /// loads; state-space or no radiation), so that its RK4 steps can be done in closed form.
     fn is_linear(&self) -> bool {
         self.inner.is_linear()
+    }
+
+    /// True when a run recording every `output_every` steps does each RK4 step as one product
+    /// with the closed-form step matrix, false when it evaluates the four stages (a non-linear
+    /// system, or a large realisation recorded every step, where the stages cost less).
+    #[pyo3(signature = (output_every=1))]
+    fn closed_form(&self, output_every: usize) -> PyResult<bool> {
+        self.inner.closed_form(output_every).map_err(crate::error::to_pyerr)
     }
 }
 

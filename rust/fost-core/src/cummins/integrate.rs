@@ -363,7 +363,9 @@ fn run_any(
     // so each RK4 combination is a single loop; `rates` holds its four stage rates k1 .. k4.
     let nx = 2 * nn + nz;
     let mut x = [&spec.y0[..], &spec.v0[..], &vec![0.0; nz][..]].concat();
-    if let Some(lin) = sys.linear.as_ref() {
+    // A linear system takes the closed-form step where it is the cheaper loop for this output
+    // interval (`LinearStep::pays`); both give the same RK4 answer to rounding.
+    if let Some(lin) = sys.linear.as_ref().filter(|l| l.pays(spec.output_every)) {
         let constant = &sys.spec.constant_force;
         return run_linear(lin, &ev, &mut rows, &mut drift, spec, cancel, rec, &mut w, x, constant);
     }

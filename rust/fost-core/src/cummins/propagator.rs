@@ -55,6 +55,20 @@ const AVX_GROUP: usize = 6;
 /// Largest number of steps composed into one product (the matrix has nx + 2 m n columns).
 const MAX_STEPS: usize = 16;
 
+/// Cost model of one step, for [`LinearStep::pays`]: the closed form costs about
+/// `CLOSED_NS_PER_MADD` per multiply-add of its products (a dense nx x (nx + 2 m n) matrix per
+/// m steps, streamed from the L2 cache once nx passes ~60); the four stages cost
+/// `STAGE_NS_PER_STEP` of fixed work (stage bookkeeping, four force sums) plus
+/// `STAGE_NS_PER_MADD` per multiply-add of their rates (sparse, cache-resident). Fitted on two
+/// systems whose costs bracket the crossover, recording cost and wave synthesis subtracted
+/// (`benches/bench_coupled.py`, 1-hour runs, AMD EPYC, 2026-12-17): the fully coupled hull
+/// (16 shared states: closed form 0.2 to 0.5 ns per multiply-add, four stages 1.4 us per step)
+/// and RM3's float (98 per-pair states: 0.3 ns; 1.8 us). Only the choice near the crossover
+/// depends on the machine, where both loops cost about the same.
+const CLOSED_NS_PER_MADD: f64 = 0.3;
+const STAGE_NS_PER_STEP: f64 = 1000.0;
+const STAGE_NS_PER_MADD: f64 = 0.22;
+
 /// The closed-form RK4 step of a linear system (module docs): the one-step product, an
 /// optional m-step product, and Q2 for the state shift.
 #[derive(Debug)]
@@ -78,6 +92,10 @@ pub(crate) struct LinearStep {
     /// The m-step products made so far, by output interval: built once per prepared system
     /// and interval, shared by all its runs (an ensemble's included).
     composed: Mutex<Vec<(usize, Option<Arc<Composed>>)>>,
+    /// Multiply-adds of one step's four stage evaluations (their rates and RK4 combinations).
+    stage_madds: usize,
+    /// Take the closed form whatever the cost model says (tests of the two loops' agreement).
+    pub(crate) always: bool,
 }
 
 /// m and the m-step product [P^m | P^(m-1) G | ... | G].
@@ -174,7 +192,30 @@ impl LinearStep {
         let q2v = q2[nn * n..2 * nn * n].to_vec();
         debug_assert!(q2.iter().enumerate().all(|(k, &q)| q == 0.0 || (nn * n..2 * nn * n).contains(&k)));
         let observe = observation(sys, ss.as_ref(), &a, &b, &q2, nx);
-        Some(LinearStep { nx, n, single, observe, p, g, q2v, nn, composed: Mutex::new(Vec::new()) })
+        // Per stage: the realisation's rates, the acceleration M^-1 (g - C y - D v) over its
+        // non-zero columns, the force sum and the stage's state combination.
+        let rates = match &s.radiation {
+            Radiation::StateSpace(r) => r.rate_madds(),
+            _ => 0,
+        };
+        let stage_madds = 4 * (rates + nn * (sys.active_force.len() + sys.active_state.len()) + n + 2 * nx);
+        let composed = Mutex::new(Vec::new());
+        Some(LinearStep { nx, n, single, observe, p, g, q2v, nn, composed, stage_madds, always: false })
+    }
+
+    /// Whether the closed form is the cheaper loop for output every `every` steps: its products
+    /// (m steps per product, plus the observation at each output time) against the four stage
+    /// evaluations per step, by the cost model of [`CLOSED_NS_PER_MADD`]. A large realisation
+    /// recorded every step takes the stages: its dense one-step matrix costs O(nx^2) per step,
+    /// the stages O(nnz) (RM3's float, 98 states: 16 500 against 3 900 multiply-adds).
+    pub(crate) fn pays(&self, every: usize) -> bool {
+        if self.always {
+            return true;
+        }
+        let m = steps_per_product(every);
+        let step = if m == 1 { self.single.madds() } else { self.single.ld * (self.nx + 2 * self.n * m) };
+        let closed = step as f64 / m as f64 + self.observe.madds() as f64 / every as f64;
+        CLOSED_NS_PER_MADD * closed <= STAGE_NS_PER_STEP + STAGE_NS_PER_MADD * self.stage_madds as f64
     }
 
     /// The recorded quantities at an output time from the shifted state X~ and the force g0
@@ -200,7 +241,7 @@ impl LinearStep {
     }
 
     fn build_composed(&self, every: usize) -> Option<Composed> {
-        let m = (2..=MAX_STEPS.min(every)).rev().find(|m| every.is_multiple_of(*m))?;
+        let m = Some(steps_per_product(every)).filter(|&m| m > 1)?;
         let (nx, n2) = (self.nx, 2 * self.n);
         // Blocks [P^m | P^(m-1) G | ... | P G | G], built from the right.
         let mut blocks: Vec<Vec<f64>> = Vec::with_capacity(m + 1);
@@ -245,6 +286,12 @@ impl LinearStep {
     }
 }
 
+/// Steps m per product for output every `every` steps: the largest divisor of `every` up to
+/// [`MAX_STEPS`] (1: one step at a time).
+fn steps_per_product(every: usize) -> usize {
+    (2..=MAX_STEPS.min(every)).rev().find(|m| every.is_multiple_of(*m)).unwrap_or(1)
+}
+
 /// out = M_x x + M_g g for a state x (nx) and inputs g: the matrix column-major with the column
 /// length padded to a multiple of [`LANES`], only its non-zero columns accumulated.
 #[derive(Debug, Clone, PartialEq)]
@@ -284,6 +331,11 @@ impl Product {
         let (active_state, active_input) = active.iter().partition(|&&j| j < nx);
         let mat = mat.chunks_exact(LANES).map(|c| <[f64; LANES]>::try_from(c).expect("LANES entries")).collect();
         Product { nx, ld, mat, active_state, active_input }
+    }
+
+    /// Multiply-adds of one [`Product::apply`] (its non-zero columns of `ld` rows).
+    fn madds(&self) -> usize {
+        self.ld * (self.active_state.len() + self.active_input.len())
     }
 
     /// Padded length of the output of [`Product::apply`].

@@ -280,6 +280,12 @@ impl StateSpaceRadiation {
         (self.n, self.nz)
     }
 
+    /// Multiply-adds of one [`StateSpaceRadiation::eval`]: the stored entries of A, B, C and D
+    /// (exact for the sparse form; the block and modal forms do the same products).
+    pub(crate) fn rate_madds(&self) -> usize {
+        self.a.val.len() + self.b.val.len() + self.c.val.len() + self.d.val.len()
+    }
+
     /// The matrices, dense (for the closed-form linear step, `super::propagator`).
     pub(crate) fn dense(&self) -> DenseRealisation {
         let (n, nz) = (self.n, self.nz);

@@ -222,10 +222,21 @@ impl System {
         acc[..N].copy_from_slice(&a);
     }
 
-    /// True when each RK4 step is done in closed form (a linear system; see
-    /// the crate-private `cummins::propagator`), false when the four stages are evaluated.
+    /// True when the system is linear, so that an RK4 step can be done in closed form (see the
+    /// crate-private `cummins::propagator`); false when the four stages are always evaluated.
     pub fn is_linear(&self) -> bool {
         self.linear.is_some()
+    }
+
+    /// True when a run with output every `output_every` steps does each RK4 step in closed form:
+    /// a linear system whose closed-form products cost less than the four stage evaluations at
+    /// that interval (a large realisation recorded every step takes the stages). Both loops
+    /// give the same RK4 answer to rounding.
+    pub fn closed_form(&self, output_every: usize) -> Result<bool> {
+        if output_every == 0 {
+            return Err(FostError::input("output_every", "must be >= 1"));
+        }
+        Ok(self.linear.as_ref().is_some_and(|l| l.pays(output_every)))
     }
 
     /// Total number of coordinates n + m.

@@ -226,8 +226,9 @@ fn coupled_linear_system(modes: usize, dt: f64) -> System {
 fn closed_form_linear_step_equals_stage_evaluation() {
     let (n, dt) = (6, 0.05);
     for (modes, every) in [(3, 3), (3, 1), (3, 10), (3, 7), (3, 32), (3, 17), (24, 10), (60, 10), (60, 1)] {
-        let closed = coupled_linear_system(modes, dt);
+        let mut closed = coupled_linear_system(modes, dt);
         assert!(closed.is_linear());
+        closed.linear.as_mut().unwrap().always = true;
         let steps = 2000;
         let exc = Array2::from_shape_fn((2 * steps + 1, n), |(j, i)| {
             1e3 * (0.37 * j as f64 * dt * (1.0 + 0.2 * i as f64)).sin()
@@ -278,7 +279,8 @@ fn output_every_step_equals_output_every_k_steps_at_common_samples() {
     let exc =
         Array2::from_shape_fn((2 * steps + 1, n), |(j, i)| 1e3 * (0.37 * j as f64 * dt * (1.0 + 0.2 * i as f64)).sin());
     let mean = [1.0, 2.0, 3.0, 4.0, 5.0, 6.0];
-    let closed = coupled_linear_system(5, dt);
+    let mut closed = coupled_linear_system(5, dt);
+    closed.linear.as_mut().unwrap().always = true;
     let mut staged = coupled_linear_system(5, dt);
     staged.linear = None;
     for sys in [&closed, &staged] {
@@ -320,6 +322,42 @@ fn output_every_step_equals_output_every_k_steps_at_common_samples() {
                 }
             }
         }
+    }
+}
+
+/// A linear run takes the closed form where its products are cheaper than four stage
+/// evaluations (small systems, or output every few steps, which composes steps) and the stages
+/// where the dense one-step matrix is not (a large realisation recorded every step); the loop
+/// it takes gives the forced closed form's answer to 1e-12 of each series' largest value.
+#[test]
+fn linear_runs_take_the_cheaper_loop() {
+    let (n, dt, steps) = (6, 0.05, 600);
+    let small = coupled_linear_system(3, dt);
+    let large = coupled_linear_system(60, dt);
+    let (sl, ll) = (small.linear.as_ref().unwrap(), large.linear.as_ref().unwrap());
+    assert!(sl.pays(1) && sl.pays(10));
+    assert!(!ll.pays(1), "133 states recorded every step: the dense step costs O(nx^2)");
+    assert!(ll.pays(10), "ten steps per product");
+    let exc =
+        Array2::from_shape_fn((2 * steps + 1, n), |(j, i)| 1e3 * (0.37 * j as f64 * dt * (1.0 + 0.2 * i as f64)).sin());
+    let mean = [0.0; 6];
+    let forcing = Forcing::table(exc.view(), ndarray::ArrayView1::from(&[]), &mean);
+    let rs = RunSpec {
+        n_steps: steps,
+        output_every: 1,
+        y0: vec![0.1, 0.0, -0.2, 0.01, 0.0, 0.02],
+        v0: vec![0.0; 6],
+        ramp: 0.0,
+        history: None,
+    };
+    let chosen = run(&large, &forcing, &rs, &|| false).unwrap();
+    let mut closed = large;
+    closed.linear.as_mut().unwrap().always = true;
+    let forced = run(&closed, &forcing, &rs, &|| false).unwrap();
+    for (x, y) in [(&chosen.y, &forced.y), (&chosen.v, &forced.v), (&chosen.a, &forced.a)] {
+        let scale = y.iter().fold(0.0_f64, |m, v| m.max(v.abs()));
+        let diff = x.iter().zip(y.iter()).fold(0.0_f64, |m, (p, q)| m.max((p - q).abs()));
+        assert!(diff <= 1e-12 * scale && diff > 0.0, "{diff:e} of {scale:e}");
     }
 }
 
@@ -371,7 +409,8 @@ fn streamed_forcing_equals_the_tables_bit_for_bit() {
         Array2::from_shape_fn((2 * steps + 1, n), |(j, i)| 1e3 * (0.37 * j as f64 * dt * (1.0 + 0.2 * i as f64)).sin());
     let eta = Array1::from_shape_fn(2 * steps + 1, |j| (0.41 * j as f64 * dt).cos());
     let mean = [1.0, 2.0, 3.0, 4.0, 5.0, 6.0];
-    let closed = coupled_linear_system(3, dt);
+    let mut closed = coupled_linear_system(3, dt);
+    closed.linear.as_mut().unwrap().always = true;
     let mut staged = coupled_linear_system(3, dt);
     staged.linear = None;
     for (sys, every) in [(&closed, 10), (&closed, 1), (&closed, 7), (&staged, 1), (&staged, 3)] {
@@ -428,7 +467,8 @@ fn streamed_sea_equals_the_synthesised_tables() {
     });
     let grid = crate::waves::synthesize_grid(c.view(), k0, tr.view(), n_fft, 2 * steps + 1).unwrap();
     let (eta, exc) = (grid.column(0).to_owned(), grid.slice(ndarray::s![.., 1..]).to_owned());
-    let closed = coupled_linear_system(3, dt);
+    let mut closed = coupled_linear_system(3, dt);
+    closed.linear.as_mut().unwrap().always = true;
     let mut staged = coupled_linear_system(3, dt);
     staged.linear = None;
     for (sys, every, chunk) in [(&closed, 10, None), (&closed, 3, Some(333)), (&staged, 1, Some(700))] {
