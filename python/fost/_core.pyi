@@ -220,11 +220,14 @@ def fit_state_space(
     check_added_mass: bool = False,
     exclude: list[int] = ...,
     anchors: list[float] = ...,
+    anchor_body: tuple[list[float], list[float], list[float]] | None = None,
 ) -> ModalFit:
     """Fit a real modal realisation to every DOF pair of a kernel (``fost_core::statespace``).
 
     The tolerances and orders have no default here: :func:`fost.fit_state_space` holds them.
-    ``anchors`` (rad/s): frequencies where each pair's transform is held to the kernel's.
+    ``anchors`` (rad/s): frequencies where a pair's transform is held to the kernel's, where its
+    plain fit misses it; ``anchor_body``: the diagonals (mass with A_inf, linear damping,
+    stiffness) over the kernel's DOFs of the body whose motion decides which misses count.
     """
 
 @final

@@ -396,7 +396,9 @@ def fit_state_space(
         pair's transform is held to the kernel's at 0.6 to 1.1 times each undamped natural
         frequency (anchors, ``settings["anchors"]``): a lightly damped mode below the data (the
         FOST's 63 s surge on its lines) responds to the kernel's transform there, which the
-        time-domain fit alone leaves free (22 % off in surge damping without them).
+        time-domain fit alone leaves free (22 % off in surge damping without them). A pair is
+        refitted with its anchors only where its plain fit's miss there, w |dK^_ij| /
+        sqrt(|Z_ii| |Z_jj|) with Z the body's diagonal impedance, exceeds ``tol``.
     motion_tol
         Tolerance on that motion-weighted error.
 
@@ -496,6 +498,12 @@ def fit_state_space(
         raise InputError(f"method: expected 'auto', 'shared' or 'per_pair', got {method!r}")
     max_order = 48 if max_order is None else max_order
     anchors = [] if body_matrices is None else _anchors(body_matrices, kernel.n_dof)
+    n = kernel.n_dof
+    anchor_body = (
+        None
+        if body_matrices is None
+        else tuple([float(x) for x in np.diag(m[:n, :n])] for m in body_matrices[:3])
+    )
     fit = _core.fit_state_space(
         kernel.t,
         kernel.values,
@@ -507,6 +515,7 @@ def fit_state_space(
         exclude=exclude,
         repair_passivity=bool(repair_passivity),
         anchors=anchors,
+        anchor_body=anchor_body,
         **freq,
     )
     settings = {

@@ -4,7 +4,7 @@
 
 use crate::convert::detached;
 use crate::error::to_pyerr;
-use fost_core::statespace::{self, FitSettings, Fits, FrequencyData, Mode, Motion, PairFit, Pole, Realisation};
+use fost_core::statespace::{self, AnchorBody, FitSettings, Fits, FrequencyData, Mode, Motion, PairFit, Pole, Realisation};
 use fost_core::FostError;
 use ndarray::{Array1, Array2, ArrayView2};
 use num_complex::Complex64;
@@ -102,7 +102,7 @@ const MODE_PARAMS: [&str; 4] = ["re_s", "im_s", "p", "q"];
 // no default for a tolerance or an order here: fost.fit_state_space holds them, and passes them
 #[pyo3(signature = (t, kernel, *, tol, freq_tol, max_order, drop_tol, hankel_samples, repair_passivity,
     omega=None, damping=None, excess_added_mass=None, check_added_mass=false, exclude=Vec::new(),
-    anchors=Vec::new()))]
+    anchors=Vec::new(), anchor_body=None))]
 fn fit_state_space<'py>(
     py: Python<'py>,
     t: PyReadonlyArray1<'py, f64>,
@@ -119,6 +119,7 @@ fn fit_state_space<'py>(
     check_added_mass: bool,
     exclude: Vec<usize>,
     anchors: Vec<f64>,
+    anchor_body: Option<(Vec<f64>, Vec<f64>, Vec<f64>)>,
 ) -> PyResult<ModalFit> {
     let st = FitSettings {
         tol,
@@ -130,6 +131,7 @@ fn fit_state_space<'py>(
         exclude,
         repair_passivity,
         anchors,
+        anchor_body: anchor_body.map(|(mass, damping, stiffness)| AnchorBody { mass, damping, stiffness }),
     };
     let (tt, k) = (t.as_array(), kernel.as_array());
     let freq = frequency_data(&omega, &damping, &excess_added_mass)?;
@@ -255,6 +257,7 @@ fn fit_state_space_shared<'py>(
         exclude,
         repair_passivity: false,
         anchors: Vec::new(),
+        anchor_body: None,
     };
     let (tt, k) = (t.as_array(), kernel.as_array());
     let freq = frequency_data(&omega, &damping, &excess_added_mass)?;

@@ -20,9 +20,17 @@
 //! were made at every kernel sample: weight sqrt(N_t) max|K| / max(|K^(w_a)|, 1e-2 dt sum|K|).
 //! Below the BEM data (a line-moored hull's slow surge) the time-domain fit alone leaves the
 //! transform free: the FOST's surge damping at its 63 s mode was 22 % low without anchors.
-//! A pair is refitted with its anchors only where its plain fit misses the damping Re K^ or the
-//! added-mass part Im K^ at one of them by more than `tol` of that part's own value there (at
-//! least 1e-3 of its largest at the anchors): anchors cost states.
+//! A pair is refitted with its anchors only where its plain fit's miss at one of them would move
+//! the motion (anchors cost states). With the body's diagonal impedance at the anchors
+//! (`FitSettings::anchor_body`: Z_ii(w) = C_ii - w^2 (M + A_inf)_ii + i w (D_ii + K^_ii(w)),
+//! the force per displacement that the response at w answers to), a kernel error dK^ in pair
+//! (i, j) moves the response by about w |dK^_ij| / sqrt(|Z_ii| |Z_jj|) of itself (first-order
+//! perturbation of x = Z^-1 F: dx = -Z^-1 (i w dK^) x, scaled symmetrically as the shared fit's
+//! motion weighting W Z^-1 W^-1 is), so the pair is refitted where that exceeds `tol` at an
+//! anchor. At a resonance |Z_ii| / w is the total damping there: the FOST's plain surge fit,
+//! 1530 N s/m low at its 63 s mode, misses by 22 % of it. Without the body the rule is the
+//! pair's own value: a miss of the damping Re K^ or the added-mass part Im K^ above `tol` of
+//! that part there (at least 1e-3 of its largest at the anchors).
 //! Stability is guaranteed by construction: poles found in the right half-plane are reflected
 //! (s -> -conj(s)), which keeps |K^(i w)| of that mode and only changes its phase (Perez &
 //! Fossen 2009, "A Matlab toolbox for parametric identification of radiation-force models");
@@ -62,6 +70,18 @@ pub struct FitSettings {
     pub check_added_mass: bool,
     /// Frequencies (rad/s) where every pair's transform is held to the kernel's (module docs).
     pub anchors: Vec<f64>,
+    /// The body whose motion decides which pairs need their anchors (module docs), if known.
+    pub anchor_body: Option<AnchorBody>,
+}
+
+/// Diagonals over the kernel's DOFs of the body's mass with A_inf, linear damping and stiffness
+/// (kg, N s/m, N/m, or their rotational units): what the per-pair fit needs of the body to
+/// weigh a kernel error at an anchor by its effect on the motion.
+#[derive(Debug, Clone, PartialEq)]
+pub struct AnchorBody {
+    pub mass: Vec<f64>,
+    pub damping: Vec<f64>,
+    pub stiffness: Vec<f64>,
 }
 
 impl Default for FitSettings {
@@ -76,6 +96,7 @@ impl Default for FitSettings {
             exclude: Vec::new(),
             repair_passivity: true,
             anchors: Vec::new(),
+            anchor_body: None,
         }
     }
 }
@@ -215,7 +236,17 @@ fn evaluate(
 
 /// One pair's fit on K(t); where it misses the sampled kernel's transform at the anchors (module
 /// docs), refitted with the anchors held.
-fn fit_pair(t: &[f64], y: &[f64], dt: f64, freq: PairFreq, diagonal: bool, st: &FitSettings) -> (Candidate, bool) {
+/// `scale`: per anchor, the motion's scale of the pair's transform, sqrt(|Z_ii| |Z_jj|) / w
+/// (module docs), when the body is known.
+fn fit_pair(
+    t: &[f64],
+    y: &[f64],
+    dt: f64,
+    freq: PairFreq,
+    diagonal: bool,
+    st: &FitSettings,
+    scale: Option<&[f64]>,
+) -> (Candidate, bool) {
     let hk = pair_hankel(y, dt, freq, st);
     let plain = fit_pair_anchored(t, y, dt, &hk, freq, diagonal, st, &[]);
     let samples = Array3::from_shape_vec((y.len(), 1, 1), y.to_vec()).expect("one pair's samples");
@@ -240,7 +271,11 @@ fn fit_pair(t: &[f64], y: &[f64], dt: f64, freq: PairFreq, diagonal: bool, st: &
             .map(|(f, (_, k))| (part(f) - part(k)).abs() / part(k).abs().max(1e-3 * size))
             .fold(0.0, f64::max)
     };
-    if part_miss(|c| c.re) <= st.tol && part_miss(|c| c.im) <= st.tol {
+    let held = match scale {
+        Some(sc) => fitted.iter().zip(&targets).zip(sc).all(|((f, (_, k)), &z)| (f - k).norm() <= st.tol * z),
+        None => part_miss(|c| c.re) <= st.tol && part_miss(|c| c.im) <= st.tol,
+    };
+    if held {
         return plain;
     }
     let anchored = fit_pair_anchored(t, y, dt, &hk, freq, diagonal, st, &targets);
@@ -430,6 +465,7 @@ pub fn fit(t: ArrayView1<f64>, k: ArrayView3<f64>, freq: Option<FrequencyData>, 
         }
     }
     let tv = t.to_vec();
+    let anchor_scale = anchor_scales(&tv, k, st)?;
     let pairs: Vec<PairFit> = todo
         .par_iter()
         .map(|&(i, j)| {
@@ -443,7 +479,8 @@ pub fn fit(t: ArrayView1<f64>, k: ArrayView3<f64>, freq: Option<FrequencyData>, 
                 )
             });
             let fr = fb.as_ref().map(|(o, b, a)| (o.as_slice(), b.as_slice(), a.as_deref()));
-            let (c, converged) = fit_pair(&tv, &y, dt, fr, i == j, st);
+            let scale: Option<Vec<f64>> = anchor_scale.as_ref().map(|z| z.iter().map(|za| (za[i] * za[j]).sqrt()).collect());
+            let (c, converged) = fit_pair(&tv, &y, dt, fr, i == j, st, scale.as_deref());
             PairFit {
                 i,
                 j,
@@ -458,6 +495,38 @@ pub fn fit(t: ArrayView1<f64>, k: ArrayView3<f64>, freq: Option<FrequencyData>, 
         })
         .collect();
     Ok(Fits { n, pairs, dropped })
+}
+
+/// Per anchor w and DOF i, |Z_ii(w)| / w with Z_ii(w) = C_ii - w^2 M_ii + i w (D_ii + K^_ii(w))
+/// (module docs; K^ the sampled kernel's transform), when the settings carry the body.
+fn anchor_scales(t: &[f64], k: ArrayView3<f64>, st: &FitSettings) -> Result<Option<Vec<Vec<f64>>>> {
+    let Some(body) = &st.anchor_body else { return Ok(None) };
+    let n = k.shape()[1];
+    for (name, d) in [("anchor_body.mass", &body.mass), ("anchor_body.damping", &body.damping), ("anchor_body.stiffness", &body.stiffness)] {
+        if d.len() != n {
+            return Err(FostError::input(name, format!("length {}, expected {n} (the kernel's DOFs)", d.len())));
+        }
+        if d.iter().any(|x| !x.is_finite()) {
+            return Err(FostError::input(name, "non-finite value"));
+        }
+    }
+    let kfull = k.to_owned();
+    let anchors = st.anchors.iter().filter(|&&w| w > 0.0 && w.is_finite());
+    Ok(Some(
+        anchors
+            .map(|&w| {
+                let kh = sampled_transform(t, &kfull, w);
+                (0..n)
+                    .map(|i| {
+                        let z = Complex64::new(body.stiffness[i] - w * w * body.mass[i], 0.0)
+                            + Complex64::new(0.0, w) * (kh[(i, i)] + body.damping[i]);
+                        // a DOF with no impedance at all: no scale, every miss counts
+                        (z.norm() / w).max(f64::MIN_POSITIVE)
+                    })
+                    .collect()
+            })
+            .collect(),
+    ))
 }
 
 #[cfg(test)]
@@ -488,5 +557,39 @@ mod tests {
         let (anchored, order) = rel(&FitSettings { anchors: vec![0.8 * w, w, 1.2 * w], ..FitSettings::default() });
         assert!(plain > 0.1, "without anchors the tail's transform is lost: {plain:.3e} ({order_plain} states)");
         assert!(anchored < 1e-3, "anchored relative error {anchored:.3e} ({order} states)");
+    }
+
+    /// With the body known, a pair is refitted with its anchors only where the plain fit's miss
+    /// would move the motion: the same slow tail, under a body resonant at w = 0.05 rad/s with
+    /// no damping of its own (|Z| / w = |K^(w)|, so the plain fit's miss of a third of K^ is a
+    /// third of the response: anchored), and under a body with a hundred times that damping
+    /// (the miss is 0.3 % of |Z| / w, inside tol: the plain fit is kept, fewer states).
+    #[test]
+    fn anchors_are_held_where_the_miss_moves_the_motion() {
+        let t: Array1<f64> = Array1::linspace(0.0, 200.0, 4001);
+        let k = Array3::from_shape_fn((t.len(), 1, 1), |(r, _, _)| {
+            (-t[r]).exp() * (2.0 * t[r]).cos() + 0.005 * (-0.05 * t[r]).exp()
+        });
+        let w = 0.05;
+        let target = sampled_transform(t.as_slice().unwrap(), &k, w)[(0, 0)];
+        let fit_with = |damping: f64| {
+            // mass with A_inf 1, stiffness w^2: undamped natural frequency w
+            let body = AnchorBody { mass: vec![1.0], damping: vec![damping], stiffness: vec![w * w] };
+            let st = FitSettings { anchors: vec![0.8 * w, w, 1.2 * w], anchor_body: Some(body), ..FitSettings::default() };
+            let fits = fit(t.view(), k.view(), None, &st).unwrap();
+            let p = fits.pairs[0].clone();
+            ((p.transfer(w) - target).norm() / target.norm(), p.order())
+        };
+        let plain = fit(t.view(), k.view(), None, &FitSettings::default()).unwrap().pairs[0].order();
+        let (resonant, resonant_order) = fit_with(0.0);
+        assert!(resonant < 1e-3, "a resonance with no damping of its own: anchored, {resonant:.3e}");
+        let (damped, damped_order) = fit_with(100.0 * target.norm());
+        assert!(damped > 0.1, "a damped body: the plain fit kept ({damped:.3e})");
+        assert_eq!(damped_order, plain);
+        assert!(resonant_order > plain, "{resonant_order} states anchored, {plain} plain");
+        let bad = AnchorBody { mass: vec![1.0, 2.0], damping: vec![0.0], stiffness: vec![1.0] };
+        let st = FitSettings { anchors: vec![w], anchor_body: Some(bad), ..FitSettings::default() };
+        let err = fit(t.view(), k.view(), None, &st).unwrap_err().to_string();
+        assert!(err.contains("anchor_body.mass") && err.contains("expected 1"), "{err}");
     }
 }

@@ -13,7 +13,7 @@ pub mod residues;
 pub mod shared;
 pub mod vector_fit;
 
-pub use fit::{fit, FitSettings, Fits, FrequencyData, PairFit};
+pub use fit::{fit, AnchorBody, FitSettings, Fits, FrequencyData, PairFit};
 pub use modal::Mode;
 pub use shared::{fit_shared, Motion, Pole, Realisation, SharedError, SharedFit};
 
