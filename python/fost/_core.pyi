@@ -655,9 +655,11 @@ class CumminsSystem:
     def is_linear(self) -> bool:
         """Return whether the system is linear, so that its RK4 steps can be done in closed form."""
     def closed_form(self, output_every: int = 1) -> bool:
-        """Return whether a run recording every ``output_every`` steps does each RK4 step in
-        closed form (else it evaluates the four stages: a non-linear system, or a large
-        realisation recorded every step, where the stages cost less)."""
+        """Return whether a run recording every ``output_every`` steps uses the closed-form step.
+
+        Else it evaluates the four stages: a non-linear system, or a large realisation recorded
+        every step, where the stages cost less.
+        """
 
 @final
 class ExternalLoad:

@@ -499,11 +499,12 @@ def fit_state_space(
     max_order = 48 if max_order is None else max_order
     anchors = [] if body_matrices is None else _anchors(body_matrices, kernel.n_dof)
     n = kernel.n_dof
-    anchor_body = (
-        None
-        if body_matrices is None
-        else tuple([float(x) for x in np.diag(m[:n, :n])] for m in body_matrices[:3])
-    )
+    anchor_body = None
+    if body_matrices is not None:
+        mass, damping, stiffness = (
+            [float(x) for x in np.diag(m[:n, :n])] for m in body_matrices[:3]
+        )
+        anchor_body = (mass, damping, stiffness)
     fit = _core.fit_state_space(
         kernel.t,
         kernel.values,

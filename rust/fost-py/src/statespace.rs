@@ -4,7 +4,9 @@
 
 use crate::convert::detached;
 use crate::error::to_pyerr;
-use fost_core::statespace::{self, AnchorBody, FitSettings, Fits, FrequencyData, Mode, Motion, PairFit, Pole, Realisation};
+use fost_core::statespace::{
+    self, AnchorBody, FitSettings, Fits, FrequencyData, Mode, Motion, PairFit, Pole, Realisation,
+};
 use fost_core::FostError;
 use ndarray::{Array1, Array2, ArrayView2};
 use num_complex::Complex64;

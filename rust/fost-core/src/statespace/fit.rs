@@ -479,7 +479,8 @@ pub fn fit(t: ArrayView1<f64>, k: ArrayView3<f64>, freq: Option<FrequencyData>, 
                 )
             });
             let fr = fb.as_ref().map(|(o, b, a)| (o.as_slice(), b.as_slice(), a.as_deref()));
-            let scale: Option<Vec<f64>> = anchor_scale.as_ref().map(|z| z.iter().map(|za| (za[i] * za[j]).sqrt()).collect());
+            let scale: Option<Vec<f64>> =
+                anchor_scale.as_ref().map(|z| z.iter().map(|za| (za[i] * za[j]).sqrt()).collect());
             let (c, converged) = fit_pair(&tv, &y, dt, fr, i == j, st, scale.as_deref());
             PairFit {
                 i,
@@ -502,7 +503,11 @@ pub fn fit(t: ArrayView1<f64>, k: ArrayView3<f64>, freq: Option<FrequencyData>, 
 fn anchor_scales(t: &[f64], k: ArrayView3<f64>, st: &FitSettings) -> Result<Option<Vec<Vec<f64>>>> {
     let Some(body) = &st.anchor_body else { return Ok(None) };
     let n = k.shape()[1];
-    for (name, d) in [("anchor_body.mass", &body.mass), ("anchor_body.damping", &body.damping), ("anchor_body.stiffness", &body.stiffness)] {
+    for (name, d) in [
+        ("anchor_body.mass", &body.mass),
+        ("anchor_body.damping", &body.damping),
+        ("anchor_body.stiffness", &body.stiffness),
+    ] {
         if d.len() != n {
             return Err(FostError::input(name, format!("length {}, expected {n} (the kernel's DOFs)", d.len())));
         }
@@ -575,7 +580,8 @@ mod tests {
         let fit_with = |damping: f64| {
             // mass with A_inf 1, stiffness w^2: undamped natural frequency w
             let body = AnchorBody { mass: vec![1.0], damping: vec![damping], stiffness: vec![w * w] };
-            let st = FitSettings { anchors: vec![0.8 * w, w, 1.2 * w], anchor_body: Some(body), ..FitSettings::default() };
+            let st =
+                FitSettings { anchors: vec![0.8 * w, w, 1.2 * w], anchor_body: Some(body), ..FitSettings::default() };
             let fits = fit(t.view(), k.view(), None, &st).unwrap();
             let p = fits.pairs[0].clone();
             ((p.transfer(w) - target).norm() / target.norm(), p.order())
