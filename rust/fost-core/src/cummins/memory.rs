@@ -100,7 +100,14 @@ impl Plan {
         let mut a = self.head;
         let mut prev = 0;
         for &(b, off, parts) in &self.levels {
-            if off != a || b == 0 || !b.is_power_of_two() || off < b || off % b != 0 || parts == 0 || b <= prev {
+            if off != a
+                || b == 0
+                || !b.is_power_of_two()
+                || off < b
+                || !off.is_multiple_of(b)
+                || parts == 0
+                || b <= prev
+            {
                 return bad("levels must follow each other, a_i a multiple of B_i, a_i >= B_i, B_i growing");
             }
             a = off + parts * b;
@@ -147,8 +154,9 @@ impl Plan {
 const MAX_BLOCK: usize = 4096;
 /// Most partitions on a level that is not the last, for [`Plan::optimal`].
 const MAX_INNER_PARTS: usize = 32;
-/// Fixed cost of one FFT call in flop-equivalents (measured: a 32-point real FFT and its
-/// copies take about as long as 400 flops of the spectral products).
+/// Fixed cost of one FFT call and its copies in flop-equivalents: a rough figure, with which the
+/// model ranks the plans timed by `tests::plan_timing` (the fully coupled hull's kernel) in
+/// about the order measured and picks the fastest of them.
 const FFT_CALL: f64 = 400.0;
 
 /// Cost per step of one level (module docs): spectral products of both convolved shifts and
@@ -178,7 +186,7 @@ fn cover(
     let mut best = (f64::INFINITY, Vec::new());
     let mut b = bmin;
     while b <= a && b <= MAX_BLOCK {
-        if a % b == 0 {
+        if a.is_multiple_of(b) {
             // The last level.
             let parts = (lags - a).div_ceil(b);
             let c = level_cost(b, parts, np, nfft);
@@ -346,7 +354,7 @@ unsafe fn cmac2_avx2(x: [&[f64]; 6], acc: [&mut [f64]; 4]) {
     let m = x[0].len();
     assert!(x.iter().all(|s| s.len() == m) && acc.iter().all(|s| s.len() == m));
     let whole = m / 4 * 4;
-    let [xr, xi, h1r, h1i, h2r, h2i] = x.map(<[f64]>::as_ptr);
+    let [pxr, pxi, ph1r, ph1i, ph2r, ph2i] = x.map(<[f64]>::as_ptr);
     let [a1r, a1i, a2r, a2i] = acc;
     let (p1r, p1i, p2r, p2i) = (a1r.as_mut_ptr(), a1i.as_mut_ptr(), a2r.as_mut_ptr(), a2i.as_mut_ptr());
     let mut f = 0;
@@ -354,9 +362,9 @@ unsafe fn cmac2_avx2(x: [&[f64]; 6], acc: [&mut [f64]; 4]) {
         // SAFETY: f + 4 <= m = the length of every slice (asserted above); the four
         // accumulators are distinct &mut slices.
         unsafe {
-            let (x_re, x_im) = (_mm256_loadu_pd(xr.add(f)), _mm256_loadu_pd(xi.add(f)));
-            let (g1r, g1i) = (_mm256_loadu_pd(h1r.add(f)), _mm256_loadu_pd(h1i.add(f)));
-            let (g2r, g2i) = (_mm256_loadu_pd(h2r.add(f)), _mm256_loadu_pd(h2i.add(f)));
+            let (x_re, x_im) = (_mm256_loadu_pd(pxr.add(f)), _mm256_loadu_pd(pxi.add(f)));
+            let (g1r, g1i) = (_mm256_loadu_pd(ph1r.add(f)), _mm256_loadu_pd(ph1i.add(f)));
+            let (g2r, g2i) = (_mm256_loadu_pd(ph2r.add(f)), _mm256_loadu_pd(ph2i.add(f)));
             let t1r = _mm256_sub_pd(_mm256_mul_pd(x_re, g1r), _mm256_mul_pd(x_im, g1i));
             let t1i = _mm256_add_pd(_mm256_mul_pd(x_re, g1i), _mm256_mul_pd(x_im, g1r));
             let t2r = _mm256_sub_pd(_mm256_mul_pd(x_re, g2r), _mm256_mul_pd(x_im, g2i));
@@ -368,7 +376,14 @@ unsafe fn cmac2_avx2(x: [&[f64]; 6], acc: [&mut [f64]; 4]) {
         }
         f += 4;
     }
-    cmac2(x.map(|s| &s[whole..]), [&mut a1r[whole..], &mut a1i[whole..], &mut a2r[whole..], &mut a2i[whole..]]);
+    let [xr, xi, h1r, h1i, h2r, h2i] = x;
+    for f in whole..m {
+        let (x_re, x_im) = (xr[f], xi[f]);
+        a1r[f] += x_re * h1r[f] - x_im * h1i[f];
+        a1i[f] += x_re * h1i[f] + x_im * h1r[f];
+        a2r[f] += x_re * h2r[f] - x_im * h2i[f];
+        a2i[f] += x_re * h2i[f] + x_im * h2r[f];
+    }
 }
 
 /// [`cmac2`], by [`cmac2_avx2`] where `AVX2` (true only inside `MemoryRun::accept_avx2`).
@@ -1134,6 +1149,7 @@ mod tests {
     /// `cargo test --release -p fost-core plan_timing -- --ignored --nocapture`).
     #[test]
     #[ignore]
+    #[allow(clippy::print_stdout)]
     fn plan_timing() {
         let (nt, h, n) = (1201, 0.05, 6);
         let t = Array1::from_iter((0..nt).map(|k| k as f64 * h));
@@ -1158,7 +1174,7 @@ mod tests {
                 levels.push((b, a, parts));
                 a += parts * b;
                 b *= grow;
-                while a % b != 0 || b > a {
+                while !a.is_multiple_of(b) || b > a {
                     b /= 2;
                 }
             }
