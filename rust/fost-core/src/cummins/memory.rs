@@ -59,7 +59,7 @@
 //! the B_i and the P_i that minimise this cost (a small dynamic programme over powers of two,
 //! the direct sum and the uniform partition among the candidates): for a 60 s kernel at
 //! h = 0.05 s (L = 1201 lags) and 36 pairs it picks a head of 16 lags and blocks of 16, 64 and
-//! 256, about 280 flops per pair and step against about 550 for the uniform B = 64.
+//! 256, about 300 flops per pair and step against about 570 for the uniform B = 64.
 //! Only the non-zero pairs are computed. The AVX2 and portable paths run the same operations in
 //! the same order (no FMA contraction), so results are identical on every CPU.
 
