@@ -526,8 +526,11 @@ class ChunkedSea:
         """Rows filled per chunk."""
     @property
     def held_bytes(self) -> int:
-        """Bytes of components, chirps and transform held, and of the FFT buffers kept once
-        rows have been filled (one per thread that filled at once)."""
+        """Bytes held: components, chirps and transform, and the FFT buffers kept.
+
+        The FFT buffers are counted once rows have been filled (one per thread that filled at
+        once).
+        """
     def fill(self, j0: int, rows: int) -> NDArray[np.float64]:
         """Return rows [j0, j0 + rows) of every channel (rows, n_ch), made in chunks."""
 
