@@ -130,7 +130,12 @@ impl Blocks {
     }
 
     /// dz = A z + B v; mu += C z.
-    #[inline(always)]
+    ///
+    /// Never inlined: inside the integrator's stage loop its pointers were spilled to the stack
+    /// and reloaded at every block; on its own they stay in registers (same operations, same
+    /// results; RM3's float recorded every step 120 -> 102 ms per simulated half hour, RM3 as
+    /// two bodies 350 -> 330 ms, the solid FOST 179 -> 166 ms, 2026-12-17).
+    #[inline(never)]
     fn eval(&self, z: &[f64], v: &[f64], dz: &mut [f64], mu: &mut [f64]) {
         let nz = dz.len().min(z.len());
         for &(output, start, end) in &self.runs {
