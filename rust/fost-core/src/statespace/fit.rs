@@ -42,6 +42,7 @@ use super::modal::Mode;
 use super::residues::{damping_row, fit_amplitudes_with, transfer_row};
 use super::shared::sampled_transform;
 use crate::error::{FostError, Result};
+use nalgebra::DMatrix;
 use ndarray::{Array3, ArrayView1, ArrayView3};
 use num_complex::Complex64;
 use rayon::prelude::*;
@@ -236,8 +237,10 @@ fn evaluate(
 
 /// One pair's fit on K(t); where it misses the sampled kernel's transform at the anchors (module
 /// docs), refitted with the anchors held.
-/// `scale`: per anchor, the motion's scale of the pair's transform, sqrt(|Z_ii| |Z_jj|) / w
-/// (module docs), when the body is known.
+/// `targets`: per anchor, (w, the sampled kernel's transform of this pair there); `scale`: per
+/// anchor, the motion's scale of the pair's transform, sqrt(|Z_ii| |Z_jj|) / w (module docs),
+/// when the body is known.
+#[allow(clippy::too_many_arguments)]
 fn fit_pair(
     t: &[f64],
     y: &[f64],
@@ -245,17 +248,11 @@ fn fit_pair(
     freq: PairFreq,
     diagonal: bool,
     st: &FitSettings,
+    targets: &[(f64, Complex64)],
     scale: Option<&[f64]>,
 ) -> (Candidate, bool) {
     let hk = pair_hankel(y, dt, freq, st);
     let plain = fit_pair_anchored(t, y, dt, &hk, freq, diagonal, st, &[]);
-    let samples = Array3::from_shape_vec((y.len(), 1, 1), y.to_vec()).expect("one pair's samples");
-    let targets: Vec<(f64, Complex64)> = st
-        .anchors
-        .iter()
-        .filter(|&&w| w > 0.0 && w.is_finite())
-        .map(|&w| (w, sampled_transform(t, &samples, w)[(0, 0)]))
-        .collect();
     if targets.is_empty() {
         return plain;
     }
@@ -267,18 +264,18 @@ fn fit_pair(
         let size = targets.iter().map(|(_, k)| part(k).abs()).fold(0.0, f64::max).max(f64::MIN_POSITIVE);
         fitted
             .iter()
-            .zip(&targets)
+            .zip(targets)
             .map(|(f, (_, k))| (part(f) - part(k)).abs() / part(k).abs().max(1e-3 * size))
             .fold(0.0, f64::max)
     };
     let held = match scale {
-        Some(sc) => fitted.iter().zip(&targets).zip(sc).all(|((f, (_, k)), &z)| (f - k).norm() <= st.tol * z),
+        Some(sc) => fitted.iter().zip(targets).zip(sc).all(|((f, (_, k)), &z)| (f - k).norm() <= st.tol * z),
         None => part_miss(|c| c.re) <= st.tol && part_miss(|c| c.im) <= st.tol,
     };
     if held {
         return plain;
     }
-    let anchored = fit_pair_anchored(t, y, dt, &hk, freq, diagonal, st, &targets);
+    let anchored = fit_pair_anchored(t, y, dt, &hk, freq, diagonal, st, targets);
     if anchored.1 || !plain.1 {
         anchored
     } else {
@@ -465,7 +462,11 @@ pub fn fit(t: ArrayView1<f64>, k: ArrayView3<f64>, freq: Option<FrequencyData>, 
         }
     }
     let tv = t.to_vec();
-    let anchor_scale = anchor_scales(&tv, k, st)?;
+    // the kernel's transform at each anchor, once: every pair's targets and the body's scale
+    let anchors: Vec<f64> = st.anchors.iter().copied().filter(|&w| w > 0.0 && w.is_finite()).collect();
+    let kfull = if anchors.is_empty() { Array3::zeros((0, n, n)) } else { k.to_owned() };
+    let transforms: Vec<_> = anchors.iter().map(|&w| sampled_transform(&tv, &kfull, w)).collect();
+    let anchor_scale = anchor_scales(&anchors, &transforms, n, st)?;
     let pairs: Vec<PairFit> = todo
         .par_iter()
         .map(|&(i, j)| {
@@ -481,7 +482,9 @@ pub fn fit(t: ArrayView1<f64>, k: ArrayView3<f64>, freq: Option<FrequencyData>, 
             let fr = fb.as_ref().map(|(o, b, a)| (o.as_slice(), b.as_slice(), a.as_deref()));
             let scale: Option<Vec<f64>> =
                 anchor_scale.as_ref().map(|z| z.iter().map(|za| (za[i] * za[j]).sqrt()).collect());
-            let (c, converged) = fit_pair(&tv, &y, dt, fr, i == j, st, scale.as_deref());
+            let targets: Vec<(f64, Complex64)> =
+                anchors.iter().zip(&transforms).map(|(&w, kh)| (w, kh[(i, j)])).collect();
+            let (c, converged) = fit_pair(&tv, &y, dt, fr, i == j, st, &targets, scale.as_deref());
             PairFit {
                 i,
                 j,
@@ -499,10 +502,15 @@ pub fn fit(t: ArrayView1<f64>, k: ArrayView3<f64>, freq: Option<FrequencyData>, 
 }
 
 /// Per anchor w and DOF i, |Z_ii(w)| / w with Z_ii(w) = C_ii - w^2 M_ii + i w (D_ii + K^_ii(w))
-/// (module docs; K^ the sampled kernel's transform), when the settings carry the body.
-fn anchor_scales(t: &[f64], k: ArrayView3<f64>, st: &FitSettings) -> Result<Option<Vec<Vec<f64>>>> {
+/// (module docs; K^ the sampled kernel's transform at the anchors, `transforms`), when the
+/// settings carry the body.
+fn anchor_scales(
+    anchors: &[f64],
+    transforms: &[DMatrix<Complex64>],
+    n: usize,
+    st: &FitSettings,
+) -> Result<Option<Vec<Vec<f64>>>> {
     let Some(body) = &st.anchor_body else { return Ok(None) };
-    let n = k.shape()[1];
     for (name, d) in [
         ("anchor_body.mass", &body.mass),
         ("anchor_body.damping", &body.damping),
@@ -515,23 +523,17 @@ fn anchor_scales(t: &[f64], k: ArrayView3<f64>, st: &FitSettings) -> Result<Opti
             return Err(FostError::input(name, "non-finite value"));
         }
     }
-    let kfull = k.to_owned();
-    let anchors = st.anchors.iter().filter(|&&w| w > 0.0 && w.is_finite());
-    Ok(Some(
-        anchors
-            .map(|&w| {
-                let kh = sampled_transform(t, &kfull, w);
-                (0..n)
-                    .map(|i| {
-                        let z = Complex64::new(body.stiffness[i] - w * w * body.mass[i], 0.0)
-                            + Complex64::new(0.0, w) * (kh[(i, i)] + body.damping[i]);
-                        // a DOF with no impedance at all: no scale, every miss counts
-                        (z.norm() / w).max(f64::MIN_POSITIVE)
-                    })
-                    .collect()
+    let scale = |w: f64, kh: &DMatrix<Complex64>| -> Vec<f64> {
+        (0..n)
+            .map(|i| {
+                let z = Complex64::new(body.stiffness[i] - w * w * body.mass[i], 0.0)
+                    + Complex64::new(0.0, w) * (kh[(i, i)] + body.damping[i]);
+                // a DOF with no impedance at all: no scale, every miss counts
+                (z.norm() / w).max(f64::MIN_POSITIVE)
             })
-            .collect(),
-    ))
+            .collect()
+    };
+    Ok(Some(anchors.iter().zip(transforms).map(|(&w, kh)| scale(w, kh)).collect()))
 }
 
 #[cfg(test)]
