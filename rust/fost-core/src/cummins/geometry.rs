@@ -7,17 +7,19 @@
 //! small-angle angular velocity omega = (phi', theta', psi'), consistent with linear seakeeping,
 //! and moments are taken about the body's displaced reference point in the global frame.
 
+use super::trig::{sin_cos, sin_cos3};
+
 /// 3-vector.
 pub type V3 = [f64; 3];
 
 /// 3 x 3 matrix, rows.
 pub type M3 = [[f64; 3]; 3];
 
-/// Rotation matrix R = Rz(psi) Ry(theta) Rx(phi).
+/// Rotation matrix R = Rz(psi) Ry(theta) Rx(phi) (sines and cosines from [`sin_cos`], within
+/// one ulp of the standard library's, inlined).
+#[inline(always)]
 pub fn rotation(phi: f64, theta: f64, psi: f64) -> M3 {
-    let (sf, cf) = phi.sin_cos();
-    let (st, ct) = theta.sin_cos();
-    let (sp, cp) = psi.sin_cos();
+    let ([sf, st, sp], [cf, ct, cp]) = sin_cos3([phi, theta, psi]);
     [
         [cp * ct, cp * st * sf - sp * cf, cp * st * cf + sp * sf],
         [sp * ct, sp * st * sf + cp * cf, sp * st * cf - cp * sf],
@@ -28,9 +30,9 @@ pub fn rotation(phi: f64, theta: f64, psi: f64) -> M3 {
 /// The derivatives dR/dphi, dR/dtheta, dR/dpsi of [`rotation`] (the product rule on
 /// R = Rz(psi) Ry(theta) Rx(phi)).
 pub fn rotation_derivatives(phi: f64, theta: f64, psi: f64) -> [M3; 3] {
-    let (sf, cf) = phi.sin_cos();
-    let (st, ct) = theta.sin_cos();
-    let (sp, cp) = psi.sin_cos();
+    let (sf, cf) = sin_cos(phi);
+    let (st, ct) = sin_cos(theta);
+    let (sp, cp) = sin_cos(psi);
     let rx = [[1.0, 0.0, 0.0], [0.0, cf, -sf], [0.0, sf, cf]];
     let ry = [[ct, 0.0, st], [0.0, 1.0, 0.0], [-st, 0.0, ct]];
     let rz = [[cp, -sp, 0.0], [sp, cp, 0.0], [0.0, 0.0, 1.0]];
@@ -64,7 +66,9 @@ pub fn rotate(phi: f64, theta: f64, psi: f64, p: V3) -> V3 {
 }
 
 /// The rotation of each body (6 coordinates per body in `x`), formed once per stage and shared
-/// by all the points on that body.
+/// by all the points on that body (inlined into the integrator's stage, so that it is compiled
+/// for the processor features the stage is).
+#[inline(always)]
 pub fn body_rotations(x: &[f64], out: &mut [M3]) {
     for (b, r) in out.iter_mut().enumerate() {
         *r = rotation(x[6 * b + 3], x[6 * b + 4], x[6 * b + 5]);

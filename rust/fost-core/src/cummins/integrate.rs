@@ -104,6 +104,26 @@ struct Ctx<'s> {
     /// Mean (drift) force, zero when none (n).
     mean: Vec<f64>,
     ramp: f64,
+    /// The quadratic damping matrix, row-major (n x n), when the system has one.
+    quadratic: Option<Vec<f64>>,
+    /// Whether the system has mooring lines (springs or catenaries) and connectors: the
+    /// components a stage must form (the others stay zero, as they were allocated).
+    lines: bool,
+    connectors: bool,
+}
+
+impl<'s> Ctx<'s> {
+    fn new(sys: &'s System, mean: Vec<f64>, ramp: f64) -> Self {
+        let spec = &sys.spec;
+        Ctx {
+            sys,
+            mean,
+            ramp,
+            quadratic: spec.quadratic_damping.as_ref().map(|q| q.iter().copied().collect()),
+            lines: !(spec.springs.is_empty() && spec.catenaries.is_empty()),
+            connectors: !spec.connectors.is_empty(),
+        }
+    }
 }
 
 impl Ctx<'_> {
@@ -111,6 +131,11 @@ impl Ctx<'_> {
     /// `record`, every force component is also written to `w.comp` for the output (slow path,
     /// output times only). `exc`, `drift`: the excitation and slow-drift force at the stage
     /// time (n each).
+    ///
+    /// Only the components the system has are formed and added to g (quadratic damping,
+    /// mooring, connector, in that order, each summed from zero first: the same sums as at an
+    /// output time, so that the output interval changes no bit); an absent one would add
+    /// exact zeros.
     #[allow(clippy::too_many_arguments)]
     #[inline(always)]
     fn eval(
@@ -141,48 +166,51 @@ impl Ctx<'_> {
             _ => {}
         }
         // Non-linear and external forces g (the linear part is applied through M^-1 below).
-        let g = &mut w.f;
-        for i in 0..n {
-            g[i] = r * (exc[i] + self.mean[i] + drift[i] + spec.constant_force[i]) - w.mu[i];
+        let g = &mut w.f[..nn];
+        {
+            let (exc, mean, drift, cf, mu) =
+                (&exc[..n], &self.mean[..n], &drift[..n], &spec.constant_force[..n], &w.mu[..n]);
+            for i in 0..n {
+                g[i] = r * (exc[i] + mean[i] + drift[i] + cf[i]) - mu[i];
+            }
         }
-        g[n..nn].fill(0.0);
-        let lines = !(spec.springs.is_empty() && spec.catenaries.is_empty());
-        let extra = lines || !spec.connectors.is_empty() || spec.quadratic_damping.is_some();
-        if extra || record {
-            for c in w.comp[5..9].iter_mut() {
-                c.iter_mut().for_each(|x| *x = 0.0);
-            }
-            if let Some(q) = &spec.quadratic_damping {
-                for i in 0..n {
-                    let mut s = 0.0;
-                    for j in 0..n {
-                        s += q[[i, j]] * v[j].abs() * v[j];
-                    }
-                    w.comp[5][i] = -s;
+        if nn > n {
+            g[n..].fill(0.0);
+        }
+        if let Some(q) = &self.quadratic {
+            let c = &mut w.comp[5][..n];
+            for (ci, qi) in c.iter_mut().zip(q.chunks_exact(n)) {
+                let mut s = 0.0;
+                for j in 0..n {
+                    s += qi[j] * v[j].abs() * v[j];
                 }
+                *ci = -s;
             }
-            if lines || !spec.connectors.is_empty() {
-                // One rotation per body and stage, shared by its points.
-                body_rotations(y, &mut w.rot);
+            add(g, c);
+        }
+        if self.lines || self.connectors {
+            // One rotation per body and stage, shared by its points.
+            body_rotations(y, &mut w.rot);
+        }
+        if self.lines {
+            let c = &mut w.comp[7][..n];
+            c.fill(0.0);
+            apply_lines(&spec.springs, &spec.catenaries, &spec.origins, &w.rot, y, &mut w.lines, c, record);
+            add(g, c);
+        }
+        if self.connectors {
+            let c = &mut w.comp[8][..n];
+            c.fill(0.0);
+            for (k, con) in spec.connectors.iter().enumerate() {
+                w.ctens[k] = con.apply(&spec.origins, &w.rot, y, v, c);
             }
-            let lo = &mut w.lines;
-            apply_lines(&spec.springs, &spec.catenaries, &spec.origins, &w.rot, y, lo, &mut w.comp[7], record);
-            for (k, c) in spec.connectors.iter().enumerate() {
-                w.ctens[k] = c.apply(&spec.origins, &w.rot, y, v, &mut w.comp[8]);
-            }
-            for c in [5, 7, 8] {
-                for i in 0..n {
-                    g[i] += w.comp[c][i];
-                }
-            }
+            add(g, c);
         }
         for (l, run) in loads.iter_mut().enumerate() {
             let f = &mut w.comp[COMPONENTS.len() + l];
             f.iter_mut().for_each(|x| *x = 0.0);
             run.force(stage, f);
-            for i in 0..nn {
-                g[i] += f[i];
-            }
+            add(g, f);
         }
         self.sys.acceleration(g, &state[..2 * nn], acc);
         if record {
@@ -355,7 +383,7 @@ fn run_any(
         rot: vec![[[0.0; 3]; 3]; s.origins.len()],
     };
     let mean = if forcing.mean_force.is_empty() { vec![0.0; n] } else { forcing.mean_force.to_vec() };
-    let ev = Ctx { sys, mean, ramp: spec.ramp };
+    let ev = Ctx::new(sys, mean, spec.ramp);
     // The linear loop reads up to LINEAR_BLOCK + 2 m + 1 rows at once (m <= 16 composed steps).
     let mut rows = Rows::new(forcing, exc, n, 2 * ns + 1, 2 * (LINEAR_BLOCK + 16) + 1)?;
     let mut drift = Rows::stream(forcing.drift, n, 2 * ns + 1, 2 * (LINEAR_BLOCK + 16) + 1)?;
@@ -577,6 +605,14 @@ fn sample<'a>(
         laid_lengths: &l.laid,
         connector_tensions: &w.ctens,
         elevation,
+    }
+}
+
+/// g += c, entry by entry (over the shorter of the two).
+#[inline(always)]
+fn add(g: &mut [f64], c: &[f64]) {
+    for (gi, ci) in g.iter_mut().zip(c) {
+        *gi += ci;
     }
 }
 

@@ -74,6 +74,7 @@ pub mod shooting;
 pub mod source;
 pub mod statespace;
 pub mod system;
+mod trig;
 
 pub use catenary::CatenaryLine;
 pub use entry::run;
