@@ -183,8 +183,10 @@ pub fn apply_lines(
 /// arms and the spans first, then the four lengths' square roots and tensions' divisions side
 /// by side (independent, so they overlap instead of following one another, and vectorise
 /// where the target has the lanes), then the forces added to `g` in the springs' order. The
-/// same operations per spring, so the same forces and states bit for bit.
-#[inline]
+/// same operations per spring, so the same forces and states bit for bit. Inlined (through
+/// [`apply_lines`]) into the integrator's stage, which is compiled with AVX2 where the
+/// processor has it: the four square roots and divisions in one instruction each.
+#[inline(always)]
 pub fn apply_springs(
     springs: &[Spring],
     origins: &[V3],
