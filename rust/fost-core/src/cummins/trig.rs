@@ -10,30 +10,31 @@
 //! own bounds), each result below one ulp of error. Arguments past 2^20 pi/2 (no rotation
 //! angle) go to the standard library.
 
-/// fdlibm `__kernel_sin` coefficients (k_sin.c): sin x ~ x + S1 x^3 + ... + S6 x^13.
-const S1: f64 = -1.666_666_666_666_663_243_48e-1;
-const S2: f64 = 8.333_333_333_322_489_461_24e-3;
-const S3: f64 = -1.984_126_982_985_794_931_34e-4;
-const S4: f64 = 2.755_731_370_707_006_767_89e-6;
-const S5: f64 = -2.505_076_025_340_686_341_95e-8;
-const S6: f64 = 1.589_690_995_211_550_102_21e-10;
+/// fdlibm `__kernel_sin` coefficients (k_sin.c; the bit patterns of its hex comments, its
+/// decimals beside): sin x ~ x + S1 x^3 + ... + S6 x^13.
+const S1: f64 = f64::from_bits(0xBFC5555555555549); // -1.66666666666666324348e-1
+const S2: f64 = f64::from_bits(0x3F8111111110F8A6); // 8.33333333332248946124e-3
+const S3: f64 = f64::from_bits(0xBF2A01A019C161D5); // -1.98412698298579493134e-4
+const S4: f64 = f64::from_bits(0x3EC71DE357B1FE7D); // 2.75573137070700676789e-6
+const S5: f64 = f64::from_bits(0xBE5AE5E68A2B9CEB); // -2.50507602534068634195e-8
+const S6: f64 = f64::from_bits(0x3DE5D93A5ACFD57C); // 1.58969099521155010221e-10
 
 /// fdlibm `__kernel_cos` coefficients (k_cos.c): cos x ~ 1 - x^2/2 + C1 x^4 + ... + C6 x^14.
-const C1: f64 = 4.166_666_666_666_660_190_37e-2;
-const C2: f64 = -1.388_888_888_887_410_957_49e-3;
-const C3: f64 = 2.480_158_728_947_672_941_78e-5;
-const C4: f64 = -2.755_731_435_139_066_330_35e-7;
-const C5: f64 = 2.087_572_321_298_174_827_90e-9;
-const C6: f64 = -1.135_964_755_778_819_482_65e-11;
+const C1: f64 = f64::from_bits(0x3FA555555555554C); // 4.16666666666666019037e-2
+const C2: f64 = f64::from_bits(0xBF56C16C16C15177); // -1.38888888888741095749e-3
+const C3: f64 = f64::from_bits(0x3EFA01A019CB1590); // 2.48015872894767294178e-5
+const C4: f64 = f64::from_bits(0xBE927E4F809C52AD); // -2.75573143513906633035e-7
+const C5: f64 = f64::from_bits(0x3E21EE9EBDB4B1C4); // 2.08757232129817482790e-9
+const C6: f64 = f64::from_bits(0xBDA8FAE9BE8838D4); // -1.13596475577881948265e-11
 
 /// 2/pi and pi/2 in pieces of 33 bits (e_rem_pio2.c): pio2_1 + pio2_2 + pio2_3 + pio2_3t.
-const INV_PIO2: f64 = 6.366_197_723_675_813_824_33e-1;
-const PIO2_1: f64 = 1.570_796_326_734_125_614_17e0;
-const PIO2_1T: f64 = 6.077_100_506_506_192_249_32e-11;
-const PIO2_2: f64 = 6.077_100_506_303_965_976_6e-11;
-const PIO2_2T: f64 = 2.022_266_248_795_950_631_52e-21;
-const PIO2_3: f64 = 2.022_266_248_711_166_455_8e-21;
-const PIO2_3T: f64 = 8.478_427_660_368_899_569_3e-32;
+const INV_PIO2: f64 = f64::from_bits(0x3FE45F306DC9C883); // 6.36619772367581382433e-1
+const PIO2_1: f64 = f64::from_bits(0x3FF921FB54400000); // 1.57079632673412561417e0
+const PIO2_1T: f64 = f64::from_bits(0x3DD0B4611A626331); // 6.07710050650619224932e-11
+const PIO2_2: f64 = f64::from_bits(0x3DD0B4611A600000); // 6.0771005063039659766e-11
+const PIO2_2T: f64 = f64::from_bits(0x3BA3198A2E037073); // 2.02226624879595063152e-21
+const PIO2_3: f64 = f64::from_bits(0x3BA3198A2E000000); // 2.0222662487111664558e-21
+const PIO2_3T: f64 = f64::from_bits(0x397B839A252049C1); // 8.4784276603688995693e-32
 
 /// sin(x + y) for |x| <= pi/4, |y| << |x| (the tail of the reduction), `__sin` of musl.
 #[inline(always)]
@@ -99,7 +100,7 @@ pub fn sin_cos(x: f64) -> (f64, f64) {
     if a <= std::f64::consts::FRAC_PI_4 {
         return (kernel_sin(x, 0.0), kernel_cos(x, 0.0));
     }
-    if !(a < 1_647_099.0) {
+    if a >= 1_647_099.0 || a.is_nan() {
         // 2^20 pi/2: beyond the medium reduction (and NaN, infinity)
         return x.sin_cos();
     }
