@@ -27,8 +27,9 @@ def written(tmp_path_factory):
 def test_fingerprint_same_body_same_digest_changed_number_other(written):
     a, b = moored_hull6(), moored_hull6()
     assert fingerprint(a) == fingerprint(b)
-    b.mass = b.mass.copy()
-    b.mass[0, 0] *= 1 + 1e-12
+    m = b.mass.copy()
+    m[0, 0] *= 1 + 1e-12
+    b.mass = m
     assert fingerprint(a) != fingerprint(b)
     # the same in another process (no dependence on hash randomisation or addresses)
     code = (

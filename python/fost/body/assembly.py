@@ -26,6 +26,69 @@ from .protocols import KernelLike, StateSpaceLike, TankLike
 __all__ = ["BodyAssembly"]
 
 
+def _quadratic(value: ArrayLike | None, n: int) -> NDArray[np.float64] | None:
+    """D2 as given: None, a vector (n,) (the diagonal) or a matrix (n, n)."""
+    if value is None:
+        return None
+    q = v.real_array(value, "quadratic_damping")
+    if q.shape == (n,):
+        return np.diag(q)
+    if q.shape != (n, n):
+        raise InputError(f"quadratic_damping: shape {q.shape}, expected ({n},) or ({n}, {n})")
+    return q
+
+
+def _added_mass_inf(value: ArrayLike | None, n: int) -> NDArray[np.float64] | None:
+    """A(inf) (n, n), symmetrised, or None."""
+    if value is None:
+        return None
+    # A(inf) is symmetric in theory (Newman 1977, sec. 4.17); BEM output carries small
+    # asymmetries in the coupling terms, which the time-domain mass matrix must not.
+    a = v.real_array(value, "added_mass_inf", (n, n))
+    return 0.5 * (a + a.T)
+
+
+def _pair_tol(value: Any, n: int) -> float:
+    try:
+        tol = float(value)
+    except (TypeError, ValueError):
+        raise InputError(f"pair_tol: expected a number, got {value!r}") from None
+    if not np.isfinite(tol) or tol < 0:
+        raise InputError(f"pair_tol: must be finite and >= 0, got {value}")
+    return tol
+
+
+def _drift(value: Any, n: int) -> str:
+    if value not in ("auto", "own", "file"):
+        raise InputError(f"drift: expected 'auto', 'own' or 'file', got {value!r}")
+    return str(value)
+
+
+#: The attributes of a built body that may be given a new value (``body.linear_damping =
+#: d``), each checked as the constructor checks it; every result that depends on them
+#: (prepared systems, drift tables, a fitted realisation) is dropped and remade on next use.
+#: Their arrays are read-only, so that an edit in place cannot leave those results stale.
+_SETTABLE: dict[str, Any] = {
+    "mass": lambda x, n: v.mass_matrix(x, "mass", n),
+    "hydrostatics": lambda x, n: v.real_array(x, "hydrostatics", (n, n)),
+    "extra_stiffness": lambda x, n: v.real_array(x, "extra_stiffness", (n, n)),
+    "added_mass_inf": _added_mass_inf,
+    "linear_damping": lambda x, n: v.real_array(x, "linear_damping", (n, n)),
+    "quadratic_damping": _quadratic,
+    "constant_force": lambda x, n: v.real_array(x, "constant_force", (n,)),
+    "pair_tol": _pair_tol,
+    "drift": _drift,
+}
+
+
+def _read_only(x: Any) -> Any:
+    """Return a read-only copy of an array attribute; None and scalars pass unchanged."""
+    if isinstance(x, np.ndarray):
+        x = x.copy()
+        x.flags.writeable = False
+    return x
+
+
 class BodyAssembly:
     """The parts of a :class:`~fost.body.Body` and the matrices built from them.
 
@@ -90,28 +153,13 @@ class BodyAssembly:
             np.zeros((n, n)) if stiffness is None else v.real_array(stiffness, "stiffness", (n, n))
         )
         ainf = hydro.added_mass_inf if added_mass_inf is None else added_mass_inf
-        if ainf is not None:
-            # A(inf) is symmetric in theory (Newman 1977, sec. 4.17); BEM output carries small
-            # asymmetries in the coupling terms, which the time-domain mass matrix must not.
-            ainf = v.real_array(ainf, "added_mass_inf", (n, n))
-            ainf = 0.5 * (ainf + ainf.T)
-        self.added_mass_inf = ainf
+        self.added_mass_inf = _added_mass_inf(ainf, n)
         self.user_linear_damping = (
             np.zeros((n, n))
             if linear_damping is None
             else v.real_array(linear_damping, "linear_damping", (n, n))
         )
-        if quadratic_damping is None:
-            self.quadratic_damping = None
-        else:
-            q = v.real_array(quadratic_damping, "quadratic_damping")
-            if q.shape == (n,):
-                q = np.diag(q)
-            elif q.shape != (n, n):
-                raise InputError(
-                    f"quadratic_damping: shape {q.shape}, expected ({n},) or ({n}, {n})"
-                )
-            self.quadratic_damping = q
+        self.quadratic_damping = _quadratic(quadratic_damping, n)
         if n % 6 == 0:
             self.reference_points = np.asarray(hydro.reference_points, dtype=float)
         else:
@@ -168,20 +216,48 @@ class BodyAssembly:
             if not isinstance(t, TankLike):
                 raise InputError(f"tanks[{k}]: {type(t).__name__} does not follow fost.TankLike")
             self._body_slice(bi, "tanks")
-        if not np.isfinite(pair_tol) or pair_tol < 0:
-            raise InputError(f"pair_tol: must be finite and >= 0, got {pair_tol}")
-        self.pair_tol = float(pair_tol)
+        self.pair_tol = _pair_tol(pair_tol, n)
         self._kernel = kernel
         self._state_space = state_space
+        # a realisation given by the user is kept when the body's matrices change; a fitted one
+        # (weighted by the body's response) is refitted
+        self._state_space_given = state_space is not None
         # the prepared Rust systems (fost.body.time_domain), a cache
         self._prepared: dict[tuple, Any] = {}
         self.linear_damping = self.user_linear_damping + self._ratio_damping(damping_ratio)
-        if drift not in ("auto", "own", "file"):
-            raise InputError(f"drift: expected 'auto', 'own' or 'file', got {drift!r}")
         #: Source of :meth:`drift_table`: ``"auto"``, ``"own"`` or ``"file"`` (see ``drift``).
-        self.drift = drift
+        self.drift = _drift(drift, n)
         self._drift_cache: dict[float, NDArray[np.float64]] = {}
         self._drift_warned = False
+        for name in (*_SETTABLE, "mooring_matrix", "reference_points", "user_linear_damping"):
+            object.__setattr__(self, name, _read_only(getattr(self, name)))
+        self._built = True
+
+    def __setattr__(self, name: str, value: Any) -> None:
+        """Check a new value of a settable attribute and drop what depended on the old one.
+
+        The attributes of :data:`_SETTABLE` take a new value checked as the constructor
+        checks it; the others that the constructor set (the data, moorings, connectors,
+        tanks and what follows from them) are fixed: build a new :class:`~fost.Body`.
+        """
+        if name.startswith("_") or not self.__dict__.get("_built", False):
+            object.__setattr__(self, name, value)
+        elif name in _SETTABLE:
+            object.__setattr__(self, name, _read_only(_SETTABLE[name](value, self.n)))
+            if name == "mass":
+                # the MassProperties the body was built from no longer describe it
+                object.__setattr__(self, "mass_properties", None)
+            self._prepared.clear()
+            self._drift_cache.clear()
+            if not self._state_space_given:
+                self._state_space = None
+        elif name in self.__dict__:
+            raise InputError(
+                f"Body.{name}: fixed when the body is built (settable: "
+                f"{', '.join(_SETTABLE)}); build a new fost.Body for other changes"
+            )
+        else:
+            object.__setattr__(self, name, value)  # the user's own annotations
 
     # ------------------------------------------------------------------ helpers
     def _body_slice(self, body: int, field: str) -> slice:
