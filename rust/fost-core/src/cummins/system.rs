@@ -196,11 +196,13 @@ impl System {
     /// columns changes nothing (they add exact zeros).
     #[inline(always)]
     pub(crate) fn acceleration(&self, g: &[f64], state: &[f64], acc: &mut [f64]) {
-        // Fixed sizes for the common one-body (6) and two-body (12) systems keep the
-        // accumulators in registers and unroll the column update.
+        // Fixed sizes for the common one-body (6) and two-body (12) systems, and a body with
+        // a ten-mode tank (16: the filled FOST), keep the accumulators in registers and unroll
+        // the column update.
         match self.size() {
             6 => self.accumulate_fixed::<6>(g, state, acc),
             12 => self.accumulate_fixed::<12>(g, state, acc),
+            16 => self.accumulate_fixed::<16>(g, state, acc),
             nn => self.accumulate(g, state, &mut acc[..nn]),
         }
     }
