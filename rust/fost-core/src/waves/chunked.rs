@@ -39,6 +39,7 @@ use ndarray::{ArrayView1, ArrayView2, ArrayViewMut2};
 use num_complex::Complex64;
 use rayon::prelude::*;
 use rustfft::{Fft, FftPlanner};
+use std::borrow::Cow;
 use std::sync::{Arc, Mutex};
 
 /// Smallest transform chosen automatically (points): chunks of P >= 16384 rows for arcs of
@@ -52,8 +53,20 @@ const MAX_TRANSFORM: usize = 65_536;
 /// The automatic transform is the smallest power of two M >= 4 S (P = M - S + 1 >= 3/4 M rows
 /// per chunk), within [`MIN_TRANSFORM`, `MAX_TRANSFORM`] unless 2 S needs more (P >= M / 2).
 /// Powers of two are the fastest lengths per point; larger M leave the 512 KiB L2 cache and
-/// grow the window with the duration (`docs/performance.md`, Streamed synthesis).
+/// grow the window with the duration (`docs/performance.md`, Streamed synthesis). Where a
+/// length 2^a 3^b no larger than [`ROTATED_SHARE`] of it shares enough factors with N, that
+/// length is taken instead and every chunk's forward transform is a rotation of the first's
+/// (module docs).
 pub const AUTO_SPAN_FACTOR: usize = 4;
+
+/// The rotated transform's largest length, as a fraction (numerator, denominator) of the
+/// power of two above: it holds one transform per pair of channels, so its size is the
+/// memory the rotation costs.
+const ROTATED_SHARE: (usize, usize) = (3, 4);
+
+/// Distinct transform lengths whose plans the process keeps ([`plans`]); past that the cache
+/// starts again (plans in use stay valid: they are reference-counted).
+const PLANS_KEPT: usize = 8;
 
 /// A sea's components, ready to fill any rows [j0, j0 + rows) of all its channels.
 pub struct ChunkedSynthesis {
@@ -67,14 +80,22 @@ pub struct ChunkedSynthesis {
     /// s0 = -(k0 + K - 1); alone, S = K and s0 = k0.
     span: usize,
     paired: bool,
-    /// c_k T_ch(w_k) of the active channels, channel after channel (K each).
+    /// G = N / gcd(N, M): from a start j0 that G divides, the inputs' transform is the first
+    /// chunk's rotated by j0 M / N bins (module docs); 0 where no such G fits the transform.
+    step: usize,
+    /// c_k T_ch(w_k) of the active channels, channel after channel (K each); kept only where
+    /// a fill transforms its inputs (no rotation, or analytic series of a paired sea).
     d: Vec<Complex64>,
+    n_active: usize,
     /// For each channel its index among the active ones (None: identically zero).
     src: Vec<Option<usize>>,
-    /// W^{s0 q} W^{q^2/2}, q < P.
+    /// W^{s0 q} W^{q^2/2}, q < P + G - 1 (P without a rotation).
     chirp_out: Vec<Complex64>,
     /// FFT_M(b) / M, b the chirp W^{-m^2/2} laid out circularly.
     kernel: Vec<Complex64>,
+    /// FFT_M of each transform's inputs at j0 = 0 (the constructor's units: pairs or single
+    /// channels), unit after unit; empty without a rotation.
+    first: Vec<Complex64>,
     fwd: Arc<dyn Fft<f64>>,
     inv: Arc<dyn Fft<f64>>,
     /// e^{2 pi i n / (2N)}, n < 2N.
@@ -101,6 +122,7 @@ impl std::fmt::Debug for ChunkedSynthesis {
             .field("paired", &self.paired)
             .field("chunk", &self.chunk)
             .field("transform", &self.m)
+            .field("rotation_step", &self.step)
             .finish()
     }
 }
@@ -125,6 +147,97 @@ pub fn fast_len(n: usize) -> usize {
     best
 }
 
+/// The numbers 2^a 3^b (5^c too when `fives`) in [lo, hi], increasing.
+fn smooth_lengths(lo: usize, hi: usize, fives: bool) -> Vec<usize> {
+    let mut out = Vec::new();
+    let mut p5 = 1usize;
+    while p5 <= hi {
+        let mut p3 = p5;
+        while p3 <= hi {
+            let mut p2 = p3;
+            while p2 <= hi {
+                if p2 >= lo {
+                    out.push(p2);
+                }
+                p2 *= 2;
+            }
+            p3 *= 3;
+        }
+        if !fives {
+            break;
+        }
+        p5 *= 5;
+    }
+    out.sort_unstable();
+    out
+}
+
+fn gcd(mut a: usize, mut b: usize) -> usize {
+    while b != 0 {
+        (a, b) = (b, a % b);
+    }
+    a
+}
+
+/// The rotation step G = N / gcd(N, M) (module docs).
+fn rotation_step(n_fft: usize, m: usize) -> usize {
+    n_fft / gcd(n_fft, m)
+}
+
+/// The transform M, the rows per fill P and the rotation step G (0: none) for an arc of S
+/// inputs on the grid of N, automatic or for `chunk` rows. A rotated transform needs
+/// M >= S + P + G - 2 (the P rows from any start, rounded down to a multiple of G).
+fn layout(n_fft: usize, span: usize, chunk: Option<usize>) -> (usize, usize, usize) {
+    let fits = |m: usize, p: usize| {
+        let g = rotation_step(n_fft, m);
+        (m + 2 >= span + p + g).then_some(g)
+    };
+    match chunk {
+        Some(p) => {
+            let m_old = fast_len(span + p - 1);
+            smooth_lengths(m_old, 2 * m_old, true)
+                .into_iter()
+                .find_map(|m| fits(m, p).map(|g| (m, p, g)))
+                .unwrap_or((m_old, p, 0))
+        }
+        None => {
+            let cap = MAX_TRANSFORM.max((2 * span).next_power_of_two());
+            let m0 = (AUTO_SPAN_FACTOR * span).next_power_of_two().clamp(MIN_TRANSFORM, cap);
+            // P >= M / 2 rows and G <= M / 64: at most 1/64 of the rows transformed twice.
+            let rotated = |m: usize| {
+                let g = rotation_step(n_fft, m);
+                (64 * g <= m && 2 * (span + g) <= m + 4).then(|| (m, m + 2 - span - g, g))
+            };
+            let lengths = smooth_lengths(m0 / 2, m0, false);
+            let share = m0 / ROTATED_SHARE.1 * ROTATED_SHARE.0;
+            lengths
+                .iter()
+                .rev()
+                .filter(|&&m| m <= share)
+                .chain(lengths.iter().rev())
+                .find_map(|&m| rotated(m))
+                .unwrap_or((m0, m0 + 1 - span, 0))
+        }
+    }
+}
+
+/// The forward and inverse plans of length `m`, from one planner the process keeps (rustfft's
+/// planner caches its plans by length, twiddles included), so that runs after the first reuse
+/// them instead of computing them again.
+fn plans(m: usize) -> (Arc<dyn Fft<f64>>, Arc<dyn Fft<f64>>) {
+    static PLANNER: Mutex<Option<(FftPlanner<f64>, Vec<usize>)>> = Mutex::new(None);
+    let mut guard = PLANNER.lock().unwrap_or_else(|e| e.into_inner());
+    let (planner, lengths) = guard.get_or_insert_with(|| (FftPlanner::new(), Vec::new()));
+    if !lengths.contains(&m) {
+        if lengths.len() == PLANS_KEPT {
+            *planner = FftPlanner::new();
+            lengths.clear();
+        }
+        lengths.push(m);
+    }
+    (planner.plan_fft_forward(m), planner.plan_fft_inverse(m))
+}
+
 /// Where a transform's result goes: column pointers (first row) and row strides into the
 /// caller's blocks, for the real and (paired) imaginary parts.
 #[derive(Clone, Copy)]
@@ -139,19 +252,26 @@ struct Column {
 unsafe impl Send for Column {}
 unsafe impl Sync for Column {}
 
-/// One transform of a chunk: active channels `a` (and `b`, paired).
+/// One transform of a chunk: active channels `a` (and `b`, paired), the `idx`-th unit.
 #[derive(Clone, Copy)]
 struct Unit {
+    idx: usize,
     a: usize,
     b: Option<usize>,
+}
+
+/// How a chunk's transforms get their inputs' transform: rotated by `r` bins from the first
+/// chunk's (the results then times `phase`), or by transforming the inputs times `shift`.
+enum Inputs {
+    Rotated { r: usize },
+    Shifted { shift: Vec<Complex64> },
 }
 
 impl ChunkedSynthesis {
     /// The components w_k = (k0 + k) dw, k < K, of amplitudes `c` (K) and transfer functions
     /// `transfer` (K, n_ch) on the grid of `n_fft` (k0 + K <= n_fft / 2, as
     /// [`super::synthesize_grid`]), for real rows ([`Self::fill_into`]): two active channels per
-    /// transform. `chunk`: rows per fill (None: the rest of a power-of-two transform,
-    /// [`AUTO_SPAN_FACTOR`]).
+    /// transform. `chunk`: rows per fill (None: automatic, [`AUTO_SPAN_FACTOR`]).
     pub fn new(
         c: ArrayView1<Complex64>,
         k0: usize,
@@ -159,7 +279,7 @@ impl ChunkedSynthesis {
         n_fft: usize,
         chunk: Option<usize>,
     ) -> Result<Self> {
-        Self::build(c, k0, transfer, n_fft, chunk, true)
+        Self::build(c, k0, transfer, n_fft, chunk, true, true)
     }
 
     /// As [`Self::new`], for analytic series ([`Self::fill_analytic`]): one channel per
@@ -171,7 +291,7 @@ impl ChunkedSynthesis {
         n_fft: usize,
         chunk: Option<usize>,
     ) -> Result<Self> {
-        Self::build(c, k0, transfer, n_fft, chunk, false)
+        Self::build(c, k0, transfer, n_fft, chunk, false, true)
     }
 
     fn build(
@@ -181,6 +301,7 @@ impl ChunkedSynthesis {
         n_fft: usize,
         chunk: Option<usize>,
         pairs: bool,
+        rotate: bool,
     ) -> Result<Self> {
         let nk = c.len();
         let (nt, nch) = transfer.dim();
@@ -207,29 +328,25 @@ impl ChunkedSynthesis {
                 src.push(None);
             }
         }
-        let paired = pairs && d.len() >= 2 * nk.max(1);
+        let n_active = d.len() / nk.max(1);
+        let paired = pairs && n_active >= 2;
         let span = if paired { 2 * (k0 + nk) - 1 } else { nk.max(1) };
-        let (m, chunk) = match chunk {
-            Some(p) => (fast_len(span + p - 1), p),
-            None => {
-                let cap = MAX_TRANSFORM.max((2 * span).next_power_of_two());
-                let m = (AUTO_SPAN_FACTOR * span).next_power_of_two().clamp(MIN_TRANSFORM, cap);
-                (m, m + 1 - span)
-            }
-        };
+        let (m, chunk, step) = layout(n_fft, span, chunk);
+        let step = if rotate { step } else { 0 };
+        // Rows of each transform: P, and G - 1 more for a start rounded down to a multiple of G.
+        let rows = chunk + step.max(1) - 1;
         let (n, two_n) = (n_fft as u128, 2 * n_fft as u128);
         // e^{2 pi i n / (2N)} for the integer n reduced mod 2N.
         let tw = Twiddles::new(2 * n_fft);
         let at = |e: u128| tw.at((e % two_n) as usize);
         // W^{s0 q} W^{q^2/2} = e^{2 pi i (q^2 + 2 (s0 mod N) q) / (2N)}.
         let s0 = if paired { n - (k0 + nk - 1) as u128 } else { k0 as u128 };
-        let chirp_out = (0..chunk as u128).map(|q| at(q * q + 2 * s0 * q)).collect();
-        let mut planner = FftPlanner::<f64>::new();
-        let (fwd, inv) = (planner.plan_fft_forward(m), planner.plan_fft_inverse(m));
-        // b_m = W^{-m^2/2} at m = 0 .. P-1 (index m) and m = -(S-1) .. -1 (index M + m).
+        let chirp_out = (0..rows as u128).map(|q| at(q * q + 2 * s0 * q)).collect();
+        let (fwd, inv) = plans(m);
+        // b_m = W^{-m^2/2} at m = 0 .. P'-1 (index m) and m = -(S-1) .. -1 (index M + m).
         let mut kernel = vec![Complex64::new(0.0, 0.0); m];
         for (i, b) in kernel.iter_mut().enumerate() {
-            let lag = if i < chunk {
+            let lag = if i < rows {
                 i
             } else if i + span > m {
                 m - i
@@ -242,7 +359,7 @@ impl ChunkedSynthesis {
         fwd.process_with_scratch(&mut kernel, &mut scratch);
         let scale = 1.0 / m as f64;
         kernel.iter_mut().for_each(|z| *z *= scale);
-        Ok(Self {
+        let mut syn = Self {
             n_fft,
             k0,
             nk,
@@ -251,15 +368,36 @@ impl ChunkedSynthesis {
             m,
             span,
             paired,
+            step,
             d,
+            n_active,
             src,
             chirp_out,
             kernel,
+            first: Vec::new(),
             fwd,
             inv,
             tw,
             work: Mutex::new(Vec::new()),
-        })
+        };
+        if step > 0 {
+            // The inputs' transform of every unit at j0 = 0 (shift(0) = W^{i^2/2}).
+            let shift = syn.shift(0);
+            let units = syn.units(syn.paired);
+            let mut first = vec![Complex64::new(0.0, 0.0); units.len() * m];
+            let mut w = syn.new_work();
+            for (u, x) in units.iter().zip(first.chunks_exact_mut(m)) {
+                syn.load(u, &shift, x);
+                syn.fwd.process_with_scratch(x, &mut w.scratch);
+            }
+            syn.first = first;
+            syn.pool().push(w);
+            if !syn.paired {
+                // Every fill then rotates: the components are not needed again.
+                syn.d = Vec::new();
+            }
+        }
+        Ok(syn)
     }
 
     /// Rows filled per call at most.
@@ -282,11 +420,17 @@ impl ChunkedSynthesis {
         self.paired
     }
 
-    /// Numbers held (complex counted as two): the components, chirps and transform, and the FFT
-    /// buffers kept (one per thread that filled at once, once a fill has run).
+    /// Rows between the starts whose inputs' transform is a rotation of the first's
+    /// (N / gcd(N, M)); 0 where every fill transforms its inputs (module docs).
+    pub fn rotation_step(&self) -> usize {
+        self.step
+    }
+
+    /// Numbers held (complex counted as two): the components, chirps and transform, the first
+    /// chunk's transforms, and the FFT buffers kept (one per thread that filled at once).
     pub fn held_len(&self) -> usize {
         let work: usize = self.pool().iter().map(|w| w.buf.len() + w.scratch.len()).sum();
-        2 * (self.d.len() + self.chirp_out.len() + self.kernel.len() + work)
+        2 * (self.d.len() + self.chirp_out.len() + self.kernel.len() + self.first.len() + work)
     }
 
     /// Rows [j0, j0 + rows) of every channel into row-major blocks (rows, width) whose widths
@@ -330,10 +474,9 @@ impl ChunkedSynthesis {
                 ch += 1;
             }
         }
-        let shift = self.shift(j0);
-        self.run(&self.units(self.paired), &shift, |u, buf| {
+        self.run(self.paired, j0, rows, |u, ys, chirp| {
             let (ca, cb) = (cols[u.a], u.b.map(|b| cols[b]));
-            for (q, (z, w)) in buf[..rows].iter().zip(&self.chirp_out).enumerate() {
+            for (q, (z, w)) in ys.iter().zip(chirp).enumerate() {
                 let v = z * w;
                 // SAFETY: q < rows, the rows of the column's block (`Column`).
                 unsafe {
@@ -357,12 +500,11 @@ impl ChunkedSynthesis {
         }
         let mut series = vec![vec![Complex64::new(0.0, 0.0); rows]; self.active()];
         if rows > 0 {
-            let shift = self.shift(j0);
             let cols: Vec<Column> =
                 series.iter_mut().map(|s| Column { ptr: s.as_mut_ptr().cast(), stride: 2 }).collect();
-            self.run(&self.units(false), &shift, |u, buf| {
+            self.run(false, j0, rows, |u, ys, chirp| {
                 let c = cols[u.a];
-                for (q, (z, w)) in buf[..rows].iter().zip(&self.chirp_out).enumerate() {
+                for (q, (z, w)) in ys.iter().zip(chirp).enumerate() {
                     let v = z * w;
                     // SAFETY: the series has `rows` complex values (2 rows doubles); q < rows.
                     unsafe {
@@ -377,7 +519,7 @@ impl ChunkedSynthesis {
     }
 
     fn active(&self) -> usize {
-        self.d.len() / self.nk.max(1)
+        self.n_active
     }
 
     /// The transforms of a chunk: pairs of consecutive active channels (the last alone when
@@ -385,9 +527,9 @@ impl ChunkedSynthesis {
     fn units(&self, paired: bool) -> Vec<Unit> {
         let na = self.active();
         if paired && self.paired {
-            (0..na.div_ceil(2)).map(|u| Unit { a: 2 * u, b: (2 * u + 1 < na).then_some(2 * u + 1) }).collect()
+            (0..na.div_ceil(2)).map(|u| Unit { idx: u, a: 2 * u, b: (2 * u + 1 < na).then_some(2 * u + 1) }).collect()
         } else {
-            (0..na).map(|a| Unit { a, b: None }).collect()
+            (0..na).map(|a| Unit { idx: a, a, b: None }).collect()
         }
     }
 
@@ -395,19 +537,44 @@ impl ChunkedSynthesis {
         self.work.lock().unwrap_or_else(|e| e.into_inner())
     }
 
-    /// Every unit's transform (on rayon's threads unless on a worker or one unit), `emit`
-    /// reading its convolution y_q (the first rows of the buffer).
-    fn run(&self, units: &[Unit], shift: &[Complex64], emit: impl Fn(&Unit, &[Complex64]) + Sync) {
+    fn new_work(&self) -> Work {
+        Work {
+            buf: vec![Complex64::new(0.0, 0.0); self.m],
+            scratch: vec![
+                Complex64::new(0.0, 0.0);
+                self.fwd.get_inplace_scratch_len().max(self.inv.get_inplace_scratch_len())
+            ],
+        }
+    }
+
+    /// Every unit's transform for rows [j0, j0 + rows) (on rayon's threads unless on a worker
+    /// or one unit), `emit` reading its convolution y_q at those rows and the output chirp
+    /// to multiply them by (module docs).
+    fn run(&self, paired: bool, j0: usize, rows: usize, emit: impl Fn(&Unit, &[Complex64], &[Complex64]) + Sync) {
+        let units = self.units(paired);
+        // A rotation serves the units the first chunk's transforms were made for.
+        let rotated = self.step > 0 && (paired || !self.paired);
+        let (inputs, skip, chirp) = if rotated {
+            // j0 = ja + delta, G | ja: the rows delta .. delta + rows of the transform from ja,
+            // whose inputs' transform is the first one rotated by r = ja M / N bins, times
+            // W^{s0 ja} (module docs).
+            let (n, m) = (self.n_fft as u128, self.m as u128);
+            let delta = j0 % self.step;
+            let ja = (j0 - delta) as u128;
+            let r = ((ja / self.step as u128) * (m / gcd(self.n_fft, self.m) as u128) % m) as usize;
+            let phase = self.tw.at((2 * (self.s0() as u128 * (ja % n) % n)) as usize);
+            let chirp: Vec<Complex64> = self.chirp_out[delta..delta + rows].iter().map(|w| w * phase).collect();
+            (Inputs::Rotated { r }, delta, Cow::Owned(chirp))
+        } else {
+            (Inputs::Shifted { shift: self.shift(j0) }, 0, Cow::Borrowed(&self.chirp_out[..rows]))
+        };
         let one = |u: &Unit| {
-            let mut w = self.pool().pop().unwrap_or_else(|| Work {
-                buf: vec![Complex64::new(0.0, 0.0); self.m],
-                scratch: vec![
-                    Complex64::new(0.0, 0.0);
-                    self.fwd.get_inplace_scratch_len().max(self.inv.get_inplace_scratch_len())
-                ],
-            });
-            self.convolve(u, shift, &mut w);
-            emit(u, &w.buf);
+            let mut w = self.pool().pop().unwrap_or_else(|| self.new_work());
+            match &inputs {
+                Inputs::Rotated { r } => self.convolve_rotated(u, *r, &mut w),
+                Inputs::Shifted { shift } => self.convolve(u, shift, &mut w),
+            }
+            emit(u, &w.buf[skip..skip + rows], &chirp);
             self.pool().push(w);
         };
         if super::grid_threads(None) > 1 && units.len() > 1 {
@@ -417,13 +584,22 @@ impl ChunkedSynthesis {
         }
     }
 
+    /// The arc's first bin s0 reduced mod N (module docs).
+    fn s0(&self) -> usize {
+        if self.paired {
+            self.n_fft - (self.k0 + self.nk - 1)
+        } else {
+            self.k0
+        }
+    }
+
     /// W^{i^2/2} W^{(s0 + i) j0} = e^{2 pi i (i^2 + 2 ((s0 + i) j0 mod N)) / (2N)}, i < S, the
     /// exponents stepped in integers.
     fn shift(&self, j0: usize) -> Vec<Complex64> {
         let n = self.n_fft as u64;
         let two_n = 2 * n;
         let step = j0 as u64 % n;
-        let s0 = if self.paired { n - (self.k0 + self.nk - 1) as u64 } else { self.k0 as u64 };
+        let s0 = self.s0() as u64;
         // 2 (s0 + i) j0 mod 2N and i^2 mod 2N.
         let mut lin = 2 * ((s0 as u128 * step as u128) % n as u128) as u64;
         let mut sq = 0u64;
@@ -440,20 +616,22 @@ impl ChunkedSynthesis {
         shift
     }
 
-    /// The inputs E_i W^{i^2/2} of unit `u` (module docs) into `w.buf`, zero-padded to M, and
-    /// their circular convolution with the chirp, by FFT; y_q in `w.buf[..P]`.
-    fn convolve(&self, u: &Unit, shift: &[Complex64], w: &mut Work) {
+    /// The inputs E_i W^{i^2/2} of unit `u` (module docs) into `buf` (M points), zero-padded.
+    fn load(&self, u: &Unit, shift: &[Complex64], buf: &mut [Complex64]) {
         let (nk, zero) = (self.nk, Complex64::new(0.0, 0.0));
         let da = &self.d[u.a * nk..(u.a + 1) * nk];
-        let buf = &mut w.buf;
         if self.paired {
             // Bin k0 + k at index B + k0 + k, bin -(k0 + k) at B - k0 - k, B = k0 + K - 1; the
             // gap between -k0 and k0 and the padding zero.
             let b0 = self.k0 + nk - 1;
-            buf.fill(zero);
             match u.b {
                 Some(b) => {
                     let db = &self.d[b * nk..(b + 1) * nk];
+                    // Indices b0 - k0 + 1 .. b0 + k0 - 1 (the gap) and past the arc stay zero.
+                    if self.k0 > 0 {
+                        buf[b0 + 1 - self.k0..b0 + self.k0].fill(zero);
+                    }
+                    buf[self.span..].fill(zero);
                     for (bin, (x, y)) in (self.k0..).zip(da.iter().zip(db)) {
                         // (d_a + i d_b) / 2 and (conj d_a + i conj d_b) / 2 (module docs).
                         let zp = Complex64::new(0.5 * (x.re - y.im), 0.5 * (x.im + y.re));
@@ -467,6 +645,9 @@ impl ChunkedSynthesis {
                     }
                 }
                 None => {
+                    // Only the bins k0 .. k0 + K - 1 (indices b0 + k0 ..) are non-zero.
+                    buf[..b0 + self.k0].fill(zero);
+                    buf[self.span..].fill(zero);
                     for (bin, x) in (self.k0..).zip(da) {
                         buf[b0 + bin] = x * shift[b0 + bin];
                     }
@@ -478,11 +659,33 @@ impl ChunkedSynthesis {
             }
             buf[self.span..].fill(zero);
         }
-        self.fwd.process_with_scratch(buf, &mut w.scratch);
-        for (b, k) in buf.iter_mut().zip(&self.kernel) {
+    }
+
+    /// The inputs E_i W^{i^2/2} of unit `u` (module docs) into `w.buf`, zero-padded to M, and
+    /// their circular convolution with the chirp, by FFT; y_q in `w.buf[..P]`.
+    fn convolve(&self, u: &Unit, shift: &[Complex64], w: &mut Work) {
+        self.load(u, shift, &mut w.buf);
+        self.fwd.process_with_scratch(&mut w.buf, &mut w.scratch);
+        for (b, k) in w.buf.iter_mut().zip(&self.kernel) {
             *b *= k;
         }
-        self.inv.process_with_scratch(buf, &mut w.scratch);
+        self.inv.process_with_scratch(&mut w.buf, &mut w.scratch);
+    }
+
+    /// The convolution of unit `u` from a start whose inputs' transform is the first chunk's
+    /// rotated by `r` bins, X[k] = X_first[(k - r) mod M] (module docs), into `w.buf`.
+    fn convolve_rotated(&self, u: &Unit, r: usize, w: &mut Work) {
+        let m = self.m;
+        let (lo, hi) = self.first[u.idx * m..(u.idx + 1) * m].split_at(m - r);
+        let (head, tail) = w.buf.split_at_mut(r);
+        let (kh, kt) = self.kernel.split_at(r);
+        for ((b, x), k) in head.iter_mut().zip(hi).zip(kh) {
+            *b = x * k;
+        }
+        for ((b, x), k) in tail.iter_mut().zip(lo).zip(kt) {
+            *b = x * k;
+        }
+        self.inv.process_with_scratch(&mut w.buf, &mut w.scratch);
     }
 }
 
@@ -553,7 +756,9 @@ mod tests {
         let (c, t) = case(nk, 7, &[2, 4], 7);
         let full = synthesize_grid(c.view(), k0, t.view(), n_fft, ns).unwrap();
         let syn = ChunkedSynthesis::new(c.view(), k0, t.view(), n_fft, None).unwrap();
-        assert!(syn.paired() && syn.chunk() >= 3 * (2 * nk + 1) && syn.transform_len() == 1 << 16, "{syn:?}");
+        // M = 46656 = 2^6 3^6 (3/4 of 2^16 at most), G = N / gcd(N, M) = 75 rows.
+        assert!(syn.paired() && syn.transform_len() == 46_656 && syn.rotation_step() == 75, "{syn:?}");
+        assert!(2 * syn.chunk() >= syn.transform_len(), "{syn:?}");
         let got = chunked(&syn, 0, ns);
         let err = max_rel(got.view(), full.view());
         assert!(err < 1e-14, "{err:e}");
