@@ -28,6 +28,20 @@
 //! integers), never a large floating-point angle. The chirps independent of j0 (W^{s0 q}
 //! W^{q^2/2} and the transform of b / M) are made once; the FFT buffers are kept between chunks.
 //!
+//! **Rotated transforms.** The inputs of a chunk from j0 are those from 0 times W^{s0 j0}
+//! W^{i j0}. Where G = N / gcd(N, M) divides j0, W^{i j0} = e^{2 pi i i r / M} with the integer
+//! r = (j0 / G) (M / gcd(N, M)) mod M, and by the shift theorem of the DFT (Oppenheim &
+//! Schafer 2010, "Discrete-time signal processing", 3rd ed., table 8.2, property 6) the
+//! inputs' transform is the first chunk's rotated by r bins, X_j0[k] = W^{s0 j0}
+//! X_0[(k - r) mod M]. So the first chunk's transform X_0 of each unit is made once, and a
+//! chunk costs one pointwise product and one inverse FFT instead of two FFTs: rows from any
+//! j0 are rows delta = j0 mod G .. delta + P of the transform from j0 - delta, which holds
+//! P + G - 1 rows (M >= S + P + G - 2). The automatic transform is then the largest 2^a 3^b
+//! <= 3/4 of that power of two (at most M itself) with G <= M / 64 and P >= M / 2 (N = 437400 = 2^3 3^7 5^2:
+//! M = 46656 = 2^6 3^6, G = 75), a given chunk the smallest fast length up to twice the
+//! unrotated one that holds its rows; where none does (N with large prime factors), every
+//! chunk transforms its inputs as above. The phases stay exact integers mod 2N.
+//!
 //! Cost per row and pair: 2 M log M / P with M ~ 2K + P against 2 x 2 M' log M' / P, M' ~ K + P,
 //! for two channels alone, so chunks of P >> K halve the work (the automatic chunk,
 //! [`AUTO_SPAN_FACTOR`]). Without a pair (one active channel, or [`ChunkedSynthesis::analytic`])
@@ -292,6 +306,20 @@ impl ChunkedSynthesis {
         chunk: Option<usize>,
     ) -> Result<Self> {
         Self::build(c, k0, transfer, n_fft, chunk, false, true)
+    }
+
+    /// As [`Self::new`] (`pairs`) or [`Self::analytic`], every fill transforming its inputs
+    /// (no rotation): the tests' reference.
+    #[cfg(test)]
+    fn unrotated(
+        c: ArrayView1<Complex64>,
+        k0: usize,
+        transfer: ArrayView2<Complex64>,
+        n_fft: usize,
+        chunk: Option<usize>,
+        pairs: bool,
+    ) -> Result<Self> {
+        Self::build(c, k0, transfer, n_fft, chunk, pairs, false)
     }
 
     fn build(
@@ -864,6 +892,127 @@ mod tests {
                     }
                 }
             }
+        }
+    }
+
+    /// Rows of every channel, real (`fill_into`) and analytic (`fill_analytic`), from `j0`.
+    fn both(syn: &ChunkedSynthesis, j0: usize, len: usize) -> (Array2<f64>, Vec<Vec<Complex64>>) {
+        let mut analytic = vec![Vec::new(); syn.channels()];
+        let mut j = 0;
+        while j < len {
+            let r = syn.chunk().min(len - j);
+            for (a, part) in analytic.iter_mut().zip(syn.fill_analytic(j0 + j, r).unwrap()) {
+                a.extend(part);
+            }
+            j += r;
+        }
+        (chunked(syn, j0, len), analytic)
+    }
+
+    /// A fill whose inputs' transform is the first chunk's rotated by j0 M / N bins equals the
+    /// fill that transforms its inputs, to 1e-14 of the largest value, real and analytic rows:
+    /// grids whose N shares factors with a fast length (rotation used, starts that are and are
+    /// not multiples of G, past the period) and one that does not (N = 1001 = 7 11 13: no
+    /// automatic rotation, the same code as before; a given chunk may still rotate with
+    /// G = N, its transform at most twice the smallest).
+    #[test]
+    fn rotated_transforms_equal_transformed_inputs() {
+        for (n_fft, k0, nk, rotates) in [
+            (360, 0, 40, true),
+            (1024, 3, 29, true),
+            (145_800, 1, 300, true),
+            (437_400, 2, 600, true),
+            (1001, 1, 499, false),
+        ] {
+            let (c, t) = case(nk, 5, &[3], 0x51_7cc1_b727_220a + n_fft as u64);
+            for chunk in [Some(1), Some(37), Some(300), None] {
+                for pairs in [true, false] {
+                    let make = if pairs { ChunkedSynthesis::new } else { ChunkedSynthesis::analytic };
+                    let rot = make(c.view(), k0, t.view(), n_fft, chunk).unwrap();
+                    let plain = ChunkedSynthesis::unrotated(c.view(), k0, t.view(), n_fft, chunk, pairs).unwrap();
+                    if chunk.is_none() {
+                        assert_eq!(rot.rotation_step() > 0, rotates, "{rot:?}");
+                    }
+                    assert_eq!((plain.rotation_step(), plain.chunk()), (0, rot.chunk()), "{plain:?}");
+                    let g = rot.rotation_step().max(1);
+                    for j0 in [0, 1, g, 3 * g + g / 2, n_fft / 3, 2 * n_fft - 7] {
+                        let len = 320.min(n_fft);
+                        let (got, got_a) = both(&rot, j0, len);
+                        let (want, want_a) = both(&plain, j0, len);
+                        let err = max_rel(got.view(), want.view());
+                        assert!(err < 1e-14, "{rot:?} j0 {j0}: {err:e}");
+                        assert!(got.column(3).iter().all(|&v| v == 0.0));
+                        let scale = want_a.iter().flatten().fold(0.0f64, |m, z| m.max(z.norm()));
+                        for (a, b) in got_a.iter().zip(&want_a) {
+                            assert_eq!(a.len(), b.len());
+                            let e = a.iter().zip(b).fold(0.0f64, |m, (x, y)| m.max((x - y).norm()));
+                            assert!(e < 1e-14 * scale, "{rot:?} j0 {j0}: {e:e}");
+                        }
+                    }
+                }
+            }
+        }
+    }
+
+    /// The automatic layouts of the 1- and 3-hour seas: a 2^a 3^b transform of at most 3/4 of
+    /// the power of two, G = N / gcd(N, M), P = M - S - G + 2 rows (M >= S + P + G - 2).
+    #[test]
+    fn automatic_layouts() {
+        // (N, S): 1 hour paired (K = 2429 from bin 1), 3 hours paired, 3 hours alone (Newman).
+        for (n_fft, span, m, g) in
+            [(145_800, 4859, 23_328, 25), (437_400, 14_579, 46_656, 75), (437_400, 7289, 23_328, 75)]
+        {
+            let (mm, p, gg) = layout(n_fft, span, None);
+            assert_eq!((mm, gg, p), (m, g, m + 2 - span - g), "N {n_fft} S {span}");
+            assert_eq!(rotation_step(n_fft, m), g);
+        }
+        // No length shares enough of N = 1001's factors: the power of two, no rotation.
+        assert_eq!(layout(1001 * 64, 4000, None), (32_768, 32_768 + 1 - 4000, 0));
+        assert_eq!(smooth_lengths(10, 40, true), [10, 12, 15, 16, 18, 20, 24, 25, 27, 30, 32, 36, 40]);
+        assert_eq!(smooth_lengths(10, 40, false), [12, 16, 18, 24, 27, 32, 36]);
+        assert_eq!((gcd(437_400, 46_656), gcd(7, 0), gcd(12, 18)), (5832, 7, 6));
+    }
+
+    /// The process-wide plans: one per length and direction, shared by every sea of that
+    /// length (the same Arc), the right length for seas of different lengths made in turn, and
+    /// still right after the cache starts again; rows from the cached plans equal, bit for bit,
+    /// rows from plans made afresh by a planner of their own.
+    #[test]
+    fn plans_are_cached_by_length() {
+        let (c, t) = case(29, 4, &[], 3);
+        let mut seas = Vec::new();
+        for chunk in [Some(10), Some(200), Some(10), Some(999), Some(200)] {
+            let syn = ChunkedSynthesis::new(c.view(), 3, t.view(), 1024, chunk).unwrap();
+            assert_eq!((syn.fwd.len(), syn.inv.len()), (syn.transform_len(), syn.transform_len()));
+            assert!(syn.fwd.fft_direction() == rustfft::FftDirection::Forward, "{syn:?}");
+            assert!(syn.inv.fft_direction() == rustfft::FftDirection::Inverse, "{syn:?}");
+            seas.push(syn);
+        }
+        assert_ne!(seas[0].transform_len(), seas[1].transform_len());
+        assert!(Arc::ptr_eq(&seas[0].fwd, &seas[2].fwd) && Arc::ptr_eq(&seas[1].inv, &seas[4].inv));
+        let table = synthesize_grid(c.view(), 3, t.view(), 1024, 1024).unwrap();
+        for syn in &seas {
+            let err = max_rel(chunked(syn, 100, 900).view(), table.slice(s![100..1000, ..]));
+            assert!(err < 1e-14, "{syn:?}: {err:e}");
+        }
+        // More lengths than the cache keeps: the plans held stay valid, new ones are right.
+        for m in 0..PLANS_KEPT + 2 {
+            let (f, i) = plans(64 + 2 * m);
+            assert_eq!((f.len(), i.len()), (64 + 2 * m, 64 + 2 * m));
+        }
+        let again = ChunkedSynthesis::new(c.view(), 3, t.view(), 1024, Some(200)).unwrap();
+        let mut fresh = ChunkedSynthesis::new(c.view(), 3, t.view(), 1024, Some(200)).unwrap();
+        let mut planner = FftPlanner::new();
+        (fresh.fwd, fresh.inv) = (planner.plan_fft_forward(fresh.m), planner.plan_fft_inverse(fresh.m));
+        assert!(!Arc::ptr_eq(&fresh.fwd, &again.fwd));
+        // Every fill transforming its inputs: both plans at work in each chunk.
+        let plain = ChunkedSynthesis::unrotated(c.view(), 3, t.view(), 1024, Some(200), true).unwrap();
+        let mut fresh_plain = ChunkedSynthesis::unrotated(c.view(), 3, t.view(), 1024, Some(200), true).unwrap();
+        (fresh_plain.fwd, fresh_plain.inv) = (planner.plan_fft_forward(plain.m), planner.plan_fft_inverse(plain.m));
+        for j0 in [0, 517] {
+            assert_eq!(chunked(&seas[1], j0, 700), chunked(&fresh, j0, 700));
+            assert_eq!(chunked(&again, j0, 700), chunked(&fresh, j0, 700));
+            assert_eq!(chunked(&plain, j0, 700), chunked(&fresh_plain, j0, 700));
         }
     }
 
