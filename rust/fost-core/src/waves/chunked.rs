@@ -51,7 +51,6 @@ use super::polyphase::Twiddles;
 use crate::error::{FostError, Result};
 use ndarray::{ArrayView1, ArrayView2, ArrayViewMut2};
 use num_complex::Complex64;
-use rayon::prelude::*;
 use rustfft::{Fft, FftPlanner};
 use std::borrow::Cow;
 use std::sync::{Arc, Mutex};
@@ -253,18 +252,13 @@ fn plans(m: usize) -> (Arc<dyn Fft<f64>>, Arc<dyn Fft<f64>>) {
 }
 
 /// Where a transform's result goes: column pointers (first row) and row strides into the
-/// caller's blocks, for the real and (paired) imaginary parts.
+/// caller's blocks, for the real and (paired) imaginary parts. The columns point into blocks
+/// that `fill_into` borrows mutably for the whole call, every active channel its own column.
 #[derive(Clone, Copy)]
 struct Column {
     ptr: *mut f64,
     stride: usize,
 }
-
-// SAFETY: the columns point into blocks that `fill_into` borrows mutably for the whole call;
-// every active channel has its own column, written by the one transform that carries it, so
-// transforms on different threads write disjoint elements and nothing reads them meanwhile.
-unsafe impl Send for Column {}
-unsafe impl Sync for Column {}
 
 /// One transform of a chunk: active channels `a` (and `b`, paired), the `idx`-th unit.
 #[derive(Clone, Copy)]
@@ -463,8 +457,7 @@ impl ChunkedSynthesis {
 
     /// Rows [j0, j0 + rows) of every channel into row-major blocks (rows, width) whose widths
     /// sum to n_ch (rows <= [`Self::chunk`]); every element is written, a zero channel as
-    /// exact zeros. The transforms run on rayon's threads, or serially on a rayon worker
-    /// (an ensemble's run), with the same numbers.
+    /// exact zeros. The transforms run one after another on the caller's thread.
     pub fn fill_into(&self, j0: usize, out: &mut [ArrayViewMut2<f64>]) -> Result<()> {
         let rows = out.first().map_or(0, |b| b.nrows());
         let widths: Vec<usize> = out.iter().map(|b| b.ncols()).collect();
@@ -575,10 +568,9 @@ impl ChunkedSynthesis {
         }
     }
 
-    /// Every unit's transform for rows [j0, j0 + rows) (on rayon's threads unless on a worker
-    /// or one unit), `emit` reading its convolution y_q at those rows and the output chirp
+    /// Every unit's transform for rows [j0, j0 + rows), `emit` reading its convolution y_q at those rows and the output chirp
     /// to multiply them by (module docs).
-    fn run(&self, paired: bool, j0: usize, rows: usize, emit: impl Fn(&Unit, &[Complex64], &[Complex64]) + Sync) {
+    fn run(&self, paired: bool, j0: usize, rows: usize, emit: impl Fn(&Unit, &[Complex64], &[Complex64])) {
         let units = self.units(paired);
         // A rotation serves the units the first chunk's transforms were made for.
         let rotated = self.step > 0 && (paired || !self.paired);
@@ -605,11 +597,10 @@ impl ChunkedSynthesis {
             emit(u, &w.buf[skip..skip + rows], &chirp);
             self.pool().push(w);
         };
-        if super::grid_threads(None) > 1 && units.len() > 1 {
-            units.par_iter().for_each(one);
-        } else {
-            units.iter().for_each(one);
-        }
+        // Serially, on the caller's thread: on rayon's pool the transforms of a chunk cost
+        // 4 to 16 % more CPU of a whole run (waking and spinning workers once per chunk,
+        // `docs/performance.md`), and the runs of an ensemble are parallel already.
+        units.iter().for_each(one);
     }
 
     /// The arc's first bin s0 reduced mod N (module docs).
