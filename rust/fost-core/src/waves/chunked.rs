@@ -519,20 +519,11 @@ impl ChunkedSynthesis {
         if rows > self.chunk {
             return Err(FostError::input("rows", format!("{rows} rows, at most {} per fill", self.chunk)));
         }
-        let mut series = vec![vec![Complex64::new(0.0, 0.0); rows]; self.active()];
+        // Each series collected from its transform's rows (no zeroed buffer filled after).
+        let mut series = vec![Vec::new(); self.active()];
         if rows > 0 {
-            let cols: Vec<Column> =
-                series.iter_mut().map(|s| Column { ptr: s.as_mut_ptr().cast(), stride: 2 }).collect();
             self.run(false, j0, rows, |u, ys, chirp| {
-                let c = cols[u.a];
-                for (q, (z, w)) in ys.iter().zip(chirp).enumerate() {
-                    let v = z * w;
-                    // SAFETY: the series has `rows` complex values (2 rows doubles); q < rows.
-                    unsafe {
-                        *c.ptr.add(2 * q) = v.re;
-                        *c.ptr.add(2 * q + 1) = v.im;
-                    }
-                }
+                series[u.a] = ys.iter().zip(chirp).map(|(z, w)| z * w).collect();
             });
         }
         let mut series = series.into_iter();
@@ -570,7 +561,7 @@ impl ChunkedSynthesis {
 
     /// Every unit's transform for rows [j0, j0 + rows), `emit` reading its convolution y_q at those rows and the output chirp
     /// to multiply them by (module docs).
-    fn run(&self, paired: bool, j0: usize, rows: usize, emit: impl Fn(&Unit, &[Complex64], &[Complex64])) {
+    fn run(&self, paired: bool, j0: usize, rows: usize, mut emit: impl FnMut(&Unit, &[Complex64], &[Complex64])) {
         let units = self.units(paired);
         // A rotation serves the units the first chunk's transforms were made for.
         let rotated = self.step > 0 && (paired || !self.paired);
@@ -588,19 +579,18 @@ impl ChunkedSynthesis {
         } else {
             (Inputs::Shifted { shift: self.shift(j0) }, 0, Cow::Borrowed(&self.chirp_out[..rows]))
         };
-        let one = |u: &Unit| {
-            let mut w = self.pool().pop().unwrap_or_else(|| self.new_work());
+        // Serially, on the caller's thread: on rayon's pool the transforms of a chunk cost
+        // 4 to 16 % more CPU of a whole run (waking and spinning workers once per chunk,
+        // `docs/performance.md`), and the runs of an ensemble are parallel already.
+        let mut w = self.pool().pop().unwrap_or_else(|| self.new_work());
+        for u in &units {
             match &inputs {
                 Inputs::Rotated { r } => self.convolve_rotated(u, *r, &mut w),
                 Inputs::Shifted { shift } => self.convolve(u, shift, &mut w),
             }
             emit(u, &w.buf[skip..skip + rows], &chirp);
-            self.pool().push(w);
-        };
-        // Serially, on the caller's thread: on rayon's pool the transforms of a chunk cost
-        // 4 to 16 % more CPU of a whole run (waking and spinning workers once per chunk,
-        // `docs/performance.md`), and the runs of an ensemble are parallel already.
-        units.iter().for_each(one);
+        }
+        self.pool().push(w);
     }
 
     /// The arc's first bin s0 reduced mod N (module docs).
