@@ -28,6 +28,20 @@
 //! integers), never a large floating-point angle. The chirps independent of j0 (W^{s0 q}
 //! W^{q^2/2} and the transform of b / M) are made once; the FFT buffers are kept between chunks.
 //!
+//! **Rotated transforms.** The inputs of a chunk from j0 are those from 0 times W^{s0 j0}
+//! W^{i j0}. Where G = N / gcd(N, M) divides j0, W^{i j0} = e^{2 pi i i r / M} with the integer
+//! r = (j0 / G) (M / gcd(N, M)) mod M, and by the shift theorem of the DFT (Oppenheim &
+//! Schafer 2010, "Discrete-time signal processing", 3rd ed., table 8.2, property 6) the
+//! inputs' transform is the first chunk's rotated by r bins, X_j0[k] = W^{s0 j0}
+//! X_0[(k - r) mod M]. So the first chunk's transform X_0 of each unit is made once, and a
+//! chunk costs one pointwise product and one inverse FFT instead of two FFTs: rows from any
+//! j0 are rows delta = j0 mod G .. delta + P of the transform from j0 - delta, which holds
+//! P + G - 1 rows (M >= S + P + G - 2). The automatic transform is then the largest 2^a 3^b
+//! <= 3/4 of that power of two (at most M itself) with G <= M / 64 and P >= M / 2 (N = 437400 = 2^3 3^7 5^2:
+//! M = 46656 = 2^6 3^6, G = 75), a given chunk the smallest fast length up to twice the
+//! unrotated one that holds its rows; where none does (N with large prime factors), every
+//! chunk transforms its inputs as above. The phases stay exact integers mod 2N.
+//!
 //! Cost per row and pair: 2 M log M / P with M ~ 2K + P against 2 x 2 M' log M' / P, M' ~ K + P,
 //! for two channels alone, so chunks of P >> K halve the work (the automatic chunk,
 //! [`AUTO_SPAN_FACTOR`]). Without a pair (one active channel, or [`ChunkedSynthesis::analytic`])
@@ -37,8 +51,8 @@ use super::polyphase::Twiddles;
 use crate::error::{FostError, Result};
 use ndarray::{ArrayView1, ArrayView2, ArrayViewMut2};
 use num_complex::Complex64;
-use rayon::prelude::*;
 use rustfft::{Fft, FftPlanner};
+use std::borrow::Cow;
 use std::sync::{Arc, Mutex};
 
 /// Smallest transform chosen automatically (points): chunks of P >= 16384 rows for arcs of
@@ -52,8 +66,20 @@ const MAX_TRANSFORM: usize = 65_536;
 /// The automatic transform is the smallest power of two M >= 4 S (P = M - S + 1 >= 3/4 M rows
 /// per chunk), within [`MIN_TRANSFORM`, `MAX_TRANSFORM`] unless 2 S needs more (P >= M / 2).
 /// Powers of two are the fastest lengths per point; larger M leave the 512 KiB L2 cache and
-/// grow the window with the duration (`docs/performance.md`, Streamed synthesis).
+/// grow the window with the duration (`docs/performance.md`, Streamed synthesis). Where a
+/// length 2^a 3^b no larger than [`ROTATED_SHARE`] of it shares enough factors with N, that
+/// length is taken instead and every chunk's forward transform is a rotation of the first's
+/// (module docs).
 pub const AUTO_SPAN_FACTOR: usize = 4;
+
+/// The rotated transform's largest length, as a fraction (numerator, denominator) of the
+/// power of two above: it holds one transform per pair of channels, so its size is the
+/// memory the rotation costs.
+const ROTATED_SHARE: (usize, usize) = (3, 4);
+
+/// Distinct transform lengths whose plans the process keeps ([`plans`]); past that the cache
+/// starts again (plans in use stay valid: they are reference-counted).
+const PLANS_KEPT: usize = 8;
 
 /// A sea's components, ready to fill any rows [j0, j0 + rows) of all its channels.
 pub struct ChunkedSynthesis {
@@ -67,14 +93,22 @@ pub struct ChunkedSynthesis {
     /// s0 = -(k0 + K - 1); alone, S = K and s0 = k0.
     span: usize,
     paired: bool,
-    /// c_k T_ch(w_k) of the active channels, channel after channel (K each).
+    /// G = N / gcd(N, M): from a start j0 that G divides, the inputs' transform is the first
+    /// chunk's rotated by j0 M / N bins (module docs); 0 where no such G fits the transform.
+    step: usize,
+    /// c_k T_ch(w_k) of the active channels, channel after channel (K each); kept only where
+    /// a fill transforms its inputs (no rotation, or analytic series of a paired sea).
     d: Vec<Complex64>,
+    n_active: usize,
     /// For each channel its index among the active ones (None: identically zero).
     src: Vec<Option<usize>>,
-    /// W^{s0 q} W^{q^2/2}, q < P.
+    /// W^{s0 q} W^{q^2/2}, q < P + G - 1 (P without a rotation).
     chirp_out: Vec<Complex64>,
     /// FFT_M(b) / M, b the chirp W^{-m^2/2} laid out circularly.
     kernel: Vec<Complex64>,
+    /// FFT_M of each transform's inputs at j0 = 0 (the constructor's units: pairs or single
+    /// channels), unit after unit; empty without a rotation.
+    first: Vec<Complex64>,
     fwd: Arc<dyn Fft<f64>>,
     inv: Arc<dyn Fft<f64>>,
     /// e^{2 pi i n / (2N)}, n < 2N.
@@ -101,6 +135,7 @@ impl std::fmt::Debug for ChunkedSynthesis {
             .field("paired", &self.paired)
             .field("chunk", &self.chunk)
             .field("transform", &self.m)
+            .field("rotation_step", &self.step)
             .finish()
     }
 }
@@ -125,33 +160,126 @@ pub fn fast_len(n: usize) -> usize {
     best
 }
 
+/// The numbers 2^a 3^b (5^c too when `fives`) in [lo, hi], increasing.
+fn smooth_lengths(lo: usize, hi: usize, fives: bool) -> Vec<usize> {
+    let mut out = Vec::new();
+    let mut p5 = 1usize;
+    while p5 <= hi {
+        let mut p3 = p5;
+        while p3 <= hi {
+            let mut p2 = p3;
+            while p2 <= hi {
+                if p2 >= lo {
+                    out.push(p2);
+                }
+                p2 *= 2;
+            }
+            p3 *= 3;
+        }
+        if !fives {
+            break;
+        }
+        p5 *= 5;
+    }
+    out.sort_unstable();
+    out
+}
+
+fn gcd(mut a: usize, mut b: usize) -> usize {
+    while b != 0 {
+        (a, b) = (b, a % b);
+    }
+    a
+}
+
+/// The rotation step G = N / gcd(N, M) (module docs).
+fn rotation_step(n_fft: usize, m: usize) -> usize {
+    n_fft / gcd(n_fft, m)
+}
+
+/// The transform M, the rows per fill P and the rotation step G (0: none) for an arc of S
+/// inputs on the grid of N, automatic or for `chunk` rows. A rotated transform needs
+/// M >= S + P + G - 2 (the P rows from any start, rounded down to a multiple of G).
+fn layout(n_fft: usize, span: usize, chunk: Option<usize>) -> (usize, usize, usize) {
+    let fits = |m: usize, p: usize| {
+        let g = rotation_step(n_fft, m);
+        (m + 2 >= span + p + g).then_some(g)
+    };
+    match chunk {
+        Some(p) => {
+            let m_old = fast_len(span + p - 1);
+            smooth_lengths(m_old, 2 * m_old, true)
+                .into_iter()
+                .find_map(|m| fits(m, p).map(|g| (m, p, g)))
+                .unwrap_or((m_old, p, 0))
+        }
+        None => {
+            let cap = MAX_TRANSFORM.max((2 * span).next_power_of_two());
+            let m0 = (AUTO_SPAN_FACTOR * span).next_power_of_two().clamp(MIN_TRANSFORM, cap);
+            // P >= M / 2 rows and G <= M / 64: at most 1/64 of the rows transformed twice.
+            let rotated = |m: usize| {
+                let g = rotation_step(n_fft, m);
+                (64 * g <= m && 2 * (span + g) <= m + 4).then(|| (m, m + 2 - span - g, g))
+            };
+            let lengths = smooth_lengths(m0 / 2, m0, false);
+            let share = m0 / ROTATED_SHARE.1 * ROTATED_SHARE.0;
+            lengths
+                .iter()
+                .rev()
+                .filter(|&&m| m <= share)
+                .chain(lengths.iter().rev())
+                .find_map(|&m| rotated(m))
+                .unwrap_or((m0, m0 + 1 - span, 0))
+        }
+    }
+}
+
+/// The forward and inverse plans of length `m`, from one planner the process keeps (rustfft's
+/// planner caches its plans by length, twiddles included), so that runs after the first reuse
+/// them instead of computing them again.
+fn plans(m: usize) -> (Arc<dyn Fft<f64>>, Arc<dyn Fft<f64>>) {
+    static PLANNER: Mutex<Option<(FftPlanner<f64>, Vec<usize>)>> = Mutex::new(None);
+    let mut guard = PLANNER.lock().unwrap_or_else(|e| e.into_inner());
+    let (planner, lengths) = guard.get_or_insert_with(|| (FftPlanner::new(), Vec::new()));
+    if !lengths.contains(&m) {
+        if lengths.len() == PLANS_KEPT {
+            *planner = FftPlanner::new();
+            lengths.clear();
+        }
+        lengths.push(m);
+    }
+    (planner.plan_fft_forward(m), planner.plan_fft_inverse(m))
+}
+
 /// Where a transform's result goes: column pointers (first row) and row strides into the
-/// caller's blocks, for the real and (paired) imaginary parts.
+/// caller's blocks, for the real and (paired) imaginary parts. The columns point into blocks
+/// that `fill_into` borrows mutably for the whole call, every active channel its own column.
 #[derive(Clone, Copy)]
 struct Column {
     ptr: *mut f64,
     stride: usize,
 }
 
-// SAFETY: the columns point into blocks that `fill_into` borrows mutably for the whole call;
-// every active channel has its own column, written by the one transform that carries it, so
-// transforms on different threads write disjoint elements and nothing reads them meanwhile.
-unsafe impl Send for Column {}
-unsafe impl Sync for Column {}
-
-/// One transform of a chunk: active channels `a` (and `b`, paired).
+/// One transform of a chunk: active channels `a` (and `b`, paired), the `idx`-th unit.
 #[derive(Clone, Copy)]
 struct Unit {
+    idx: usize,
     a: usize,
     b: Option<usize>,
+}
+
+/// How a chunk's transforms get their inputs' transform: rotated by `r` bins from the first
+/// chunk's (the results then times `phase`), or by transforming the inputs times `shift`.
+enum Inputs {
+    Rotated { r: usize },
+    Shifted { shift: Vec<Complex64> },
 }
 
 impl ChunkedSynthesis {
     /// The components w_k = (k0 + k) dw, k < K, of amplitudes `c` (K) and transfer functions
     /// `transfer` (K, n_ch) on the grid of `n_fft` (k0 + K <= n_fft / 2, as
     /// [`super::synthesize_grid`]), for real rows ([`Self::fill_into`]): two active channels per
-    /// transform. `chunk`: rows per fill (None: the rest of a power-of-two transform,
-    /// [`AUTO_SPAN_FACTOR`]).
+    /// transform. `chunk`: rows per fill (None: automatic, [`AUTO_SPAN_FACTOR`]).
     pub fn new(
         c: ArrayView1<Complex64>,
         k0: usize,
@@ -159,7 +287,7 @@ impl ChunkedSynthesis {
         n_fft: usize,
         chunk: Option<usize>,
     ) -> Result<Self> {
-        Self::build(c, k0, transfer, n_fft, chunk, true)
+        Self::build(c, k0, transfer, n_fft, chunk, true, true)
     }
 
     /// As [`Self::new`], for analytic series ([`Self::fill_analytic`]): one channel per
@@ -171,7 +299,21 @@ impl ChunkedSynthesis {
         n_fft: usize,
         chunk: Option<usize>,
     ) -> Result<Self> {
-        Self::build(c, k0, transfer, n_fft, chunk, false)
+        Self::build(c, k0, transfer, n_fft, chunk, false, true)
+    }
+
+    /// As [`Self::new`] (`pairs`) or [`Self::analytic`], every fill transforming its inputs
+    /// (no rotation): the tests' reference.
+    #[cfg(test)]
+    fn unrotated(
+        c: ArrayView1<Complex64>,
+        k0: usize,
+        transfer: ArrayView2<Complex64>,
+        n_fft: usize,
+        chunk: Option<usize>,
+        pairs: bool,
+    ) -> Result<Self> {
+        Self::build(c, k0, transfer, n_fft, chunk, pairs, false)
     }
 
     fn build(
@@ -181,6 +323,7 @@ impl ChunkedSynthesis {
         n_fft: usize,
         chunk: Option<usize>,
         pairs: bool,
+        rotate: bool,
     ) -> Result<Self> {
         let nk = c.len();
         let (nt, nch) = transfer.dim();
@@ -207,29 +350,25 @@ impl ChunkedSynthesis {
                 src.push(None);
             }
         }
-        let paired = pairs && d.len() >= 2 * nk.max(1);
+        let n_active = d.len() / nk.max(1);
+        let paired = pairs && n_active >= 2;
         let span = if paired { 2 * (k0 + nk) - 1 } else { nk.max(1) };
-        let (m, chunk) = match chunk {
-            Some(p) => (fast_len(span + p - 1), p),
-            None => {
-                let cap = MAX_TRANSFORM.max((2 * span).next_power_of_two());
-                let m = (AUTO_SPAN_FACTOR * span).next_power_of_two().clamp(MIN_TRANSFORM, cap);
-                (m, m + 1 - span)
-            }
-        };
+        let (m, chunk, step) = layout(n_fft, span, chunk);
+        let step = if rotate { step } else { 0 };
+        // Rows of each transform: P, and G - 1 more for a start rounded down to a multiple of G.
+        let rows = chunk + step.max(1) - 1;
         let (n, two_n) = (n_fft as u128, 2 * n_fft as u128);
         // e^{2 pi i n / (2N)} for the integer n reduced mod 2N.
         let tw = Twiddles::new(2 * n_fft);
         let at = |e: u128| tw.at((e % two_n) as usize);
         // W^{s0 q} W^{q^2/2} = e^{2 pi i (q^2 + 2 (s0 mod N) q) / (2N)}.
         let s0 = if paired { n - (k0 + nk - 1) as u128 } else { k0 as u128 };
-        let chirp_out = (0..chunk as u128).map(|q| at(q * q + 2 * s0 * q)).collect();
-        let mut planner = FftPlanner::<f64>::new();
-        let (fwd, inv) = (planner.plan_fft_forward(m), planner.plan_fft_inverse(m));
-        // b_m = W^{-m^2/2} at m = 0 .. P-1 (index m) and m = -(S-1) .. -1 (index M + m).
+        let chirp_out = (0..rows as u128).map(|q| at(q * q + 2 * s0 * q)).collect();
+        let (fwd, inv) = plans(m);
+        // b_m = W^{-m^2/2} at m = 0 .. P'-1 (index m) and m = -(S-1) .. -1 (index M + m).
         let mut kernel = vec![Complex64::new(0.0, 0.0); m];
         for (i, b) in kernel.iter_mut().enumerate() {
-            let lag = if i < chunk {
+            let lag = if i < rows {
                 i
             } else if i + span > m {
                 m - i
@@ -242,7 +381,7 @@ impl ChunkedSynthesis {
         fwd.process_with_scratch(&mut kernel, &mut scratch);
         let scale = 1.0 / m as f64;
         kernel.iter_mut().for_each(|z| *z *= scale);
-        Ok(Self {
+        let mut syn = Self {
             n_fft,
             k0,
             nk,
@@ -251,15 +390,36 @@ impl ChunkedSynthesis {
             m,
             span,
             paired,
+            step,
             d,
+            n_active,
             src,
             chirp_out,
             kernel,
+            first: Vec::new(),
             fwd,
             inv,
             tw,
             work: Mutex::new(Vec::new()),
-        })
+        };
+        if step > 0 {
+            // The inputs' transform of every unit at j0 = 0 (shift(0) = W^{i^2/2}).
+            let shift = syn.shift(0);
+            let units = syn.units(syn.paired);
+            let mut first = vec![Complex64::new(0.0, 0.0); units.len() * m];
+            let mut w = syn.new_work();
+            for (u, x) in units.iter().zip(first.chunks_exact_mut(m)) {
+                syn.load(u, &shift, x);
+                syn.fwd.process_with_scratch(x, &mut w.scratch);
+            }
+            syn.first = first;
+            syn.pool().push(w);
+            if !syn.paired {
+                // Every fill then rotates: the components are not needed again.
+                syn.d = Vec::new();
+            }
+        }
+        Ok(syn)
     }
 
     /// Rows filled per call at most.
@@ -282,17 +442,22 @@ impl ChunkedSynthesis {
         self.paired
     }
 
-    /// Numbers held (complex counted as two): the components, chirps and transform, and the FFT
-    /// buffers kept (one per thread that filled at once, once a fill has run).
+    /// Rows between the starts whose inputs' transform is a rotation of the first's
+    /// (N / gcd(N, M)); 0 where every fill transforms its inputs (module docs).
+    pub fn rotation_step(&self) -> usize {
+        self.step
+    }
+
+    /// Numbers held (complex counted as two): the components, chirps and transform, the first
+    /// chunk's transforms, and the FFT buffers kept (one per thread that filled at once).
     pub fn held_len(&self) -> usize {
         let work: usize = self.pool().iter().map(|w| w.buf.len() + w.scratch.len()).sum();
-        2 * (self.d.len() + self.chirp_out.len() + self.kernel.len() + work)
+        2 * (self.d.len() + self.chirp_out.len() + self.kernel.len() + self.first.len() + work)
     }
 
     /// Rows [j0, j0 + rows) of every channel into row-major blocks (rows, width) whose widths
     /// sum to n_ch (rows <= [`Self::chunk`]); every element is written, a zero channel as
-    /// exact zeros. The transforms run on rayon's threads, or serially on a rayon worker
-    /// (an ensemble's run), with the same numbers.
+    /// exact zeros. The transforms run one after another on the caller's thread.
     pub fn fill_into(&self, j0: usize, out: &mut [ArrayViewMut2<f64>]) -> Result<()> {
         let rows = out.first().map_or(0, |b| b.nrows());
         let widths: Vec<usize> = out.iter().map(|b| b.ncols()).collect();
@@ -330,10 +495,9 @@ impl ChunkedSynthesis {
                 ch += 1;
             }
         }
-        let shift = self.shift(j0);
-        self.run(&self.units(self.paired), &shift, |u, buf| {
+        self.run(self.paired, j0, rows, |u, ys, chirp| {
             let (ca, cb) = (cols[u.a], u.b.map(|b| cols[b]));
-            for (q, (z, w)) in buf[..rows].iter().zip(&self.chirp_out).enumerate() {
+            for (q, (z, w)) in ys.iter().zip(chirp).enumerate() {
                 let v = z * w;
                 // SAFETY: q < rows, the rows of the column's block (`Column`).
                 unsafe {
@@ -355,21 +519,11 @@ impl ChunkedSynthesis {
         if rows > self.chunk {
             return Err(FostError::input("rows", format!("{rows} rows, at most {} per fill", self.chunk)));
         }
-        let mut series = vec![vec![Complex64::new(0.0, 0.0); rows]; self.active()];
+        // Each series collected from its transform's rows (no zeroed buffer filled after).
+        let mut series = vec![Vec::new(); self.active()];
         if rows > 0 {
-            let shift = self.shift(j0);
-            let cols: Vec<Column> =
-                series.iter_mut().map(|s| Column { ptr: s.as_mut_ptr().cast(), stride: 2 }).collect();
-            self.run(&self.units(false), &shift, |u, buf| {
-                let c = cols[u.a];
-                for (q, (z, w)) in buf[..rows].iter().zip(&self.chirp_out).enumerate() {
-                    let v = z * w;
-                    // SAFETY: the series has `rows` complex values (2 rows doubles); q < rows.
-                    unsafe {
-                        *c.ptr.add(2 * q) = v.re;
-                        *c.ptr.add(2 * q + 1) = v.im;
-                    }
-                }
+            self.run(false, j0, rows, |u, ys, chirp| {
+                series[u.a] = ys.iter().zip(chirp).map(|(z, w)| z * w).collect();
             });
         }
         let mut series = series.into_iter();
@@ -377,7 +531,7 @@ impl ChunkedSynthesis {
     }
 
     fn active(&self) -> usize {
-        self.d.len() / self.nk.max(1)
+        self.n_active
     }
 
     /// The transforms of a chunk: pairs of consecutive active channels (the last alone when
@@ -385,9 +539,9 @@ impl ChunkedSynthesis {
     fn units(&self, paired: bool) -> Vec<Unit> {
         let na = self.active();
         if paired && self.paired {
-            (0..na.div_ceil(2)).map(|u| Unit { a: 2 * u, b: (2 * u + 1 < na).then_some(2 * u + 1) }).collect()
+            (0..na.div_ceil(2)).map(|u| Unit { idx: u, a: 2 * u, b: (2 * u + 1 < na).then_some(2 * u + 1) }).collect()
         } else {
-            (0..na).map(|a| Unit { a, b: None }).collect()
+            (0..na).map(|a| Unit { idx: a, a, b: None }).collect()
         }
     }
 
@@ -395,25 +549,56 @@ impl ChunkedSynthesis {
         self.work.lock().unwrap_or_else(|e| e.into_inner())
     }
 
-    /// Every unit's transform (on rayon's threads unless on a worker or one unit), `emit`
-    /// reading its convolution y_q (the first rows of the buffer).
-    fn run(&self, units: &[Unit], shift: &[Complex64], emit: impl Fn(&Unit, &[Complex64]) + Sync) {
-        let one = |u: &Unit| {
-            let mut w = self.pool().pop().unwrap_or_else(|| Work {
-                buf: vec![Complex64::new(0.0, 0.0); self.m],
-                scratch: vec![
-                    Complex64::new(0.0, 0.0);
-                    self.fwd.get_inplace_scratch_len().max(self.inv.get_inplace_scratch_len())
-                ],
-            });
-            self.convolve(u, shift, &mut w);
-            emit(u, &w.buf);
-            self.pool().push(w);
-        };
-        if super::grid_threads(None) > 1 && units.len() > 1 {
-            units.par_iter().for_each(one);
+    fn new_work(&self) -> Work {
+        Work {
+            buf: vec![Complex64::new(0.0, 0.0); self.m],
+            scratch: vec![
+                Complex64::new(0.0, 0.0);
+                self.fwd.get_inplace_scratch_len().max(self.inv.get_inplace_scratch_len())
+            ],
+        }
+    }
+
+    /// Every unit's transform for rows [j0, j0 + rows), `emit` reading its convolution y_q at those rows and the output chirp
+    /// to multiply them by (module docs).
+    fn run(&self, paired: bool, j0: usize, rows: usize, mut emit: impl FnMut(&Unit, &[Complex64], &[Complex64])) {
+        let units = self.units(paired);
+        // A rotation serves the units the first chunk's transforms were made for.
+        let rotated = self.step > 0 && (paired || !self.paired);
+        let (inputs, skip, chirp) = if rotated {
+            // j0 = ja + delta, G | ja: the rows delta .. delta + rows of the transform from ja,
+            // whose inputs' transform is the first one rotated by r = ja M / N bins, times
+            // W^{s0 ja} (module docs).
+            let (n, m) = (self.n_fft as u128, self.m as u128);
+            let delta = j0 % self.step;
+            let ja = (j0 - delta) as u128;
+            let r = ((ja / self.step as u128) * (m / gcd(self.n_fft, self.m) as u128) % m) as usize;
+            let phase = self.tw.at((2 * (self.s0() as u128 * (ja % n) % n)) as usize);
+            let chirp: Vec<Complex64> = self.chirp_out[delta..delta + rows].iter().map(|w| w * phase).collect();
+            (Inputs::Rotated { r }, delta, Cow::Owned(chirp))
         } else {
-            units.iter().for_each(one);
+            (Inputs::Shifted { shift: self.shift(j0) }, 0, Cow::Borrowed(&self.chirp_out[..rows]))
+        };
+        // Serially, on the caller's thread: on rayon's pool the transforms of a chunk cost
+        // 4 to 16 % more CPU of a whole run (waking and spinning workers once per chunk,
+        // `docs/performance.md`), and the runs of an ensemble are parallel already.
+        let mut w = self.pool().pop().unwrap_or_else(|| self.new_work());
+        for u in &units {
+            match &inputs {
+                Inputs::Rotated { r } => self.convolve_rotated(u, *r, &mut w),
+                Inputs::Shifted { shift } => self.convolve(u, shift, &mut w),
+            }
+            emit(u, &w.buf[skip..skip + rows], &chirp);
+        }
+        self.pool().push(w);
+    }
+
+    /// The arc's first bin s0 reduced mod N (module docs).
+    fn s0(&self) -> usize {
+        if self.paired {
+            self.n_fft - (self.k0 + self.nk - 1)
+        } else {
+            self.k0
         }
     }
 
@@ -423,7 +608,7 @@ impl ChunkedSynthesis {
         let n = self.n_fft as u64;
         let two_n = 2 * n;
         let step = j0 as u64 % n;
-        let s0 = if self.paired { n - (self.k0 + self.nk - 1) as u64 } else { self.k0 as u64 };
+        let s0 = self.s0() as u64;
         // 2 (s0 + i) j0 mod 2N and i^2 mod 2N.
         let mut lin = 2 * ((s0 as u128 * step as u128) % n as u128) as u64;
         let mut sq = 0u64;
@@ -440,20 +625,22 @@ impl ChunkedSynthesis {
         shift
     }
 
-    /// The inputs E_i W^{i^2/2} of unit `u` (module docs) into `w.buf`, zero-padded to M, and
-    /// their circular convolution with the chirp, by FFT; y_q in `w.buf[..P]`.
-    fn convolve(&self, u: &Unit, shift: &[Complex64], w: &mut Work) {
+    /// The inputs E_i W^{i^2/2} of unit `u` (module docs) into `buf` (M points), zero-padded.
+    fn load(&self, u: &Unit, shift: &[Complex64], buf: &mut [Complex64]) {
         let (nk, zero) = (self.nk, Complex64::new(0.0, 0.0));
         let da = &self.d[u.a * nk..(u.a + 1) * nk];
-        let buf = &mut w.buf;
         if self.paired {
             // Bin k0 + k at index B + k0 + k, bin -(k0 + k) at B - k0 - k, B = k0 + K - 1; the
             // gap between -k0 and k0 and the padding zero.
             let b0 = self.k0 + nk - 1;
-            buf.fill(zero);
             match u.b {
                 Some(b) => {
                     let db = &self.d[b * nk..(b + 1) * nk];
+                    // Indices b0 - k0 + 1 .. b0 + k0 - 1 (the gap) and past the arc stay zero.
+                    if self.k0 > 0 {
+                        buf[b0 + 1 - self.k0..b0 + self.k0].fill(zero);
+                    }
+                    buf[self.span..].fill(zero);
                     for (bin, (x, y)) in (self.k0..).zip(da.iter().zip(db)) {
                         // (d_a + i d_b) / 2 and (conj d_a + i conj d_b) / 2 (module docs).
                         let zp = Complex64::new(0.5 * (x.re - y.im), 0.5 * (x.im + y.re));
@@ -467,6 +654,9 @@ impl ChunkedSynthesis {
                     }
                 }
                 None => {
+                    // Only the bins k0 .. k0 + K - 1 (indices b0 + k0 ..) are non-zero.
+                    buf[..b0 + self.k0].fill(zero);
+                    buf[self.span..].fill(zero);
                     for (bin, x) in (self.k0..).zip(da) {
                         buf[b0 + bin] = x * shift[b0 + bin];
                     }
@@ -478,11 +668,33 @@ impl ChunkedSynthesis {
             }
             buf[self.span..].fill(zero);
         }
-        self.fwd.process_with_scratch(buf, &mut w.scratch);
-        for (b, k) in buf.iter_mut().zip(&self.kernel) {
+    }
+
+    /// The inputs E_i W^{i^2/2} of unit `u` (module docs) into `w.buf`, zero-padded to M, and
+    /// their circular convolution with the chirp, by FFT; y_q in `w.buf[..P]`.
+    fn convolve(&self, u: &Unit, shift: &[Complex64], w: &mut Work) {
+        self.load(u, shift, &mut w.buf);
+        self.fwd.process_with_scratch(&mut w.buf, &mut w.scratch);
+        for (b, k) in w.buf.iter_mut().zip(&self.kernel) {
             *b *= k;
         }
-        self.inv.process_with_scratch(buf, &mut w.scratch);
+        self.inv.process_with_scratch(&mut w.buf, &mut w.scratch);
+    }
+
+    /// The convolution of unit `u` from a start whose inputs' transform is the first chunk's
+    /// rotated by `r` bins, X[k] = X_first[(k - r) mod M] (module docs), into `w.buf`.
+    fn convolve_rotated(&self, u: &Unit, r: usize, w: &mut Work) {
+        let m = self.m;
+        let (lo, hi) = self.first[u.idx * m..(u.idx + 1) * m].split_at(m - r);
+        let (head, tail) = w.buf.split_at_mut(r);
+        let (kh, kt) = self.kernel.split_at(r);
+        for ((b, x), k) in head.iter_mut().zip(hi).zip(kh) {
+            *b = x * k;
+        }
+        for ((b, x), k) in tail.iter_mut().zip(lo).zip(kt) {
+            *b = x * k;
+        }
+        self.inv.process_with_scratch(&mut w.buf, &mut w.scratch);
     }
 }
 
@@ -553,7 +765,9 @@ mod tests {
         let (c, t) = case(nk, 7, &[2, 4], 7);
         let full = synthesize_grid(c.view(), k0, t.view(), n_fft, ns).unwrap();
         let syn = ChunkedSynthesis::new(c.view(), k0, t.view(), n_fft, None).unwrap();
-        assert!(syn.paired() && syn.chunk() >= 3 * (2 * nk + 1) && syn.transform_len() == 1 << 16, "{syn:?}");
+        // M = 46656 = 2^6 3^6 (3/4 of 2^16 at most), G = N / gcd(N, M) = 75 rows.
+        assert!(syn.paired() && syn.transform_len() == 46_656 && syn.rotation_step() == 75, "{syn:?}");
+        assert!(2 * syn.chunk() >= syn.transform_len(), "{syn:?}");
         let got = chunked(&syn, 0, ns);
         let err = max_rel(got.view(), full.view());
         assert!(err < 1e-14, "{err:e}");
@@ -659,6 +873,127 @@ mod tests {
                     }
                 }
             }
+        }
+    }
+
+    /// Rows of every channel, real (`fill_into`) and analytic (`fill_analytic`), from `j0`.
+    fn both(syn: &ChunkedSynthesis, j0: usize, len: usize) -> (Array2<f64>, Vec<Vec<Complex64>>) {
+        let mut analytic = vec![Vec::new(); syn.channels()];
+        let mut j = 0;
+        while j < len {
+            let r = syn.chunk().min(len - j);
+            for (a, part) in analytic.iter_mut().zip(syn.fill_analytic(j0 + j, r).unwrap()) {
+                a.extend(part);
+            }
+            j += r;
+        }
+        (chunked(syn, j0, len), analytic)
+    }
+
+    /// A fill whose inputs' transform is the first chunk's rotated by j0 M / N bins equals the
+    /// fill that transforms its inputs, to 1e-14 of the largest value, real and analytic rows:
+    /// grids whose N shares factors with a fast length (rotation used, starts that are and are
+    /// not multiples of G, past the period) and one that does not (N = 1001 = 7 11 13: no
+    /// automatic rotation, the same code as before; a given chunk may still rotate with
+    /// G = N, its transform at most twice the smallest).
+    #[test]
+    fn rotated_transforms_equal_transformed_inputs() {
+        for (n_fft, k0, nk, rotates) in [
+            (360, 0, 40, true),
+            (1024, 3, 29, true),
+            (145_800, 1, 300, true),
+            (437_400, 2, 600, true),
+            (1001, 1, 499, false),
+        ] {
+            let (c, t) = case(nk, 5, &[3], 0x51_7cc1_b727_220a + n_fft as u64);
+            for chunk in [Some(1), Some(37), Some(300), None] {
+                for pairs in [true, false] {
+                    let make = if pairs { ChunkedSynthesis::new } else { ChunkedSynthesis::analytic };
+                    let rot = make(c.view(), k0, t.view(), n_fft, chunk).unwrap();
+                    let plain = ChunkedSynthesis::unrotated(c.view(), k0, t.view(), n_fft, chunk, pairs).unwrap();
+                    if chunk.is_none() {
+                        assert_eq!(rot.rotation_step() > 0, rotates, "{rot:?}");
+                    }
+                    assert_eq!((plain.rotation_step(), plain.chunk()), (0, rot.chunk()), "{plain:?}");
+                    let g = rot.rotation_step().max(1);
+                    for j0 in [0, 1, g, 3 * g + g / 2, n_fft / 3, 2 * n_fft - 7] {
+                        let len = 320.min(n_fft);
+                        let (got, got_a) = both(&rot, j0, len);
+                        let (want, want_a) = both(&plain, j0, len);
+                        let err = max_rel(got.view(), want.view());
+                        assert!(err < 1e-14, "{rot:?} j0 {j0}: {err:e}");
+                        assert!(got.column(3).iter().all(|&v| v == 0.0));
+                        let scale = want_a.iter().flatten().fold(0.0f64, |m, z| m.max(z.norm()));
+                        for (a, b) in got_a.iter().zip(&want_a) {
+                            assert_eq!(a.len(), b.len());
+                            let e = a.iter().zip(b).fold(0.0f64, |m, (x, y)| m.max((x - y).norm()));
+                            assert!(e < 1e-14 * scale, "{rot:?} j0 {j0}: {e:e}");
+                        }
+                    }
+                }
+            }
+        }
+    }
+
+    /// The automatic layouts of the 1- and 3-hour seas: a 2^a 3^b transform of at most 3/4 of
+    /// the power of two, G = N / gcd(N, M), P = M - S - G + 2 rows (M >= S + P + G - 2).
+    #[test]
+    fn automatic_layouts() {
+        // (N, S): 1 hour paired (K = 2429 from bin 1), 3 hours paired, 3 hours alone (Newman).
+        for (n_fft, span, m, g) in
+            [(145_800, 4859, 23_328, 25), (437_400, 14_579, 46_656, 75), (437_400, 7289, 23_328, 75)]
+        {
+            let (mm, p, gg) = layout(n_fft, span, None);
+            assert_eq!((mm, gg, p), (m, g, m + 2 - span - g), "N {n_fft} S {span}");
+            assert_eq!(rotation_step(n_fft, m), g);
+        }
+        // No length shares enough of N = 1001's factors: the power of two, no rotation.
+        assert_eq!(layout(1001 * 64, 4000, None), (32_768, 32_768 + 1 - 4000, 0));
+        assert_eq!(smooth_lengths(10, 40, true), [10, 12, 15, 16, 18, 20, 24, 25, 27, 30, 32, 36, 40]);
+        assert_eq!(smooth_lengths(10, 40, false), [12, 16, 18, 24, 27, 32, 36]);
+        assert_eq!((gcd(437_400, 46_656), gcd(7, 0), gcd(12, 18)), (5832, 7, 6));
+    }
+
+    /// The process-wide plans: one per length and direction, shared by every sea of that
+    /// length (the same Arc), the right length for seas of different lengths made in turn, and
+    /// still right after the cache starts again; rows from the cached plans equal, bit for bit,
+    /// rows from plans made afresh by a planner of their own.
+    #[test]
+    fn plans_are_cached_by_length() {
+        let (c, t) = case(29, 4, &[], 3);
+        let mut seas = Vec::new();
+        for chunk in [Some(10), Some(200), Some(10), Some(999), Some(200)] {
+            let syn = ChunkedSynthesis::new(c.view(), 3, t.view(), 1024, chunk).unwrap();
+            assert_eq!((syn.fwd.len(), syn.inv.len()), (syn.transform_len(), syn.transform_len()));
+            assert!(syn.fwd.fft_direction() == rustfft::FftDirection::Forward, "{syn:?}");
+            assert!(syn.inv.fft_direction() == rustfft::FftDirection::Inverse, "{syn:?}");
+            seas.push(syn);
+        }
+        assert_ne!(seas[0].transform_len(), seas[1].transform_len());
+        assert!(Arc::ptr_eq(&seas[0].fwd, &seas[2].fwd) && Arc::ptr_eq(&seas[1].inv, &seas[4].inv));
+        let table = synthesize_grid(c.view(), 3, t.view(), 1024, 1024).unwrap();
+        for syn in &seas {
+            let err = max_rel(chunked(syn, 100, 900).view(), table.slice(s![100..1000, ..]));
+            assert!(err < 1e-14, "{syn:?}: {err:e}");
+        }
+        // More lengths than the cache keeps: the plans held stay valid, new ones are right.
+        for m in 0..PLANS_KEPT + 2 {
+            let (f, i) = plans(64 + 2 * m);
+            assert_eq!((f.len(), i.len()), (64 + 2 * m, 64 + 2 * m));
+        }
+        let again = ChunkedSynthesis::new(c.view(), 3, t.view(), 1024, Some(200)).unwrap();
+        let mut fresh = ChunkedSynthesis::new(c.view(), 3, t.view(), 1024, Some(200)).unwrap();
+        let mut planner = FftPlanner::new();
+        (fresh.fwd, fresh.inv) = (planner.plan_fft_forward(fresh.m), planner.plan_fft_inverse(fresh.m));
+        assert!(!Arc::ptr_eq(&fresh.fwd, &again.fwd));
+        // Every fill transforming its inputs: both plans at work in each chunk.
+        let plain = ChunkedSynthesis::unrotated(c.view(), 3, t.view(), 1024, Some(200), true).unwrap();
+        let mut fresh_plain = ChunkedSynthesis::unrotated(c.view(), 3, t.view(), 1024, Some(200), true).unwrap();
+        (fresh_plain.fwd, fresh_plain.inv) = (planner.plan_fft_forward(plain.m), planner.plan_fft_inverse(plain.m));
+        for j0 in [0, 517] {
+            assert_eq!(chunked(&seas[1], j0, 700), chunked(&fresh, j0, 700));
+            assert_eq!(chunked(&again, j0, 700), chunked(&fresh, j0, 700));
+            assert_eq!(chunked(&plain, j0, 700), chunked(&fresh_plain, j0, 700));
         }
     }
 
