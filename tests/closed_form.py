@@ -50,6 +50,22 @@ def kernel(terms, n, t):
     return SimpleNamespace(t=t, values=vals)
 
 
+def sampled_kernel(t, values):
+    """A fost.Kernel of samples (n_t, n, n) on ``t``, exact (no error, no tail, every pair
+    active): what ``fost.fit_state_space`` fits."""
+    n = values.shape[1]
+    z = np.zeros((n, n))
+    return fost.Kernel(
+        t=t,
+        values=values,
+        settings={},
+        error=z,
+        tail=z,
+        tail_exponent=z,
+        active=np.ones((n, n), bool),
+    )
+
+
 def state_space(terms, n):
     """Exact realisation: per term, z = (Re w, Im w), w' = (-beta + i gamma) w + v_j,
     mu_i += p Re w + q Im w."""

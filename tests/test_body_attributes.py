@@ -7,7 +7,7 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from closed_form import hull6, kernel
+from closed_form import hull6, kernel, sampled_kernel
 from ensemble_helpers import moored_hull6
 
 import fost
@@ -21,18 +21,7 @@ def _run(body, radiation="convolution"):
 
 
 def _kernel(terms):
-    """The closed-form kernel as a fost.Kernel (which fost.fit_state_space fits)."""
-    z = np.zeros((6, 6))
-    values = kernel(terms, 6, T_K).values
-    return fost.Kernel(
-        t=T_K,
-        values=values,
-        settings={},
-        error=z,
-        tail=z,
-        tail_exponent=z,
-        active=np.ones((6, 6), bool),
-    )
+    return sampled_kernel(T_K, kernel(terms, 6, T_K).values)
 
 
 def _hull(**kw):

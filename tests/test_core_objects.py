@@ -7,6 +7,7 @@ import pickle
 
 import numpy as np
 import pytest
+from closed_form import sampled_kernel
 
 import fost
 import fost.data
@@ -202,16 +203,7 @@ def test_a_shared_fit_from_its_pole_table_is_the_closed_form():
 def test_a_shared_state_space_pickles_and_saves_by_name(tmp_path):
     t = np.arange(0.0, 40.0 + 1e-9, 0.05)
     vals = (2.0 * np.exp(-0.3 * t) * np.cos(0.9 * t))[:, None, None]
-    z = np.zeros((1, 1))
-    kern = fost.Kernel(
-        t=t,
-        values=vals,
-        settings={},
-        error=z,
-        tail=z,
-        tail_exponent=z,
-        active=np.ones((1, 1), bool),
-    )
+    kern = sampled_kernel(t, vals)
     ss = fost.fit_state_space(kern, method="shared", tol=1e-6)
     assert isinstance(ss, fost.SharedStateSpace) and ss.order == 2 and ss.converged
     assert ss.stat("k_error") == ss.k_error < 1e-6

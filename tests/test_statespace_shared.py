@@ -15,7 +15,7 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from closed_form import hull6_full
+from closed_form import hull6_full, sampled_kernel
 from closed_form import kernel as closed_kernel
 
 import fost
@@ -25,17 +25,7 @@ T_K = np.arange(0.0, 60.0 + 1e-9, 0.05)
 
 
 def _kernel(terms, n):
-    vals = closed_kernel(terms, n, T_K).values
-    z = np.zeros((n, n))
-    return fost.Kernel(
-        t=T_K,
-        values=vals,
-        settings={},
-        error=z,
-        tail=z,
-        tail_exponent=z,
-        active=np.ones((n, n), bool),
-    )
+    return sampled_kernel(T_K, closed_kernel(terms, n, T_K).values)
 
 
 def test_fully_coupled_hull_true_order_and_exact_response():

@@ -853,16 +853,7 @@ mod tests {
                         ChunkedSynthesis::new(c.view(), k0, t.view(), n_fft, chunk).unwrap(),
                         ChunkedSynthesis::analytic(c.view(), k0, t.view(), n_fft, chunk).unwrap(),
                     ] {
-                        let got = chunked(&syn, j0, rows);
-                        let mut analytic = vec![Vec::new(); 3];
-                        let mut j = 0;
-                        while j < rows {
-                            let r = syn.chunk().min(rows - j);
-                            for (a, part) in analytic.iter_mut().zip(syn.fill_analytic(j0 + j, r).unwrap()) {
-                                a.extend(part);
-                            }
-                            j += r;
-                        }
+                        let (got, analytic) = both(&syn, j0, rows);
                         for ch in 0..3 {
                             for q in 0..rows {
                                 let w = want[ch][q];
