@@ -238,17 +238,34 @@ fn layout(n_fft: usize, span: usize, chunk: Option<usize>) -> (usize, usize, usi
 /// planner caches its plans by length, twiddles included), so that runs after the first reuse
 /// them instead of computing them again.
 fn plans(m: usize) -> (Arc<dyn Fft<f64>>, Arc<dyn Fft<f64>>) {
-    static PLANNER: Mutex<Option<(FftPlanner<f64>, Vec<usize>)>> = Mutex::new(None);
-    let mut guard = PLANNER.lock().unwrap_or_else(|e| e.into_inner());
-    let (planner, lengths) = guard.get_or_insert_with(|| (FftPlanner::new(), Vec::new()));
-    if !lengths.contains(&m) {
-        if lengths.len() == PLANS_KEPT {
-            *planner = FftPlanner::new();
-            lengths.clear();
-        }
-        lengths.push(m);
+    static PLANS: PlanCache = PlanCache::new();
+    PLANS.get(m)
+}
+
+/// FFT plans by length, from one planner, for at most [`PLANS_KEPT`] lengths (then it starts
+/// again; plans handed out stay valid, being reference-counted).
+struct PlanCache {
+    inner: Mutex<Option<(FftPlanner<f64>, Vec<usize>)>>,
+}
+
+impl PlanCache {
+    const fn new() -> Self {
+        PlanCache { inner: Mutex::new(None) }
     }
-    (planner.plan_fft_forward(m), planner.plan_fft_inverse(m))
+
+    /// The forward and inverse plans of length `m`.
+    fn get(&self, m: usize) -> (Arc<dyn Fft<f64>>, Arc<dyn Fft<f64>>) {
+        let mut guard = self.inner.lock().unwrap_or_else(|e| e.into_inner());
+        let (planner, lengths) = guard.get_or_insert_with(|| (FftPlanner::new(), Vec::new()));
+        if !lengths.contains(&m) {
+            if lengths.len() == PLANS_KEPT {
+                *planner = FftPlanner::new();
+                lengths.clear();
+            }
+            lengths.push(m);
+        }
+        (planner.plan_fft_forward(m), planner.plan_fft_inverse(m))
+    }
 }
 
 /// Where a transform's result goes: column pointers (first row) and row strides into the
@@ -961,7 +978,14 @@ mod tests {
             seas.push(syn);
         }
         assert_ne!(seas[0].transform_len(), seas[1].transform_len());
-        assert!(Arc::ptr_eq(&seas[0].fwd, &seas[2].fwd) && Arc::ptr_eq(&seas[1].inv, &seas[4].inv));
+        // The cache itself, on an instance of its own (the process-wide one is shared with the
+        // tests running beside this one, which may fill it and start it again at any time).
+        let cache = PlanCache::new();
+        let (m0, m1) = (seas[0].transform_len(), seas[1].transform_len());
+        let (f0, i0) = cache.get(m0);
+        let (f1, _) = cache.get(m1);
+        let (f0b, i0b) = cache.get(m0);
+        assert!(Arc::ptr_eq(&f0, &f0b) && Arc::ptr_eq(&i0, &i0b) && !Arc::ptr_eq(&f0, &f1));
         let table = synthesize_grid(c.view(), 3, t.view(), 1024, 1024).unwrap();
         for syn in &seas {
             let err = max_rel(chunked(syn, 100, 900).view(), table.slice(s![100..1000, ..]));
@@ -969,9 +993,11 @@ mod tests {
         }
         // More lengths than the cache keeps: the plans held stay valid, new ones are right.
         for m in 0..PLANS_KEPT + 2 {
-            let (f, i) = plans(64 + 2 * m);
+            let (f, i) = cache.get(64 + 2 * m);
             assert_eq!((f.len(), i.len()), (64 + 2 * m, 64 + 2 * m));
         }
+        let (f0c, _) = cache.get(m0);
+        assert!(!Arc::ptr_eq(&f0, &f0c) && f0c.len() == m0 && f0.len() == m0);
         let again = ChunkedSynthesis::new(c.view(), 3, t.view(), 1024, Some(200)).unwrap();
         let mut fresh = ChunkedSynthesis::new(c.view(), 3, t.view(), 1024, Some(200)).unwrap();
         let mut planner = FftPlanner::new();
