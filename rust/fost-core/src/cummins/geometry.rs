@@ -15,7 +15,7 @@ pub type V3 = [f64; 3];
 /// 3 x 3 matrix, rows.
 pub type M3 = [[f64; 3]; 3];
 
-/// Rotation matrix R = Rz(psi) Ry(theta) Rx(phi) (sines and cosines from [`sin_cos`], within
+/// Rotation matrix R = Rz(psi) Ry(theta) Rx(phi) (sines and cosines from `super::trig::sin_cos`, within
 /// one ulp of the standard library's, inlined).
 #[inline(always)]
 pub fn rotation(phi: f64, theta: f64, psi: f64) -> M3 {

@@ -32,8 +32,8 @@
 //! W^{i j0}. Where G = N / gcd(N, M) divides j0, W^{i j0} = e^{2 pi i i r / M} with the integer
 //! r = (j0 / G) (M / gcd(N, M)) mod M, and by the shift theorem of the DFT (Oppenheim &
 //! Schafer 2010, "Discrete-time signal processing", 3rd ed., table 8.2, property 6) the
-//! inputs' transform is the first chunk's rotated by r bins, X_j0[k] = W^{s0 j0}
-//! X_0[(k - r) mod M]. So the first chunk's transform X_0 of each unit is made once, and a
+//! inputs' transform is the first chunk's rotated by r bins, X_j0(k) = W^{s0 j0}
+//! X_0((k - r) mod M). So the first chunk's transform X_0 of each unit is made once, and a
 //! chunk costs one pointwise product and one inverse FFT instead of two FFTs: rows from any
 //! j0 are rows delta = j0 mod G .. delta + P of the transform from j0 - delta, which holds
 //! P + G - 1 rows (M >= S + P + G - 2). The automatic transform is then the largest 2^a 3^b
@@ -67,7 +67,7 @@ const MAX_TRANSFORM: usize = 65_536;
 /// per chunk), within [`MIN_TRANSFORM`, `MAX_TRANSFORM`] unless 2 S needs more (P >= M / 2).
 /// Powers of two are the fastest lengths per point; larger M leave the 512 KiB L2 cache and
 /// grow the window with the duration (`docs/performance.md`, Streamed synthesis). Where a
-/// length 2^a 3^b no larger than [`ROTATED_SHARE`] of it shares enough factors with N, that
+/// length 2^a 3^b no larger than `ROTATED_SHARE` of it shares enough factors with N, that
 /// length is taken instead and every chunk's forward transform is a rotation of the first's
 /// (module docs).
 pub const AUTO_SPAN_FACTOR: usize = 4;
