@@ -497,8 +497,8 @@ fn run_linear(
     let mut x = x0;
     let mut xr = vec![0.0; nx];
     let mut next = vec![0.0; lin.single().padded_len()];
-    // [a | -mu | -D v | -C y] at output times (`LinearStep::observe`).
-    let mut obs = vec![0.0; lin.observe().padded_len()];
+    // a, -mu, -D v, -C y at output times (`LinearStep::observe`).
+    let mut obs = vec![0.0; lin.observe().buffer_len()];
     // The forces g_j = r(t_j) (F_exc + F_mean + F_drift + F_const) of `Ctx::eval` (the radiation is in
     // the step matrix) on the half-step grid, a block of steps at a time (a multiple of m, so
     // that no composed step straddles two blocks): step k reads rows 2k and 2k + 1, m steps
@@ -530,14 +530,12 @@ fn run_linear(
                 }
             }
             if k == 0 {
-                lin.shift(&mut x, &gbuf[..n], -1.0);
+                lin.unshift(&mut x, &gbuf[..n]);
             }
         }
         if k % spec.output_every == 0 {
             let g0 = &gbuf[2 * kb * n..(2 * kb + 1) * n];
-            xr.copy_from_slice(&x);
-            lin.shift(&mut xr, g0, 1.0);
-            lin.observe().apply(&x, g0, &mut obs);
+            lin.observe().apply(&x, g0, &mut xr, &mut obs);
             // The components of `Ctx::eval`'s recording (the others are zero here).
             let r = ramp(t, ev.ramp);
             let (exc, fd) = (rows.exc(2 * k), drift.exc(2 * k));
@@ -547,9 +545,10 @@ fn run_linear(
                 w.comp[2][i] = r * constant[i];
             }
             for (c, part) in [(3, 1), (4, 2), (6, 3)] {
-                w.comp[c].copy_from_slice(&obs[part * nn..(part + 1) * nn]);
+                w.comp[c].copy_from_slice(lin.observe().part(&obs, part));
             }
-            rec.record(&sample(k / spec.output_every, t, &xr[..nn], &xr[nn..2 * nn], &obs[..nn], w, rows.eta(2 * k)));
+            let a = lin.observe().part(&obs, 0);
+            rec.record(&sample(k / spec.output_every, t, &xr[..nn], &xr[nn..2 * nn], a, w, rows.eta(2 * k)));
         }
         if k == ns {
             break;

@@ -34,12 +34,18 @@
 //! whose inputs are consecutive rows of the half-step force table, so m steps cost one product
 //! with nx + 2 m n columns instead of m products with nx + 2 n columns.
 //!
-//! Output. What a run records besides X and the forces g is linear in (X, g0) as well: the
-//! acceleration a = A_v X + B_v g0 (the velocity rows of A and B), the radiation force -mu =
-//! -(Cs z + Ds v), the linear damping -D v and the restoring force -C y. With X = X~ + Q2 g0
-//! they are one product of [O | O Q2 + F] with [X~; g0] (O, F: those rows), register-blocked
-//! like the step, instead of a stage evaluation at each output time; the result equals the
-//! stage evaluation to rounding (a test holds them to 1e-12 of each series' largest value).
+//! Output. What a run records besides X and the forces g is read off the rates of `Ctx::eval`
+//! at X = X~ + Q2 g0, whose only non-zero rows are the velocity rows (y and z are y~ and z~,
+//! v = v~ + Q2_v g0), block by block: the radiation force -mu = -(Cs z + Ds v) (the
+//! realisation's output, n x (nz + n)), the linear damping -D v and the restoring force -C y
+//! (nn x nn each, left out when zero), and the acceleration from the equation of motion
+//! M a = g0 - mu - D v - C y (the rate v' of `Ctx::eval`), a = M^-1 (g0 - mu - D v - C y) with
+//! the M^-1 of `System::cols`. Each block is a small product like the step's (register-blocked,
+//! zero columns skipped): O(n nz + nn^2) multiply-adds per output time, 276 on a fully coupled
+//! 6-DOF hull with 16 radiation states, where the same quantities as one product of
+//! [O | O Q2 + F] (4 nn rows, nx + n columns; O, F the rows of A and B that give them) cost 816.
+//! The result equals the stage evaluation to rounding (tests hold them to 1e-12 of each series'
+//! largest value).
 
 use super::system::{Radiation, System};
 use std::sync::{Arc, Mutex};
@@ -79,16 +85,12 @@ pub(crate) struct LinearStep {
     n: usize,
     /// [P | G]: one step.
     single: Product,
-    /// [O | O Q2 + F]: the recorded quantities at output times ([`LinearStep::observe`]).
-    observe: Product,
+    /// The recorded quantities at output times ([`LinearStep::observe`]).
+    observe: Observation,
     /// The m-step composition for output every `output_every` steps, built on demand by
     /// [`LinearStep::composed`].
     p: Vec<f64>,
     g: Vec<f64>,
-    /// The velocity rows (nn .. 2 nn) of Q2 = h/6 B, its only non-zero rows: nn x n, row-major.
-    q2v: Vec<f64>,
-    /// nn = n + m, the first velocity row.
-    nn: usize,
     /// The m-step products made so far, by output interval: built once per prepared system
     /// and interval, shared by all its runs (an ensemble's included).
     composed: Mutex<Vec<(usize, Option<Arc<Composed>>)>>,
@@ -189,9 +191,8 @@ impl LinearStep {
             }
         }
         let single = Product::new(nx, &[&p, &g], &[nx, 2 * n]);
-        let q2v = q2[nn * n..2 * nn * n].to_vec();
         debug_assert!(q2.iter().enumerate().all(|(k, &q)| q == 0.0 || (nn * n..2 * nn * n).contains(&k)));
-        let observe = observation(sys, ss.as_ref(), &a, &b, &q2, nx);
+        let observe = Observation::new(sys, ss.as_ref(), &q2[nn * n..2 * nn * n]);
         // Per stage: the realisation's rates, the acceleration M^-1 (g - C y - D v) over its
         // non-zero columns, the force sum and the stage's state combination.
         let rates = match &s.radiation {
@@ -200,7 +201,7 @@ impl LinearStep {
         };
         let stage_madds = 4 * (rates + nn * (sys.active_force.len() + sys.active_state.len()) + n + 2 * nx);
         let composed = Mutex::new(Vec::new());
-        Some(LinearStep { nx, n, single, observe, p, g, q2v, nn, composed, stage_madds, always: false })
+        Some(LinearStep { nx, n, single, observe, p, g, composed, stage_madds, always: false })
     }
 
     /// Whether the closed form is the cheaper loop for output every `every` steps: its products
@@ -218,10 +219,8 @@ impl LinearStep {
         CLOSED_NS_PER_MADD * closed <= STAGE_NS_PER_STEP + STAGE_NS_PER_MADD * self.stage_madds as f64
     }
 
-    /// The recorded quantities at an output time from the shifted state X~ and the force g0
-    /// (module docs, "Output"): out[..OBSERVED * nn] = [a | -mu | -D v | -C y] (the last three
-    /// as the `radiation`, `linear_damping` and `restoring` components, n + m each).
-    pub(crate) fn observe(&self) -> &Product {
+    /// The observation at output times (module docs, "Output"; [`Observation::apply`]).
+    pub(crate) fn observe(&self) -> &Observation {
         &self.observe
     }
 
@@ -258,16 +257,13 @@ impl LinearStep {
         Some((m, Product::new(nx, &parts, &widths)))
     }
 
-    /// x += sign Q2 g0: from the state X to the shifted state X~ (sign -1) and back (+1).
-    pub(crate) fn shift(&self, x: &mut [f64], g0: &[f64], sign: f64) {
-        let n = self.n;
-        for (xi, row) in x[self.nn..2 * self.nn].iter_mut().zip(self.q2v.chunks_exact(n)) {
-            let mut s = 0.0;
-            for j in 0..n {
-                s += row[j] * g0[j];
-            }
-            *xi += sign * s;
-        }
+    /// x -= Q2 g0: from the state X to the shifted state X~ (once per run; the way back at
+    /// output times is [`Observation::apply`]'s).
+    pub(crate) fn unshift(&self, x: &mut [f64], g0: &[f64]) {
+        let o = &self.observe;
+        let mut dv = vec![0.0; o.shift.padded_len()];
+        o.shift.apply(g0, &[], &mut dv);
+        x[o.nn..2 * o.nn].iter_mut().zip(&dv).for_each(|(xi, d)| *xi -= d);
     }
 
     /// State size nx (the length of X).
@@ -534,47 +530,118 @@ impl Product {
     }
 }
 
-/// Rows of the observation in [`LinearStep::observe`], in blocks of nn = n + m.
-pub(crate) const OBSERVED: usize = 4;
+/// The recorded quantities of [`LinearStep::observe`] at an output time, block by block
+/// (module docs, "Output"): each block a [`Product`] over its own non-zero columns, a block that
+/// is identically zero (no radiation, D = 0 or C = 0) left out.
+#[derive(Debug)]
+pub(crate) struct Observation {
+    /// n hull DOFs and nn = n + m coordinates.
+    n: usize,
+    nn: usize,
+    /// Padded length of each block of the output buffer (nn rounded up to [`LANES`]).
+    ld: usize,
+    /// The velocity rows of Q2 (nn x n) on g0: v - v~.
+    shift: Product,
+    /// -[Ds | Cs] (n rows) on [v; z] = X[nn..] (the columns of the extra velocities zero): -mu.
+    radiation: Option<Product>,
+    /// -D on v and -C on y (nn x nn each).
+    damping: Option<Product>,
+    restoring: Option<Product>,
+    /// M^-1 (nn x nn) on the force sum g0 - mu - D v - C y.
+    minv: Product,
+}
 
-/// The observation [O | O Q2 + F] of [`LinearStep::observe`]: with X = X~ + Q2 g0, every
-/// recorded quantity is linear in (X, g0), out = O X + F g0, read off the rates of
-/// `Ctx::eval`: a = A_v X + B_v g0 (the velocity rows of A and B), mu = Cs z + Ds v (the
-/// realisation's output, n rows; rows n .. nn zero), D v and C y, the last three negated.
-fn observation(
-    sys: &System,
-    ss: Option<&crate::cummins::statespace::DenseRealisation>,
-    a: &[f64],
-    b: &[f64],
-    q2: &[f64],
-    nx: usize,
-) -> Product {
-    let (n, nn) = (sys.spec.n, sys.size());
-    let rows = OBSERVED * nn;
-    let mut o = vec![0.0; rows * nx];
-    let mut f = vec![0.0; rows * n];
-    for i in 0..nn {
-        o[i * nx..(i + 1) * nx].copy_from_slice(&a[(nn + i) * nx..(nn + i + 1) * nx]);
-        f[i * n..(i + 1) * n].copy_from_slice(&b[(nn + i) * n..(nn + i + 1) * n]);
-        for j in 0..nn {
-            o[(2 * nn + i) * nx + nn + j] = -sys.dense_d[i * nn + j];
-            o[(3 * nn + i) * nx + j] = -sys.dense_c[i * nn + j];
+/// Blocks of the output buffer of [`Observation::apply`], each [`Observation`]`::ld` long:
+/// a, -mu, -D v, -C y (read by [`Observation::part`]), then the force sum and v - v~.
+const BLOCKS: usize = 6;
+
+impl Observation {
+    /// The blocks of `sys` with the realisation `ss` (dense) and the velocity rows `q2v` of Q2
+    /// (nn x n, row-major).
+    fn new(sys: &System, ss: Option<&crate::cummins::statespace::DenseRealisation>, q2v: &[f64]) -> Self {
+        let (n, nn) = (sys.spec.n, sys.size());
+        let neg = |m: &[f64]| m.iter().map(|x| -x).collect::<Vec<f64>>();
+        let square = |m: &[f64]| {
+            Some(m).filter(|m| m.iter().any(|&x| x != 0.0)).map(|m| Product::with_rows(nn, nn, &[&neg(m)], &[nn]))
+        };
+        let radiation = ss.map(|d| {
+            // -[Ds | 0 | Cs]: n rows on [v (nn); z (nz)].
+            let w = nn + d.nz;
+            let mut m = vec![0.0; n * w];
+            for i in 0..n {
+                for j in 0..n {
+                    m[i * w + j] = -d.d[i * n + j];
+                }
+                for j in 0..d.nz {
+                    m[i * w + nn + j] = -d.c[i * d.nz + j];
+                }
+            }
+            Product::with_rows(n, w, &[&m], &[w])
+        });
+        // M^-1: the first nn columns of `sys.cols` (column-major), row-major here.
+        let minv: Vec<f64> = (0..nn * nn).map(|k| sys.cols[(k % nn) * nn + k / nn]).collect();
+        Observation {
+            n,
+            nn,
+            ld: nn.div_ceil(LANES) * LANES,
+            shift: Product::with_rows(nn, n, &[q2v], &[n]),
+            radiation,
+            damping: square(&sys.dense_d),
+            restoring: square(&sys.dense_c),
+            minv: Product::with_rows(nn, nn, &[&minv], &[nn]),
         }
     }
-    if let Some(d) = ss {
-        for i in 0..n {
-            for j in 0..n {
-                o[(nn + i) * nx + nn + j] = -d.d[i * n + j];
-            }
-            for j in 0..d.nz {
-                o[(nn + i) * nx + 2 * nn + j] = -d.c[i * d.nz + j];
-            }
-        }
+
+    /// Length of the output buffer of [`Observation::apply`] (zeroed once by the caller).
+    pub(crate) fn buffer_len(&self) -> usize {
+        BLOCKS * self.ld
     }
-    // [O | O Q2 + F] on the shifted state.
-    let oq2 = matmul(&o, q2, nx, n);
-    f.iter_mut().zip(&oq2).for_each(|(fi, qi)| *fi += qi);
-    Product::with_rows(rows, nx, &[&o, &f], &[nx, n])
+
+    /// Multiply-adds of one [`Observation::apply`].
+    fn madds(&self) -> usize {
+        let blocks = [Some(&self.shift), self.radiation.as_ref(), self.damping.as_ref(), self.restoring.as_ref()];
+        blocks.iter().flatten().map(|p| p.madds()).sum::<usize>() + self.minv.madds()
+    }
+
+    /// From the shifted state X~ (`xs`) and the force g0 at an output time: the state
+    /// X = X~ + Q2 g0 into `x`, and a, -mu, -D v, -C y into `out` ([`Observation::part`] 0 to 3;
+    /// `out` is [`Observation::buffer_len`] long and was zeroed once: the parts of absent
+    /// blocks stay zero).
+    #[inline(always)]
+    pub(crate) fn apply(&self, xs: &[f64], g0: &[f64], x: &mut [f64], out: &mut [f64]) {
+        let (n, nn, ld) = (self.n, self.nn, self.ld);
+        let (acc, rest) = out.split_at_mut(ld);
+        let (mu, rest) = rest.split_at_mut(ld);
+        let (dv, rest) = rest.split_at_mut(ld);
+        let (cy, rest) = rest.split_at_mut(ld);
+        let (f, dq) = rest.split_at_mut(ld);
+        // v = v~ + Q2_v g0 (y = y~, z = z~).
+        self.shift.apply(g0, &[], dq);
+        x.copy_from_slice(xs);
+        x[nn..2 * nn].iter_mut().zip(&dq[..nn]).for_each(|(xi, d)| *xi += d);
+        if let Some(p) = &self.radiation {
+            p.apply(&x[nn..], &[], mu);
+        }
+        if let Some(p) = &self.damping {
+            p.apply(&x[nn..2 * nn], &[], dv);
+        }
+        if let Some(p) = &self.restoring {
+            p.apply(&x[..nn], &[], cy);
+        }
+        // The force sum of the equation of motion, g0 (hull rows only) - mu - D v - C y.
+        for i in 0..nn {
+            let g = if i < n { g0[i] } else { 0.0 };
+            f[i] = g + mu[i] + dv[i] + cy[i];
+        }
+        self.minv.apply(f, &[], acc);
+    }
+
+    /// Part k of the output of [`Observation::apply`] (nn entries): 0 the acceleration a, 1 the
+    /// `radiation` component -mu (rows n .. nn zero), 2 `linear_damping` -D v, 3 `restoring`
+    /// -C y.
+    pub(crate) fn part<'a>(&self, out: &'a [f64], k: usize) -> &'a [f64] {
+        &out[k * self.ld..k * self.ld + self.nn]
+    }
 }
 
 /// c I (n x n, row-major).
