@@ -667,3 +667,216 @@ fn matmul(l: &[f64], r: &[f64], k: usize, c: usize) -> Vec<f64> {
     }
     out
 }
+
+#[cfg(test)]
+mod tests {
+    use super::super::{run, Forcing, Radiation, RunSpec, StateSpaceRadiation, System, SystemSpec};
+    use nalgebra::{DMatrix, DVector};
+    use ndarray::Array2;
+
+    /// Which blocks of the observation the test system has.
+    #[derive(Clone, Copy)]
+    struct Blocks {
+        radiation: bool,
+        /// The realisation's direct term Ds.
+        direct: bool,
+        damping: bool,
+        restoring: bool,
+    }
+
+    const ALL: Blocks = Blocks { radiation: true, direct: true, damping: true, restoring: true };
+
+    /// A fully coupled linear system of 6 hull DOFs and `m` extra coordinates (mass, damping
+    /// and stiffness coupled between all of them, the hull's surge free), with the blocks
+    /// `b`: a realisation of 5 modes and a real pole read and driven by all DOFs (dense Bs and
+    /// Cs, like a shared realisation) and, with `b.direct`, a coupled Ds.
+    fn system(m: usize, b: Blocks, dt: f64) -> System {
+        let (n, nn) = (6, 6 + m);
+        let f = |i: usize, j: usize, s: f64| ((i * 7 + j * 3) as f64 * s).sin();
+        let sym =
+            |d: f64, o: f64, s: f64| {
+                Array2::from_shape_fn((nn, nn), move |(i, j)| {
+                    if i == j {
+                        d * (1.0 + i as f64)
+                    } else {
+                        o * f(i.min(j), i.max(j), s)
+                    }
+                })
+            };
+        let mass = sym(1e3, 20.0, 0.7);
+        let damping = if b.damping { sym(50.0, 5.0, 1.3) } else { Array2::zeros((nn, nn)) };
+        let mut stiffness = if b.restoring { sym(4e3, 100.0, 2.1) } else { Array2::zeros((nn, nn)) };
+        stiffness.row_mut(0).fill(0.0);
+        stiffness.column_mut(0).fill(0.0);
+        let radiation = if b.radiation {
+            let (modes, nz) = (5, 11);
+            let mut a = Array2::zeros((nz, nz));
+            for k in 0..modes {
+                let (s, w) = (0.2 + 0.1 * (k % 3) as f64, 0.8 + 0.3 * (k % 4) as f64);
+                a[[2 * k, 2 * k]] = -s;
+                a[[2 * k, 2 * k + 1]] = -w;
+                a[[2 * k + 1, 2 * k]] = w;
+                a[[2 * k + 1, 2 * k + 1]] = -s;
+            }
+            a[[nz - 1, nz - 1]] = -0.5;
+            let bs = Array2::from_shape_fn((nz, n), |(r, j)| f(r, j, 0.9));
+            let cs = Array2::from_shape_fn((n, nz), |(i, r)| 100.0 * f(r, i, 1.7));
+            let ds = Array2::from_shape_fn((n, n), |(i, j)| if b.direct { 3.0 * f(i, j, 0.3) + 4.0 } else { 0.0 });
+            Radiation::StateSpace(StateSpaceRadiation::new(a.view(), bs.view(), cs.view(), ds.view()).unwrap())
+        } else {
+            Radiation::None
+        };
+        System::new(SystemSpec {
+            n,
+            mass,
+            damping,
+            stiffness,
+            quadratic_damping: None,
+            radiation,
+            origins: vec![],
+            springs: vec![],
+            catenaries: vec![],
+            connectors: vec![],
+            constant_force: vec![10.0, 0.0, -20.0, 0.0, 5.0, 0.0],
+            loads: vec![],
+            dt,
+        })
+        .unwrap()
+    }
+
+    /// The largest |x|.
+    fn largest<'a>(x: impl IntoIterator<Item = &'a f64>) -> f64 {
+        x.into_iter().fold(0.0_f64, |m, v| m.max(v.abs()))
+    }
+
+    /// The observation of shifted states X~ and forces g0 equals the equations it stands for
+    /// (module docs, "Output"), formed here with nalgebra from the system's matrices: v = v~ +
+    /// (h/6) M^-1 [g0; 0] (Q2 = h/6 B), -mu = -(Cs z + Ds v), -D v, -C y and a = M^-1 (g0 - mu -
+    /// D v - C y), to 1e-12 of each quantity's largest value over the samples; y and z pass
+    /// unchanged (bit for bit), and the parts of absent blocks are exact zeros. On systems with
+    /// every block (mass coupling, D, C, a realisation with Ds, two extra coordinates) and with
+    /// some left out.
+    #[test]
+    fn observation_equals_the_equations_of_motion() {
+        let none = Blocks { radiation: false, direct: false, damping: false, restoring: false };
+        let cases = [
+            (2, ALL),
+            (0, ALL),
+            (3, Blocks { direct: false, damping: false, ..ALL }),
+            (1, Blocks { restoring: false, ..ALL }),
+            (2, none),
+            (0, Blocks { restoring: true, ..none }),
+        ];
+        for (case, &(m, b)) in cases.iter().enumerate() {
+            let (n, nn, h) = (6, 6 + m, 0.05);
+            let sys = system(m, b, h);
+            let lin = sys.linear.as_ref().expect("linear");
+            let obs = lin.observe();
+            let spec = &sys.spec;
+            let mat = |a: &Array2<f64>| DMatrix::from_fn(a.nrows(), a.ncols(), |i, j| a[[i, j]]);
+            let (mass, dmp, stf) = (mat(&spec.mass), mat(&spec.damping), mat(&spec.stiffness));
+            let minv = mass.clone().try_inverse().unwrap();
+            let dense = match &spec.radiation {
+                Radiation::StateSpace(ss) => Some(ss.dense()),
+                _ => None,
+            };
+            let nz = dense.as_ref().map_or(0, |d| d.nz);
+            let nx = 2 * nn + nz;
+            let mut seed = 7u64 + case as u64;
+            let mut u = || {
+                seed = seed.wrapping_mul(6_364_136_223_846_793_005).wrapping_add(1_442_695_040_888_963_407);
+                (seed >> 11) as f64 / (1u64 << 53) as f64 - 0.5
+            };
+            // Per quantity (v, a, -mu, -D v, -C y): the expected and the observed values.
+            let (mut want, mut got): (Vec<Vec<f64>>, Vec<Vec<f64>>) = (vec![vec![]; 5], vec![vec![]; 5]);
+            let mut buf = vec![0.0; obs.buffer_len()];
+            let mut x = vec![0.0; nx];
+            for _ in 0..50 {
+                let xs: Vec<f64> = (0..nx).map(|k| if k < nn { 0.5 * u() } else { 2.0 * u() }).collect();
+                let g0: Vec<f64> = (0..n).map(|_| 1e4 * u()).collect();
+                obs.apply(&xs, &g0, &mut x, &mut buf);
+                let gext = DVector::from_fn(nn, |i, _| if i < n { g0[i] } else { 0.0 });
+                let v = DVector::from_fn(nn, |i, _| xs[nn + i]) + &minv * &gext * (h / 6.0);
+                let y = DVector::from_fn(nn, |i, _| xs[i]);
+                let mut mu = DVector::zeros(nn);
+                if let Some(d) = &dense {
+                    for i in 0..n {
+                        mu[i] = (0..nz).map(|r| d.c[i * nz + r] * xs[2 * nn + r]).sum::<f64>()
+                            + (0..n).map(|j| d.d[i * n + j] * v[j]).sum::<f64>();
+                    }
+                }
+                let (dv, cy) = (&dmp * &v, &stf * &y);
+                let a = &minv * (&gext - &mu - &dv - &cy);
+                assert_eq!(&x[..nn], &xs[..nn], "case {case}: y");
+                assert_eq!(&x[2 * nn..], &xs[2 * nn..], "case {case}: z");
+                want[0].extend(v.iter());
+                got[0].extend(&x[nn..2 * nn]);
+                for (k, e) in [a, -mu, -dv, -cy].iter().enumerate() {
+                    want[k + 1].extend(e.iter());
+                    got[k + 1].extend(obs.part(&buf, k));
+                }
+            }
+            let names = ["v", "a", "radiation", "linear_damping", "restoring"];
+            for (k, name) in names.iter().enumerate() {
+                let scale = largest(&want[k]);
+                let diff = largest(&want[k].iter().zip(&got[k]).map(|(p, q)| p - q).collect::<Vec<f64>>());
+                assert!(diff <= 1e-12 * scale, "case {case}, {name}: {diff:e} of {scale:e}");
+                let absent = match k {
+                    2 => !b.radiation,
+                    3 => !b.damping,
+                    4 => !b.restoring,
+                    _ => false,
+                };
+                if absent {
+                    assert!(got[k].iter().all(|&q| q == 0.0), "case {case}, {name}: not zero");
+                } else {
+                    assert!(scale > 0.0, "case {case}, {name}: nothing compared");
+                }
+            }
+            // The extra coordinates feel no radiation force.
+            for s in got[2].chunks_exact(nn) {
+                assert!(s[n..].iter().all(|&q| q == 0.0), "case {case}");
+            }
+        }
+    }
+
+    /// A whole closed-form run (output every step and every 7, which composes seven steps)
+    /// gives the four-stage RK4 answer to 1e-12 of each series' largest value in every series,
+    /// on systems with extra coordinates, with every block and with some left out (ramp, mean
+    /// and constant forces, an arbitrary excitation).
+    #[test]
+    fn closed_form_run_with_extra_coordinates_equals_the_stages() {
+        let (n, dt, steps) = (6, 0.05, 1200);
+        let exc = Array2::from_shape_fn((2 * steps + 1, n), |(j, i)| {
+            1e3 * (0.37 * j as f64 * dt * (1.0 + 0.2 * i as f64)).sin()
+        });
+        let mean = [1.0, 2.0, 3.0, 4.0, 5.0, 6.0];
+        let forcing = Forcing::table(exc.view(), ndarray::ArrayView1::from(&[]), &mean);
+        for (m, b) in [(2, ALL), (3, Blocks { direct: false, damping: false, ..ALL })] {
+            for every in [1, 7] {
+                let mut closed = system(m, b, dt);
+                closed.linear.as_mut().unwrap().always = true;
+                let nn = 6 + m;
+                let y0: Vec<f64> = (0..nn).map(|i| 0.01 * (i as f64 - 2.0)).collect();
+                let rs =
+                    RunSpec { n_steps: steps, output_every: every, y0, v0: vec![0.02; nn], ramp: 10.0, history: None };
+                let fast = run(&closed, &forcing, &rs, &|| false).unwrap();
+                let mut staged = closed;
+                staged.linear = None;
+                let slow = run(&staged, &forcing, &rs, &|| false).unwrap();
+                let close = |x: &Array2<f64>, y: &Array2<f64>, what: &str| {
+                    let scale = largest(y.iter());
+                    let diff = x.iter().zip(y.iter()).fold(0.0_f64, |d, (p, q)| d.max((p - q).abs()));
+                    assert!(diff <= 1e-12 * scale.max(1e-300), "m {m}, every {every}, {what}: {diff:e} of {scale:e}");
+                };
+                close(&fast.y, &slow.y, "y");
+                close(&fast.v, &slow.v, "v");
+                close(&fast.a, &slow.a, "a");
+                for ((name, p), (_, q)) in fast.forces.iter().zip(&slow.forces) {
+                    close(p, q, name);
+                }
+                assert!(largest(fast.y.iter()) > 1e-2, "the run moved");
+            }
+        }
+    }
+}
