@@ -58,6 +58,9 @@ const LANES: usize = 8;
 #[cfg(target_arch = "x86_64")]
 const AVX_GROUP: usize = 6;
 
+/// Accumulator sets of [`Product::apply_narrow`]: three chains hide the latency of the additions.
+const NARROW_SETS: usize = 3;
+
 /// Largest number of steps composed into one product (the matrix has nx + 2 m n columns).
 const MAX_STEPS: usize = 16;
 
@@ -367,6 +370,74 @@ impl Product {
         self.active_input.iter().for_each(|&j| madd(j, g[j - self.nx]));
     }
 
+    /// out[..LANES] = M x for a product of at most [`LANES`] rows and no input columns (the
+    /// blocks of [`Observation`]): the columns go to [`NARROW_SETS`] accumulators in turn, so
+    /// that successive additions do not wait on each other (one chunk of rows is one chain of
+    /// dependent additions in [`Product::apply`]), and the sets are summed in a fixed order at
+    /// the end. Separate multiply and add; the AVX and portable loops give identical results.
+    #[inline(always)]
+    pub(crate) fn apply_narrow(&self, x: &[f64], out: &mut [f64]) {
+        debug_assert!(self.ld == LANES && self.active_input.is_empty());
+        #[cfg(target_arch = "x86_64")]
+        if std::arch::is_x86_feature_detected!("avx") {
+            // SAFETY: the CPU supports AVX, checked just above.
+            return unsafe { self.apply_narrow_avx(x, out) };
+        }
+        let mut acc = [[0.0; LANES]; NARROW_SETS];
+        let mut groups = self.active_state.chunks_exact(NARROW_SETS);
+        let madd = |a: &mut [f64; LANES], j: usize| {
+            for l in 0..LANES {
+                a[l] += self.mat[j][l] * x[j];
+            }
+        };
+        for grp in &mut groups {
+            for (a, &j) in acc.iter_mut().zip(grp) {
+                madd(a, j);
+            }
+        }
+        for (a, &j) in acc.iter_mut().zip(groups.remainder()) {
+            madd(a, j);
+        }
+        for l in 0..LANES {
+            out[l] = acc[0][l] + acc[1][l] + acc[2][l];
+        }
+    }
+
+    /// [`Product::apply_narrow`] with the accumulators in AVX registers (two per set).
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx")]
+    unsafe fn apply_narrow_avx(&self, x: &[f64], out: &mut [f64]) {
+        use std::arch::x86_64::{
+            __m256d, _mm256_add_pd, _mm256_loadu_pd, _mm256_mul_pd, _mm256_set1_pd, _mm256_setzero_pd, _mm256_storeu_pd,
+        };
+        #[inline(always)]
+        fn madd(a: &mut [__m256d; 2], c: &[f64; LANES], s: f64) {
+            // SAFETY: AVX is enabled in the only caller; a chunk holds 8 doubles (two
+            // unaligned 4-lane loads).
+            unsafe {
+                let s = _mm256_set1_pd(s);
+                let (lo, hi) = (_mm256_loadu_pd(c.as_ptr()), _mm256_loadu_pd(c.as_ptr().add(4)));
+                a[0] = _mm256_add_pd(a[0], _mm256_mul_pd(lo, s));
+                a[1] = _mm256_add_pd(a[1], _mm256_mul_pd(hi, s));
+            }
+        }
+        let mut acc = [[_mm256_setzero_pd(); 2]; NARROW_SETS];
+        let mut groups = self.active_state.chunks_exact(NARROW_SETS);
+        for grp in &mut groups {
+            for (a, &j) in acc.iter_mut().zip(grp) {
+                madd(a, &self.mat[j], x[j]);
+            }
+        }
+        for (a, &j) in acc.iter_mut().zip(groups.remainder()) {
+            madd(a, &self.mat[j], x[j]);
+        }
+        for h in 0..2 {
+            let sum = _mm256_add_pd(_mm256_add_pd(acc[0][h], acc[1][h]), acc[2][h]);
+            // SAFETY: `out` holds at least LANES doubles.
+            unsafe { _mm256_storeu_pd(out.as_mut_ptr().add(4 * h), sum) };
+        }
+    }
+
     #[inline(always)]
     fn column<const C: usize>(&self, j: usize) -> &[[f64; LANES]; C] {
         self.mat[j * C..(j + 1) * C].try_into().expect("C chunks per column")
@@ -615,25 +686,33 @@ impl Observation {
         let (dv, rest) = rest.split_at_mut(ld);
         let (cy, rest) = rest.split_at_mut(ld);
         let (f, dq) = rest.split_at_mut(ld);
+        // One chunk of rows (nn <= 8, one body with its tanks) takes the narrow product.
+        let mul = |p: &Product, x: &[f64], out: &mut [f64]| {
+            if ld == LANES {
+                p.apply_narrow(x, out)
+            } else {
+                p.apply(x, &[], out)
+            }
+        };
         // v = v~ + Q2_v g0 (y = y~, z = z~).
-        self.shift.apply(g0, &[], dq);
+        mul(&self.shift, g0, dq);
         x.copy_from_slice(xs);
         x[nn..2 * nn].iter_mut().zip(&dq[..nn]).for_each(|(xi, d)| *xi += d);
         if let Some(p) = &self.radiation {
-            p.apply(&x[nn..], &[], mu);
+            mul(p, &x[nn..], mu);
         }
         if let Some(p) = &self.damping {
-            p.apply(&x[nn..2 * nn], &[], dv);
+            mul(p, &x[nn..2 * nn], dv);
         }
         if let Some(p) = &self.restoring {
-            p.apply(&x[..nn], &[], cy);
+            mul(p, &x[..nn], cy);
         }
         // The force sum of the equation of motion, g0 (hull rows only) - mu - D v - C y.
         for i in 0..nn {
             let g = if i < n { g0[i] } else { 0.0 };
             f[i] = g + mu[i] + dv[i] + cy[i];
         }
-        self.minv.apply(f, &[], acc);
+        mul(&self.minv, f, acc);
     }
 
     /// Part k of the output of [`Observation::apply`] (nn entries): 0 the acceleration a, 1 the
@@ -878,5 +957,75 @@ mod tests {
                 assert!(largest(fast.y.iter()) > 1e-2, "the run moved");
             }
         }
+    }
+}
+
+/// Timing of the observation (run by hand: `cargo test --release -p fost-core observation_cost
+/// -- --ignored --nocapture`): ns per output time on a fully coupled 6-DOF system with 16 dense
+/// radiation states, block by block, against a dense product of the 4 nn x (nx + n) shape of
+/// one-piece observation [O | O Q2 + F] (random entries: its cost does not depend on them).
+#[cfg(test)]
+mod cost {
+    use super::super::{Radiation, StateSpaceRadiation, System, SystemSpec};
+    use super::{Observation, Product, LANES};
+    use ndarray::Array2;
+    use std::time::Instant;
+
+    #[test]
+    #[ignore]
+    fn observation_cost() {
+        let (n, nz) = (6, 16);
+        let f = |i: usize, j: usize, s: f64| ((i * 7 + j * 3) as f64 * s).sin();
+        let full = |d: f64, o: f64| {
+            Array2::from_shape_fn((n, n), |(i, j)| if i == j { d } else { o * f(i.min(j), i.max(j), 0.7) })
+        };
+        let a = Array2::from_shape_fn((nz, nz), |(i, j)| {
+            if i == j {
+                -0.3
+            } else if i / 2 == j / 2 {
+                0.8 * (i as f64 - j as f64)
+            } else {
+                0.0
+            }
+        });
+        let b = Array2::from_shape_fn((nz, n), |(r, j)| f(r, j, 0.9));
+        let c = Array2::from_shape_fn((n, nz), |(i, r)| f(r, i, 1.7));
+        let ss = StateSpaceRadiation::new(a.view(), b.view(), c.view(), Array2::zeros((n, n)).view()).unwrap();
+        let sys = System::new(SystemSpec {
+            radiation: Radiation::StateSpace(ss),
+            mass: full(1e3, 20.0),
+            damping: Array2::zeros((n, n)),
+            stiffness: full(4e3, 100.0),
+            n,
+            constant_force: vec![0.0; n],
+            ..SystemSpec::one_dof(1.0, 0.0, 1.0, 0.05)
+        })
+        .unwrap();
+        let obs: &Observation = sys.linear.as_ref().unwrap().observe();
+        let nx = 2 * n + nz;
+        let dense = Product::with_rows(4 * n, nx, &[&vec![0.5; 4 * n * nx], &vec![0.25; 4 * n * n]], &[nx, n]);
+        let (xs, g0) = (vec![0.01; nx], vec![1.0; n]);
+        let (mut x, mut buf, mut out) = (vec![0.0; nx], vec![0.0; obs.buffer_len()], vec![0.0; 4 * LANES]);
+        let reps = 2_000_000;
+        let time = |what: &str, f: &mut dyn FnMut()| {
+            let mut best = f64::INFINITY;
+            for _ in 0..5 {
+                let t0 = Instant::now();
+                for _ in 0..reps {
+                    f();
+                }
+                best = best.min(t0.elapsed().as_secs_f64() / reps as f64);
+            }
+            println!("{what}: {:.1} ns", 1e9 * best);
+        };
+        time("dense one-piece product", &mut || {
+            dense.apply(std::hint::black_box(&xs), &g0, &mut out);
+            std::hint::black_box(&out);
+        });
+        time("block by block", &mut || {
+            obs.apply(std::hint::black_box(&xs), &g0, &mut x, &mut buf);
+            std::hint::black_box(&buf);
+        });
+        println!("multiply-adds: dense {}, blocks {}", dense.madds(), obs.madds());
     }
 }
