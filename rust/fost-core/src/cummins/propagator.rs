@@ -208,8 +208,9 @@ impl LinearStep {
     }
 
     /// Whether the closed form is the cheaper loop for output every `every` steps: its products
-    /// (m steps per product, plus the observation at each output time) against the four stage
-    /// evaluations per step, by the cost model of [`CLOSED_NS_PER_MADD`]. A large realisation
+    /// (m steps per product, plus the observation's blocks at each output time, O(n nz + nn^2)
+    /// multiply-adds: [`Observation`]) against the four stage evaluations per step, by the cost
+    /// model of [`CLOSED_NS_PER_MADD`]. A large realisation
     /// recorded every step takes the stages: its dense one-step matrix costs O(nx^2) per step,
     /// the stages O(nnz) (RM3's float, 98 states: 16 500 against 3 900 multiply-adds).
     pub(crate) fn pays(&self, every: usize) -> bool {
@@ -960,10 +961,11 @@ mod tests {
     }
 }
 
-/// Timing of the observation (run by hand: `cargo test --release -p fost-core observation_cost
-/// -- --ignored --nocapture`): ns per output time on a fully coupled 6-DOF system with 16 dense
-/// radiation states, block by block, against a dense product of the 4 nn x (nx + n) shape of
-/// one-piece observation [O | O Q2 + F] (random entries: its cost does not depend on them).
+/// Timing of the observation (not a test: run with `cargo test --release -p fost-core
+/// observation_cost -- --ignored --nocapture`): ns per output time on a fully coupled 6-DOF
+/// system with 16 dense radiation states, block by block, against a dense product of the shape
+/// of the one-piece observation [O | O Q2 + F] (4 nn x (nx + n); its cost does not depend on
+/// the entries).
 #[cfg(test)]
 mod cost {
     use super::super::{Radiation, StateSpaceRadiation, System, SystemSpec};
@@ -973,6 +975,7 @@ mod cost {
 
     #[test]
     #[ignore]
+    #[allow(clippy::print_stdout)]
     fn observation_cost() {
         let (n, nz) = (6, 16);
         let f = |i: usize, j: usize, s: f64| ((i * 7 + j * 3) as f64 * s).sin();
