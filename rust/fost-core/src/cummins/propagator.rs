@@ -1029,6 +1029,12 @@ mod cost {
             obs.apply(std::hint::black_box(&xs), &g0, &mut x, &mut buf);
             std::hint::black_box(&buf);
         });
+        // What -A_inf a would cost if it were formed here (an n x n block like M^-1).
+        let ainf = Product::with_rows(n, n, &[&vec![0.5; n * n]], &[n]);
+        time("one n x n block (-A_inf a)", &mut || {
+            ainf.apply_narrow(std::hint::black_box(&g0), &mut out);
+            std::hint::black_box(&out);
+        });
         println!("multiply-adds: dense {}, blocks {}", dense.madds(), obs.madds());
     }
 }
