@@ -39,13 +39,14 @@
 //! v = v~ + Q2_v g0), block by block: the radiation force -mu = -(Cs z + Ds v) (the
 //! realisation's output, n x (nz + n)), the linear damping -D v and the restoring force -C y
 //! (nn x nn each, left out when zero), and the acceleration from the equation of motion
-//! M a = g0 - mu - D v - C y (the rate v' of `Ctx::eval`), a = M^-1 (g0 - mu - D v - C y) with
-//! the M^-1 of `System::cols`. Each block is a small product like the step's (register-blocked,
-//! zero columns skipped): O(n nz + nn^2) multiply-adds per output time, 276 on a fully coupled
-//! 6-DOF hull with 16 radiation states, where the same quantities as one product of
-//! [O | O Q2 + F] (4 nn rows, nx + n columns; O, F the rows of A and B that give them) cost 816.
-//! The result equals the stage evaluation to rounding (tests hold them to 1e-12 of each series'
-//! largest value).
+//! M a = g0 - mu - D v - C y (the Cummins equation of the module docs of `cummins`, the rate v'
+//! of `Ctx::eval`), a = M^-1 (g0 - mu - D v - C y) with the M^-1 of `System::cols`. Each block
+//! is a small product like the step's (register-blocked, zero columns skipped): O(n nz + nn^2)
+//! multiply-adds per output time, 272 (rows padded to chunks of 8) for 6 coupled DOFs with 16
+//! dense radiation states, C and no D, where the same quantities as one product of
+//! [O | O Q2 + F] (4 nn rows, nx + n columns; O, F the rows of A and B that give them) cost
+//! 816. The result equals the stage evaluation to rounding (tests hold them to 1e-12 of each
+//! series' largest value).
 
 use super::system::{Radiation, System};
 use std::sync::{Arc, Mutex};
