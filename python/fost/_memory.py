@@ -11,45 +11,75 @@ core then refuses what it cannot reserve).
 
 from __future__ import annotations
 
+import os
 import resource
-from pathlib import Path
 
 from .errors import OutOfMemoryError
 
 __all__ = ["available_bytes", "format_bytes", "require"]
 
 
-def _meminfo() -> dict[str, int]:
-    out: dict[str, int] = {}
+def _read(path: str) -> bytes | None:
+    """Return the bytes of a small kernel file (``/proc``, ``/sys``), or None when unreadable.
+
+    One ``os.open`` / ``os.read``: these files are made by the kernel on each read, in one
+    piece, and a run reads them once each (pathlib's text layers cost ten times the read).
+    """
     try:
-        for line in Path("/proc/meminfo").read_text().splitlines():
-            key, _, rest = line.partition(":")
-            parts = rest.split()
-            if parts and parts[0].isdigit():
-                out[key] = int(parts[0]) * 1024
+        fd = os.open(path, os.O_RDONLY)
     except OSError:
-        pass
+        return None
+    try:
+        chunks: list[bytes] = []
+        while True:
+            b = os.read(fd, 1 << 16)
+            if not b:
+                return b"".join(chunks)
+            chunks.append(b)
+    except OSError:
+        return None
+    finally:
+        os.close(fd)
+
+
+def _meminfo(keys: tuple[str, ...] = ("MemAvailable", "SwapFree")) -> dict[str, int]:
+    """Return the ``/proc/meminfo`` fields ``keys`` (kB there) in bytes; absent ones left out."""
+    out: dict[str, int] = {}
+    text = _read("/proc/meminfo")
+    if not text:
+        return out
+    text = b"\n" + text
+    for key in keys:
+        tag = b"\n" + key.encode("ascii") + b":"
+        i = text.find(tag)
+        if i < 0:
+            continue
+        end = text.find(b"\n", i + 1)
+        parts = text[i + len(tag) : end if end >= 0 else len(text)].split()
+        if parts and parts[0].isdigit():
+            out[key] = int(parts[0]) * 1024
     return out
 
 
 def _vm_size() -> int | None:
+    text = _read("/proc/self/status")
     try:
-        for line in Path("/proc/self/status").read_text().splitlines():
-            if line.startswith("VmSize:"):
+        for line in (text or b"").split(b"\n"):
+            if line.startswith(b"VmSize:"):
                 return int(line.split()[1]) * 1024
-    except (OSError, ValueError, IndexError):
+    except (ValueError, IndexError):
         pass
     return None
 
 
 def _cgroup_left() -> int | None:
-    base = Path("/sys/fs/cgroup")
+    limit = _read("/sys/fs/cgroup/memory.max")
+    if limit is None or limit.strip() == b"max":
+        return None
+    current = _read("/sys/fs/cgroup/memory.current")
     try:
-        limit = (base / "memory.max").read_text().strip()
-        if limit == "max":
-            return None
-        return int(limit) - int((base / "memory.current").read_text().strip())
-    except (OSError, ValueError):
+        return int(limit.strip()) - int((current or b"").strip())
+    except ValueError:
         return None
 
 

@@ -162,7 +162,7 @@ def simulate(
         )
     size = prep.n + prep.m
     validity.check_cost(n_steps, every, size, prep.n, len(body.mooring_lines), len(body.connectors))
-    unstable = validity.instability(body, tank_model, prep.coordinate_names)
+    unstable = validity.instability(body, tank_model, prep.coordinate_names, prep.memo)
     if unstable:
         import warnings
 
@@ -314,7 +314,7 @@ def _forcing(
         exc, eta, mean = np.zeros((0, n)), np.zeros(0), np.zeros(n)
         default_ramp = 0.0
     elif isinstance(wave, _Spectral):
-        s, dw, seed, k0, n_fft, tr, _ = wave.sea(body, n_samples=n_samples, h=h)
+        s, dw, seed, k0, n_fft, tr, _ = wave.sea(body, n_samples=n_samples, h=h, mean=False)
         c = _core.random_components(s, dw, seed)
         sea = _core.ChunkedSea(c, k0, tr, n_fft)
         exc, eta = np.zeros((0, n)), np.zeros(0)
@@ -384,7 +384,9 @@ def _dynamic_line_columns(out: dict[str, Any], tensions: Any) -> None:
 def _lines(arr: Any, prep: Any) -> Any:
     """Return the core's line columns (springs, then catenaries) in the given lines' order."""
     order = list(getattr(prep, "line_order", ()))
-    return arr[..., order, :] if arr.ndim == 3 else arr[:, order] if order else arr
+    if order == list(range(len(order))):
+        return arr  # already in order (no copy of the series)
+    return arr[..., order, :] if arr.ndim == 3 else arr[:, order]
 
 
 def _times_minus(x: Any, m: Any, out: Any) -> None:

@@ -247,7 +247,7 @@ def sea_drift_damping(body: Body, wave: Any, n_samples: int, h: float) -> NDArra
     from .waves import RegularWave, _Spectral
 
     if isinstance(wave, _Spectral):
-        s, dw, _seed, k0, _n_fft, _tr, _ = wave.sea(body, n_samples=n_samples, h=h)
+        s, dw, _seed, k0, _n_fft, _tr, _ = wave.sea(body, n_samples=n_samples, h=h, mean=False)
         w = (k0 + np.arange(np.asarray(s).size)) * dw
         return drift_damping(body, wave.heading, w, 2.0 * np.asarray(s, dtype=float) * dw)
     if isinstance(wave, RegularWave):

@@ -120,8 +120,24 @@ def check_wave_band(wave: Any, dt: float) -> None:
         )
 
 
-def instability(body: Any, tank_model: str, names: Any = ()) -> str | None:
-    """Describe a statically unstable linearised system (negative restoring), else None."""
+def instability(
+    body: Any, tank_model: str, names: Any = (), memo: dict[Any, Any] | None = None
+) -> str | None:
+    """Describe a statically unstable linearised system (negative restoring), else None.
+
+    ``memo``: a dict that lives as long as the body's matrices (a prepared system's ``memo``,
+    dropped with it when a body attribute is set), which keeps the answer for the next run.
+    """
+    if memo is None:
+        return _instability(body, tank_model, names)
+    key = ("instability", tank_model, tuple(names))
+    if key not in memo:
+        memo[key] = _instability(body, tank_model, names)
+    out: str | None = memo[key]
+    return out
+
+
+def _instability(body: Any, tank_model: str, names: Any) -> str | None:
     import scipy.linalg
 
     try:

@@ -17,6 +17,7 @@ rounding), so a run's memory does not grow with its duration.
 
 from __future__ import annotations
 
+import dataclasses
 import math
 import warnings
 from dataclasses import dataclass
@@ -56,6 +57,23 @@ class Realisation:
     elevation: NDArray[np.float64]
     force: NDArray[np.float64]
     mean_force: NDArray[np.float64]
+
+
+#: Spectra on FFT grids and cut-off variances of recent sea states (:meth:`_Spectral.sea`):
+#: (spectrum key, n_fft, h) -> (S(w_k) (K,), (band variance, total variance)). The seeds of one
+#: sea state and the repeated runs of a study share them; the oldest goes beyond
+#: ``_SPECTRUM_MEMO_SIZE`` entries.
+_SPECTRUM_MEMO: dict[tuple, tuple[NDArray[np.float64], tuple[float, float]]] = {}
+_SPECTRUM_MEMO_SIZE = 16
+
+
+def _remember(key: tuple, value: tuple[NDArray[np.float64], tuple[float, float]]) -> None:
+    _SPECTRUM_MEMO[key] = value
+    while len(_SPECTRUM_MEMO) > _SPECTRUM_MEMO_SIZE:
+        try:
+            del _SPECTRUM_MEMO[next(iter(_SPECTRUM_MEMO))]
+        except (KeyError, RuntimeError, StopIteration):  # another thread's run evicted it
+            break
 
 
 def _energy_check(w: NDArray[np.float64], s: NDArray[np.float64], body: Body) -> None:
@@ -139,41 +157,72 @@ class _Spectral:
     def _peak(self) -> float:
         raise NotImplementedError
 
-    def sea(self, body: Body, *, n_samples: int, h: float) -> tuple:
+    def sea(self, body: Body, *, n_samples: int, h: float, mean: bool = True) -> tuple:
         """Return the sea on its FFT grid, as ``fost._core`` synthesises it.
 
         Returns ``(spectrum (K,), dw, seed, k0, n_fft, transfer (K, 1 + n), mean_force (n,))``
-        for the components w_k = (k0 + k) dw, dw = 2 pi / (n_fft h), n_fft >= n_samples.
+        for the components w_k = (k0 + k) dw, dw = 2 pi / (n_fft h), n_fft >= n_samples;
+        ``mean=False`` leaves the mean drift force out (None; a run that makes its own).
+        The spectrum and the cut-off check's variances are worked out once per sea state and
+        grid (``_SPECTRUM_MEMO``); the check warns at every call.
         """
         n_fft = _core.fast_len(max(n_samples, 16))
         dw = 2 * np.pi / (n_fft * h)
         wmax = self.omega_max if self.omega_max is not None else 6.0 * self._peak()
         kmax = min(int(wmax / dw), n_fft // 2 - 1)
         w = np.arange(1, kmax + 1, dtype=np.float64) * dw
-        s = np.ascontiguousarray(self.density(w), dtype=np.float64)
-        self._cutoff_check(0.5 * dw, (kmax + 0.5) * dw)
+        w_lo, w_hi = 0.5 * dw, (kmax + 0.5) * dw
+        key = self._memo_key()
+        memo = None if key is None else _SPECTRUM_MEMO.get((key, n_fft, h))
+        if memo is None:
+            memo = (
+                np.ascontiguousarray(self.density(w), dtype=np.float64),
+                self._band_variance(w_lo, w_hi),
+            )
+            if key is not None:
+                _remember((key, n_fft, h), memo)
+        s = memo[0].copy()
+        self._cutoff_check(w_lo, w_hi, memo[1])
         _energy_check(w, s, body)
         x = body.excitation_at(w, self.heading)
         tr = np.ascontiguousarray(np.concatenate([np.ones((w.size, 1), complex), x], axis=1))
         drift = body.drift_table(self.heading)
-        if drift is None:
-            mean = np.zeros(body.n)
+        if not mean:
+            force = None
+        elif drift is None:
+            force = np.zeros(body.n)
         else:
             # Mean drift in irregular seas: sum_k a_k^2 D(w_k) = 2 int S D dw (Faltinsen 1990,
             # eq. 5.43), a_k^2 = 2 S(w_k) dw.
             om = body.hydro.omega
             inside = (w >= om[0]) & (w <= om[-1])
             a2 = 2 * s * dw * inside
-            mean = np.array([np.sum(a2 * np.interp(w, om, d)) for d in drift.T])
-        return (s, dw, int(self.seed), 1, n_fft, tr, mean)
+            force = np.array([np.sum(a2 * np.interp(w, om, d)) for d in drift.T])
+        return (s, dw, int(self.seed), 1, n_fft, tr, force)
 
-    def _cutoff_check(self, w_lo: float, w_hi: float) -> None:
-        """Warn when the synthesised band [w_lo, w_hi] loses more than 1 % of the variance.
+    def _memo_key(self) -> tuple | None:
+        """Return the parameters the spectrum depends on (not seed, heading), as a dict key.
 
-        The variance m0 = int S dw of the whole spectrum and of the band are integrated on a
-        fine grid (trapezoid rule on 4000 log-spaced points from 0.01 w_p to 60 w_p, plus the
-        user grid of a :class:`WaveSpectrum`), so the check measures the cut-off, not the
-        FFT grid.
+        None (nothing kept) for classes other than fost's own, whose ``density`` may depend
+        on more than their fields.
+        """
+        if type(self) not in (Jonswap, PiersonMoskowitz, WaveSpectrum):
+            return None
+        parts: list[object] = [type(self)]
+        for f in dataclasses.fields(self):
+            if f.name in ("seed", "heading"):
+                continue
+            x = getattr(self, f.name)
+            # a WaveSpectrum's arrays by value: an edit in place gives another key
+            parts.append((x.dtype.str, x.shape, x.tobytes()) if isinstance(x, np.ndarray) else x)
+        return tuple(parts)
+
+    def _band_variance(self, w_lo: float, w_hi: float) -> tuple[float, float]:
+        """Return the variance (m^2) in the band [w_lo, w_hi] and in the whole spectrum.
+
+        m0 = int S dw by the trapezoid rule on a fine grid, 4000 log-spaced points from
+        0.01 w_p to 60 w_p, plus the user grid of a :class:`WaveSpectrum` and the band's ends,
+        so that it measures the cut-off, not the FFT grid.
         """
         wp = self._peak()
         grid = np.geomspace(0.01 * wp, 60.0 * wp, 4000)
@@ -184,9 +233,21 @@ class _Spectral:
         dens = np.asarray(self.density(grid), dtype=float)
         total = float(np.trapezoid(dens, grid))
         if total <= 0:
-            return
+            return 0.0, total
         inside = (grid >= w_lo) & (grid <= w_hi)
         kept = float(np.trapezoid(dens[inside], grid[inside])) if inside.sum() > 1 else 0.0
+        return kept, total
+
+    def _cutoff_check(
+        self, w_lo: float, w_hi: float, variance: tuple[float, float] | None = None
+    ) -> None:
+        """Warn when the synthesised band [w_lo, w_hi] loses more than 1 % of the variance.
+
+        ``variance``: :meth:`_band_variance` of the band, worked out here when not given.
+        """
+        kept, total = self._band_variance(w_lo, w_hi) if variance is None else variance
+        if total <= 0:
+            return
         if kept < 0.99 * total:
             warnings.warn(
                 f"{type(self).__name__}: the synthesised band {w_lo:.4g}..{w_hi:.4g} rad/s holds "

@@ -7,7 +7,7 @@
 from __future__ import annotations
 
 import warnings
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Any
 
 import numpy as np
@@ -39,6 +39,11 @@ class _Prepared:
     #: The wave-drift damping (n, n) folded into the linear damping (``fost.slow_drift``), or
     #: None; reported apart as the force ``wave_drift_damping``.
     drift_damping: Any = None
+    #: What runs work out from this system and keep for the next run of it (e.g. the static
+    #: stability diagnosis of ``fost.validity.instability``): it follows from the same
+    #: matrices, so it lives as long as the system (the body drops both when an attribute is
+    #: set).
+    memo: dict[Any, Any] = field(default_factory=dict, compare=False, repr=False)
 
 
 class BodyTimeDomain(BodyAssembly):
