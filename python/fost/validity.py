@@ -169,13 +169,10 @@ def flag_result(res: Any, body: Any) -> dict[str, Any]:
     n = res.motion.shape[1]
     notes = []
     if n % 6 == 0 and res.motion.shape[0]:
-        # |x| max of the rotations only, column by column (no |motion| copy)
+        # |x| max of the rotations only, column by column (one pass over each strided column,
+        # then a contiguous one; no |motion| copy)
         x = res.motion
-        peak = {
-            i: float(np.rad2deg(max(x[:, i].max(), -x[:, i].min())))
-            for i in range(n)
-            if i % 6 in (3, 4)
-        }
+        peak = {i: float(np.rad2deg(np.abs(x[:, i]).max())) for i in range(n) if i % 6 in (3, 4)}
         for i in peak:
             if peak[i] > ROTATION_LIMIT_DEG:
                 notes.append(f"{res.dof_names[i]} reaches {peak[i]:.3g} deg")
@@ -194,7 +191,10 @@ def flag_result(res: Any, body: Any) -> dict[str, Any]:
     if tens.shape[1] and tens.shape[0]:
         only = [bool(getattr(ln, "tension_only", True)) for ln in lines][: tens.shape[1]]
         only += [True] * (tens.shape[1] - len(only))
-        slack = np.where(only, (tens <= 0).mean(axis=0), 0.0)
+        # the fraction of samples at zero tension, line by line (a reduction along the rows of
+        # a few columns is several times slower in numpy; the numbers are the same)
+        zero = np.array([np.count_nonzero(tens[:, k] <= 0) for k in range(tens.shape[1])])
+        slack = np.where(only, zero / tens.shape[0], 0.0)
         flags["slack_fraction"] = [float(s) for s in slack]
         big = [(k, s) for k, s in enumerate(slack) if s > SLACK_WARN_FRACTION]
         if big:

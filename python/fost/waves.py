@@ -20,8 +20,9 @@ from __future__ import annotations
 import dataclasses
 import math
 import warnings
+import weakref
 from dataclasses import dataclass
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -74,6 +75,41 @@ def _remember(key: tuple, value: tuple[NDArray[np.float64], tuple[float, float]]
             del _SPECTRUM_MEMO[next(iter(_SPECTRUM_MEMO))]
         except (KeyError, RuntimeError, StopIteration):  # another thread's run evicted it
             break
+
+
+#: The transfer [1, X(w_k)] (K, 1 + n) of recent sea grids and headings, per body
+#: (:func:`_transfer`): a body's data (``Body.hydro``, frozen, read-only arrays) are fixed
+#: when it is built, so its excitation at given frequencies never changes. Held weakly, so
+#: that a body's entries go with it; a few per body.
+_TRANSFER: weakref.WeakKeyDictionary[Any, dict[tuple, NDArray[np.complex128]]] = (
+    weakref.WeakKeyDictionary()
+)
+_TRANSFER_SIZE = 4
+
+
+def _transfer(body: Body, w: NDArray[np.float64], heading: float) -> NDArray[np.complex128]:
+    """Return the channels' transfer [1, X(w)] (K, 1 + n) of a sea, read-only.
+
+    Channel 0 is the elevation, channels 1..n the excitation (``Body.excitation_at``); kept
+    per body for the grid ``w`` and the heading, for the next run of the same sea.
+    """
+    try:
+        kept = _TRANSFER.setdefault(body, {})
+    except TypeError:  # not weakly referable: nothing kept
+        kept = {}
+    key = (float(heading), w.size, w.tobytes())
+    tr = kept.get(key)
+    if tr is None:
+        x = body.excitation_at(w, heading)
+        tr = np.ascontiguousarray(np.concatenate([np.ones((w.size, 1), complex), x], axis=1))
+        tr.flags.writeable = False
+        kept[key] = tr
+        while len(kept) > _TRANSFER_SIZE:
+            try:
+                del kept[next(iter(kept))]
+            except (KeyError, RuntimeError, StopIteration):  # another thread's run evicted it
+                break
+    return tr
 
 
 def _energy_check(w: NDArray[np.float64], s: NDArray[np.float64], body: Body) -> None:
@@ -161,7 +197,8 @@ class _Spectral:
         """Return the sea on its FFT grid, as ``fost._core`` synthesises it.
 
         Returns ``(spectrum (K,), dw, seed, k0, n_fft, transfer (K, 1 + n), mean_force (n,))``
-        for the components w_k = (k0 + k) dw, dw = 2 pi / (n_fft h), n_fft >= n_samples;
+        for the components w_k = (k0 + k) dw, dw = 2 pi / (n_fft h), n_fft >= n_samples
+        (the transfer read-only: it is kept for the next run, :func:`_transfer`);
         ``mean=False`` leaves the mean drift force out (None; a run that makes its own).
         The spectrum and the cut-off check's variances are worked out once per sea state and
         grid (``_SPECTRUM_MEMO``); the check warns at every call.
@@ -184,8 +221,7 @@ class _Spectral:
         s = memo[0].copy()
         self._cutoff_check(w_lo, w_hi, memo[1])
         _energy_check(w, s, body)
-        x = body.excitation_at(w, self.heading)
-        tr = np.ascontiguousarray(np.concatenate([np.ones((w.size, 1), complex), x], axis=1))
+        tr = _transfer(body, w, self.heading)
         drift = body.drift_table(self.heading)
         if not mean:
             force = None
