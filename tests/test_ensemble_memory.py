@@ -40,8 +40,10 @@ def _growth(keep: str) -> int:
 @pytest.mark.resources
 @pytest.mark.skipif(not Path("/proc/self/status").exists(), reason="needs Linux /proc")
 def test_statistics_memory_does_not_grow_like_the_series():
-    # 60000 more samples of y, v, a and 9 force components of 6 DOFs: 35 MB of series. A
-    # statistics run of a spectral sea streams its forcing (tests/test_ensemble_stream.py).
+    # 60000 more samples of y, v, a and 9 force components of 6 DOFs and the lines' columns:
+    # about 29 MB of peak growth measured (37 MB while the runs copied their line columns into
+    # the order of the moorings even when they were in it). A statistics run of a spectral sea
+    # streams its forcing (tests/test_ensemble_stream.py).
     series, stats = _growth("series"), _growth("statistics")
-    assert series > 30_000, series
+    assert series > 20_000, series
     assert stats < 0.6 * series, (stats, series)
