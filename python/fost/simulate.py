@@ -384,9 +384,9 @@ def _dynamic_line_columns(out: dict[str, Any], tensions: Any) -> None:
 def _lines(arr: Any, prep: Any) -> Any:
     """Return the core's line columns (springs, then catenaries) in the given lines' order."""
     order = list(getattr(prep, "line_order", ()))
-    if order == list(range(len(order))):
+    if arr.ndim >= 2 and order == list(range(arr.shape[1])):
         return arr  # already in order (no copy of the series)
-    return arr[..., order, :] if arr.ndim == 3 else arr[:, order]
+    return arr[..., order, :] if arr.ndim == 3 else arr[:, order] if order else arr
 
 
 def _times_minus(x: Any, m: Any, out: Any) -> None:
