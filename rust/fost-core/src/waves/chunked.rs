@@ -26,7 +26,9 @@
 //! channels, exact to rounding. Every phase is W^{n/2} = e^{2 pi i n / (2N)} with the integer n
 //! reduced modulo 2N exactly (i^2 + 2 (s0 + i) j0 per input, q^2 + 2 s0 q per output, in
 //! integers), never a large floating-point angle. The chirps independent of j0 (W^{s0 q}
-//! W^{q^2/2} and the transform of b / M) are made once; the FFT buffers are kept between chunks.
+//! W^{q^2/2}, the transform of b / M and the inputs' shift from j0 = 0) depend on the grid and
+//! the layout alone: the process keeps those of the last few layouts, so that the seeds of an
+//! ensemble and the runs of a sweep make them once. The FFT buffers are kept between chunks.
 //!
 //! **Rotated transforms.** The inputs of a chunk from j0 are those from 0 times W^{s0 j0}
 //! W^{i j0}. Where G = N / gcd(N, M) divides j0, W^{i j0} = e^{2 pi i i r / M} with the integer
@@ -77,9 +79,13 @@ pub const AUTO_SPAN_FACTOR: usize = 4;
 /// memory the rotation costs.
 const ROTATED_SHARE: (usize, usize) = (3, 4);
 
-/// Distinct transform lengths whose plans the process keeps ([`plans`]); past that the cache
-/// starts again (plans in use stay valid: they are reference-counted).
+/// Distinct transform lengths whose plans the process keeps ([`plans`]); past that the oldest
+/// is dropped (plans in use stay valid: they are reference-counted).
 const PLANS_KEPT: usize = 8;
+
+/// Distinct grids and layouts whose chirps the process keeps ([`chirps`]): about 1.6 MiB each
+/// for a 3-hour sea at dt = 0.05 s (M = 46656).
+const CHIRPS_KEPT: usize = 4;
 
 /// A sea's components, ready to fill any rows [j0, j0 + rows) of all its channels.
 pub struct ChunkedSynthesis {
@@ -102,20 +108,41 @@ pub struct ChunkedSynthesis {
     n_active: usize,
     /// For each channel its index among the active ones (None: identically zero).
     src: Vec<Option<usize>>,
-    /// W^{s0 q} W^{q^2/2}, q < P + G - 1 (P without a rotation).
-    chirp_out: Vec<Complex64>,
-    /// FFT_M(b) / M, b the chirp W^{-m^2/2} laid out circularly.
-    kernel: Vec<Complex64>,
+    /// The chirps and twiddles, which depend on the grid and layout only.
+    chirps: Arc<Chirps>,
     /// FFT_M of each transform's inputs at j0 = 0 (the constructor's units: pairs or single
     /// channels), unit after unit; empty without a rotation.
     first: Vec<Complex64>,
     fwd: Arc<dyn Fft<f64>>,
     inv: Arc<dyn Fft<f64>>,
-    /// e^{2 pi i n / (2N)}, n < 2N.
-    tw: Twiddles,
     /// FFT buffers (M points and the FFTs' scratch), one per thread that filled at once, kept
     /// for the next chunk.
     work: Mutex<Vec<Work>>,
+}
+
+/// What a synthesis needs besides its components, the same for every sea on one grid and
+/// layout (the seeds of an ensemble, the runs of a sweep): made once by [`chirps`] and shared.
+struct Chirps {
+    /// e^{2 pi i n / (2N)}, n < 2N.
+    tw: Twiddles,
+    /// W^{s0 q} W^{q^2/2}, q < P + G - 1 (P without a rotation).
+    chirp_out: Vec<Complex64>,
+    /// FFT_M(b) / M, b the chirp W^{-m^2/2} laid out circularly.
+    kernel: Vec<Complex64>,
+    /// The inputs' shift from j0 = 0, W^{i^2/2}, i < S ([`shift`]; empty without a rotation).
+    shift0: Vec<Complex64>,
+}
+
+/// The grid and layout that fix a synthesis's [`Chirps`]: N, M, the rows of a transform
+/// P + G - 1, the arc S and its first bin s0 (mod N), and whether it rotates.
+#[derive(Clone, Copy, PartialEq)]
+struct Layout {
+    n_fft: usize,
+    m: usize,
+    rows: usize,
+    span: usize,
+    s0: usize,
+    rotated: bool,
 }
 
 /// One transform's buffer and the FFTs' scratch.
@@ -143,21 +170,7 @@ impl std::fmt::Debug for ChunkedSynthesis {
 /// Smallest 2^a 3^b 5^c >= n (the fast transform lengths).
 pub fn fast_len(n: usize) -> usize {
     let n = n.max(1);
-    let mut best = n.next_power_of_two();
-    let mut p5 = 1;
-    while p5 < best {
-        let mut p3 = p5;
-        while p3 < best {
-            let mut p2 = p3;
-            while p2 < n {
-                p2 *= 2;
-            }
-            best = best.min(p2);
-            p3 *= 3;
-        }
-        p5 *= 5;
-    }
-    best
+    smooth_lengths(n, n.next_power_of_two(), true)[0]
 }
 
 /// The numbers 2^a 3^b (5^c too when `fives`) in [lo, hi], increasing.
@@ -234,37 +247,111 @@ fn layout(n_fft: usize, span: usize, chunk: Option<usize>) -> (usize, usize, usi
     }
 }
 
-/// The forward and inverse plans of length `m`, from one planner the process keeps (rustfft's
-/// planner caches its plans by length, twiddles included), so that runs after the first reuse
-/// them instead of computing them again.
-fn plans(m: usize) -> (Arc<dyn Fft<f64>>, Arc<dyn Fft<f64>>) {
-    static PLANS: PlanCache = PlanCache::new();
-    PLANS.get(m)
+/// The forward and inverse plans of length `m` (rustfft plans, twiddles included), kept by the
+/// process so that runs after the first reuse them instead of computing them again.
+fn plans(m: usize) -> Plans {
+    static PLANS: Kept<usize, Plans> = Kept::new(PLANS_KEPT);
+    PLANS.get(m, make_plans)
 }
 
-/// FFT plans by length, from one planner, for at most [`PLANS_KEPT`] lengths (then it starts
-/// again; plans handed out stay valid, being reference-counted).
-struct PlanCache {
-    inner: Mutex<Option<(FftPlanner<f64>, Vec<usize>)>>,
+type Plans = (Arc<dyn Fft<f64>>, Arc<dyn Fft<f64>>);
+
+fn make_plans(&m: &usize) -> Plans {
+    let mut planner = FftPlanner::new();
+    (planner.plan_fft_forward(m), planner.plan_fft_inverse(m))
 }
 
-impl PlanCache {
-    const fn new() -> Self {
-        PlanCache { inner: Mutex::new(None) }
+/// The chirps of `layout` (module docs), kept by the process like the plans: a sea on a grid
+/// seen before (another seed, another body, the next run of a sweep) reuses them instead of
+/// paying a transform of M points and three tables again.
+fn chirps(layout: Layout, fwd: &dyn Fft<f64>) -> Arc<Chirps> {
+    static CHIRPS: Kept<Layout, Chirps> = Kept::new(CHIRPS_KEPT);
+    CHIRPS.get_shared(layout, |l| make_chirps(l, fwd))
+}
+
+fn make_chirps(l: &Layout, fwd: &dyn Fft<f64>) -> Chirps {
+    let Layout { n_fft, m, rows, span, s0, rotated } = *l;
+    let two_n = 2 * n_fft as u128;
+    // e^{2 pi i n / (2N)} for the integer n reduced mod 2N.
+    let tw = Twiddles::new(2 * n_fft);
+    let at = |e: u128| tw.at((e % two_n) as usize);
+    // W^{s0 q} W^{q^2/2} = e^{2 pi i (q^2 + 2 (s0 mod N) q) / (2N)}.
+    let s0w = s0 as u128;
+    let chirp_out = (0..rows as u128).map(|q| at(q * q + 2 * s0w * q)).collect();
+    // b_m = W^{-m^2/2} at m = 0 .. P'-1 (index m) and m = -(S-1) .. -1 (index M + m).
+    let mut kernel = vec![Complex64::new(0.0, 0.0); m];
+    for (i, b) in kernel.iter_mut().enumerate() {
+        let lag = if i < rows {
+            i
+        } else if i + span > m {
+            m - i
+        } else {
+            continue;
+        };
+        *b = at((lag as u128) * (lag as u128)).conj();
+    }
+    let mut scratch = vec![Complex64::new(0.0, 0.0); fwd.get_inplace_scratch_len()];
+    fwd.process_with_scratch(&mut kernel, &mut scratch);
+    let scale = 1.0 / m as f64;
+    kernel.iter_mut().for_each(|z| *z *= scale);
+    let shift0 = if rotated { shift(&tw, n_fft, s0, span, 0) } else { Vec::new() };
+    Chirps { tw, chirp_out, kernel, shift0 }
+}
+
+/// W^{i^2/2} W^{(s0 + i) j0} = e^{2 pi i (i^2 + 2 ((s0 + i) j0 mod N)) / (2N)}, i < S, on the
+/// grid of N (`tw`: e^{2 pi i n / (2N)}), the exponents stepped in integers.
+fn shift(tw: &Twiddles, n_fft: usize, s0: usize, span: usize, j0: usize) -> Vec<Complex64> {
+    let n = n_fft as u64;
+    let two_n = 2 * n;
+    let step = j0 as u64 % n;
+    // 2 (s0 + i) j0 mod 2N and i^2 mod 2N.
+    let mut lin = 2 * ((s0 as u128 * step as u128) % n as u128) as u64;
+    let mut sq = 0u64;
+    let mut out = Vec::with_capacity(span);
+    for i in 0..span as u64 {
+        let e = sq + lin;
+        out.push(tw.at((if e >= two_n { e - two_n } else { e }) as usize));
+        lin += 2 * step;
+        if lin >= two_n {
+            lin -= two_n;
+        }
+        sq = (sq + 2 * i + 1) % two_n;
+    }
+    out
+}
+
+/// A few values by key, made once and shared while the process keeps them: at most `cap`
+/// keys, the oldest dropped first (values handed out stay valid: they are reference-counted).
+/// A value is made under the lock, so threads asking for the same key at once make it once.
+struct Kept<K, V> {
+    cap: usize,
+    inner: Mutex<Vec<(K, Arc<V>)>>,
+}
+
+impl<K: PartialEq + Copy, V> Kept<K, V> {
+    const fn new(cap: usize) -> Self {
+        Kept { cap, inner: Mutex::new(Vec::new()) }
     }
 
-    /// The forward and inverse plans of length `m`.
-    fn get(&self, m: usize) -> (Arc<dyn Fft<f64>>, Arc<dyn Fft<f64>>) {
-        let mut guard = self.inner.lock().unwrap_or_else(|e| e.into_inner());
-        let (planner, lengths) = guard.get_or_insert_with(|| (FftPlanner::new(), Vec::new()));
-        if !lengths.contains(&m) {
-            if lengths.len() == PLANS_KEPT {
-                *planner = FftPlanner::new();
-                lengths.clear();
-            }
-            lengths.push(m);
+    /// The value of `key`, made by `make` if it is not kept.
+    fn get_shared(&self, key: K, make: impl FnOnce(&K) -> V) -> Arc<V> {
+        let mut kept = self.inner.lock().unwrap_or_else(|e| e.into_inner());
+        if let Some((_, v)) = kept.iter().find(|(k, _)| *k == key) {
+            return Arc::clone(v);
         }
-        (planner.plan_fft_forward(m), planner.plan_fft_inverse(m))
+        let v = Arc::new(make(&key));
+        if kept.len() >= self.cap {
+            kept.remove(0);
+        }
+        kept.push((key, Arc::clone(&v)));
+        v
+    }
+}
+
+impl<K: PartialEq + Copy, V: Clone> Kept<K, V> {
+    /// A copy of the value of `key` (cheap for handles such as plans).
+    fn get(&self, key: K, make: impl FnOnce(&K) -> V) -> V {
+        V::clone(&self.get_shared(key, make))
     }
 }
 
@@ -374,30 +461,9 @@ impl ChunkedSynthesis {
         let step = if rotate { step } else { 0 };
         // Rows of each transform: P, and G - 1 more for a start rounded down to a multiple of G.
         let rows = chunk + step.max(1) - 1;
-        let (n, two_n) = (n_fft as u128, 2 * n_fft as u128);
-        // e^{2 pi i n / (2N)} for the integer n reduced mod 2N.
-        let tw = Twiddles::new(2 * n_fft);
-        let at = |e: u128| tw.at((e % two_n) as usize);
-        // W^{s0 q} W^{q^2/2} = e^{2 pi i (q^2 + 2 (s0 mod N) q) / (2N)}.
-        let s0 = if paired { n - (k0 + nk - 1) as u128 } else { k0 as u128 };
-        let chirp_out = (0..rows as u128).map(|q| at(q * q + 2 * s0 * q)).collect();
+        let s0 = if paired { n_fft - (k0 + nk - 1) } else { k0 };
         let (fwd, inv) = plans(m);
-        // b_m = W^{-m^2/2} at m = 0 .. P'-1 (index m) and m = -(S-1) .. -1 (index M + m).
-        let mut kernel = vec![Complex64::new(0.0, 0.0); m];
-        for (i, b) in kernel.iter_mut().enumerate() {
-            let lag = if i < rows {
-                i
-            } else if i + span > m {
-                m - i
-            } else {
-                continue;
-            };
-            *b = at((lag as u128) * (lag as u128)).conj();
-        }
-        let mut scratch = vec![Complex64::new(0.0, 0.0); fwd.get_inplace_scratch_len()];
-        fwd.process_with_scratch(&mut kernel, &mut scratch);
-        let scale = 1.0 / m as f64;
-        kernel.iter_mut().for_each(|z| *z *= scale);
+        let chirps = chirps(Layout { n_fft, m, rows, span, s0, rotated: step > 0 }, &*fwd);
         let mut syn = Self {
             n_fft,
             k0,
@@ -411,22 +477,20 @@ impl ChunkedSynthesis {
             d,
             n_active,
             src,
-            chirp_out,
-            kernel,
+            chirps,
             first: Vec::new(),
             fwd,
             inv,
-            tw,
             work: Mutex::new(Vec::new()),
         };
         if step > 0 {
             // The inputs' transform of every unit at j0 = 0 (shift(0) = W^{i^2/2}).
-            let shift = syn.shift(0);
+            let shift = &syn.chirps.shift0;
             let units = syn.units(syn.paired);
             let mut first = vec![Complex64::new(0.0, 0.0); units.len() * m];
             let mut w = syn.new_work();
             for (u, x) in units.iter().zip(first.chunks_exact_mut(m)) {
-                syn.load(u, &shift, x);
+                syn.load(u, shift, x);
                 syn.fwd.process_with_scratch(x, &mut w.scratch);
             }
             syn.first = first;
@@ -469,7 +533,7 @@ impl ChunkedSynthesis {
     /// chunk's transforms, and the FFT buffers kept (one per thread that filled at once).
     pub fn held_len(&self) -> usize {
         let work: usize = self.pool().iter().map(|w| w.buf.len() + w.scratch.len()).sum();
-        2 * (self.d.len() + self.chirp_out.len() + self.kernel.len() + self.first.len() + work)
+        2 * (self.d.len() + self.chirps.chirp_out.len() + self.chirps.kernel.len() + self.first.len() + work)
     }
 
     /// Rows [j0, j0 + rows) of every channel into row-major blocks (rows, width) whose widths
@@ -590,11 +654,11 @@ impl ChunkedSynthesis {
             let delta = j0 % self.step;
             let ja = (j0 - delta) as u128;
             let r = ((ja / self.step as u128) * (m / gcd(self.n_fft, self.m) as u128) % m) as usize;
-            let phase = self.tw.at((2 * (self.s0() as u128 * (ja % n) % n)) as usize);
-            let chirp: Vec<Complex64> = self.chirp_out[delta..delta + rows].iter().map(|w| w * phase).collect();
+            let phase = self.chirps.tw.at((2 * (self.s0() as u128 * (ja % n) % n)) as usize);
+            let chirp: Vec<Complex64> = self.chirps.chirp_out[delta..delta + rows].iter().map(|w| w * phase).collect();
             (Inputs::Rotated { r }, delta, Cow::Owned(chirp))
         } else {
-            (Inputs::Shifted { shift: self.shift(j0) }, 0, Cow::Borrowed(&self.chirp_out[..rows]))
+            (Inputs::Shifted { shift: self.shift(j0) }, 0, Cow::Borrowed(&self.chirps.chirp_out[..rows]))
         };
         // Serially, on the caller's thread: on rayon's pool the transforms of a chunk cost
         // 4 to 16 % more CPU of a whole run (waking and spinning workers once per chunk,
@@ -619,27 +683,9 @@ impl ChunkedSynthesis {
         }
     }
 
-    /// W^{i^2/2} W^{(s0 + i) j0} = e^{2 pi i (i^2 + 2 ((s0 + i) j0 mod N)) / (2N)}, i < S, the
-    /// exponents stepped in integers.
+    /// The inputs' shift from `j0` ([`shift`]).
     fn shift(&self, j0: usize) -> Vec<Complex64> {
-        let n = self.n_fft as u64;
-        let two_n = 2 * n;
-        let step = j0 as u64 % n;
-        let s0 = self.s0() as u64;
-        // 2 (s0 + i) j0 mod 2N and i^2 mod 2N.
-        let mut lin = 2 * ((s0 as u128 * step as u128) % n as u128) as u64;
-        let mut sq = 0u64;
-        let mut shift = Vec::with_capacity(self.span);
-        for i in 0..self.span as u64 {
-            let e = sq + lin;
-            shift.push(self.tw.at((if e >= two_n { e - two_n } else { e }) as usize));
-            lin += 2 * step;
-            if lin >= two_n {
-                lin -= two_n;
-            }
-            sq = (sq + 2 * i + 1) % two_n;
-        }
-        shift
+        shift(&self.chirps.tw, self.n_fft, self.s0(), self.span, j0)
     }
 
     /// The inputs E_i W^{i^2/2} of unit `u` (module docs) into `buf` (M points), zero-padded.
@@ -692,7 +738,7 @@ impl ChunkedSynthesis {
     fn convolve(&self, u: &Unit, shift: &[Complex64], w: &mut Work) {
         self.load(u, shift, &mut w.buf);
         self.fwd.process_with_scratch(&mut w.buf, &mut w.scratch);
-        for (b, k) in w.buf.iter_mut().zip(&self.kernel) {
+        for (b, k) in w.buf.iter_mut().zip(&self.chirps.kernel) {
             *b *= k;
         }
         self.inv.process_with_scratch(&mut w.buf, &mut w.scratch);
@@ -704,7 +750,7 @@ impl ChunkedSynthesis {
         let m = self.m;
         let (lo, hi) = self.first[u.idx * m..(u.idx + 1) * m].split_at(m - r);
         let (head, tail) = w.buf.split_at_mut(r);
-        let (kh, kt) = self.kernel.split_at(r);
+        let (kh, kt) = self.chirps.kernel.split_at(r);
         for ((b, x), k) in head.iter_mut().zip(hi).zip(kh) {
             *b = x * k;
         }
@@ -964,7 +1010,7 @@ mod tests {
 
     /// The process-wide plans: one per length and direction, shared by every sea of that
     /// length (the same Arc), the right length for seas of different lengths made in turn, and
-    /// still right after the cache starts again; rows from the cached plans equal, bit for bit,
+    /// still right after the cache drops the oldest; rows from the cached plans equal, bit for bit,
     /// rows from plans made afresh by a planner of their own.
     #[test]
     fn plans_are_cached_by_length() {
@@ -980,11 +1026,11 @@ mod tests {
         assert_ne!(seas[0].transform_len(), seas[1].transform_len());
         // The cache itself, on an instance of its own (the process-wide one is shared with the
         // tests running beside this one, which may fill it and start it again at any time).
-        let cache = PlanCache::new();
+        let cache = Kept::new(PLANS_KEPT);
         let (m0, m1) = (seas[0].transform_len(), seas[1].transform_len());
-        let (f0, i0) = cache.get(m0);
-        let (f1, _) = cache.get(m1);
-        let (f0b, i0b) = cache.get(m0);
+        let (f0, i0) = cache.get(m0, make_plans);
+        let (f1, _) = cache.get(m1, make_plans);
+        let (f0b, i0b) = cache.get(m0, make_plans);
         assert!(Arc::ptr_eq(&f0, &f0b) && Arc::ptr_eq(&i0, &i0b) && !Arc::ptr_eq(&f0, &f1));
         let table = synthesize_grid(c.view(), 3, t.view(), 1024, 1024).unwrap();
         for syn in &seas {
@@ -993,10 +1039,10 @@ mod tests {
         }
         // More lengths than the cache keeps: the plans held stay valid, new ones are right.
         for m in 0..PLANS_KEPT + 2 {
-            let (f, i) = cache.get(64 + 2 * m);
+            let (f, i) = cache.get(64 + 2 * m, make_plans);
             assert_eq!((f.len(), i.len()), (64 + 2 * m, 64 + 2 * m));
         }
-        let (f0c, _) = cache.get(m0);
+        let (f0c, _) = cache.get(m0, make_plans);
         assert!(!Arc::ptr_eq(&f0, &f0c) && f0c.len() == m0 && f0.len() == m0);
         let again = ChunkedSynthesis::new(c.view(), 3, t.view(), 1024, Some(200)).unwrap();
         let mut fresh = ChunkedSynthesis::new(c.view(), 3, t.view(), 1024, Some(200)).unwrap();
@@ -1014,6 +1060,44 @@ mod tests {
         }
     }
 
+    /// The process-wide chirps are keyed by the whole layout: seas on one grid N whose arcs
+    /// differ (k0, K, paired or alone) or whose chunks differ, made in turn and again, each equal
+    /// the one-shot table to 1e-14, and their chirps equal, exactly, chirps made afresh for
+    /// their layout. The cache itself (on an instance of its own: the process-wide one is
+    /// shared with the tests beside this one): one value per key, the oldest dropped past its
+    /// size, a value handed out still valid after it is dropped.
+    #[test]
+    fn chirps_are_cached_by_layout() {
+        let n_fft = 1024;
+        let mut made = Vec::new();
+        for _ in 0..2 {
+            for (k0, nk, chunk, zero) in
+                [(3, 29, None, &[][..]), (5, 29, None, &[]), (3, 40, Some(300), &[]), (3, 29, None, &[1, 2, 3])]
+            {
+                let (c, t) = case(nk, 4, zero, 7);
+                let syn = ChunkedSynthesis::new(c.view(), k0, t.view(), n_fft, chunk).unwrap();
+                let table = synthesize_grid(c.view(), k0, t.view(), n_fft, n_fft).unwrap();
+                let err = max_rel(chunked(&syn, 0, n_fft).view(), table.view());
+                assert!(err < 1e-14, "{syn:?}: {err:e}");
+                made.push(syn);
+            }
+        }
+        for a in &made {
+            let layout =
+                Layout { n_fft, m: a.m, rows: a.chirps.chirp_out.len(), span: a.span, s0: a.s0(), rotated: a.step > 0 };
+            let fresh = make_chirps(&layout, &*a.fwd);
+            assert!(fresh.chirp_out == a.chirps.chirp_out && fresh.kernel == a.chirps.kernel);
+            assert!(fresh.shift0 == a.chirps.shift0 && fresh.shift0.len() == if a.step > 0 { a.span } else { 0 });
+        }
+        let kept: Kept<usize, Vec<usize>> = Kept::new(2);
+        let v1 = kept.get_shared(1, |&k| vec![k]);
+        assert!(Arc::ptr_eq(&v1, &kept.get_shared(1, |_| unreachable!())));
+        kept.get_shared(2, |&k| vec![k]);
+        kept.get_shared(3, |&k| vec![k]);
+        let v1b = kept.get_shared(1, |&k| vec![k, k]);
+        assert!(!Arc::ptr_eq(&v1, &v1b) && *v1 == [1] && *v1b == [1, 1]);
+    }
+
     #[test]
     fn shapes_are_checked_and_fast_lengths() {
         let (c, t) = case(10, 3, &[], 1);
@@ -1029,5 +1113,17 @@ mod tests {
         assert_eq!(fast_len(7), 8);
         assert_eq!(fast_len(29_155), 29_160);
         assert_eq!(fast_len(16_385), 16_875);
+        // Against the definition: the smallest m >= n with no prime factor above 5.
+        let smooth = |mut m: usize| {
+            for p in [2, 3, 5] {
+                while m % p == 0 {
+                    m /= p;
+                }
+            }
+            m == 1
+        };
+        for n in 1..3000 {
+            assert_eq!(fast_len(n), (n..).find(|&m| smooth(m)).unwrap(), "n = {n}");
+        }
     }
 }
