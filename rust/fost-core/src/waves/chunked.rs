@@ -1116,7 +1116,7 @@ mod tests {
         // Against the definition: the smallest m >= n with no prime factor above 5.
         let smooth = |mut m: usize| {
             for p in [2, 3, 5] {
-                while m % p == 0 {
+                while m.is_multiple_of(p) {
                     m /= p;
                 }
             }
