@@ -77,3 +77,15 @@ def test_damaged_file_named_and_explained(written, tmp_path):
         r"sweep file .*move it away to start",
     ):
         fost.sweep(CASES, body=moored_hull6(), out=cut, **KW)
+
+
+def test_fingerprint_unchanged_by_the_caches_a_run_fills():
+    """A body's drift tables (filled by its first run) leave its fingerprint as it was."""
+    import fost.examples
+
+    body = fost.examples.fost_tank(0.4, "solid")
+    before = fingerprint(body)
+    assert body.drift_table(0.0) is not None and body._drift_cache
+    assert fingerprint(body) == before == fingerprint(fost.examples.fost_tank(0.4, "solid"))
+    body.linear_damping = body.linear_damping * 2.0  # a setting still counts
+    assert fingerprint(body) != before

@@ -4,7 +4,7 @@
 dtype, shape and bytes; numbers by their exact ``repr``; strings; lists and tuples in order;
 dicts and sets sorted; any other object by its class name and its attributes (``__dict__`` or
 ``__slots__``), so that a body's hydrodynamic data, mass, stiffness, damping, moorings,
-connectors, tanks and kernel all enter. Prepared Rust systems (a cache) are left out. Two
+connectors, tanks and kernel all enter. Caches a run fills (``_SKIP``) are left out. Two
 bodies built the same way from the same files give the same fingerprint in any process; a
 changed number anywhere gives another. :func:`fost.sweep` stores it in its output file and
 refuses to resume a file of another body.
@@ -20,8 +20,10 @@ import numpy as np
 
 __all__ = ["fingerprint"]
 
-# attributes that are caches of what the others determine (never hashed)
-_SKIP = frozenset({"_prepared"})
+# attributes that are caches of what the others determine, filled by a body's first runs
+# (never hashed): the prepared Rust systems, the drift tables and whether their source was
+# announced, so that a body that has run has the fingerprint it had before
+_SKIP = frozenset({"_prepared", "_drift_cache", "_drift_warned"})
 
 
 def _feed(h: Any, obj: Any, depth: int, seen: set[int]) -> None:

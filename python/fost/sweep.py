@@ -544,8 +544,7 @@ def _body_signature(body: Body, radiation: str) -> dict[str, Any]:
     state = {
         k: v
         for k, v in vars(body).items()
-        if k != "_prepared"
-        and not (k == "_kernel" and radiation not in ("convolution", "state_space"))
+        if not (k == "_kernel" and radiation not in ("convolution", "state_space"))
         and not (k == "_state_space" and radiation != "state_space")
     }
     return {"sweep_body": fingerprint(state), "sweep_fost_version": str(_core.__version__)}
