@@ -68,11 +68,12 @@ _SPECTRUM_MEMO: dict[tuple, tuple[NDArray[np.float64], tuple[float, float]]] = {
 _SPECTRUM_MEMO_SIZE = 16
 
 
-def _remember(key: tuple, value: tuple[NDArray[np.float64], tuple[float, float]]) -> None:
-    _SPECTRUM_MEMO[key] = value
-    while len(_SPECTRUM_MEMO) > _SPECTRUM_MEMO_SIZE:
+def _keep(kept: dict[Any, Any], key: Any, value: Any, size: int) -> None:
+    """Put ``value`` in ``kept`` under ``key``, dropping the oldest entries beyond ``size``."""
+    kept[key] = value
+    while len(kept) > size:
         try:
-            del _SPECTRUM_MEMO[next(iter(_SPECTRUM_MEMO))]
+            del kept[next(iter(kept))]
         except (KeyError, RuntimeError, StopIteration):  # another thread's run evicted it
             break
 
@@ -103,12 +104,7 @@ def _transfer(body: Body, w: NDArray[np.float64], heading: float) -> NDArray[np.
         x = body.excitation_at(w, heading)
         tr = np.ascontiguousarray(np.concatenate([np.ones((w.size, 1), complex), x], axis=1))
         tr.flags.writeable = False
-        kept[key] = tr
-        while len(kept) > _TRANSFER_SIZE:
-            try:
-                del kept[next(iter(kept))]
-            except (KeyError, RuntimeError, StopIteration):  # another thread's run evicted it
-                break
+        _keep(kept, key, tr, _TRANSFER_SIZE)
     return tr
 
 
@@ -217,7 +213,7 @@ class _Spectral:
                 self._band_variance(w_lo, w_hi),
             )
             if key is not None:
-                _remember((key, n_fft, h), memo)
+                _keep(_SPECTRUM_MEMO, (key, n_fft, h), memo, _SPECTRUM_MEMO_SIZE)
         s = memo[0].copy()
         self._cutoff_check(w_lo, w_hi, memo[1])
         _energy_check(w, s, body)

@@ -751,7 +751,7 @@ fn matmul(l: &[f64], r: &[f64], k: usize, c: usize) -> Vec<f64> {
 
 #[cfg(test)]
 mod tests {
-    use super::super::{run, Forcing, Radiation, RunSpec, StateSpaceRadiation, System, SystemSpec};
+    use super::super::{run, Forcing, Radiation, RunSpec, StateSpaceRadiation, System};
     use nalgebra::{DMatrix, DVector};
     use ndarray::Array2;
 
@@ -807,22 +807,7 @@ mod tests {
         } else {
             Radiation::None
         };
-        System::new(SystemSpec {
-            n,
-            mass,
-            damping,
-            stiffness,
-            quadratic_damping: None,
-            radiation,
-            origins: vec![],
-            springs: vec![],
-            catenaries: vec![],
-            connectors: vec![],
-            constant_force: vec![10.0, 0.0, -20.0, 0.0, 5.0, 0.0],
-            loads: vec![],
-            dt,
-        })
-        .unwrap()
+        crate::cummins::tests::linear_system(mass, damping, stiffness, radiation, dt)
     }
 
     /// The largest |x|.

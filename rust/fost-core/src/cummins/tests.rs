@@ -198,13 +198,26 @@ fn coupled_linear_system(modes: usize, dt: f64) -> System {
     c[[1, nz - 1]] = 200.0;
     let d = Array2::from_shape_fn((n, n), |(i, j)| if i == j { 3.0 } else { 0.0 });
     let ss = StateSpaceRadiation::new(a.view(), b.view(), c.view(), d.view()).unwrap();
+    linear_system(mass, damping, stiffness, Radiation::StateSpace(ss), dt)
+}
+
+/// A linear system of 6 hull DOFs (and any extra coordinates: the matrices' size) with the
+/// given matrices and radiation, no lines or loads, and a constant force on surge, heave and
+/// pitch (so that a run's mean is not zero).
+pub(super) fn linear_system(
+    mass: Array2<f64>,
+    damping: Array2<f64>,
+    stiffness: Array2<f64>,
+    radiation: Radiation,
+    dt: f64,
+) -> System {
     System::new(SystemSpec {
-        n,
+        n: 6,
         mass,
         damping,
         stiffness,
         quadratic_damping: None,
-        radiation: Radiation::StateSpace(ss),
+        radiation,
         origins: vec![],
         springs: vec![],
         catenaries: vec![],
