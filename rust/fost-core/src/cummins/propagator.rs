@@ -203,7 +203,7 @@ impl LinearStep {
             Radiation::StateSpace(r) => r.rate_madds(),
             _ => 0,
         };
-        let stage_madds = 4 * (rates + nn * (sys.active_force.len() + sys.active_state.len()) + n + 2 * nx);
+        let stage_madds = 4 * (rates + nn * sys.active_force.len() + sys.state_terms.len() + n + 2 * nx);
         let composed = Mutex::new(Vec::new());
         Some(LinearStep { nx, n, single, observe, p, g, composed, stage_madds, always: false })
     }

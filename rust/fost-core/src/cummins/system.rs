@@ -83,14 +83,14 @@ pub struct System {
     pub(crate) spec: SystemSpec,
     pub(crate) dense_d: Vec<f64>,
     pub(crate) dense_c: Vec<f64>,
-    /// Columns of [M^-1 | -M^-1 C | -M^-1 D], 3 (n + m) columns of n + m: the acceleration is
-    /// a = sum_j s_j col_j with s = [g, y, v] (see [`System::acceleration`]).
+    /// Columns of [M^-1 | -M^-1 C | -M^-1 D], 3 (n + m) columns of n + m (the closed-form
+    /// step's rates, [`super::propagator`]; the stages use M^-1 only, [`System::acceleration`]).
     pub(crate) cols: Vec<f64>,
-    /// Indices j < n + m of the non-zero columns of M^-1, and j < 2 (n + m) of those of
-    /// [-M^-1 C | -M^-1 D] (e.g. free surge/sway/yaw have no restoring column, and D is often
-    /// zero): only those are accumulated.
+    /// Indices j < n + m of the non-zero columns of M^-1.
     pub(crate) active_force: Vec<usize>,
-    pub(crate) active_state: Vec<usize>,
+    /// The non-zero entries of [-C | -D] as (row i, state index j, value): -C_ij y_j with
+    /// j < n + m, -D_ij v_j with j = n + m + column.
+    pub(crate) state_terms: Vec<(usize, usize, f64)>,
     /// The RK4 step in closed form when the system is linear (see [`super::propagator`]).
     pub(crate) linear: Option<LinearStep>,
 }
@@ -173,7 +173,7 @@ impl System {
         let dense_c = spec.stiffness.iter().copied().collect();
         let c = DMatrix::from_fn(nn, nn, |i, j| spec.stiffness[[i, j]]);
         let d = DMatrix::from_fn(nn, nn, |i, j| spec.damping[[i, j]]);
-        let (ic, id) = (&inv * c, &inv * d);
+        let (ic, id) = (&inv * &c, &inv * &d);
         let mut cols = vec![0.0; 3 * nn * nn];
         for j in 0..nn {
             for i in 0..nn {
@@ -184,43 +184,61 @@ impl System {
         }
         let nonzero = |j: usize| cols[j * nn..(j + 1) * nn].iter().any(|&c| c != 0.0);
         let active_force = (0..nn).filter(|&j| nonzero(j)).collect();
-        let active_state = (0..2 * nn).filter(|&j| nonzero(nn + j)).collect();
-        let mut sys = System { spec, dense_d, dense_c, cols, active_force, active_state, linear: None };
+        let mut state_terms = Vec::new();
+        for i in 0..nn {
+            for j in 0..nn {
+                if c[(i, j)] != 0.0 {
+                    state_terms.push((i, j, -c[(i, j)]));
+                }
+            }
+            for j in 0..nn {
+                if d[(i, j)] != 0.0 {
+                    state_terms.push((i, nn + j, -d[(i, j)]));
+                }
+            }
+        }
+        let mut sys = System { spec, dense_d, dense_c, cols, active_force, state_terms, linear: None };
         sys.linear = LinearStep::new(&sys);
         Ok(sys)
     }
 
-    /// acc = [M^-1 | -M^-1 C | -M^-1 D] [g, y, v], i.e. the acceleration M^-1 (g - C y - D v),
-    /// with M^-1 C and M^-1 D formed once in [`System::new`]; `state` is [y, v] (2 (n + m),
-    /// contiguous in the integrator's state vector, so it is not copied). Skipping the all-zero
-    /// columns changes nothing (they add exact zeros).
+    /// The acceleration acc = M^-1 (g - C y - D v) of the Cummins equation (its linear part,
+    /// with g the other forces); `state` is [y, v] (2 (n + m), contiguous in the integrator's
+    /// state vector, so it is not copied). `g` becomes f = g - C y - D v, summed over the
+    /// non-zero entries of C and D, and acc the columns of M^-1 times f (the all-zero columns
+    /// skipped: they add exact zeros). That is (n + m)^2 + nnz(C) + nnz(D) multiply-adds,
+    /// against (n + m) (n + m + the non-zero columns of M^-1 C and M^-1 D) for products with
+    /// M^-1 C and M^-1 D formed beforehand: 303 against 688 on the filled FOST (16
+    /// coordinates, C with 33 and D with 14 non-zero entries, `docs/performance.md`).
     #[inline(always)]
-    pub(crate) fn acceleration(&self, g: &[f64], state: &[f64], acc: &mut [f64]) {
+    pub(crate) fn acceleration(&self, g: &mut [f64], state: &[f64], acc: &mut [f64]) {
+        for &(i, j, c) in &self.state_terms {
+            g[i] += c * state[j];
+        }
         // Fixed sizes for the common one-body (6) and two-body (12) systems, and a body with
         // a ten-mode tank (16: the filled FOST), keep the accumulators in registers and unroll
         // the column update.
         match self.size() {
-            6 => self.accumulate_fixed::<6>(g, state, acc),
-            12 => self.accumulate_fixed::<12>(g, state, acc),
-            16 => self.accumulate_fixed::<16>(g, state, acc),
-            nn => self.accumulate(g, state, &mut acc[..nn]),
+            6 => self.accumulate_fixed::<6>(g, acc),
+            12 => self.accumulate_fixed::<12>(g, acc),
+            16 => self.accumulate_fixed::<16>(g, acc),
+            nn => self.accumulate(g, &mut acc[..nn]),
         }
     }
 
-    /// [`System::acceleration`] into `acc` (n + m).
+    /// acc = M^-1 f (n + m).
     #[inline(always)]
-    fn accumulate(&self, g: &[f64], state: &[f64], acc: &mut [f64]) {
+    fn accumulate(&self, f: &[f64], acc: &mut [f64]) {
         let nn = acc.len();
         acc.fill(0.0);
-        accumulate_columns(&self.cols[..nn * nn], &self.active_force, g, acc);
-        accumulate_columns(&self.cols[nn * nn..], &self.active_state, state, acc);
+        accumulate_columns(&self.cols[..nn * nn], &self.active_force, f, acc);
     }
 
     /// [`System::accumulate`] for a size known at compile time (same operations, same order).
     #[inline(always)]
-    fn accumulate_fixed<const N: usize>(&self, g: &[f64], state: &[f64], acc: &mut [f64]) {
+    fn accumulate_fixed<const N: usize>(&self, f: &[f64], acc: &mut [f64]) {
         let mut a = [0.0; N];
-        self.accumulate(g, state, &mut a);
+        self.accumulate(f, &mut a);
         acc[..N].copy_from_slice(&a);
     }
 

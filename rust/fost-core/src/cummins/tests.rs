@@ -523,3 +523,47 @@ fn composed_steps_are_built_once_per_interval() {
     assert_eq!(lin.composed(32).unwrap().0, 16);
     assert!(lin.composed(1).is_none() && lin.composed(17).is_none());
 }
+
+/// The stages' acceleration M^-1 (g - C y - D v), from the non-zero entries of C and D and the
+/// columns of M^-1, equals the solve of M a = g - C y - D v (nalgebra's LU) to 1e-13 of the
+/// largest |a|: 16 coordinates (a fixed size), 9 (the general path) and 6, with C and D sparse
+/// (a free surge, D on half the coordinates) and coupled.
+#[test]
+fn stage_acceleration_equals_the_solve() {
+    for nn in [16, 9, 6] {
+        let f = |i: usize, j: usize, s: f64| ((i * 7 + j * 3) as f64 * s).sin();
+        let mass = Array2::from_shape_fn((nn, nn), |(i, j)| {
+            if i == j {
+                1e3 * (1.0 + i as f64)
+            } else {
+                20.0 * f(i.min(j), i.max(j), 0.7)
+            }
+        });
+        let stiffness = Array2::from_shape_fn((nn, nn), |(i, j)| {
+            if i == 0 || j == 0 || (i + j) % 3 == 1 {
+                0.0
+            } else {
+                4e3 * f(i.min(j), i.max(j), 2.1) + if i == j { 1e4 } else { 0.0 }
+            }
+        });
+        let damping =
+            Array2::from_shape_fn((nn, nn), |(i, j)| if i == j && i % 2 == 0 { 50.0 + i as f64 } else { 0.0 });
+        let sys = linear_system(mass.clone(), damping.clone(), stiffness.clone(), Radiation::None, 0.1);
+        let state: Vec<f64> = (0..2 * nn).map(|k| f(k, 1, 0.37)).collect();
+        let g: Vec<f64> = (0..nn).map(|k| 1e3 * f(k, 2, 0.91)).collect();
+        let (y, v) = state.split_at(nn);
+        let m = nalgebra::DMatrix::from_fn(nn, nn, |i, j| mass[[i, j]]);
+        let rhs = nalgebra::DVector::from_fn(nn, |i, _| {
+            g[i] - (0..nn).map(|j| stiffness[[i, j]] * y[j] + damping[[i, j]] * v[j]).sum::<f64>()
+        });
+        let exact = m.lu().solve(&rhs).unwrap();
+        let (mut gg, mut acc) = (g.clone(), vec![0.0; nn]);
+        sys.acceleration(&mut gg, &state, &mut acc);
+        let scale = exact.amax();
+        for i in 0..nn {
+            assert!((acc[i] - exact[i]).abs() <= 1e-13 * scale, "nn {nn}, {i}: {} {}", acc[i], exact[i]);
+            // g became f = g - C y - D v
+            assert!((gg[i] - rhs[i]).abs() <= 1e-13 * rhs.amax());
+        }
+    }
+}
