@@ -99,6 +99,17 @@ fn ramp(t: f64, tr: f64) -> f64 {
     }
 }
 
+/// What a stage needs of the radiation states' exponential step (`super::etd`): the stage's
+/// index (0 .. 3), the step's projections of the states, and the first and the previous
+/// stages' velocities.
+#[derive(Clone, Copy)]
+struct RadiationStage<'a> {
+    index: usize,
+    proj: &'a [f64],
+    v1: &'a [f64],
+    v_prev: &'a [f64],
+}
+
 struct Ctx<'s> {
     sys: &'s System,
     /// Mean (drift) force, zero when none (n).
@@ -127,7 +138,8 @@ impl<'s> Ctx<'s> {
 }
 
 impl Ctx<'_> {
-    /// The rate [y', y'', z'] = [v, a, dz] of the stage state (z: the radiation states). With
+    /// The rate [y', y''] = [v, a] of the stage state [y, v] (the radiation states take their
+    /// own step, `super::etd`; `rad` gives what the stage's radiation force needs). With
     /// `record`, every force component is also written to `w.comp` for the output (slow path,
     /// output times only). `exc`, `drift`: the excitation and slow-drift force at the stage
     /// time (n each).
@@ -144,6 +156,7 @@ impl Ctx<'_> {
         exc: &[f64],
         drift: &[f64],
         state: &[f64],
+        rad: Option<RadiationStage>,
         mem: Option<&MemoryRun>,
         loads: &mut [Box<dyn LoadRun + '_>],
         w: &mut Scratch,
@@ -152,17 +165,20 @@ impl Ctx<'_> {
     ) {
         let spec = &self.sys.spec;
         let (n, nn) = (spec.n, self.sys.size());
-        // `state` is the stage's [y, v, z]; `stage.y` and `stage.v` are its first two parts.
-        let (y, v, z) = (stage.y, stage.v, &state[2 * nn..]);
-        let (dy, rest) = rate.split_at_mut(nn);
-        let (acc, dz) = rest.split_at_mut(nn);
+        // `state` is the stage's [y, v]; `stage.y` and `stage.v` are its two parts.
+        let (y, v) = (stage.y, stage.v);
+        let (dy, acc) = rate.split_at_mut(nn);
         dy.copy_from_slice(&v[..nn]);
         let r = ramp(stage.t, self.ramp);
         match (&spec.radiation, mem) {
             (Radiation::Convolution(_), Some(m)) => {
                 m.stage((2.0 * stage.fraction).round() as usize, v, &mut w.mu);
             }
-            (Radiation::StateSpace(ss), _) => ss.eval(z, v, dz, &mut w.mu),
+            (Radiation::StateSpace(_), _) => {
+                if let (Some(st), Some(r)) = (&self.sys.radiation_step, rad) {
+                    st.force(r.index, r.proj, r.v1, r.v_prev, v, &mut w.mu);
+                }
+            }
             _ => {}
         }
         // Non-linear and external forces g (the linear part is applied through M^-1 below).
@@ -212,7 +228,7 @@ impl Ctx<'_> {
             run.force(stage, f);
             add(g, f);
         }
-        self.sys.acceleration(g, &state[..2 * nn], acc);
+        self.sys.acceleration(g, state, acc);
         if record {
             for i in 0..n {
                 w.comp[0][i] = r * exc[i];
@@ -363,10 +379,8 @@ fn run_any(
         }
         crate::validate::finite("history", past.view())?;
     }
-    let nz = match &s.radiation {
-        Radiation::StateSpace(ss) => ss.dims().1,
-        _ => 0,
-    };
+    let etd = sys.radiation_step.as_ref();
+    let nz = etd.map_or(0, |l| l.states());
     let ctx = LoadContext { n, m: nn - n, dt: h, n_steps: ns, history: spec.history.as_ref().map(|a| a.view()) };
     let mut loads = s.loads.iter().map(|l| l.start(&ctx)).collect::<Result<Vec<_>>>()?;
     let mut mem = match &s.radiation {
@@ -387,9 +401,8 @@ fn run_any(
     // The linear loop reads up to LINEAR_BLOCK + 2 m + 1 rows at once (m <= 16 composed steps).
     let mut rows = Rows::new(forcing, exc, n, 2 * ns + 1, 2 * (LINEAR_BLOCK + 16) + 1)?;
     let mut drift = Rows::stream(forcing.drift, n, 2 * ns + 1, 2 * (LINEAR_BLOCK + 16) + 1)?;
-    // The whole state X = [y, v, z] (coordinates, velocities, radiation states) in one vector,
-    // so each RK4 combination is a single loop; `rates` holds its four stage rates k1 .. k4.
-    let nx = 2 * nn + nz;
+    // The state X = [y, v, z] (coordinates, velocities, radiation states).
+    let nb = 2 * nn;
     let mut x = [&spec.y0[..], &spec.v0[..], &vec![0.0; nz][..]].concat();
     // A linear system takes the closed-form step where it is the cheaper loop for this output
     // interval (`LinearStep::pays`); both give the same RK4 answer to rounding.
@@ -397,8 +410,20 @@ fn run_any(
         let constant = &sys.spec.constant_force;
         return run_linear(lin, &ev, &mut rows, &mut drift, spec, cancel, rec, &mut w, x, constant);
     }
-    let mut xs = vec![0.0; nx];
-    let mut rates = vec![0.0; 4 * nx];
+    // The four stages: [y, v] in one vector, so each RK4 combination is a single loop; `rates`
+    // holds its four stage rates k1 .. k4. The radiation states z (zero at the start) take
+    // their exponential step after the stages; `proj` holds their projections for the stage
+    // forces.
+    x.truncate(nb);
+    let zlen = etd.map_or(0, |l| l.state_len());
+    let (mut z, mut z_next) = (vec![0.0; zlen], vec![0.0; zlen]);
+    let mut proj = vec![0.0; etd.map_or(0, |l| l.projections_len())];
+    let mut u = vec![0.0; 3 * n];
+    if let Some(l) = etd {
+        l.project(&z, &mut proj);
+    }
+    let mut xs = vec![0.0; nb];
+    let mut rates = vec![0.0; 4 * nb];
     let zero_a = vec![0.0; nn];
     for l in loads.iter_mut() {
         l.accepted(&Accepted { index: 0, t: 0.0, y: &x[..nn], v: &x[nn..2 * nn], a_previous: &zero_a })?;
@@ -417,7 +442,9 @@ fn run_any(
         let (y, v) = (&x[..nn], &x[nn..2 * nn]);
         let st = Stage { t, step: k, fraction: 0.0, y, v };
         let record = k % spec.output_every == 0;
-        ev.eval(&st, rows.exc(2 * k), drift.exc(2 * k), &x, mem.as_ref(), &mut loads, &mut w, &mut rates[..nx], record);
+        let rad = Some(RadiationStage { index: 0, proj: &proj, v1: &[], v_prev: &[] }).filter(|_| etd.is_some());
+        let exc = rows.exc(2 * k);
+        ev.eval(&st, exc, drift.exc(2 * k), &x, rad, mem.as_ref(), &mut loads, &mut w, &mut rates[..nb], record);
         if record {
             rec.record(&sample(k / spec.output_every, t, y, v, &rates[nn..2 * nn], &w, rows.eta(2 * k)));
         }
@@ -426,11 +453,15 @@ fn run_any(
         }
         // Stages 2 and 3 at t_k + h/2, stage 4 at t_k + h.
         for (stage, fraction) in [(1, 0.5), (2, 0.5), (3, 1.0)] {
-            let (done, todo) = rates.split_at_mut(stage * nx);
+            let (done, todo) = rates.split_at_mut(stage * nb);
             let ch = fraction * h;
-            for ((s, &xi), &ki) in xs.iter_mut().zip(&x).zip(&done[(stage - 1) * nx..]) {
+            let prev = &done[(stage - 1) * nb..];
+            for ((s, &xi), &ki) in xs.iter_mut().zip(&x).zip(prev) {
                 *s = xi + ch * ki;
             }
+            // A stage's velocity is its rate of y.
+            let (v1, v_prev) = (&done[..n], &prev[..n]);
+            let rad = Some(RadiationStage { index: stage, proj: &proj, v1, v_prev }).filter(|_| etd.is_some());
             let st = Stage { t: t + ch, step: k, fraction, y: &xs[..nn], v: &xs[nn..2 * nn] };
             let half = 2 * k + (2.0 * fraction) as usize;
             ev.eval(
@@ -438,20 +469,26 @@ fn run_any(
                 rows.exc(half),
                 drift.exc(half),
                 &xs,
+                rad,
                 mem.as_ref(),
                 &mut loads,
                 &mut w,
-                &mut todo[..nx],
+                &mut todo[..nb],
                 false,
             );
         }
-        let (k1, rest) = rates.split_at(nx);
-        let (k2, rest) = rest.split_at(nx);
-        let (k3, k4) = rest.split_at(nx);
-        for i in 0..nx {
+        let (k1, rest) = rates.split_at(nb);
+        let (k2, rest) = rest.split_at(nb);
+        let (k3, k4) = rest.split_at(nb);
+        for i in 0..nb {
             x[i] += h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
         }
-        if !all_finite(&x[..2 * nn]) {
+        if let Some(l) = etd {
+            // The stage velocities are the rates of y.
+            l.advance(&z, [&k1[..n], &k2[..n], &k3[..n], &k4[..n]], &mut u, &mut z_next, &mut proj);
+            std::mem::swap(&mut z, &mut z_next);
+        }
+        if !all_finite(&x) {
             return Err(FostError::numerical(
                 "RK4",
                 format!("the state became non-finite at t = {:.6} s; dt = {h} s is too coarse for the system", t + h),

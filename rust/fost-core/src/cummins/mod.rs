@@ -26,14 +26,16 @@
 //!   interval taken from the stage's own velocity (see [`memory`]). Cost per step is
 //!   O(B + L/B) per non-zero DOF pair for a kernel of L lags (direct sum over the first B lags,
 //!   uniformly partitioned overlap-save FFT for the rest, once per block of B steps).
-//! * [`Radiation::StateSpace`]: z' = A z + B v, mu = C z + D v, the states integrated in the same
-//!   RK4 step as the body (see [`statespace`]).
+//! * [`Radiation::StateSpace`]: z' = A z + B v, mu = C z + D v (see [`statespace`]), the states
+//!   stepped inside the body's RK4 step by Lawson's integrating factor: RK4 applied to
+//!   e^{-A t} z, exact for the states' own decay (see the private `etd` module).
 //!
 //! # Linear systems
 //! When no force is non-linear (no mooring springs or connectors, whose geometry is exact, no
 //! quadratic damping, no extra loads) and the radiation is a state-space realisation or absent,
-//! the RK4 step is done in closed form: one product with the step matrix built from the RK4
-//! stability polynomial of hA (see the private `propagator` module), the same method to rounding
+//! the step is done in closed form: one product with the step matrix of the same method, RK4 with
+//! Lawson's integrating factor for the radiation states (see the private `propagator` module),
+//! the same answer to rounding
 //! ([`System::is_linear`] tells which path a system takes).
 //!
 //! # Extension points (used by the sloshing tanks)
@@ -60,6 +62,7 @@
 pub mod catenary;
 pub mod coupled;
 pub mod entry;
+mod etd;
 pub mod forced;
 pub mod geometry;
 pub mod integrate;

@@ -48,6 +48,7 @@
 //! 816. The result equals the stage evaluation to rounding (tests hold them to 1e-12 of each
 //! series' largest value).
 
+use super::etd::StepMatrices;
 use super::system::{Radiation, System};
 use std::sync::{Arc, Mutex};
 
@@ -160,50 +161,78 @@ impl LinearStep {
                 }
             }
             for r in 0..nz {
-                for j in 0..nz {
-                    a[(2 * nn + r) * nx + 2 * nn + j] = d.a[r * nz + j];
-                }
                 for j in 0..n {
                     a[(2 * nn + r) * nx + nn + j] = d.b[r * n + j];
                 }
             }
         }
-        let ha: Vec<f64> = a.iter().map(|x| h * x).collect();
-        // sum_k coef[k] (hA)^k by Horner.
-        let poly = |coef: &[f64]| {
-            let mut m = eye(nx, coef[coef.len() - 1]);
-            for &c in coef.iter().rev().skip(1) {
-                let t = matmul(&ha, &m, nx, nx);
-                m = eye(nx, c);
-                m.iter_mut().zip(&t).for_each(|(mi, ti)| *mi += ti);
+        // The exponential RK4 step (`super::etd`) with the linear rate N X + B g, N = A
+        // without the radiation states' own A_s (taken by the exponential weights): each
+        // quantity as a matrix over [X | g0 | g½ | g1], nx + 3 n columns. On y and v every
+        // weight is RK4's own (E = F = P = I, b = 1/6, 1/3, 1/6).
+        let wide = nx + 3 * n;
+        let sm = match &s.radiation {
+            Radiation::StateSpace(ss) => Some(StepMatrices::new(ss, h)),
+            _ => None,
+        };
+        let lift = |pick: fn(&StepMatrices) -> &Vec<f64>, body: f64| {
+            let mut m = eye(nx, body);
+            if let Some(sm) = &sm {
+                let zm = pick(sm);
+                for i in 0..nz {
+                    m[(2 * nn + i) * nx + 2 * nn..(2 * nn + i + 1) * nx].copy_from_slice(&zm[i * nz..(i + 1) * nz]);
+                }
             }
             m
         };
-        let p = poly(&[1.0, 1.0, 0.5, 1.0 / 6.0, 1.0 / 24.0]);
-        let s0 = poly(&[1.0, 1.0, 0.5, 0.25]);
-        let s1 = poly(&[4.0, 2.0, 0.5]);
-        let q0 = matmul(&s0, &b, nx, n);
-        let q1 = matmul(&s1, &b, nx, n);
+        let (e, f, pp) = (lift(|m| &m.e, 1.0), lift(|m| &m.f, 1.0), lift(|m| &m.p, 1.0));
+        let (b1, b2, b4) = (lift(|m| &m.b1, 1.0 / 6.0), lift(|m| &m.b2, 1.0 / 3.0), lift(|m| &m.b4, 1.0 / 6.0));
+        let input = |slot: usize| {
+            let mut m = vec![0.0; nx * wide];
+            for i in 0..nx {
+                m[i * wide + nx + slot * n..i * wide + nx + (slot + 1) * n].copy_from_slice(&b[i * n..(i + 1) * n]);
+            }
+            m
+        };
+        let mut x0 = vec![0.0; nx * wide];
+        (0..nx).for_each(|i| x0[i * wide + i] = 1.0);
+        let axpy = |c: f64, x: &[f64], y: &[f64]| x.iter().zip(y).map(|(xi, yi)| c * xi + yi).collect::<Vec<f64>>();
+        let mul = |l: &[f64], r: &[f64]| matmul(l, r, nx, wide);
+        let rate = |x: &[f64], slot: usize| axpy(1.0, &mul(&a, x), &input(slot));
+        let (fx0, ex0) = (mul(&f, &x0), mul(&e, &x0));
+        // X2 = F X + h/2 P k1, X3 = F X + h/2 P k2, X4 = E X + h/2 (F - I) P k1 + h P k3.
+        let k1 = rate(&x0, 0);
+        let pk1 = mul(&pp, &k1);
+        let k2 = rate(&axpy(0.5 * h, &pk1, &fx0), 1);
+        let k3 = rate(&axpy(0.5 * h, &mul(&pp, &k2), &fx0), 1);
+        let fpk1 = axpy(-1.0, &pk1, &mul(&f, &pk1));
+        let x4 = axpy(h, &mul(&pp, &k3), &axpy(0.5 * h, &fpk1, &ex0));
+        let k4 = rate(&x4, 2);
+        // X+ = E X + h (b1 k1 + b2 (k2 + k3) + b4 k4)
+        let sum = axpy(1.0, &mul(&b1, &k1), &axpy(1.0, &mul(&b2, &axpy(1.0, &k2, &k3)), &mul(&b4, &k4)));
+        let step = axpy(h, &sum, &ex0);
+        let cols = |lo: usize, hi: usize| {
+            (0..nx).flat_map(|i| step[i * wide + lo..i * wide + hi].iter().copied()).collect::<Vec<f64>>()
+        };
+        let (p, q0, q1) = (cols(0, nx), cols(nx, nx + n), cols(nx + n, nx + 2 * n));
         let q2: Vec<f64> = b.iter().map(|x| h / 6.0 * x).collect();
+        debug_assert!(cols(nx + 2 * n, wide).iter().zip(&q2).all(|(x, y)| (x - y).abs() <= 1e-15 * y.abs()));
         let pq2 = matmul(&p, &q2, nx, n);
         // G = [P Q2 + Q0 | Q1] (nx x 2n, row-major).
         let mut g = vec![0.0; nx * 2 * n];
         for i in 0..nx {
             for j in 0..n {
-                g[i * 2 * n + j] = pq2[i * n + j] + h / 6.0 * q0[i * n + j];
-                g[i * 2 * n + n + j] = h / 6.0 * q1[i * n + j];
+                g[i * 2 * n + j] = pq2[i * n + j] + q0[i * n + j];
+                g[i * 2 * n + n + j] = q1[i * n + j];
             }
         }
         let single = Product::new(nx, &[&p, &g], &[nx, 2 * n]);
         debug_assert!(q2.iter().enumerate().all(|(k, &q)| q == 0.0 || (nn * n..2 * nn * n).contains(&k)));
-        let observe = Observation::new(sys, ss.as_ref(), &q2[nn * n..2 * nn * n]);
+        let observe = Observation::new(sys, ss, &q2[nn * n..2 * nn * n]);
         // Per stage: the realisation's rates, the acceleration M^-1 (g - C y - D v) over its
         // non-zero columns, the force sum and the stage's state combination.
-        let rates = match &s.radiation {
-            Radiation::StateSpace(r) => r.rate_madds(),
-            _ => 0,
-        };
-        let stage_madds = 4 * (rates + nn * sys.active_force.len() + sys.state_terms.len() + n + 2 * nx);
+        let rates = sys.radiation_step.as_ref().map_or(0, |st| st.madds());
+        let stage_madds = rates + 4 * (nn * sys.active_force.len() + sys.state_terms.len() + n + 4 * nn);
         let composed = Mutex::new(Vec::new());
         Some(LinearStep { nx, n, single, observe, p, g, composed, stage_madds, always: false })
     }

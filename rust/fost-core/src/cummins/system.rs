@@ -1,6 +1,7 @@
 //! The prepared, immutable system of one run family (see the module docs of `cummins`).
 
 use super::catenary::CatenaryLine;
+use super::etd::EtdStep;
 use super::geometry::V3;
 use super::load::Load;
 use super::memory::MemoryKernel;
@@ -91,6 +92,9 @@ pub struct System {
     /// The non-zero entries of [-C | -D] as (row i, state index j, value): -C_ij y_j with
     /// j < n + m, -D_ij v_j with j = n + m + column.
     pub(crate) state_terms: Vec<(usize, usize, f64)>,
+    /// The radiation states' step (Lawson's integrating factor at dt) of a state-space
+    /// realisation ([`super::etd`]).
+    pub(crate) radiation_step: Option<EtdStep>,
     /// The RK4 step in closed form when the system is linear (see [`super::propagator`]).
     pub(crate) linear: Option<LinearStep>,
 }
@@ -197,7 +201,11 @@ impl System {
                 }
             }
         }
-        let mut sys = System { spec, dense_d, dense_c, cols, active_force, state_terms, linear: None };
+        let radiation_step = match &spec.radiation {
+            Radiation::StateSpace(ss) => Some(EtdStep::new(ss, spec.dt)),
+            _ => None,
+        };
+        let mut sys = System { spec, dense_d, dense_c, cols, active_force, state_terms, radiation_step, linear: None };
         sys.linear = LinearStep::new(&sys);
         Ok(sys)
     }

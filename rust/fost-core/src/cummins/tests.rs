@@ -115,29 +115,32 @@ fn convolution_with_end_correction_converges_beyond_second_order_from_rest() {
     assert!(errs[1] < 1e-5, "{errs:?}");
 }
 
+/// A linear spring -k y on the first coordinate, as an extra load (which makes a system take
+/// the four stages).
+struct Spring1(f64);
+struct Run1(f64, usize);
+impl Load for Spring1 {
+    fn name(&self) -> &str {
+        "spring"
+    }
+    fn start(&self, _ctx: &LoadContext) -> crate::Result<Box<dyn LoadRun + '_>> {
+        Ok(Box::new(Run1(self.0, 0)))
+    }
+}
+impl LoadRun for Run1 {
+    fn force(&mut self, stage: &Stage, f: &mut [f64]) {
+        f[0] -= self.0 * stage.y[0];
+    }
+    fn accepted(&mut self, step: &Accepted) -> crate::error::Result<()> {
+        assert_eq!(step.index, self.1);
+        self.1 += 1;
+        Ok(())
+    }
+}
+
 /// A load implemented through the trait equals the same stiffness in the matrix, to round-off.
 #[test]
 fn load_trait_force_equals_matrix_term() {
-    struct Spring1(f64);
-    struct Run1(f64, usize);
-    impl Load for Spring1 {
-        fn name(&self) -> &str {
-            "spring"
-        }
-        fn start(&self, _ctx: &LoadContext) -> crate::Result<Box<dyn LoadRun + '_>> {
-            Ok(Box::new(Run1(self.0, 0)))
-        }
-    }
-    impl LoadRun for Run1 {
-        fn force(&mut self, stage: &Stage, f: &mut [f64]) {
-            f[0] -= self.0 * stage.y[0];
-        }
-        fn accepted(&mut self, step: &Accepted) -> crate::error::Result<()> {
-            assert_eq!(step.index, self.1);
-            self.1 += 1;
-            Ok(())
-        }
-    }
     let a = decay(&one_dof(Radiation::StateSpace(exact_ss()), 0.05, vec![], 400.0), 400);
     let b = decay(&one_dof(Radiation::StateSpace(exact_ss()), 0.05, vec![Arc::new(Spring1(150.0))], 250.0), 400);
     let spring = &b.forces.iter().find(|(n, _)| n == "spring").unwrap().1;
@@ -157,6 +160,54 @@ fn harmonic_oscillator_is_fourth_order() {
         let x = 0.5 * (2.0 * t).cos() + 0.05 * (2.0 * t).sin();
         assert!((out.y[[r, 0]] - x).abs() < 5e-8, "{t}");
         assert!((out.a[[r, 0]] + 4.0 * out.y[[r, 0]]).abs() < 1e-12);
+    }
+}
+
+/// The exponential step of the radiation states (`super::etd`) keeps RK4's fourth order,
+/// forced from rest, on the four-stage path (an extra load) and in closed form alike. With a
+/// fast pole (a real mode at -200 rad/s, a fifth of the damping) the runs stay stable and
+/// accurate at steps where classical RK4 on the states diverges (|lambda dt| = 20 and 10 at
+/// dt = 0.1 and 0.05 s; RK4's bound is 2.79): relative error 7e-4 and 2e-4 of the peak. There
+/// the order is reduced (about 1.5: the step does not resolve the mode's 5 ms, the known
+/// stiff-order reduction of exponential Runge-Kutta methods, Hochbruck & Ostermann 2010,
+/// sec. 2.3), rising towards 4 as the step resolves it (3.35 at |lambda dt| = 1.25).
+#[test]
+fn radiation_states_step_at_fourth_order_at_any_pole_speed() {
+    let fast = || {
+        let a = array![[-B, -C, 0.0], [C, -B, 0.0], [0.0, 0.0, -200.0]];
+        let (b, c) = (array![[1.0], [0.0], [1.0]], array![[P, Q, 4000.0]]);
+        StateSpaceRadiation::new(a.view(), b.view(), c.view(), array![[0.0]].view()).unwrap()
+    };
+    let fine = 0.1 / 128.0;
+    for (name, ss) in [("exact", exact_ss as fn() -> StateSpaceRadiation), ("fast pole", fast)] {
+        for stages in [false, true] {
+            let sys = |dt: f64| {
+                let loads: Vec<Arc<dyn Load>> = if stages { vec![Arc::new(Spring1(150.0))] } else { vec![] };
+                one_dof(Radiation::StateSpace(ss()), dt, loads, if stages { 250.0 } else { 400.0 })
+            };
+            assert_eq!(sys(0.1).closed_form(1).unwrap(), !stages);
+            let reference = forced(&sys(fine), fine, 40.0);
+            let peak = reference.y.column(0).iter().fold(0.0_f64, |m, x| m.max(x.abs()));
+            let errs: Vec<f64> = [0.1_f64, 0.05, 0.025, 0.0125, 0.00625]
+                .iter()
+                .map(|&dt| {
+                    let every = (dt / fine).round() as usize;
+                    let out = forced(&sys(dt), dt, 40.0);
+                    let y = out.y.column(0);
+                    y.iter().enumerate().map(|(r, &x)| (x - reference.y[[r * every, 0]]).abs()).fold(0.0, f64::max)
+                        / peak
+                })
+                .collect();
+            let orders: Vec<f64> = errs.windows(2).map(|w| (w[0] / w[1]).log2()).collect();
+            eprintln!("{name}, four stages {stages}: errors {errs:?}, orders {orders:.2?}");
+            if name == "exact" {
+                assert!(orders.iter().all(|&o| (3.9..4.1).contains(&o)), "{errs:?} {orders:?}");
+                assert!(errs[1] < 1e-6, "{errs:?}");
+            } else {
+                assert!(errs[0] < 1e-3 && errs[1] < 3e-4, "{errs:?}");
+                assert!(orders.iter().all(|&o| o > 1.4) && orders[3] > 3.2, "{errs:?} {orders:?}");
+            }
+        }
     }
 }
 
