@@ -97,7 +97,7 @@ def test_rm3_float_time_domain_rao_equals_frequency_domain(rm3):
 
 
 def test_rm3_float_fitted_state_space_against_convolution(rm3):
-    """fost.fit_state_space's realisation (1 % tolerance on K) in the same RK4 step."""
+    """fost.fit_state_space's realisation (1 % tolerance on K) stepped with the hull."""
     body = _float(rm3)
     wave = fost.Jonswap(2.0, 8.0, seed=3)
     conv = fost.simulate(body, wave, 1800.0, 0.05, output_dt=0.5)

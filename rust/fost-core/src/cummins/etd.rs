@@ -7,27 +7,30 @@
 //! L = diag(0, 0, A): for the body (L = 0 there) it is classical RK4, unchanged; the radiation
 //! states take the method's exponential weights. With E = e^{hA}, F = e^{hA/2},
 //! phi_k the phi-functions (phi_1(x) = (e^x - 1)/x, phi_2(x) = (e^x - 1 - x)/x^2,
-//! phi_3(x) = (e^x - 1 - x - x^2/2)/x^3), P = phi_1(hA/2) and v_1 .. v_4 the body velocities of
+//! phi_3(x) = (e^x - 1 - x - x^2/2)/x^3), Φ = phi_1(hA/2) and v_1 .. v_4 the body velocities of
 //! the four RK4 stages, the stages' radiation states and the step are (the Cox-Matthews
 //! coefficients written in phi-functions: Hochbruck & Ostermann 2010, *Exponential
 //! integrators*, Acta Numerica 19, 209-286, sec. 2.3)
 //!
-//! $$ z_1 = z, \quad z_2 = F z + \tfrac h2 P B v_1, \quad z_3 = F z + \tfrac h2 P B v_2, \quad
-//!    z_4 = E z + \tfrac h2 (F - I) P B v_1 + h P B v_3, $$
+//! $$ z_1 = z, \quad z_2 = F z + \tfrac h2 \Phi B v_1, \quad z_3 = F z + \tfrac h2 \Phi B v_2, \quad
+//!    z_4 = E z + \tfrac h2 (F - I) \Phi B v_1 + h \Phi B v_3, $$
 //! $$ z^+ = E z + h \left( b_1 B v_1 + b_2 B (v_2 + v_3) + b_4 B v_4 \right), $$
 //! $$ b_1 = \varphi_1 - 3 \varphi_2 + 4 \varphi_3, \quad b_2 = 2 \varphi_2 - 4 \varphi_3, \quad
 //!    b_4 = 4 \varphi_3 - \varphi_2 \quad (\varphi_k = \varphi_k(hA)). $$
 //!
 //! As hA -> 0 these are RK4's own weights (1/2; 1/6, 1/3, 1/6), so the method is fourth order;
 //! it is exact for the states' own decay and for a constant velocity (b_1 + 2 b_2 + b_4 =
-//! phi_1), and it stays accurate for a fast pole, where classical RK4 on the states would
-//! diverge (|lambda h| > 2.79) and Lawson's integrating factor, exact only for the decay, errs
-//! by the size of the forced part. The stages need only the forces mu_s = C z_s + D v_s, so
-//! z_2 .. z_4 are never formed:
+//! phi_1), and it stays stable for a fast pole, where classical RK4 on the states diverges
+//! (|lambda h| > 2.79). There its order is reduced (the stiff-order reduction of exponential
+//! Runge-Kutta methods, Hochbruck & Ostermann 2010, sec. 2.3) but its error stays small: with a
+//! mode at -200 rad/s and h = 0.1 s, 7e-4 of the peak response (`cummins::tests`), where
+//! Lawson's integrating factor (RK4 on e^{-At} z, exact for the decay only) was tried and erred
+//! by 16 %. The stages need only the forces mu_s = C z_s + D v_s, so z_2 .. z_4 are never
+//! formed:
 //!
-//! $$ \mu_1 = C z, \quad \mu_2 = C F z + \tfrac h2 C P B v_1, \quad
-//!    \mu_3 = C F z + \tfrac h2 C P B v_2, \quad
-//!    \mu_4 = C E z + \tfrac h2 C (F - I) P B v_1 + h C P B v_3 $$
+//! $$ \mu_1 = C z, \quad \mu_2 = C F z + \tfrac h2 C \Phi B v_1, \quad
+//!    \mu_3 = C F z + \tfrac h2 C \Phi B v_2, \quad
+//!    \mu_4 = C E z + \tfrac h2 C (F - I) \Phi B v_1 + h C \Phi B v_3 $$
 //!
 //! (each plus D v_s). The projections C z, C F z and C E z are formed once per step, with the
 //! update z -> z+ in the same pass over the states; a stage then costs an n x n product (for a
@@ -62,7 +65,7 @@ enum Form {
         /// (output, first block, end) of each run of consecutive blocks feeding one force, so
         /// that its projections are summed in registers and stored once.
         runs: Vec<(usize, usize, usize)>,
-        /// (output, input, [h/2 c P b, h/2 c (F - I) P b, h c P b]) summed over consecutive
+        /// (output, input, [h/2 c Phi b, h/2 c (F - I) Phi b, h c Phi b]) summed over consecutive
         /// blocks with the same output and input: the stage gains of v_1 in mu_2 (and v_2 in
         /// mu_3), of v_1 and of v_3 in mu_4.
         gains: Vec<(usize, usize, [f64; 3])>,
@@ -75,7 +78,7 @@ enum Form {
         proj: Vec<f64>,
         /// [h b_1 B | h b_2 B | h b_4 B] (nz x 3n, row-major), against u = [v1; v2 + v3; v4].
         w: Vec<f64>,
-        /// [h/2 C P B; h/2 C (F - I) P B; h C P B] (3 n x n, row-major).
+        /// [h/2 C Phi B; h/2 C (F - I) Phi B; h C Phi B] (3 n x n, row-major).
         gains: Vec<f64>,
     },
 }
@@ -105,7 +108,7 @@ struct Siso {
 }
 
 /// The matrices of the step for the k x k row-major block `a` and step h: E = e^{hA},
-/// F = e^{hA/2}, P = phi_1(hA/2) and phi_1, phi_2, phi_3 of hA (row-major, k x k each).
+/// F = e^{hA/2}, Phi = phi_1(hA/2) and phi_1, phi_2, phi_3 of hA (row-major, k x k each).
 ///
 /// They are blocks of the exponentials of two augmented matrices: the first block row of
 /// exp([[hA, I, 0, 0], [0, 0, I, 0], [0, 0, 0, I], [0, 0, 0, 0]]) is
@@ -134,7 +137,7 @@ pub(crate) fn phi_functions(a: &[f64], k: usize, h: f64) -> [Vec<f64>; 6] {
 }
 
 /// The 1 x 1 and 2 x 2 diagonal blocks of a dense row-major A (nz x nz), or None when A is
-/// not block-diagonal in them (a block is 2 x 2 where a[i][i+1] or a[i+1][i] is non-zero).
+/// not block-diagonal in them (a block is 2 x 2 where `a[i][i+1]` or `a[i+1][i]` is non-zero).
 fn diagonal_blocks(a: &[f64], nz: usize) -> Option<Vec<(usize, usize, [f64; 4])>> {
     let mut blocks = Vec::new();
     let mut i = 0;
@@ -186,7 +189,7 @@ fn single(nonzero: impl Iterator<Item = usize>) -> Option<usize> {
 }
 
 /// The step's matrices for a realisation (dense row-major, nz x nz each; module docs):
-/// E, F, P and the weights b_1, b_2, b_4.
+/// E, F, Phi = phi_1(hA/2) (`p`) and the weights b_1, b_2, b_4.
 pub(crate) struct StepMatrices {
     pub e: Vec<f64>,
     pub f: Vec<f64>,
@@ -234,7 +237,7 @@ impl EtdStep {
         let (a, b, c) = (&dense.a, &dense.b, &dense.c);
         let d = (0..n * n).filter(|&k| dense.d[k] != 0.0).map(|k| (k / n, k % n, dense.d[k])).collect();
         let sm = StepMatrices::new(ss, h);
-        // The stage matrices h/2 P, h/2 (F - I) P, h P and the weights h b_1, h b_2, h b_4.
+        // The stage matrices h/2 Phi, h/2 (F - I) Phi, h Phi and the weights h b_1, h b_2, h b_4.
         let mut fmi = sm.f.clone();
         (0..nz).for_each(|i| fmi[i * nz + i] -= 1.0);
         let scaled = |m: &[f64], s: f64| m.iter().map(|x| s * x).collect::<Vec<f64>>();
@@ -326,7 +329,7 @@ impl EtdStep {
         nz: usize,
     ) -> Form {
         let (cf, ce) = (matmul(c, &sm.f, n, nz, nz), matmul(c, &sm.e, n, nz, nz));
-        let proj = [&c[..], &cf[..], &ce[..]].concat();
+        let proj = [c, &cf[..], &ce[..]].concat();
         let wb: Vec<Vec<f64>> = weights.iter().map(|w| matmul(w, b, nz, nz, n)).collect();
         let mut w = vec![0.0; nz * 3 * n];
         for r in 0..nz {
@@ -424,8 +427,8 @@ impl EtdStep {
         // mu_1 = C z, mu_2 = C F z + .., mu_3 = C F z + .., mu_4 = C E z + ..
         let part = [0, 1, 1, 2][stage];
         mu[..n].copy_from_slice(&proj[part * n..(part + 1) * n]);
-        // The gains and velocities of the stage: h/2 C P B v_prev at stages 1 and 2, and
-        // h/2 C (F - I) P B v1 + h C P B v_prev at stage 3.
+        // The gains and velocities of the stage: h/2 C Phi B v_prev at stages 1 and 2, and
+        // h/2 C (F - I) Phi B v1 + h C Phi B v_prev at stage 3.
         let terms: &[(usize, &[f64])] = match stage {
             0 => &[],
             1 | 2 => &[(0, v_prev)],

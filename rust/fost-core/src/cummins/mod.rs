@@ -27,14 +27,15 @@
 //!   O(B + L/B) per non-zero DOF pair for a kernel of L lags (direct sum over the first B lags,
 //!   uniformly partitioned overlap-save FFT for the rest, once per block of B steps).
 //! * [`Radiation::StateSpace`]: z' = A z + B v, mu = C z + D v (see [`statespace`]), the states
-//!   stepped inside the body's RK4 step by Lawson's integrating factor: RK4 applied to
-//!   e^{-A t} z, exact for the states' own decay (see the private `etd` module).
+//!   stepped inside the body's RK4 step by exponential time differencing (Cox & Matthews
+//!   2002, ETDRK4, with the linear part on the states only: the body's stages stay RK4's), exact
+//!   for the states' own decay, fourth order (see the private `etd` module).
 //!
 //! # Linear systems
 //! When no force is non-linear (no mooring springs or connectors, whose geometry is exact, no
 //! quadratic damping, no extra loads) and the radiation is a state-space realisation or absent,
 //! the step is done in closed form: one product with the step matrix of the same method, RK4 with
-//! Lawson's integrating factor for the radiation states (see the private `propagator` module),
+//! the exponential weights for the radiation states (see the private `propagator` module),
 //! the same answer to rounding
 //! ([`System::is_linear`] tells which path a system takes).
 //!

@@ -1,24 +1,28 @@
-//! The classical RK4 step of a *linear* system in closed form.
+//! The step of a *linear* system in closed form.
 //!
 //! When every force is linear in the state (no mooring springs or connectors, whose geometry is
 //! exact and so non-linear, no quadratic damping, no extra loads) and the radiation is a
 //! state-space realisation (or absent), the whole rate is X' = A X + B g(t) with
 //! X = [y, v, z] (coordinates, velocities, radiation states) and g the external hull forces.
-//! Classical RK4 applied to it,
+//! The integrator's step (classical RK4 on y and v, the exponential weights of `super::etd` on
+//! z, with the linear part L = diag(0, 0, A_s) and N = A - L),
 //!
-//!   k1 = A X + B g0,  k2 = A (X + h/2 k1) + B g½,  k3 = A (X + h/2 k2) + B g½,
-//!   k4 = A (X + h k3) + B g1,  X+ = X + h/6 (k1 + 2 k2 + 2 k3 + k4),
+//!   k1 = N X + B g0,              k2 = N (F X + h/2 Φ k1) + B g½,
+//!   k3 = N (F X + h/2 Φ k2) + B g½,  k4 = N (E X + h/2 (F - I) Φ k1 + h Φ k3) + B g1,
+//!   X+ = E X + h (b1 k1 + b2 (k2 + k3) + b4 k4)
 //!
-//! expands exactly (collect the powers of A; e.g. Hairer, Norsett & Wanner 1993, *Solving
-//! Ordinary Differential Equations I*, sec. II.1, the stability function of RK4) into
+//! (on y and v, E, F and Φ are the identity and b1, b2, b4 RK4's 1/6, 1/3, 1/6; on z they are
+//! the matrices of `super::etd`), is linear in X and the three forces, so it is exactly
 //!
-//!   X+ = P X + Q0 g0 + Q1 g½ + Q2 g1,
-//!   P  = I + hA + (hA)²/2 + (hA)³/6 + (hA)⁴/24,
-//!   Q0 = h/6 [I + hA + (hA)²/2 + (hA)³/4] B,
-//!   Q1 = h/6 [4 I + 2 hA + (hA)²/2] B,
-//!   Q2 = h/6 B.
+//!   X+ = P X + Q0 g0 + Q1 g½ + Q2 g1,   Q2 = h/6 B
 //!
-//! This is the same RK4 step (same order, same stability, same answer up to rounding). The
+//! (B acts on the velocity rows only, where b4 is 1/6). P, Q0 and Q1 are formed once by
+//! running the step on the columns of [X | g0 | g½ | g1] (matrix products of the size of the
+//! state, [`LinearStep::new`]); without radiation states they are RK4's stability polynomial,
+//! P = I + hA + (hA)²/2 + (hA)³/6 + (hA)⁴/24 (Hairer, Norsett & Wanner 1993, *Solving Ordinary
+//! Differential Equations I*, sec. II.1).
+//!
+//! This is the same step as the stages' (same order, same stability, same answer up to rounding). The
 //! integrator carries the shifted state X~ = X - Q2 g0 (g0 the force at the step's start), for
 //! which the step reads
 //!
@@ -80,7 +84,7 @@ const CLOSED_NS_PER_MADD: f64 = 0.3;
 const STAGE_NS_PER_STEP: f64 = 1000.0;
 const STAGE_NS_PER_MADD: f64 = 0.22;
 
-/// The closed-form RK4 step of a linear system (module docs): the one-step product, an
+/// The closed-form step of a linear system (module docs): the one-step product, an
 /// optional m-step product, and Q2 for the state shift.
 #[derive(Debug)]
 pub(crate) struct LinearStep {
@@ -99,7 +103,7 @@ pub(crate) struct LinearStep {
     /// The m-step products made so far, by output interval: built once per prepared system
     /// and interval, shared by all its runs (an ensemble's included).
     composed: Mutex<Vec<(usize, Option<Arc<Composed>>)>>,
-    /// Multiply-adds of one step's four stage evaluations (their rates and RK4 combinations).
+    /// Multiply-adds of one step's four stage evaluations (with the radiation states' step).
     stage_madds: usize,
     /// Take the closed form whatever the cost model says (tests of the two loops' agreement).
     pub(crate) always: bool,
@@ -169,7 +173,7 @@ impl LinearStep {
         // The exponential RK4 step (`super::etd`) with the linear rate N X + B g, N = A
         // without the radiation states' own A_s (taken by the exponential weights): each
         // quantity as a matrix over [X | g0 | g½ | g1], nx + 3 n columns. On y and v every
-        // weight is RK4's own (E = F = P = I, b = 1/6, 1/3, 1/6).
+        // weight is RK4's own (E = F = Φ = I, b = 1/6, 1/3, 1/6).
         let wide = nx + 3 * n;
         let sm = match &s.radiation {
             Radiation::StateSpace(ss) => Some(StepMatrices::new(ss, h)),
@@ -200,7 +204,7 @@ impl LinearStep {
         let mul = |l: &[f64], r: &[f64]| matmul(l, r, nx, wide);
         let rate = |x: &[f64], slot: usize| axpy(1.0, &mul(&a, x), &input(slot));
         let (fx0, ex0) = (mul(&f, &x0), mul(&e, &x0));
-        // X2 = F X + h/2 P k1, X3 = F X + h/2 P k2, X4 = E X + h/2 (F - I) P k1 + h P k3.
+        // X2 = F X + h/2 Φ k1, X3 = F X + h/2 Φ k2, X4 = E X + h/2 (F - I) Φ k1 + h Φ k3.
         let k1 = rate(&x0, 0);
         let pk1 = mul(&pp, &k1);
         let k2 = rate(&axpy(0.5 * h, &pk1, &fx0), 1);
@@ -229,8 +233,9 @@ impl LinearStep {
         let single = Product::new(nx, &[&p, &g], &[nx, 2 * n]);
         debug_assert!(q2.iter().enumerate().all(|(k, &q)| q == 0.0 || (nn * n..2 * nn * n).contains(&k)));
         let observe = Observation::new(sys, ss, &q2[nn * n..2 * nn * n]);
-        // Per stage: the realisation's rates, the acceleration M^-1 (g - C y - D v) over its
-        // non-zero columns, the force sum and the stage's state combination.
+        // Per step: the radiation states' step (`super::etd`); per stage: the acceleration
+        // M^-1 (g - C y - D v) over its non-zero columns, the force sum and the RK4
+        // combinations of the 2 nn body states.
         let rates = sys.radiation_step.as_ref().map_or(0, |st| st.madds());
         let stage_madds = rates + 4 * (nn * sys.active_force.len() + sys.state_terms.len() + n + 4 * nn);
         let composed = Mutex::new(Vec::new());

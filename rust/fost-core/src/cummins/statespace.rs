@@ -1,9 +1,9 @@
 //! State-space radiation: z' = A z + B v, mu = C z + D v (a realisation of the retardation
 //! kernel, K(t) = C e^{A t} B + D delta(t); Perez & Fossen 2009, *A Matlab toolbox for
 //! parametric identification of radiation-force models of ships and offshore structures*,
-//! MIC 30(1)). The integrator steps the states with Lawson's integrating factor inside the
-//! body's RK4 step ([`super::etd`], which also finds the per-pair block structure of A, B
-//! and C that makes the step cheap).
+//! MIC 30(1)). The integrator steps the states by exponential time differencing inside the
+//! body's RK4 step (the private `etd` module, which also finds the per-pair block structure of
+//! A, B and C that makes the step cheap).
 
 use crate::error::{FostError, Result};
 use ndarray::ArrayView2;

@@ -92,10 +92,10 @@ pub struct System {
     /// The non-zero entries of [-C | -D] as (row i, state index j, value): -C_ij y_j with
     /// j < n + m, -D_ij v_j with j = n + m + column.
     pub(crate) state_terms: Vec<(usize, usize, f64)>,
-    /// The radiation states' step (Lawson's integrating factor at dt) of a state-space
+    /// The radiation states' exponential step at dt (`super::etd`) of a state-space
     /// realisation ([`super::etd`]).
     pub(crate) radiation_step: Option<EtdStep>,
-    /// The RK4 step in closed form when the system is linear (see [`super::propagator`]).
+    /// The step in closed form when the system is linear (see [`super::propagator`]).
     pub(crate) linear: Option<LinearStep>,
 }
 
@@ -250,16 +250,16 @@ impl System {
         acc[..N].copy_from_slice(&a);
     }
 
-    /// True when the system is linear, so that an RK4 step can be done in closed form (see the
+    /// True when the system is linear, so that a step can be done in closed form (see the
     /// crate-private `cummins::propagator`); false when the four stages are always evaluated.
     pub fn is_linear(&self) -> bool {
         self.linear.is_some()
     }
 
-    /// True when a run with output every `output_every` steps does each RK4 step in closed form:
+    /// True when a run with output every `output_every` steps does each step in closed form:
     /// a linear system whose closed-form products cost less than the four stage evaluations at
     /// that interval (a large realisation recorded every step takes the stages). Both loops
-    /// give the same RK4 answer to rounding.
+    /// give the same answer to rounding.
     pub fn closed_form(&self, output_every: usize) -> Result<bool> {
         if output_every == 0 {
             return Err(FostError::input("output_every", "must be >= 1"));
