@@ -38,8 +38,11 @@
 //! about 8 multiply-adds per state for a per-pair fit (two-state blocks), against about 23 for
 //! the states' four RK4 rates and combinations.
 //!
-//! E, F and the phi-functions of each 1 x 1 or 2 x 2 diagonal block of A (the whole A when it
-//! is not block-diagonal) are read off one exponential of an augmented matrix ([`phi_functions`]).
+//! E, F and the phi-functions are computed and applied block by block over the smallest
+//! contiguous diagonal blocks of A (1 x 1 and 2 x 2 for the fits' real modal forms, a pair's
+//! states for a per-pair realisation with dense pair blocks, all of A when it is dense), each
+//! read off one exponential of an augmented matrix ([`phi_functions`]), so that neither the
+//! set-up nor a step costs more than A's blocks do.
 //! The closed-form linear step (`super::propagator`) is built from the same matrices, so that
 //! both loops take the same step to rounding.
 
@@ -83,13 +86,12 @@ enum Form {
     },
 }
 
-/// E = e^{hA} of a [`Form::Dense`] step.
+/// E = e^{hA} of a [`Form::Dense`] step, block by block: (first state, size, offset of its
+/// k x k row-major entries in `entries`) for each diagonal block of A.
 #[derive(Debug, Clone, PartialEq)]
-enum Exp {
-    /// Its 1 x 1 and 2 x 2 blocks (first state, size, entries) when A is block-diagonal.
-    Blocks(Vec<(usize, usize, [f64; 4])>),
-    /// Dense row-major (nz x nz).
-    Dense(Vec<f64>),
+struct Exp {
+    blocks: Vec<(usize, usize, usize)>,
+    entries: Vec<f64>,
 }
 
 /// One 1 x 1 or 2 x 2 block of a per-pair realisation, with its step's coefficients (a 1 x 1
@@ -136,27 +138,33 @@ pub(crate) fn phi_functions(a: &[f64], k: usize, h: f64) -> [Vec<f64>; 6] {
     [full[0].clone(), half[0].clone(), half[1].clone(), full[1].clone(), full[2].clone(), full[3].clone()]
 }
 
-/// The 1 x 1 and 2 x 2 diagonal blocks of a dense row-major A (nz x nz), or None when A is
-/// not block-diagonal in them (a block is 2 x 2 where `a[i][i+1]` or `a[i+1][i]` is non-zero).
-fn diagonal_blocks(a: &[f64], nz: usize) -> Option<Vec<(usize, usize, [f64; 4])>> {
+/// The smallest contiguous diagonal blocks of a dense row-major A (nz x nz) outside which it
+/// is zero, as (first state, size): 1 x 1 and 2 x 2 for the real modal forms of the fits, one
+/// block per DOF pair for a per-pair realisation with dense pair blocks, one block of nz for a
+/// dense A.
+fn diagonal_blocks(a: &[f64], nz: usize) -> Vec<(usize, usize)> {
+    // reach[r]: the largest state index coupled to r (either way).
+    let mut reach: Vec<usize> = (0..nz).collect();
+    for r in 0..nz {
+        for col in 0..nz {
+            if a[r * nz + col] != 0.0 {
+                reach[r] = reach[r].max(col);
+                reach[col] = reach[col].max(r);
+            }
+        }
+    }
     let mut blocks = Vec::new();
     let mut i = 0;
     while i < nz {
-        let size = if i + 1 < nz && (a[i * nz + i + 1] != 0.0 || a[(i + 1) * nz + i] != 0.0) { 2 } else { 1 };
-        for r in i..i + size {
-            if (0..nz).any(|col| !(i..i + size).contains(&col) && a[r * nz + col] != 0.0) {
-                return None;
-            }
+        let (mut end, mut j) = (i + 1, i);
+        while j < end {
+            end = end.max(reach[j] + 1);
+            j += 1;
         }
-        let m = if size == 2 {
-            [a[i * nz + i], a[i * nz + i + 1], a[(i + 1) * nz + i], a[(i + 1) * nz + i + 1]]
-        } else {
-            [a[i * nz + i], 0.0, 0.0, 0.0]
-        };
-        blocks.push((i, size, m));
-        i += size;
+        blocks.push((i, end - i));
+        i = end;
     }
-    Some(blocks)
+    blocks
 }
 
 /// Row-major l (r x k) times rr (k x c).
@@ -188,44 +196,108 @@ fn single(nonzero: impl Iterator<Item = usize>) -> Option<usize> {
     Some(found.unwrap_or(0))
 }
 
-/// The step's matrices for a realisation (dense row-major, nz x nz each; module docs):
-/// E, F, Phi = phi_1(hA/2) (`p`) and the weights b_1, b_2, b_4.
+/// The step's matrices for a realisation (module docs), block by block over the diagonal
+/// blocks of A: E, F, Phi = phi_1(hA/2) and the weights b_1, b_2, b_4 (the indices
+/// [`StepMatrices::E`] .. [`StepMatrices::B4`] of `m`).
 pub(crate) struct StepMatrices {
-    pub e: Vec<f64>,
-    pub f: Vec<f64>,
-    pub p: Vec<f64>,
-    pub b1: Vec<f64>,
-    pub b2: Vec<f64>,
-    pub b4: Vec<f64>,
+    nz: usize,
+    /// (first state, size, offset of its k x k row-major entries in each of `m`).
+    blocks: Vec<(usize, usize, usize)>,
+    pub(crate) m: [Vec<f64>; 6],
 }
 
 impl StepMatrices {
-    /// The matrices of `ss` at step h, block by block when A is block-diagonal.
+    pub(crate) const E: usize = 0;
+    pub(crate) const F: usize = 1;
+    pub(crate) const PHI: usize = 2;
+    pub(crate) const B1: usize = 3;
+    pub(crate) const B2: usize = 4;
+    pub(crate) const B4: usize = 5;
+
+    /// The matrices of `ss` at step h.
     pub(crate) fn new(ss: &StateSpaceRadiation, h: f64) -> Self {
         let nz = ss.dims().1;
         let a = &ss.dense().a;
-        let mut m: [Vec<f64>; 6] = std::array::from_fn(|_| vec![0.0; nz * nz]);
-        match diagonal_blocks(a, nz) {
-            Some(blocks) => {
-                for (i, size, blk) in blocks {
-                    let parts = phi_functions(&blk[..size * size], size, h);
-                    for (whole, part) in m.iter_mut().zip(&parts) {
-                        for r in 0..size {
-                            for c in 0..size {
-                                whole[(i + r) * nz + i + c] = part[r * size + c];
-                            }
+        let mut offset = 0;
+        let blocks: Vec<(usize, usize, usize)> = diagonal_blocks(a, nz)
+            .into_iter()
+            .map(|(i, k)| {
+                offset += k * k;
+                (i, k, offset - k * k)
+            })
+            .collect();
+        let mut m: [Vec<f64>; 6] = std::array::from_fn(|_| Vec::with_capacity(offset));
+        for &(i, k, _) in &blocks {
+            let blk: Vec<f64> = (0..k * k).map(|r| a[(i + r / k) * nz + i + r % k]).collect();
+            let [e, f, p, phi1, phi2, phi3] = phi_functions(&blk, k, h);
+            let comb = |c: [f64; 3]| -> Vec<f64> {
+                (0..k * k).map(|r| c[0] * phi1[r] + c[1] * phi2[r] + c[2] * phi3[r]).collect()
+            };
+            let parts = [e, f, p, comb([1.0, -3.0, 4.0]), comb([0.0, 2.0, -4.0]), comb([0.0, -1.0, 4.0])];
+            for (whole, part) in m.iter_mut().zip(parts) {
+                whole.extend(part);
+            }
+        }
+        StepMatrices { nz, blocks, m }
+    }
+
+    /// A matrix of the same block layout made block by block: `f(k, blocks of m)` gives a
+    /// block's k x k entries.
+    fn per_block(&self, f: impl Fn(usize, [&[f64]; 6]) -> Vec<f64>) -> Vec<f64> {
+        let mut out = Vec::with_capacity(self.m[0].len());
+        for &(_, k, o) in &self.blocks {
+            out.extend(f(k, std::array::from_fn(|w| &self.m[w][o..o + k * k])));
+        }
+        out
+    }
+
+    /// The dense (nz x nz, row-major) form of a matrix of this layout.
+    pub(crate) fn dense(&self, m: &[f64]) -> Vec<f64> {
+        let nz = self.nz;
+        let mut out = vec![0.0; nz * nz];
+        for &(i, k, o) in &self.blocks {
+            for r in 0..k {
+                out[(i + r) * nz + i..(i + r) * nz + i + k].copy_from_slice(&m[o + r * k..o + (r + 1) * k]);
+            }
+        }
+        out
+    }
+
+    /// l (rows x nz, row-major) times the block matrix m: rows x nz.
+    fn left(&self, l: &[f64], rows: usize, m: &[f64]) -> Vec<f64> {
+        let nz = self.nz;
+        let mut out = vec![0.0; rows * nz];
+        for &(i, k, o) in &self.blocks {
+            for row in 0..rows {
+                for p in 0..k {
+                    let lp = l[row * nz + i + p];
+                    if lp != 0.0 {
+                        for q in 0..k {
+                            out[row * nz + i + q] += lp * m[o + p * k + q];
                         }
                     }
                 }
             }
-            None => m = phi_functions(a, nz, h),
         }
-        let [e, f, p, phi1, phi2, phi3] = m;
-        let comb = |c: [f64; 3]| -> Vec<f64> {
-            (0..nz * nz).map(|k| c[0] * phi1[k] + c[1] * phi2[k] + c[2] * phi3[k]).collect()
-        };
-        let (b1, b2, b4) = (comb([1.0, -3.0, 4.0]), comb([0.0, 2.0, -4.0]), comb([0.0, -1.0, 4.0]));
-        StepMatrices { e, f, p, b1, b2, b4 }
+        out
+    }
+
+    /// The block matrix m times rr (nz x cols, row-major): nz x cols.
+    fn right(&self, m: &[f64], rr: &[f64], cols: usize) -> Vec<f64> {
+        let mut out = vec![0.0; self.nz * cols];
+        for &(i, k, o) in &self.blocks {
+            for r in 0..k {
+                for p in 0..k {
+                    let mp = m[o + r * k + p];
+                    if mp != 0.0 {
+                        for j in 0..cols {
+                            out[(i + r) * cols + j] += mp * rr[(i + p) * cols + j];
+                        }
+                    }
+                }
+            }
+        }
+        out
     }
 }
 
@@ -234,35 +306,40 @@ impl EtdStep {
     pub(crate) fn new(ss: &StateSpaceRadiation, h: f64) -> Self {
         let (n, nz) = ss.dims();
         let dense = ss.dense();
-        let (a, b, c) = (&dense.a, &dense.b, &dense.c);
+        let (b, c) = (&dense.b, &dense.c);
         let d = (0..n * n).filter(|&k| dense.d[k] != 0.0).map(|k| (k / n, k % n, dense.d[k])).collect();
         let sm = StepMatrices::new(ss, h);
-        // The stage matrices h/2 Phi, h/2 (F - I) Phi, h Phi and the weights h b_1, h b_2, h b_4.
-        let mut fmi = sm.f.clone();
-        (0..nz).for_each(|i| fmi[i * nz + i] -= 1.0);
         let scaled = |m: &[f64], s: f64| m.iter().map(|x| s * x).collect::<Vec<f64>>();
-        let stages = [scaled(&sm.p, 0.5 * h), scaled(&matmul(&fmi, &sm.p, nz, nz, nz), 0.5 * h), scaled(&sm.p, h)];
-        let weights = [scaled(&sm.b1, h), scaled(&sm.b2, h), scaled(&sm.b4, h)];
-        let blocks = diagonal_blocks(a, nz);
-        let siso = blocks.as_ref().and_then(|bl| {
-            bl.iter()
-                .map(|&(i, size, _)| {
-                    let input = single((i..i + size).flat_map(|r| (0..n).filter(move |&j| b[r * n + j] != 0.0)))?;
-                    let output = single((i..i + size).flat_map(|r| (0..n).filter(move |&o| c[o * nz + r] != 0.0)))?;
-                    Some((i, size, input, output))
-                })
-                .collect::<Option<Vec<_>>>()
+        // The stage matrices h/2 Phi, h/2 (F - I) Phi, h Phi and the weights h b_1, h b_2, h b_4.
+        let phi = &sm.m[StepMatrices::PHI];
+        let fmi_phi = sm.per_block(|k, m| {
+            let fpi = matmul(m[StepMatrices::F], m[StepMatrices::PHI], k, k, k);
+            (0..k * k).map(|r| fpi[r] - m[StepMatrices::PHI][r]).collect()
         });
+        let stages = [scaled(phi, 0.5 * h), scaled(&fmi_phi, 0.5 * h), scaled(phi, h)];
+        let weights = [StepMatrices::B1, StepMatrices::B2, StepMatrices::B4].map(|w| scaled(&sm.m[w], h));
+        let siso = sm
+            .blocks
+            .iter()
+            .map(|&(i, size, o)| {
+                if size > 2 {
+                    return None;
+                }
+                let input = single((i..i + size).flat_map(|r| (0..n).filter(move |&j| b[r * n + j] != 0.0)))?;
+                let output = single((i..i + size).flat_map(|r| (0..n).filter(move |&q| c[q * nz + r] != 0.0)))?;
+                Some((i, size, o, input, output))
+            })
+            .collect::<Option<Vec<_>>>();
         let form = match siso {
             Some(list) => Self::siso(&list, b, c, &sm, &stages, &weights, n, nz),
-            None => Self::dense_form(blocks, b, c, &sm, &stages, &weights, n, nz),
+            None => Self::dense_form(b, c, &sm, &stages, &weights, n),
         };
         EtdStep { n, nz, form, d }
     }
 
     #[allow(clippy::too_many_arguments)]
     fn siso(
-        list: &[(usize, usize, usize, usize)],
+        list: &[(usize, usize, usize, usize, usize)],
         b: &[f64],
         c: &[f64],
         sm: &StepMatrices,
@@ -273,13 +350,13 @@ impl EtdStep {
     ) -> Form {
         let mut blocks = Vec::with_capacity(list.len());
         let mut gains: Vec<(usize, usize, [f64; 3])> = Vec::new();
-        for &(i, size, input, output) in list {
+        for &(i, size, o, input, output) in list {
             // The block's 2 x 2 pieces (zero-padded for a 1 x 1 block).
             let blk = |m: &[f64]| {
                 let mut out = [0.0; 4];
                 for r in 0..size {
                     for s in 0..size {
-                        out[2 * r + s] = m[(i + r) * nz + i + s];
+                        out[2 * r + s] = m[o + r * size + s];
                     }
                 }
                 out
@@ -293,13 +370,14 @@ impl EtdStep {
             let mv = |m: [f64; 4], x: [f64; 2]| [m[0] * x[0] + m[1] * x[1], m[2] * x[0] + m[3] * x[1]];
             let vm = |x: [f64; 2], m: [f64; 4]| [x[0] * m[0] + x[1] * m[2], x[0] * m[1] + x[1] * m[3]];
             let dot = |x: [f64; 2], y: [f64; 2]| x[0] * y[0] + x[1] * y[1];
+            let (e, f) = (blk(&sm.m[StepMatrices::E]), blk(&sm.m[StepMatrices::F]));
             blocks.push(Siso {
                 first: i,
                 input,
                 output,
-                e: blk(&sm.e),
+                e,
                 w: [mv(blk(&weights[0]), bv), mv(blk(&weights[1]), bv), mv(blk(&weights[2]), bv)],
-                p: [cv, vm(cv, blk(&sm.f)), vm(cv, blk(&sm.e))],
+                p: [cv, vm(cv, f), vm(cv, e)],
             });
             let g: [f64; 3] = std::array::from_fn(|k| dot(cv, mv(blk(&stages[k]), bv)));
             match gains.last_mut() {
@@ -317,44 +395,26 @@ impl EtdStep {
         Form::Siso { blocks, runs, gains }
     }
 
-    #[allow(clippy::too_many_arguments)]
     fn dense_form(
-        blocks: Option<Vec<(usize, usize, [f64; 4])>>,
         b: &[f64],
         c: &[f64],
         sm: &StepMatrices,
         stages: &[Vec<f64>; 3],
         weights: &[Vec<f64>; 3],
         n: usize,
-        nz: usize,
     ) -> Form {
-        let (cf, ce) = (matmul(c, &sm.f, n, nz, nz), matmul(c, &sm.e, n, nz, nz));
+        let nz = sm.nz;
+        let (cf, ce) = (sm.left(c, n, &sm.m[StepMatrices::F]), sm.left(c, n, &sm.m[StepMatrices::E]));
         let proj = [c, &cf[..], &ce[..]].concat();
-        let wb: Vec<Vec<f64>> = weights.iter().map(|w| matmul(w, b, nz, nz, n)).collect();
+        let wb: Vec<Vec<f64>> = weights.iter().map(|w| sm.right(w, b, n)).collect();
         let mut w = vec![0.0; nz * 3 * n];
         for r in 0..nz {
             for (k, m) in wb.iter().enumerate() {
                 w[r * 3 * n + k * n..r * 3 * n + (k + 1) * n].copy_from_slice(&m[r * n..(r + 1) * n]);
             }
         }
-        let gains = stages.iter().flat_map(|s| matmul(&matmul(c, s, n, nz, nz), b, n, nz, n)).collect();
-        // E block by block (its blocks are those of A), or dense.
-        let exp = match blocks {
-            Some(bl) => Exp::Blocks(
-                bl.iter()
-                    .map(|&(i, size, _)| {
-                        let mut m = [0.0; 4];
-                        for r in 0..size {
-                            for s in 0..size {
-                                m[2 * r + s] = sm.e[(i + r) * nz + i + s];
-                            }
-                        }
-                        (i, size, m)
-                    })
-                    .collect(),
-            ),
-            None => Exp::Dense(sm.e.clone()),
-        };
+        let gains = stages.iter().flat_map(|s| matmul(&sm.left(c, n, s), b, n, nz, n)).collect();
+        let exp = Exp { blocks: sm.blocks.clone(), entries: sm.m[StepMatrices::E].clone() };
         Form::Dense { exp, proj, w, gains }
     }
 
@@ -381,13 +441,7 @@ impl EtdStep {
         let d = 4 * self.d.len();
         match &self.form {
             Form::Siso { blocks, gains, .. } => 16 * blocks.len() + 4 * gains.len() + d,
-            Form::Dense { exp, proj, w, gains } => {
-                let e = match exp {
-                    Exp::Blocks(b) => 4 * b.len(),
-                    Exp::Dense(m) => m.len(),
-                };
-                e + proj.len() + w.len() + gains.len() * 4 / 3 + d
-            }
+            Form::Dense { exp, proj, w, gains } => exp.entries.len() + proj.len() + w.len() + gains.len() * 4 / 3 + d,
         }
     }
 
@@ -491,22 +545,10 @@ impl EtdStep {
             }
             Form::Dense { exp, w, .. } => {
                 let nz = self.nz;
-                match exp {
-                    Exp::Blocks(bl) => {
-                        for &(i, size, m) in bl {
-                            if size == 2 {
-                                let (z0, z1) = (z[i], z[i + 1]);
-                                z_next[i] = m[0] * z0 + m[1] * z1;
-                                z_next[i + 1] = m[2] * z0 + m[3] * z1;
-                            } else {
-                                z_next[i] = m[0] * z[i];
-                            }
-                        }
-                    }
-                    Exp::Dense(e) => {
-                        for (zn, row) in z_next.iter_mut().zip(e.chunks_exact(nz)) {
-                            *zn = row.iter().zip(z).map(|(a, b)| a * b).sum();
-                        }
+                for &(i, k, o) in &exp.blocks {
+                    for r in 0..k {
+                        let row = &exp.entries[o + r * k..o + (r + 1) * k];
+                        z_next[i + r] = row.iter().zip(&z[i..i + k]).map(|(a, b)| a * b).sum();
                     }
                 }
                 for (zn, row) in z_next[..nz].iter_mut().zip(w.chunks_exact(3 * n)) {
@@ -616,6 +658,12 @@ mod tests {
             a[[0, 4]] = 0.05;
             a[[6, 1]] = -0.02;
         }
+        if kind == "pairs" {
+            // dense blocks of 3 and 4 states (a per-pair realisation not in modal form)
+            a[[0, 2]] = 0.05;
+            a[[3, 5]] = 0.03;
+            a[[6, 5]] = -0.02;
+        }
         let d = ndarray::array![[1.5, 0.0], [0.2, 0.7]];
         (a, b, c, d)
     }
@@ -635,7 +683,14 @@ mod tests {
     #[test]
     fn step_equals_its_formulas() {
         let h = 0.1;
-        for kind in ["siso", "modal", "general"] {
+        let blocks = |kind: &str| {
+            let a = realisation(kind).0;
+            diagonal_blocks(a.as_slice().unwrap(), 7)
+        };
+        assert_eq!(blocks("siso"), [(0, 2), (2, 1), (3, 2), (5, 1), (6, 1)]);
+        assert_eq!(blocks("pairs"), [(0, 3), (3, 4)]);
+        assert_eq!(blocks("general"), [(0, 7)]);
+        for kind in ["siso", "modal", "general", "pairs"] {
             let (a, b, c, d) = realisation(kind);
             let ss = StateSpaceRadiation::new(a.view(), b.view(), c.view(), d.view()).unwrap();
             let st = EtdStep::new(&ss, h);

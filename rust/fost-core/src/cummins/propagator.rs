@@ -179,18 +179,20 @@ impl LinearStep {
             Radiation::StateSpace(ss) => Some(StepMatrices::new(ss, h)),
             _ => None,
         };
-        let lift = |pick: fn(&StepMatrices) -> &Vec<f64>, body: f64| {
+        // diag(body I (y and v), matrix `which` of the states' step (z)).
+        let lift = |which: usize, body: f64| {
             let mut m = eye(nx, body);
             if let Some(sm) = &sm {
-                let zm = pick(sm);
+                let zm = sm.dense(&sm.m[which]);
                 for i in 0..nz {
                     m[(2 * nn + i) * nx + 2 * nn..(2 * nn + i + 1) * nx].copy_from_slice(&zm[i * nz..(i + 1) * nz]);
                 }
             }
             m
         };
-        let (e, f, pp) = (lift(|m| &m.e, 1.0), lift(|m| &m.f, 1.0), lift(|m| &m.p, 1.0));
-        let (b1, b2, b4) = (lift(|m| &m.b1, 1.0 / 6.0), lift(|m| &m.b2, 1.0 / 3.0), lift(|m| &m.b4, 1.0 / 6.0));
+        let (e, f, pp) = (lift(StepMatrices::E, 1.0), lift(StepMatrices::F, 1.0), lift(StepMatrices::PHI, 1.0));
+        let (b1, b2, b4) =
+            (lift(StepMatrices::B1, 1.0 / 6.0), lift(StepMatrices::B2, 1.0 / 3.0), lift(StepMatrices::B4, 1.0 / 6.0));
         let input = |slot: usize| {
             let mut m = vec![0.0; nx * wide];
             for i in 0..nx {
