@@ -4,8 +4,8 @@
     = F_exc(t) + F_moor(x) + F_conn(x, x') + F_const  (Cummins 1962; thesis eq. 2.44)
 
 integrated in Rust by classical RK4 at a fixed step, the memory integral evaluated consistently
-at every stage (or the state-space realisation integrated in the same step); see
-``fost_core::cummins``. The GIL is released during the run and Ctrl-C stops it cleanly
+at every stage (or the state-space realisation's states stepped within it by exponential time
+differencing, ETDRK4 of Cox & Matthews 2002); see ``fost_core::cummins``. The GIL is released during the run and Ctrl-C stops it cleanly
 (:class:`KeyboardInterrupt`).
 """
 

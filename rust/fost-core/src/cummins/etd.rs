@@ -73,7 +73,8 @@ enum Form {
         /// mu_3), of v_1 and of v_3 in mu_4.
         gains: Vec<(usize, usize, [f64; 3])>,
     },
-    /// Any other realisation (shared poles: dense B and C), with dense products.
+    /// Any other realisation (shared poles: dense B and C; diagonal blocks of any size), with
+    /// dense products for B and C and E block by block.
     Dense {
         /// E.
         exp: Exp,
