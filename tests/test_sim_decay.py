@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from types import SimpleNamespace
+
 import numpy as np
 import pytest
 import scipy.linalg
@@ -56,7 +58,8 @@ def test_free_decay_equals_exact_solution(case):
     res_s = fost.simulate(body, None, 120.0, 0.05, x0=x0, radiation="state_space")
     ex = _exact(body, ss, x0, res_c.time)
     scale = np.abs(x0).max()
-    # State space: RK4 of the exact realisation, O(dt^4).
+    # State space: the exact realisation stepped by RK4 with the states' exponential weights
+    # (ETDRK4), O(dt^4).
     assert np.abs(res_s.motion - ex).max() < 1e-5 * scale
     # Convolution: trapezoid memory integral, O(dt^2): 0.1 % of the initial offset at dt = 0.05.
     err = np.abs(res_c.motion - ex).max(axis=0)
@@ -65,6 +68,35 @@ def test_free_decay_equals_exact_solution(case):
     res_h = fost.simulate(body, None, 120.0, 0.025, x0=x0, output_dt=0.05)
     err_h = np.abs(res_h.motion - ex).max()
     assert 3.5 < err.max() / err_h < 4.5
+
+
+def test_a_fast_realisation_mode_is_stable_and_accurate_at_a_coarse_step():
+    """A user realisation with a fast real mode (-200 rad/s, a fifth of the radiation damping):
+    at dt = 0.05 s (|lambda dt| = 10, beyond classical RK4's stability bound of 2.79 had the
+    states been stepped by it) the free decay stays stable and within 0.1 % of the initial offset
+    of the exact solution (measured 0.06 %: the states' decay is exact in the exponential step;
+    the forced part converges at reduced order there, `fost_core::cummins::etd`), and within
+    1e-7 (measured 6e-8) once the step resolves the mode (dt = 0.0025 s, |lambda dt| = 0.5)."""
+    hd1, t1 = one_dof_hydro()
+    ss = state_space(t1, 1)
+    nz = ss.a.shape[0]
+    a = np.zeros((nz + 1, nz + 1))
+    a[:nz, :nz] = ss.a
+    a[nz, nz] = -200.0
+    k0 = np.abs(ss.c).max()
+    fast = SimpleNamespace(
+        a=a,
+        b=np.vstack([ss.b, [[1.0]]]),
+        c=np.hstack([ss.c, [[0.2 * 200.0 * k0]]]),
+        d=ss.d,
+    )
+    body = fost.Body(hd1, state_space=fast)
+    x0 = np.array([0.5])
+    for dt, tol in [(0.05, 1e-3), (0.0025, 1e-7)]:
+        res = fost.simulate(body, None, 60.0, dt, x0=x0, radiation="state_space", output_dt=0.05)
+        ex = _exact(body, fast, x0, np.arange(0.0, 60.0 + 0.0125, 0.0025))[::20]
+        err = np.abs(res.motion - ex[: len(res.time)]).max()
+        assert np.isfinite(res.motion).all() and err < tol * 0.5, (dt, err)
 
 
 @pytest.mark.parametrize("case", [0, 1])
