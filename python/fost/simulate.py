@@ -5,8 +5,8 @@
 
 integrated in Rust by classical RK4 at a fixed step, the memory integral evaluated consistently
 at every stage (or the state-space realisation's states stepped within it by exponential time
-differencing, ETDRK4 of Cox & Matthews 2002); see ``fost_core::cummins``. The GIL is released during the run and Ctrl-C stops it cleanly
-(:class:`KeyboardInterrupt`).
+differencing, ETDRK4 of Cox & Matthews 2002); see ``fost_core::cummins``. The GIL is released
+during the run and Ctrl-C stops it cleanly (:class:`KeyboardInterrupt`).
 """
 
 from __future__ import annotations
