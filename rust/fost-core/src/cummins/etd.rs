@@ -46,6 +46,7 @@
 //! The closed-form linear step (`super::propagator`) is built from the same matrices, so that
 //! both loops take the same step to rounding.
 
+use super::propagator::matmul;
 use super::statespace::StateSpaceRadiation;
 use nalgebra::DMatrix;
 
@@ -166,22 +167,6 @@ fn diagonal_blocks(a: &[f64], nz: usize) -> Vec<(usize, usize)> {
         i = end;
     }
     blocks
-}
-
-/// Row-major l (r x k) times rr (k x c).
-fn matmul(l: &[f64], rr: &[f64], r: usize, k: usize, c: usize) -> Vec<f64> {
-    let mut out = vec![0.0; r * c];
-    for i in 0..r {
-        for p in 0..k {
-            let lip = l[i * k + p];
-            if lip != 0.0 {
-                for j in 0..c {
-                    out[i * c + j] += lip * rr[p * c + j];
-                }
-            }
-        }
-    }
-    out
 }
 
 /// The single non-zero index of a set (0 when there is none), or None for several.
@@ -314,7 +299,7 @@ impl EtdStep {
         // The stage matrices h/2 Phi, h/2 (F - I) Phi, h Phi and the weights h b_1, h b_2, h b_4.
         let phi = &sm.m[StepMatrices::PHI];
         let fmi_phi = sm.per_block(|k, m| {
-            let fpi = matmul(m[StepMatrices::F], m[StepMatrices::PHI], k, k, k);
+            let fpi = matmul(m[StepMatrices::F], m[StepMatrices::PHI], k, k);
             (0..k * k).map(|r| fpi[r] - m[StepMatrices::PHI][r]).collect()
         });
         let stages = [scaled(phi, 0.5 * h), scaled(&fmi_phi, 0.5 * h), scaled(phi, h)];
@@ -414,7 +399,7 @@ impl EtdStep {
                 w[r * 3 * n + k * n..r * 3 * n + (k + 1) * n].copy_from_slice(&m[r * n..(r + 1) * n]);
             }
         }
-        let gains = stages.iter().flat_map(|s| matmul(&sm.left(c, n, s), b, n, nz, n)).collect();
+        let gains = stages.iter().flat_map(|s| matmul(&sm.left(c, n, s), b, nz, n)).collect();
         let exp = Exp { blocks: sm.blocks.clone(), entries: sm.m[StepMatrices::E].clone() };
         Form::Dense { exp, proj, w, gains }
     }

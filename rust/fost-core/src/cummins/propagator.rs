@@ -768,8 +768,8 @@ fn eye(n: usize, c: f64) -> Vec<f64> {
     m
 }
 
-/// Row-major (r x k) times (k x c).
-fn matmul(l: &[f64], r: &[f64], k: usize, c: usize) -> Vec<f64> {
+/// Row-major (r x k) times (k x c), the zero entries of the left factor skipped.
+pub(super) fn matmul(l: &[f64], r: &[f64], k: usize, c: usize) -> Vec<f64> {
     let rows = l.len() / k;
     let mut out = vec![0.0; rows * c];
     for i in 0..rows {
