@@ -287,14 +287,27 @@ impl StepMatrices {
     }
 }
 
+/// What both forms of [`EtdStep`] are built from: the realisation's B (nz x n) and C (n x nz),
+/// the step's matrices, and the stage matrices and weights derived from them.
+struct Pieces<'a> {
+    n: usize,
+    b: &'a [f64],
+    c: &'a [f64],
+    sm: &'a StepMatrices,
+    /// h/2 Phi, h/2 (F - I) Phi, h Phi (the block layout of `sm`).
+    stages: [Vec<f64>; 3],
+    /// h b_1, h b_2, h b_4.
+    weights: [Vec<f64>; 3],
+}
+
 impl EtdStep {
-    /// The step of `ss` for the time step `h`.
-    pub(crate) fn new(ss: &StateSpaceRadiation, h: f64) -> Self {
+    /// The step of `ss` at the time step `h`, from its matrices `sm` (`StepMatrices::new(ss, h)`,
+    /// made once per system and shared with the closed-form step).
+    pub(crate) fn new(ss: &StateSpaceRadiation, sm: &StepMatrices, h: f64) -> Self {
         let (n, nz) = ss.dims();
         let dense = ss.dense();
         let (b, c) = (&dense.b, &dense.c);
         let d = (0..n * n).filter(|&k| dense.d[k] != 0.0).map(|k| (k / n, k % n, dense.d[k])).collect();
-        let sm = StepMatrices::new(ss, h);
         let scaled = |m: &[f64], s: f64| m.iter().map(|x| s * x).collect::<Vec<f64>>();
         // The stage matrices h/2 Phi, h/2 (F - I) Phi, h Phi and the weights h b_1, h b_2, h b_4.
         let phi = &sm.m[StepMatrices::PHI];
@@ -316,24 +329,18 @@ impl EtdStep {
                 Some((i, size, o, input, output))
             })
             .collect::<Option<Vec<_>>>();
+        let pieces = Pieces { n, b, c, sm, stages, weights };
         let form = match siso {
-            Some(list) => Self::siso(&list, b, c, &sm, &stages, &weights, n, nz),
-            None => Self::dense_form(b, c, &sm, &stages, &weights, n),
+            Some(list) => Self::siso(&list, &pieces),
+            None => Self::dense_form(&pieces),
         };
         EtdStep { n, nz, form, d }
     }
 
-    #[allow(clippy::too_many_arguments)]
-    fn siso(
-        list: &[(usize, usize, usize, usize, usize)],
-        b: &[f64],
-        c: &[f64],
-        sm: &StepMatrices,
-        stages: &[Vec<f64>; 3],
-        weights: &[Vec<f64>; 3],
-        n: usize,
-        nz: usize,
-    ) -> Form {
+    /// The per-pair form from the blocks' (first state, size, offset, input, output).
+    fn siso(list: &[(usize, usize, usize, usize, usize)], pc: &Pieces) -> Form {
+        let (n, nz, b, c, sm) = (pc.n, pc.sm.nz, pc.b, pc.c, pc.sm);
+        let (stages, weights) = (&pc.stages, &pc.weights);
         let mut blocks = Vec::with_capacity(list.len());
         let mut gains: Vec<(usize, usize, [f64; 3])> = Vec::new();
         for &(i, size, o, input, output) in list {
@@ -381,15 +388,10 @@ impl EtdStep {
         Form::Siso { blocks, runs, gains }
     }
 
-    fn dense_form(
-        b: &[f64],
-        c: &[f64],
-        sm: &StepMatrices,
-        stages: &[Vec<f64>; 3],
-        weights: &[Vec<f64>; 3],
-        n: usize,
-    ) -> Form {
-        let nz = sm.nz;
+    /// The dense form (dense B and C products, E block by block).
+    fn dense_form(pc: &Pieces) -> Form {
+        let (n, nz, b, c, sm) = (pc.n, pc.sm.nz, pc.b, pc.c, pc.sm);
+        let (stages, weights) = (&pc.stages, &pc.weights);
         let (cf, ce) = (sm.left(c, n, &sm.m[StepMatrices::F]), sm.left(c, n, &sm.m[StepMatrices::E]));
         let proj = [c, &cf[..], &ce[..]].concat();
         let wb: Vec<Vec<f64>> = weights.iter().map(|w| sm.right(w, b, n)).collect();
@@ -679,7 +681,7 @@ mod tests {
         for kind in ["siso", "modal", "general", "pairs"] {
             let (a, b, c, d) = realisation(kind);
             let ss = StateSpaceRadiation::new(a.view(), b.view(), c.view(), d.view()).unwrap();
-            let st = EtdStep::new(&ss, h);
+            let st = EtdStep::new(&ss, &StepMatrices::new(&ss, h), h);
             assert_eq!(matches!(st.form, Form::Siso { .. }), kind == "siso", "{kind}");
             let (n, nz) = (2, 7);
             let (bm, cm, dm) = (to(&b), to(&c), to(&d));
@@ -732,7 +734,7 @@ mod tests {
             let (mut a, b, c, d) = realisation("siso");
             a.mapv_inplace(|x| speed * x);
             let ss = StateSpaceRadiation::new(a.view(), b.view(), c.view(), d.view()).unwrap();
-            let st = EtdStep::new(&ss, h);
+            let st = EtdStep::new(&ss, &StepMatrices::new(&ss, h), h);
             let zv = [0.3, -0.2, 0.7, 1.1, -0.4, 0.25, -0.9, 0.0];
             let v = [1.5, -0.5];
             let (mut zn, mut u, mut proj) = (vec![0.0; 8], vec![0.0; 6], vec![0.0; 6]);
@@ -753,7 +755,7 @@ mod tests {
         a.mapv_inplace(|x| 40.0 * x);
         let ss = StateSpaceRadiation::new(a.view(), b.view(), c.view(), d.view()).unwrap();
         let h = 0.5;
-        let st = EtdStep::new(&ss, h);
+        let st = EtdStep::new(&ss, &StepMatrices::new(&ss, h), h);
         let mut z = vec![0.3, -0.2, 0.7, 1.1, -0.4, 0.25, -0.9, 0.0];
         let z0 = nalgebra::DVector::from_row_slice(&z[..7]);
         let zero = [0.0; 2];

@@ -114,8 +114,9 @@ pub(crate) type Composed = (usize, Product);
 
 impl LinearStep {
     /// The closed-form step of `sys`, or None when the system has a non-linear force (then the
-    /// integrator evaluates the four stages).
-    pub(crate) fn new(sys: &System) -> Option<Self> {
+    /// integrator evaluates the four stages). `sm`: the radiation states' step matrices (those
+    /// of the system's `EtdStep`), when its radiation is a state-space realisation.
+    pub(crate) fn new(sys: &System, sm: Option<&StepMatrices>) -> Option<Self> {
         let s = &sys.spec;
         if !(s.springs.is_empty()
             && s.catenaries.is_empty()
@@ -175,14 +176,10 @@ impl LinearStep {
         // quantity as a matrix over [X | g0 | g½ | g1], nx + 3 n columns. On y and v every
         // weight is RK4's own (E = F = Φ = I, b = 1/6, 1/3, 1/6).
         let wide = nx + 3 * n;
-        let sm = match &s.radiation {
-            Radiation::StateSpace(ss) => Some(StepMatrices::new(ss, h)),
-            _ => None,
-        };
         // diag(body I (y and v), matrix `which` of the states' step (z)).
         let lift = |which: usize, body: f64| {
             let mut m = eye(nx, body);
-            if let Some(sm) = &sm {
+            if let Some(sm) = sm {
                 let zm = sm.dense(&sm.m[which]);
                 for i in 0..nz {
                     m[(2 * nn + i) * nx + 2 * nn..(2 * nn + i + 1) * nx].copy_from_slice(&zm[i * nz..(i + 1) * nz]);

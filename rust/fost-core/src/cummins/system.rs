@@ -1,7 +1,7 @@
 //! The prepared, immutable system of one run family (see the module docs of `cummins`).
 
 use super::catenary::CatenaryLine;
-use super::etd::EtdStep;
+use super::etd::{EtdStep, StepMatrices};
 use super::geometry::V3;
 use super::load::Load;
 use super::memory::MemoryKernel;
@@ -201,12 +201,17 @@ impl System {
                 }
             }
         }
-        let radiation_step = match &spec.radiation {
-            Radiation::StateSpace(ss) => Some(EtdStep::new(ss, spec.dt)),
+        // The radiation states' step matrices, made once for both loops (the same numbers).
+        let step_matrices = match &spec.radiation {
+            Radiation::StateSpace(ss) => Some(StepMatrices::new(ss, spec.dt)),
+            _ => None,
+        };
+        let radiation_step = match (&spec.radiation, &step_matrices) {
+            (Radiation::StateSpace(ss), Some(sm)) => Some(EtdStep::new(ss, sm, spec.dt)),
             _ => None,
         };
         let mut sys = System { spec, dense_d, dense_c, cols, active_force, state_terms, radiation_step, linear: None };
-        sys.linear = LinearStep::new(&sys);
+        sys.linear = LinearStep::new(&sys, step_matrices.as_ref());
         Ok(sys)
     }
 
