@@ -3,6 +3,7 @@
 use super::geometry::{body_rotations, M3};
 use super::load::{Accepted, LoadContext, LoadRun, Stage};
 use super::memory::MemoryRun;
+use super::modal::ModalStep;
 use super::mooring::{apply_lines, LineOutputs};
 use super::output::Output;
 use super::probe::{Counted, Probe};
@@ -406,9 +407,14 @@ fn run_any(
     let mut x = [&spec.y0[..], &spec.v0[..], &vec![0.0; nz][..]].concat();
     // A linear system takes the closed-form step where it is the cheaper loop for this output
     // interval (`LinearStep::pays`); both give the same RK4 answer to rounding.
-    if let Some(lin) = sys.linear.as_ref().filter(|l| l.pays(spec.output_every)) {
+    if let Some(lin) = sys.linear.as_ref() {
         let constant = &sys.spec.constant_force;
-        return run_linear(lin, &ev, &mut rows, &mut drift, spec, cancel, rec, &mut w, x, constant);
+        if let Some(modal) = lin.modal_pays(spec.output_every) {
+            return run_modal(lin, modal, &ev, &mut rows, &mut drift, spec, cancel, rec, &mut w, x, constant);
+        }
+        if lin.pays(spec.output_every) {
+            return run_linear(lin, &ev, &mut rows, &mut drift, spec, cancel, rec, &mut w, x, constant);
+        }
     }
     // The four stages: [y, v] in one vector, so each RK4 combination is a single loop; `rates`
     // holds its four stage rates k1 .. k4. The radiation states z (zero at the start) take
@@ -554,18 +560,7 @@ fn run_linear(
         let t = k as f64 * h;
         let kb = k % block;
         if kb == 0 {
-            let count = 2 * block.min(ns - k) + 1;
-            rows.ensure(2 * k, count)?;
-            drift.ensure(2 * k, count)?;
-            for (r, g) in gbuf.chunks_exact_mut(n).take(count).enumerate() {
-                // The stage times of `run_any`: t_k and t_k + h/2.
-                let tj = (k + r / 2) as f64 * h + if r % 2 == 1 { 0.5 * h } else { 0.0 };
-                let rj = ramp(tj, ev.ramp);
-                let (exc, fd) = (rows.exc(2 * k + r), drift.exc(2 * k + r));
-                for i in 0..n {
-                    g[i] = rj * (exc[i] + ev.mean[i] + fd[i] + constant[i]);
-                }
-            }
+            fill_forces(ev, rows, drift, constant, k, block.min(ns - k), &mut gbuf)?;
             if k == 0 {
                 lin.unshift(&mut x, &gbuf[..n]);
             }
@@ -573,14 +568,7 @@ fn run_linear(
         if k % spec.output_every == 0 {
             let g0 = &gbuf[2 * kb * n..(2 * kb + 1) * n];
             lin.observe().apply(&x, g0, &mut xr, &mut obs);
-            // The components of `Ctx::eval`'s recording (the others are zero here).
-            let r = ramp(t, ev.ramp);
-            let (exc, fd) = (rows.exc(2 * k), drift.exc(2 * k));
-            for i in 0..n {
-                w.comp[0][i] = r * exc[i];
-                w.comp[1][i] = r * (ev.mean[i] + fd[i]);
-                w.comp[2][i] = r * constant[i];
-            }
+            external_components(ev, rows, drift, constant, k, w);
             for (c, part) in [(3, 1), (4, 2), (6, 3)] {
                 w.comp[c].copy_from_slice(lin.observe().part(&obs, part));
             }
@@ -614,6 +602,132 @@ fn run_linear(
         }
     }
     Ok(())
+}
+
+/// The forces g_j = r(t_j) (F_exc + F_mean + F_drift + F_const) of `Ctx::eval` (the
+/// radiation is in the closed-form step) on the half-step grid from step k, for `steps` steps:
+/// rows 2k .. 2 (k + steps) into `gbuf` (n each; step k + i reads rows 2i and 2i + 1).
+fn fill_forces(
+    ev: &Ctx,
+    rows: &mut Rows,
+    drift: &mut Rows,
+    constant: &[f64],
+    k: usize,
+    steps: usize,
+    gbuf: &mut [f64],
+) -> Result<()> {
+    let (n, h) = (ev.sys.spec.n, ev.sys.spec.dt);
+    let count = 2 * steps + 1;
+    rows.ensure(2 * k, count)?;
+    drift.ensure(2 * k, count)?;
+    for (r, g) in gbuf.chunks_exact_mut(n).take(count).enumerate() {
+        // The stage times of `run_any`: t_k and t_k + h/2.
+        let tj = (k + r / 2) as f64 * h + if r % 2 == 1 { 0.5 * h } else { 0.0 };
+        let rj = ramp(tj, ev.ramp);
+        let (exc, fd) = (rows.exc(2 * k + r), drift.exc(2 * k + r));
+        for i in 0..n {
+            g[i] = rj * (exc[i] + ev.mean[i] + fd[i] + constant[i]);
+        }
+    }
+    Ok(())
+}
+
+/// The components of `Ctx::eval`'s recording that the closed forms take from the forcing at
+/// step k (excitation, mean and drift, constant; the others are theirs or zero).
+fn external_components(ev: &Ctx, rows: &Rows, drift: &Rows, constant: &[f64], k: usize, w: &mut Scratch) {
+    let (n, h) = (ev.sys.spec.n, ev.sys.spec.dt);
+    let r = ramp(k as f64 * h, ev.ramp);
+    let (exc, fd) = (rows.exc(2 * k), drift.exc(2 * k));
+    for i in 0..n {
+        w.comp[0][i] = r * exc[i];
+        w.comp[1][i] = r * (ev.mean[i] + fd[i]);
+        w.comp[2][i] = r * constant[i];
+    }
+}
+
+/// The time loop of a linear system in the eigenbasis of its step (`super::modal`): per block
+/// of steps, the inputs of all its steps in one product, the chain of modal coordinates, and
+/// the recorded rows of its output steps in one product.
+#[allow(clippy::too_many_arguments)]
+#[inline(always)]
+fn run_modal(
+    lin: &LinearStep,
+    modal: &ModalStep,
+    ev: &Ctx,
+    rows: &mut Rows,
+    drift: &mut Rows,
+    spec: &RunSpec,
+    cancel: &(dyn Fn() -> bool + Sync),
+    rec: &mut dyn Recorder,
+    w: &mut Scratch,
+    x0: Vec<f64>,
+    constant: &[f64],
+) -> Result<()> {
+    let (n, nn, h, ns) = (ev.sys.spec.n, ev.sys.size(), ev.sys.spec.dt, spec.n_steps);
+    let (nx, every, r) = (lin.state_len(), spec.output_every, modal.rows());
+    let block = LINEAR_BLOCK;
+    let mut gbuf = vec![0.0; (2 * block + 1) * n];
+    // Modal coordinates; per block: the inputs, the coordinates before each step (and the
+    // last one), the recorded rows of its output steps.
+    let mut c = vec![0.0; nx];
+    let mut inputs = vec![0.0; block * nx];
+    let mut states = vec![0.0; (block + 1) * nx];
+    let mut out = vec![0.0; (block / every + 2) * r];
+    let (mut k, mut polled) = (0, 0);
+    loop {
+        if k >= polled + 2048 {
+            polled = k;
+            if cancel() {
+                return Err(FostError::Interrupted);
+            }
+        }
+        let steps = block.min(ns - k);
+        fill_forces(ev, rows, drift, constant, k, steps, &mut gbuf)?;
+        if k == 0 {
+            let mut xs = x0.clone();
+            lin.unshift(&mut xs, &gbuf[..n]);
+            modal.coordinates(&xs, &mut c);
+        }
+        modal.inputs(&gbuf, steps, &mut inputs);
+        modal.march(&mut c, &inputs, steps, &mut states);
+        // The last block also records the final time.
+        let last = k + steps == ns;
+        if last {
+            states[steps * nx..(steps + 1) * nx].copy_from_slice(&c);
+        }
+        if !all_finite(&c) {
+            return Err(FostError::numerical(
+                "RK4",
+                format!(
+                    "the state became non-finite by t = {:.6} s; dt = {h} s is too coarse for the system",
+                    (k + steps) as f64 * h
+                ),
+            ));
+        }
+        // Output steps k + first, k + first + every, .. up to the block's end (inclusive at
+        // the last block).
+        let first = (every - k % every) % every;
+        let end = if last { steps + 1 } else { steps };
+        let count = if first < end { (end - first).div_ceil(every) } else { 0 };
+        if count > 0 {
+            let (sx, sg) = (&states[first * nx..], &gbuf[2 * first * n..]);
+            modal.observe(sx, every, sg, 2 * n * every, count, &mut out);
+        }
+        for (q, row) in out.chunks_exact(r).take(count).enumerate() {
+            let kk = k + first + q * every;
+            external_components(ev, rows, drift, constant, kk, w);
+            for (comp, part) in [(3, 3), (4, 4), (6, 5)] {
+                w.comp[comp].copy_from_slice(modal.part(row, part));
+            }
+            let (y, v, a) = (modal.part(row, 0), modal.part(row, 1), modal.part(row, 2));
+            rec.record(&sample(kk / every, kk as f64 * h, y, v, a, w, rows.eta(2 * kk)));
+        }
+        debug_assert_eq!(nn, modal.part(&out, 0).len());
+        if last {
+            return Ok(());
+        }
+        k += steps;
+    }
 }
 
 /// The output sample `index` at time t: state, acceleration, and the forces and tensions the

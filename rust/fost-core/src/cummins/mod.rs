@@ -69,6 +69,7 @@ pub mod geometry;
 pub mod integrate;
 pub mod load;
 pub mod memory;
+mod modal;
 pub mod mooring;
 pub mod output;
 pub mod probe;

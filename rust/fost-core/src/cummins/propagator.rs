@@ -53,6 +53,7 @@
 //! series' largest value).
 
 use super::etd::StepMatrices;
+use super::modal::ModalStep;
 use super::system::{Radiation, System};
 use std::sync::{Arc, Mutex};
 
@@ -83,6 +84,8 @@ const MAX_STEPS: usize = 16;
 const CLOSED_NS_PER_MADD: f64 = 0.3;
 const STAGE_NS_PER_STEP: f64 = 1000.0;
 const STAGE_NS_PER_MADD: f64 = 0.22;
+/// The modal step's products (matrix-matrix, register-blocked by faer) per multiply-add.
+const MODAL_NS_PER_MADD: f64 = 0.15;
 
 /// The closed-form step of a linear system (module docs): the one-step product, an
 /// optional m-step product, and Q2 for the state shift.
@@ -107,6 +110,8 @@ pub(crate) struct LinearStep {
     stage_madds: usize,
     /// Take the closed form whatever the cost model says (tests of the two loops' agreement).
     pub(crate) always: bool,
+    /// The step in the eigenbasis of P (`super::modal`), where it is well conditioned.
+    pub(crate) modal: Option<ModalStep>,
 }
 
 /// m and the m-step product [P^m | P^(m-1) G | ... | G].
@@ -238,7 +243,8 @@ impl LinearStep {
         let rates = sys.radiation_step.as_ref().map_or(0, |st| st.madds());
         let stage_madds = rates + 4 * (nn * sys.active_force.len() + sys.state_terms.len() + n + 4 * nn);
         let composed = Mutex::new(Vec::new());
-        Some(LinearStep { nx, n, single, observe, p, g, composed, stage_madds, always: false })
+        let modal = ModalStep::new(&p, &g, nx, n, &observe);
+        Some(LinearStep { nx, n, single, observe, p, g, composed, stage_madds, always: false, modal })
     }
 
     /// Whether the closed form is the cheaper loop for output every `every` steps: its products
@@ -251,10 +257,29 @@ impl LinearStep {
         if self.always {
             return true;
         }
+        CLOSED_NS_PER_MADD * self.closed_madds(every) <= self.stage_ns()
+    }
+
+    /// The modal step (`super::modal`) for output every `every` steps, where there is one and
+    /// it costs less than both the dense closed form and the stages: its products are
+    /// matrix-matrix ones, [`MODAL_NS_PER_MADD`] each.
+    pub(crate) fn modal_pays(&self, every: usize) -> Option<&ModalStep> {
+        let m = self.modal.as_ref()?;
+        let cost = MODAL_NS_PER_MADD * m.madds(every) as f64;
+        let dense = CLOSED_NS_PER_MADD * self.closed_madds(every);
+        Some(m).filter(|_| self.always || (cost <= dense && cost <= self.stage_ns()))
+    }
+
+    /// Multiply-adds per step of the dense closed form for output every `every` steps.
+    fn closed_madds(&self, every: usize) -> f64 {
         let m = steps_per_product(every);
         let step = if m == 1 { self.single.madds() } else { self.single.ld * (self.nx + 2 * self.n * m) };
-        let closed = step as f64 / m as f64 + self.observe.madds() as f64 / every as f64;
-        CLOSED_NS_PER_MADD * closed <= STAGE_NS_PER_STEP + STAGE_NS_PER_MADD * self.stage_madds as f64
+        step as f64 / m as f64 + self.observe.madds() as f64 / every as f64
+    }
+
+    /// The cost model's ns per step of the four stages.
+    fn stage_ns(&self) -> f64 {
+        STAGE_NS_PER_STEP + STAGE_NS_PER_MADD * self.stage_madds as f64
     }
 
     /// The observation at output times (module docs, "Output"; [`Observation::apply`]).
@@ -698,6 +723,11 @@ impl Observation {
         }
     }
 
+    /// Coordinates nn = n + m.
+    pub(crate) fn coordinates(&self) -> usize {
+        self.nn
+    }
+
     /// Length of the output buffer of [`Observation::apply`] (zeroed once by the caller).
     pub(crate) fn buffer_len(&self) -> usize {
         BLOCKS * self.ld
@@ -940,9 +970,10 @@ mod tests {
     }
 
     /// A whole closed-form run (output every step and every 7, which composes seven steps)
-    /// gives the four-stage RK4 answer to 1e-12 of each series' largest value in every series,
-    /// on systems with extra coordinates, with every block and with some left out (ramp, mean
-    /// and constant forces, an arbitrary excitation).
+    /// gives the four-stage RK4 answer to 1e-12 of each series' largest value in every series
+    /// (5e-12 in modal coordinates), on systems with extra coordinates, with every block and
+    /// with some left out (ramp, mean and constant forces, an arbitrary excitation), and on one
+    /// whose step matrix has no eigenbasis (the dense product).
     #[test]
     fn closed_form_run_with_extra_coordinates_equals_the_stages() {
         let (n, dt, steps) = (6, 0.05, 1200);
@@ -951,14 +982,22 @@ mod tests {
         });
         let mean = [1.0, 2.0, 3.0, 4.0, 5.0, 6.0];
         let forcing = Forcing::table(exc.view(), ndarray::ArrayView1::from(&[]), &mean);
-        for (m, b) in [(2, ALL), (3, Blocks { direct: false, damping: false, ..ALL })] {
+        let none = Blocks { radiation: false, direct: false, damping: false, restoring: true };
+        for (m, b) in [(2, ALL), (3, Blocks { direct: false, damping: false, ..ALL }), (1, none)] {
             for every in [1, 7] {
                 let mut closed = system(m, b, dt);
-                closed.linear.as_mut().unwrap().always = true;
+                let lin = closed.linear.as_mut().unwrap();
+                lin.always = true;
+                // Without damping or radiation the free surge is a Jordan block of P (a
+                // defective matrix): no eigenbasis, the dense product.
+                if !b.radiation && !b.damping {
+                    assert!(lin.modal.is_none(), "m {m}");
+                }
                 let nn = 6 + m;
                 let y0: Vec<f64> = (0..nn).map(|i| 0.01 * (i as f64 - 2.0)).collect();
                 let rs =
                     RunSpec { n_steps: steps, output_every: every, y0, v0: vec![0.02; nn], ramp: 10.0, history: None };
+                let lin_modal = closed.linear.as_ref().unwrap().modal.is_some();
                 let fast = run(&closed, &forcing, &rs, &|| false).unwrap();
                 let mut staged = closed;
                 staged.linear = None;
@@ -966,7 +1005,9 @@ mod tests {
                 let close = |x: &Array2<f64>, y: &Array2<f64>, what: &str| {
                     let scale = largest(y.iter());
                     let diff = x.iter().zip(y.iter()).fold(0.0_f64, |d, (p, q)| d.max((p - q).abs()));
-                    assert!(diff <= 1e-12 * scale.max(1e-300), "m {m}, every {every}, {what}: {diff:e} of {scale:e}");
+                    // 5e-12 in modal coordinates (`modal`), 1e-12 with the dense product
+                    let tol = if lin_modal { 5e-12 } else { 1e-12 };
+                    assert!(diff <= tol * scale.max(1e-300), "m {m}, every {every}, {what}: {diff:e} of {scale:e}");
                 };
                 close(&fast.y, &slow.y, "y");
                 close(&fast.v, &slow.v, "v");

@@ -280,19 +280,29 @@ pub(super) fn linear_system(
     .unwrap()
 }
 
-/// The closed-form RK4 step (`propagator`) gives the stage-by-stage RK4 answer to rounding
-/// (1e-12 of each series' largest value) in every output series, with ramp, mean and constant
-/// forces and an arbitrary excitation, for state sizes that take each code path of the product
-/// (3, 9 and 17 chunks of 8: several register sets, one set, memory accumulation) and output
-/// intervals that take one step at a time (1, 17) or compose 3, 7, 10 or 16 steps (3, 7, 10,
-/// 32), with a run length that is not a multiple of the composed steps.
+/// The closed-form RK4 step (`propagator`) gives the stage-by-stage RK4 answer to rounding in
+/// every output series, with ramp, mean and constant forces and an arbitrary excitation, for
+/// state sizes that take each code path of the product (3, 9 and 17 chunks of 8: several
+/// register sets, one set, memory accumulation) and output intervals that take one step at a
+/// time (1, 17) or compose 3, 7, 10 or 16 steps (3, 7, 10, 32), with a run length that is not a
+/// multiple of the composed steps; both as the dense product (1e-12 of each series' largest
+/// value) and in modal coordinates (`modal`; 5e-12: the basis change, κ1 = 110 and 201 here,
+/// costs up to 2.6e-12 in the restoring force of the small heave and pitch beside the free
+/// surge).
 #[test]
 fn closed_form_linear_step_equals_stage_evaluation() {
     let (n, dt) = (6, 0.05);
-    for (modes, every) in [(3, 3), (3, 1), (3, 10), (3, 7), (3, 32), (3, 17), (24, 10), (60, 10), (60, 1)] {
+    let cases = [(3, 3), (3, 1), (3, 10), (3, 7), (3, 32), (3, 17), (24, 10), (60, 10), (60, 1)];
+    for ((modes, every), modal) in cases.iter().flat_map(|&c| [(c, false), (c, true)]) {
         let mut closed = coupled_linear_system(modes, dt);
         assert!(closed.is_linear());
-        closed.linear.as_mut().unwrap().always = true;
+        let lin = closed.linear.as_mut().unwrap();
+        lin.always = true;
+        assert!(lin.modal.is_some(), "{modes} modes: a well-conditioned eigenbasis");
+        if !modal {
+            lin.modal = None;
+        }
+        let tol = if modal { 5e-12 } else { 1e-12 };
         let steps = 2000;
         let exc = Array2::from_shape_fn((2 * steps + 1, n), |(j, i)| {
             1e3 * (0.37 * j as f64 * dt * (1.0 + 0.2 * i as f64)).sin()
@@ -320,7 +330,10 @@ fn closed_form_linear_step_equals_stage_evaluation() {
         let close = |x: &Array2<f64>, y: &Array2<f64>, what: &str| {
             let scale = y.iter().fold(0.0_f64, |m, v| m.max(v.abs()));
             let diff = x.iter().zip(y.iter()).fold(0.0_f64, |m, (p, q)| m.max((p - q).abs()));
-            assert!(diff <= 1e-12 * scale.max(1e-300), "{modes} modes, every {every}, {what}: {diff:e} of {scale:e}");
+            assert!(
+                diff <= tol * scale.max(1e-300),
+                "{modes} modes, every {every}, modal {modal}, {what}: {diff:e} of {scale:e}"
+            );
         };
         close(&fast.y, &slow.y, "y");
         close(&fast.v, &slow.v, "v");
@@ -389,10 +402,12 @@ fn output_every_step_equals_output_every_k_steps_at_common_samples() {
     }
 }
 
-/// A linear run takes the closed form where its products are cheaper than four stage
-/// evaluations (small systems, or output every few steps, which composes steps) and the stages
-/// where the dense one-step matrix is not (a large realisation recorded every step); the loop
-/// it takes gives the forced closed form's answer to 1e-12 of each series' largest value.
+/// A linear run takes the dense closed form where its products are cheaper than four stage
+/// evaluations (small systems, or output every few steps, which composes steps), and not where
+/// the dense one-step matrix is dear (a large realisation recorded every step); there the modal
+/// step (O(nx) per step on the chain) is cheaper than both, and gives the forced dense closed
+/// form's answer to 5e-12 of each series' largest value (the tolerance of the modal form in
+/// `closed_form_linear_step_equals_stage_evaluation`).
 #[test]
 fn linear_runs_take_the_cheaper_loop() {
     let (n, dt, steps) = (6, 0.05, 600);
@@ -402,6 +417,7 @@ fn linear_runs_take_the_cheaper_loop() {
     assert!(sl.pays(1) && sl.pays(10));
     assert!(!ll.pays(1), "133 states recorded every step: the dense step costs O(nx^2)");
     assert!(ll.pays(10), "ten steps per product");
+    assert!(ll.modal_pays(1).is_some(), "the modal chain costs O(nx) per step");
     let exc =
         Array2::from_shape_fn((2 * steps + 1, n), |(j, i)| 1e3 * (0.37 * j as f64 * dt * (1.0 + 0.2 * i as f64)).sin());
     let mean = [0.0; 6];
@@ -416,12 +432,13 @@ fn linear_runs_take_the_cheaper_loop() {
     };
     let chosen = run(&large, &forcing, &rs, &|| false).unwrap();
     let mut closed = large;
-    closed.linear.as_mut().unwrap().always = true;
+    let lin = closed.linear.as_mut().unwrap();
+    (lin.always, lin.modal) = (true, None);
     let forced = run(&closed, &forcing, &rs, &|| false).unwrap();
     for (x, y) in [(&chosen.y, &forced.y), (&chosen.v, &forced.v), (&chosen.a, &forced.a)] {
         let scale = y.iter().fold(0.0_f64, |m, v| m.max(v.abs()));
         let diff = x.iter().zip(y.iter()).fold(0.0_f64, |m, (p, q)| m.max((p - q).abs()));
-        assert!(diff <= 1e-12 * scale && diff > 0.0, "{diff:e} of {scale:e}");
+        assert!(diff <= 5e-12 * scale && diff > 0.0, "{diff:e} of {scale:e}");
     }
 }
 
