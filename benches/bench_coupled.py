@@ -79,7 +79,14 @@ def report(name, body, wave, args, cases, ref_per_s):
     ss = body.state_space
     t_fit = time.process_time() - t0
     system = body.prepare(DT, radiation="state_space").system
-    loops = {e: "closed-form step" if system.closed_form(e) else "four stages" for e in (1, 10)}
+    loops = {
+        e: "modal closed form"
+        if system.modal(e)
+        else "closed-form step"
+        if system.closed_form(e)
+        else "four stages"
+        for e in (1, 10)
+    }
     path = (
         f"linear: {loops[1]} (output every step), {loops[10]} (every 10)"
         if system.is_linear()

@@ -106,12 +106,16 @@ def test_rm3_float_fitted_state_space_against_convolution(rm3):
         s_c, s_s = conv.motion[:, i].std(), ss.motion[:, i].std()
         assert abs(s_s / s_c - 1) < 5e-3, (i, s_c, s_s)
         assert np.abs(conv.motion[:, i] - ss.motion[:, i]).max() < 0.03 * s_c
-    # The float's 98-state realisation recorded every step takes the four stages (cheaper than
-    # its dense one-step matrix), every 10 steps the closed form: same RK4 answer to rounding.
+    # The float's realisation (65 states) is stepped in the eigenbasis of its step matrix, the
+    # cheapest loop at both output rates (its dense one-step matrix would cost more than the
+    # four stages recorded every step): same RK4 answer to rounding at either rate.
     system = body.prepare(0.05, radiation="state_space").system
-    assert system.is_linear() and not system.closed_form(1) and system.closed_form(10)
+    assert system.is_linear() and system.modal(1) and system.modal(10)
+    assert system.closed_form(1) and system.closed_form(10)
     with pytest.raises(fost.InputError, match="output_every"):
         system.closed_form(0)
+    with pytest.raises(fost.InputError, match="output_every"):
+        system.modal(0)
     every = fost.simulate(body, wave, 300.0, 0.05, radiation="state_space")
     tenth = fost.simulate(body, wave, 300.0, 0.05, output_dt=0.5, radiation="state_space")
     scale = np.abs(tenth.motion).max(axis=0)

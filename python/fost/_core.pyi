@@ -657,12 +657,18 @@ class CumminsSystem:
     def starts_periodic(self) -> bool:
         """True when runs start from their periodic steady state (found by shooting)."""
     def is_linear(self) -> bool:
-        """Return whether the system is linear, so that its RK4 steps can be done in closed form."""
+        """Return whether the system is linear, so that its steps can be done in closed form."""
     def closed_form(self, output_every: int = 1) -> bool:
-        """Return whether a run recording every ``output_every`` steps uses the closed-form step.
+        """Return whether a run recording every ``output_every`` steps uses a closed-form step.
 
-        Else it evaluates the four stages: a non-linear system, or a large realisation recorded
-        every step, where the stages cost less.
+        The dense product or the modal chain (:meth:`modal`). Else it evaluates the four stages:
+        a non-linear system, or a large realisation whose closed forms cost more.
+        """
+    def modal(self, output_every: int = 1) -> bool:
+        """Return whether such a run takes the closed-form step in the eigenbasis of its matrix.
+
+        O(n_states) per step, inputs and recorded values as matrix products over blocks of
+        steps; false where the step matrix has no well-conditioned eigenbasis (dense product).
         """
 
 @final

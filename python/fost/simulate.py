@@ -416,7 +416,9 @@ def _result(
     wdd = getattr(prep, "drift_damping", None)
     if wdd is not None and "linear_damping" in forces:
         # The wave-drift damping sits in the run's linear damping: report it apart.
-        f = np.zeros_like(forces["linear_damping"])
+        # np.zeros maps fresh zero pages (calloc); np.zeros_like would write every element
+        # before the product writes them again
+        f = np.zeros(forces["linear_damping"].shape)
         _times_minus(vel[:, :n], wdd, f[:, :n])
         forces["wave_drift_damping"] = f
         forces["linear_damping"] = forces["linear_damping"] - f
@@ -424,7 +426,7 @@ def _result(
     if ainf is not None and "radiation" in forces:
         # The A_inf part of the radiation force, -A_inf x'' (it sits in the mass matrix while
         # integrating): "radiation" + "radiation_added_mass" is HydroDyn's radiation force.
-        f = np.zeros_like(forces["radiation"])
+        f = np.zeros(forces["radiation"].shape)
         _times_minus(acc[:, :n], ainf, f[:, :n])
         forces["radiation_added_mass"] = f
     if "ramp" in attrs:

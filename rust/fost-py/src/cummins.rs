@@ -241,17 +241,25 @@ impl CumminsSystem {
     }
 
     /// True when the system is linear (no springs, connectors, quadratic damping or extra
-    /// loads; state-space or no radiation), so that its RK4 steps can be done in closed form.
+    /// loads; state-space or no radiation), so that its steps can be done in closed form.
     fn is_linear(&self) -> bool {
         self.inner.is_linear()
     }
 
-    /// True when a run recording every `output_every` steps does each RK4 step as one product
-    /// with the closed-form step matrix, false when it evaluates the four stages (a non-linear
-    /// system, or a large realisation recorded every step, where the stages cost less).
+    /// True when a run recording every `output_every` steps does each step in closed form
+    /// (one product with the step matrix, or the modal chain), false when it evaluates the
+    /// four stages (a non-linear system, or a large realisation whose closed forms cost more).
     #[pyo3(signature = (output_every=1))]
     fn closed_form(&self, output_every: usize) -> PyResult<bool> {
         self.inner.closed_form(output_every).map_err(crate::error::to_pyerr)
+    }
+
+    /// True when a run recording every `output_every` steps takes the closed-form step in the
+    /// eigenbasis of its step matrix (O(n_states) per step, inputs and outputs as matrix
+    /// products over blocks of steps).
+    #[pyo3(signature = (output_every=1))]
+    fn modal(&self, output_every: usize) -> PyResult<bool> {
+        self.inner.modal(output_every).map_err(crate::error::to_pyerr)
     }
 }
 

@@ -3,7 +3,7 @@
 use super::geometry::{body_rotations, M3};
 use super::load::{Accepted, LoadContext, LoadRun, Stage};
 use super::memory::MemoryRun;
-use super::modal::ModalStep;
+use super::modal::{ModalStep, PARTS};
 use super::mooring::{apply_lines, LineOutputs};
 use super::output::Output;
 use super::probe::{Counted, Probe};
@@ -669,10 +669,10 @@ fn run_modal(
     let mut gbuf = vec![0.0; (2 * block + 1) * n];
     // Modal coordinates; per block: the inputs, the coordinates before each step (and the
     // last one), the recorded rows of its output steps.
-    let mut c = vec![0.0; nx];
     let mut inputs = vec![0.0; block * nx];
     let mut states = vec![0.0; (block + 1) * nx];
     let mut out = vec![0.0; (block / every + 2) * r];
+    let mut full = vec![0.0; PARTS * nn];
     let (mut k, mut polled) = (0, 0);
     loop {
         if k >= polled + 2048 {
@@ -686,16 +686,16 @@ fn run_modal(
         if k == 0 {
             let mut xs = x0.clone();
             lin.unshift(&mut xs, &gbuf[..n]);
-            modal.coordinates(&xs, &mut c);
+            modal.coordinates(&xs, &mut states[..nx]);
+        } else {
+            // The coordinates at the block's start: the last row of the block before.
+            states.copy_within(block * nx..(block + 1) * nx, 0);
         }
         modal.inputs(&gbuf, steps, &mut inputs);
-        modal.march(&mut c, &inputs, steps, &mut states);
-        // The last block also records the final time.
+        modal.march(&inputs, steps, &mut states);
+        // The last block also records the final time (row `steps`).
         let last = k + steps == ns;
-        if last {
-            states[steps * nx..(steps + 1) * nx].copy_from_slice(&c);
-        }
-        if !all_finite(&c) {
+        if !all_finite(&states[steps * nx..(steps + 1) * nx]) {
             return Err(FostError::numerical(
                 "RK4",
                 format!(
@@ -715,14 +715,14 @@ fn run_modal(
         }
         for (q, row) in out.chunks_exact(r).take(count).enumerate() {
             let kk = k + first + q * every;
+            modal.expand(row, &mut full);
             external_components(ev, rows, drift, constant, kk, w);
             for (comp, part) in [(3, 3), (4, 4), (6, 5)] {
-                w.comp[comp].copy_from_slice(modal.part(row, part));
+                w.comp[comp].copy_from_slice(modal.part(&full, part));
             }
-            let (y, v, a) = (modal.part(row, 0), modal.part(row, 1), modal.part(row, 2));
+            let (y, v, a) = (modal.part(&full, 0), modal.part(&full, 1), modal.part(&full, 2));
             rec.record(&sample(kk / every, kk as f64 * h, y, v, a, w, rows.eta(2 * kk)));
         }
-        debug_assert_eq!(nn, modal.part(&out, 0).len());
         if last {
             return Ok(());
         }

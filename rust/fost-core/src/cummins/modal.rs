@@ -53,9 +53,11 @@ pub(crate) struct ModalStep {
     gt: Vec<f64>,
     /// V^-1 (nx x nx, row-major), for the initial state.
     vinv: Vec<f64>,
-    /// Ô^T (nx x r) and F^T (n x r), row-major, r = PARTS nn.
+    /// Ô^T (nx x r) and F^T (n x r), row-major, over the r recorded rows (of PARTS nn) that are
+    /// not identically zero, `kept`.
     ot: Vec<f64>,
     ft: Vec<f64>,
+    kept: Vec<usize>,
 }
 
 impl ModalStep {
@@ -176,14 +178,27 @@ impl ModalStep {
             column(&vec![0.0; nx], &g0, &mut f, j, n);
         }
         let ohat = super::propagator::matmul(&o, &v, nx, nx);
-        let ot: Vec<f64> = (0..nx * r).map(|k| ohat[(k % r) * nx + k / r]).collect();
-        let ft: Vec<f64> = (0..n * r).map(|k| f[(k % r) * n + k / r]).collect();
-        Some(ModalStep { nx, n, nn, reals, pairs, gt, vinv, ot, ft })
+        // Only the rows that are not identically zero (no D, no C, the extra coordinates'
+        // radiation force) are formed; [`ModalStep::expand`] puts them back in place.
+        let zero = |m: &[f64], w: usize, i: usize| m[i * w..(i + 1) * w].iter().all(|&x| x == 0.0);
+        let kept: Vec<usize> = (0..r).filter(|&i| !(zero(&ohat, nx, i) && zero(&f, n, i))).collect();
+        let rk = kept.len();
+        let ot: Vec<f64> = (0..nx * rk).map(|k| ohat[kept[k % rk] * nx + k / rk]).collect();
+        let ft: Vec<f64> = (0..n * rk).map(|k| f[kept[k % rk] * n + k / rk]).collect();
+        Some(ModalStep { nx, n, nn, reals, pairs, gt, vinv, ot, ft, kept })
     }
 
-    /// Recorded values per output step (PARTS nn).
+    /// Recorded values formed per output step (the rows not identically zero).
     pub(crate) fn rows(&self) -> usize {
-        PARTS * self.nn
+        self.kept.len()
+    }
+
+    /// One output step's whole record (PARTS nn, [`ModalStep::part`]) from its formed rows;
+    /// the rows left out stay as they are in `full` (zero, once zeroed).
+    pub(crate) fn expand(&self, row: &[f64], full: &mut [f64]) {
+        for (&k, &x) in self.kept.iter().zip(row) {
+            full[k] = x;
+        }
     }
 
     /// Multiply-adds per step for output every `every` steps: the chain, the inputs and the
@@ -209,20 +224,21 @@ impl ModalStep {
         faer::linalg::matmul::matmul(dst, faer::Accum::Replace, lhs, rhs, 1.0, faer::Par::Seq);
     }
 
-    /// `steps` steps of the chain from c: row i of `states` := c before step i, then
-    /// c := Λ c + (row i of `inputs`).
+    /// `steps` steps of the chain from the coordinates in row 0 of `states`: row i + 1 :=
+    /// Λ (row i) + (row i of `inputs`), each step writing the next row (no copy).
     #[inline(always)]
-    pub(crate) fn march(&self, c: &mut [f64], inputs: &[f64], steps: usize, states: &mut [f64]) {
+    pub(crate) fn march(&self, inputs: &[f64], steps: usize, states: &mut [f64]) {
         let nx = self.nx;
-        for (u, st) in inputs.chunks_exact(nx).zip(states.chunks_exact_mut(nx)).take(steps) {
-            st.copy_from_slice(c);
-            for &(i, l) in &self.reals {
-                c[i] = l * c[i] + u[i];
+        for (i, u) in inputs.chunks_exact(nx).take(steps).enumerate() {
+            let (done, todo) = states.split_at_mut((i + 1) * nx);
+            let (c, next) = (&done[i * nx..], &mut todo[..nx]);
+            for &(j, l) in &self.reals {
+                next[j] = l * c[j] + u[j];
             }
-            for &(i, a, b) in &self.pairs {
-                let (c0, c1) = (c[i], c[i + 1]);
-                c[i] = a * c0 + b * c1 + u[i];
-                c[i + 1] = -b * c0 + a * c1 + u[i + 1];
+            for &(j, a, b) in &self.pairs {
+                let (c0, c1) = (c[j], c[j + 1]);
+                next[j] = a * c0 + b * c1 + u[j];
+                next[j + 1] = -b * c0 + a * c1 + u[j + 1];
             }
         }
     }
@@ -252,7 +268,7 @@ impl ModalStep {
         faer::linalg::matmul::matmul(dst, faer::Accum::Add, sg, ft, 1.0, faer::Par::Seq);
     }
 
-    /// Part k (nn entries) of one recorded row: 0 y, 1 v, 2 a, 3 -mu, 4 -D v, 5 -C y.
+    /// Part k (nn entries) of one expanded record: 0 y, 1 v, 2 a, 3 -mu, 4 -D v, 5 -C y.
     pub(crate) fn part<'a>(&self, row: &'a [f64], k: usize) -> &'a [f64] {
         &row[k * self.nn..(k + 1) * self.nn]
     }

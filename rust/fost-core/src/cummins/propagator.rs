@@ -993,6 +993,12 @@ mod tests {
                 if !b.radiation && !b.damping {
                     assert!(lin.modal.is_none(), "m {m}");
                 }
+                // Modal, with the extra coordinates' radiation rows and the free surge's restoring
+                // row left out of its recorded rows (put back as zeros).
+                if m == 2 && b.damping {
+                    let modal = lin.modal.as_ref().expect("a well-conditioned eigenbasis");
+                    assert_eq!(modal.rows(), super::super::modal::PARTS * (6 + m) - m - 1);
+                }
                 let nn = 6 + m;
                 let y0: Vec<f64> = (0..nn).map(|i| 0.01 * (i as f64 - 2.0)).collect();
                 let rs =

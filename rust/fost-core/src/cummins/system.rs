@@ -261,15 +261,25 @@ impl System {
         self.linear.is_some()
     }
 
-    /// True when a run with output every `output_every` steps does each step in closed form:
-    /// a linear system whose closed-form products cost less than the four stage evaluations at
-    /// that interval (a large realisation recorded every step takes the stages). Both loops
-    /// give the same answer to rounding.
+    /// True when a run with output every `output_every` steps does each step in closed form
+    /// (the dense product of `super::propagator` or the modal chain of `super::modal`): a
+    /// linear system whose closed-form products cost less than the four stage evaluations at
+    /// that interval. Every loop gives the same answer to rounding.
     pub fn closed_form(&self, output_every: usize) -> Result<bool> {
         if output_every == 0 {
             return Err(FostError::input("output_every", "must be >= 1"));
         }
-        Ok(self.linear.as_ref().is_some_and(|l| l.pays(output_every)))
+        Ok(self.linear.as_ref().is_some_and(|l| l.modal_pays(output_every).is_some() || l.pays(output_every)))
+    }
+
+    /// True when a run with output every `output_every` steps takes the closed-form step in
+    /// the eigenbasis of its step matrix (`super::modal`); false for the dense product, the
+    /// stages, or a step matrix without a well-conditioned eigenbasis.
+    pub fn modal(&self, output_every: usize) -> Result<bool> {
+        if output_every == 0 {
+            return Err(FostError::input("output_every", "must be >= 1"));
+        }
+        Ok(self.linear.as_ref().is_some_and(|l| l.modal_pays(output_every).is_some()))
     }
 
     /// Total number of coordinates n + m.
