@@ -243,15 +243,18 @@ impl Ctx<'_> {
                     w.comp[3][i] -= m * acc[j];
                 }
             }
-            let (dd, cc) = (&self.sys.dense_d, &self.sys.dense_c);
-            for i in 0..nn {
-                let (mut sd, mut sc) = (0.0, 0.0);
-                for j in 0..nn {
-                    sd += dd[i * nn + j] * v[j];
-                    sc += cc[i * nn + j] * y[j];
+            // -D v and -C y over the non-zero entries only (`System::state_terms`, which hold
+            // -C and -D): the filled FOST's 47 instead of 512 multiply-adds per output step.
+            let (head, tail) = w.comp.split_at_mut(6);
+            let (dv, cy) = (&mut head[4][..nn], &mut tail[0][..nn]);
+            dv.fill(0.0);
+            cy.fill(0.0);
+            for &(i, j, c) in &self.sys.state_terms {
+                if j < nn {
+                    cy[i] += c * y[j];
+                } else {
+                    dv[i] += c * v[j - nn];
                 }
-                w.comp[4][i] = -sd;
-                w.comp[6][i] = -sc;
             }
         }
     }

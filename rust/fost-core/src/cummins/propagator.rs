@@ -38,6 +38,11 @@
 //! whose inputs are consecutive rows of the half-step force table, so m steps cost one product
 //! with nx + 2 m n columns instead of m products with nx + 2 n columns.
 //!
+//! Where P has a well-conditioned eigenbasis the run takes the same step in modal coordinates
+//! instead (`super::modal`, chosen by [`LinearStep::modal_pays`]): O(nx) per step on the chain,
+//! the inputs and the recorded quantities as matrix products over blocks of steps, so that
+//! recording every step costs no matrix-vector product per step.
+//!
 //! Output. What a run records besides X and the forces g is read off the rates of `Ctx::eval`
 //! at X = X~ + Q2 g0, whose only non-zero rows are the velocity rows (y and z are y~ and z~,
 //! v = v~ + Q2_v g0), block by block: the radiation force -mu = -(Cs z + Ds v) (the
@@ -84,7 +89,12 @@ const MAX_STEPS: usize = 16;
 const CLOSED_NS_PER_MADD: f64 = 0.3;
 const STAGE_NS_PER_STEP: f64 = 1000.0;
 const STAGE_NS_PER_MADD: f64 = 0.22;
-/// The modal step's products (matrix-matrix, register-blocked by faer) per multiply-add.
+/// The modal step's cost per multiply-add of its products (matrix-matrix over blocks of 256
+/// steps, faer's register-blocked kernels, and a chain of independent 1 x 1 and 2 x 2
+/// updates): about half the dense matrix-vector product's (the coupled hull recorded every
+/// step, 2026-12-18: 1616 modal multiply-adds per step, whole runs 0.81 to 0.88 us/step,
+/// against 1392 dense ones, 1.06 to 1.10 us/step, synthesis and recording in both; set, not
+/// fitted: the choice matters only near the crossover).
 const MODAL_NS_PER_MADD: f64 = 0.15;
 
 /// The closed-form step of a linear system (module docs): the one-step product, an
