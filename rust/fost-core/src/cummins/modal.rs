@@ -37,6 +37,11 @@ const KAPPA_MAX: f64 = 1e3;
 /// Largest accepted residual max |Pb Vb - Vb Λ| / (max |Pb| max |Vb|) of the decomposition.
 const RESIDUAL_MAX: f64 = 1e-12;
 
+/// Largest total nx^3 of the null-space SVDs of repeated eigenvalues at set-up (about a second
+/// of this machine's time, 2e9 multiply-adds; the coupled hull's five repeated pairs at
+/// nx = 28 cost 1.1e5).
+const MAX_SVD_FLOPS: f64 = 2e9;
+
 /// Recorded rows per coordinate block: y, v, a, -mu, -D v, -C y (nn each).
 pub(crate) const PARTS: usize = 6;
 
@@ -82,6 +87,7 @@ impl ModalStep {
         let (mut reals, mut pairs) = (Vec::new(), Vec::new());
         let mut col = 0;
         let mut done = vec![false; nx];
+        let mut svd_flops = 0.0;
         for k in 0..nx {
             let lam = lams[k];
             if done[k] || lam.im < 0.0 {
@@ -92,6 +98,13 @@ impl ModalStep {
             let vectors: Vec<Vec<num_complex::Complex64>> = if group.len() == 1 {
                 vec![(0..nx).map(|i| num_complex::Complex64::new(u[(i, k)].re, u[(i, k)].im)).collect()]
             } else {
+                // Each repeated eigenvalue costs an SVD of nx x nx at set-up: bounded, so that a
+                // large realisation with many shared poles takes the dense product instead of
+                // a long preparation.
+                svd_flops += (nx * nx * nx) as f64;
+                if svd_flops > MAX_SVD_FLOPS {
+                    return None;
+                }
                 null_space(&pb, nx, lam, group.len())?
             };
             for w in vectors {
