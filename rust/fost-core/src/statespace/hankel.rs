@@ -22,11 +22,16 @@ impl Hankel {
     /// Hankel matrix of size (m, m) with m = len(h) / 2.
     pub fn new(h: &[f64], dt: f64) -> Hankel {
         let m = (h.len() / 2).max(1);
-        let hm = DMatrix::from_fn(m, m, |i, j| h.get(i + j).copied().unwrap_or(0.0));
-        let svd = hm.svd(true, false);
-        let sigma: Vec<f64> = svd.singular_values.iter().copied().collect();
-        let u = svd.u.expect("u computed");
-        // nalgebra's svd() sorts singular values in decreasing order
+        let hm = faer::Mat::<f64>::from_fn(m, m, |i, j| h.get(i + j).copied().unwrap_or(0.0));
+        // faer's thin SVD: singular values in decreasing order. A failed SVD (non-finite
+        // samples, refused before) leaves no usable order.
+        let Ok(svd) = hm.thin_svd() else {
+            return Hankel { u: DMatrix::zeros(m, 1), sigma: vec![0.0], dt };
+        };
+        let s = svd.S().column_vector();
+        let sigma: Vec<f64> = (0..s.nrows()).map(|i| s[i]).collect();
+        let fu = svd.U();
+        let u = DMatrix::from_fn(m, m, |i, j| fu[(i, j)]);
         Hankel { u, sigma, dt }
     }
 
@@ -51,11 +56,7 @@ impl Hankel {
         let o = DMatrix::from_fn(m, r, |i, j| self.u[(i, j)] * self.sigma[j].sqrt());
         let up = o.rows(0, m - 1).into_owned();
         let down = o.rows(1, m - 1).into_owned();
-        let svd = up.svd(true, true);
-        let ad = match svd.solve(&down, 1e-14 * svd.singular_values[0]) {
-            Ok(a) => a,
-            Err(_) => return Vec::new(),
-        };
+        let Some(ad) = super::lstsq::lstsq(&up, &down, 1e-14) else { return Vec::new() };
         let eig = ad.complex_eigenvalues();
         eig.iter()
             .filter(|l| !(l.im.abs() < 1e-12 && l.re <= 0.0))

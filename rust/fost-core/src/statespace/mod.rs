@@ -7,6 +7,7 @@
 
 pub mod fit;
 pub mod hankel;
+mod lstsq;
 pub mod modal;
 pub mod passivity;
 pub mod residues;

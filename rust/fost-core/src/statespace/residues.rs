@@ -1,6 +1,6 @@
 //! Mode amplitudes for given poles by linear least squares on the kernel samples:
 //! K(t_k) ~ sum_m amplitude_m phi_m(t_k), phi = e^{s t} (real pole) or e^{sigma t} cos(w t),
-//! e^{sigma t} sin(w t) (complex pair). Solved by SVD (nalgebra), so nearly dependent modes
+//! e^{sigma t} sin(w t) (complex pair). Solved by the truncated SVD ([`super::lstsq`]), so nearly dependent modes
 //! do not blow up.
 
 use super::modal::Mode;
@@ -59,12 +59,7 @@ pub fn fit_amplitudes_with(t: &[f64], k: &[f64], poles: &[Complex64], extra: &[(
         }
         rhs[t.len() + e] = *target;
     }
-    let svd = m.svd(true, true);
-    let eps = 1e-12 * svd.singular_values.max();
-    let x = match svd.solve(&rhs, eps) {
-        Ok(x) => x,
-        Err(_) => return Vec::new(),
-    };
+    let Some(x) = super::lstsq::lstsq(&m, &rhs, 1e-12) else { return Vec::new() };
     let mut modes = Vec::with_capacity(poles.len());
     let mut c = 0;
     for p in poles {

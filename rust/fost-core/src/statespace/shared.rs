@@ -421,27 +421,21 @@ fn from_poles(
     let ncol: usize = clusters.iter().map(|c| if c.1 == 0.0 { 1 } else { 2 }).sum();
     let (phi, y) = match data {
         Residues::Time(h, th) => {
-            let phi = DMatrix::from_fn(th.len(), ncol, |k, col| {
-                let mut q = 0;
-                for c in &clusters {
-                    let e = (c.0 * th[k]).exp();
+            // column by column: one exponential (and cos, sin) per sample and cluster
+            let mut phi = DMatrix::<f64>::zeros(th.len(), ncol);
+            let mut q = 0;
+            for c in &clusters {
+                for (k, &t) in th.iter().enumerate() {
+                    let e = (c.0 * t).exp();
                     if c.1 == 0.0 {
-                        if q == col {
-                            return e;
-                        }
-                        q += 1;
+                        phi[(k, q)] = e;
                     } else {
-                        if q == col {
-                            return e * (c.1 * th[k]).cos();
-                        }
-                        if q + 1 == col {
-                            return e * (c.1 * th[k]).sin();
-                        }
-                        q += 2;
+                        phi[(k, q)] = e * (c.1 * t).cos();
+                        phi[(k, q + 1)] = e * (c.1 * t).sin();
                     }
                 }
-                0.0
-            });
+                q += if c.1 == 0.0 { 1 } else { 2 };
+            }
             (phi, DMatrix::from_fn(th.len(), na * na, |k, ij| h[[k, ij / na, ij % na]]))
         }
         Residues::Frequency(fs) => {
@@ -472,9 +466,7 @@ fn from_poles(
             (phi, y)
         }
     };
-    let svd = phi.svd(true, true);
-    let eps = 1e-13 * svd.singular_values.max();
-    let coef = svd.solve(&y, eps).ok()?;
+    let coef = super::lstsq::lstsq(&phi, &y, 1e-13)?;
     let mut poles = Vec::new();
     let mut brows: Vec<Vec<f64>> = Vec::new();
     let mut ccols: Vec<Vec<f64>> = Vec::new();
@@ -521,43 +513,35 @@ fn from_poles(
 }
 
 /// Refit C by linear least squares on the samples h (N, na, na) at times th, for the given
-/// poles and B: min sum_k ||C e^{A t_k} B - h_k||_F^2 (normal equations, pseudo-inverse).
+/// poles and B: min sum_k ||C e^{A t_k} B - h_k||_F^2, by the normal equations C G = R with
+/// G = E E^T (r, r) and R^T = E H^T (r, na), where E (r, N na) holds the columns of e^{A t_k} B
+/// and H (na, N na) those of h_k (two matrix products), solved by the truncated SVD.
 fn refit_c(real: &mut Realisation, h: &Array3<f64>, th: &[f64]) {
     let (r, na) = real.b.dim();
-    let mut g = DMatrix::<f64>::zeros(r, r);
-    let mut rhs = DMatrix::<f64>::zeros(r, na);
+    let cols = th.len() * na;
+    let mut e_all = faer::Mat::<f64>::zeros(r, cols);
+    let mut h_all = faer::Mat::<f64>::zeros(na, cols);
     let mut e = Array2::zeros((r, na));
     for (k, &t) in th.iter().enumerate() {
         real.state_impulse(t, &mut e);
-        // rows (k, j): phi = e[:, j], target h[k, :, j]
         for j in 0..na {
+            let col = k * na + j;
             for a in 0..r {
-                let ea = e[[a, j]];
-                if ea == 0.0 {
-                    continue;
-                }
-                for bq in a..r {
-                    g[(a, bq)] += ea * e[[bq, j]];
-                }
-                for i in 0..na {
-                    rhs[(a, i)] += ea * h[[k, i, j]];
-                }
+                e_all[(a, col)] = e[[a, j]];
+            }
+            for i in 0..na {
+                h_all[(i, col)] = h[[k, i, j]];
             }
         }
     }
-    for a in 0..r {
-        for bq in 0..a {
-            g[(a, bq)] = g[(bq, a)];
-        }
-    }
-    let svd = g.svd(true, true);
-    let eps = 1e-13 * svd.singular_values.max();
-    if let Ok(ct) = svd.solve(&rhs, eps) {
-        if ct.iter().all(|x| x.is_finite()) {
-            for i in 0..na {
-                for a in 0..r {
-                    real.c[[i, a]] = ct[(a, i)];
-                }
+    let g = &e_all * e_all.transpose();
+    let rhs = &e_all * h_all.transpose();
+    let g = DMatrix::from_fn(r, r, |i, j| g[(i, j)]);
+    let rhs = DMatrix::from_fn(r, na, |i, j| rhs[(i, j)]);
+    if let Some(ct) = super::lstsq::lstsq(&g, &rhs, 1e-13) {
+        for i in 0..na {
+            for a in 0..r {
+                real.c[[i, a]] = ct[(a, i)];
             }
         }
     }

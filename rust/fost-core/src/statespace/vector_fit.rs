@@ -105,9 +105,7 @@ pub fn relocate(
     a[(nrow - 1, nb)] = scale * nw as f64;
     let mut rhs = DVector::<f64>::zeros(nrow);
     rhs[nrow - 1] = scale * nw as f64;
-    let svd = a.svd(true, true);
-    let eps = 1e-14 * svd.singular_values.max();
-    let x = svd.solve(&rhs, eps).ok()?;
+    let x = super::lstsq::lstsq(&a, &rhs, 1e-14)?;
     let mut d = x[nb];
     if d.abs() < 1e-8 {
         d = if d < 0.0 { -1e-8 } else { 1e-8 };
