@@ -515,7 +515,8 @@ fn from_poles(
 /// Refit C by linear least squares on the samples h (N, na, na) at times th, for the given
 /// poles and B: min sum_k ||C e^{A t_k} B - h_k||_F^2, by the normal equations C G = R with
 /// G = E E^T (r, r) and R^T = E H^T (r, na), where E (r, N na) holds the columns of e^{A t_k} B
-/// and H (na, N na) those of h_k (two matrix products), solved by the truncated SVD.
+/// and H (na, N na) those of h_k, solved by the truncated SVD. On uniform samples from t = 0
+/// (the decimated kernel) G is summed in closed form ([`gram_uniform`]), else as E E^T.
 fn refit_c(real: &mut Realisation, h: &Array3<f64>, th: &[f64]) {
     let (r, na) = real.b.dim();
     let cols = th.len() * na;
@@ -534,9 +535,14 @@ fn refit_c(real: &mut Realisation, h: &Array3<f64>, th: &[f64]) {
             }
         }
     }
-    let g = &e_all * e_all.transpose();
+    let g = match gram_uniform(real, th) {
+        Some(g) => g,
+        None => {
+            let g = &e_all * e_all.transpose();
+            DMatrix::from_fn(r, r, |i, j| g[(i, j)])
+        }
+    };
     let rhs = &e_all * h_all.transpose();
-    let g = DMatrix::from_fn(r, r, |i, j| g[(i, j)]);
     let rhs = DMatrix::from_fn(r, na, |i, j| rhs[(i, j)]);
     if let Some(ct) = super::lstsq::lstsq(&g, &rhs, 1e-13) {
         for i in 0..na {
@@ -545,6 +551,74 @@ fn refit_c(real: &mut Realisation, h: &Array3<f64>, th: &[f64]) {
             }
         }
     }
+}
+
+/// e^z - 1 for complex z, accurate for small |z|: (expm1(x) cos y - 2 sin^2(y/2)) + i e^x sin y.
+fn expm1_c(z: Complex64) -> Complex64 {
+    let (x, y) = (z.re, z.im);
+    let h = (0.5 * y).sin();
+    Complex64::new(x.exp_m1() * y.cos() - 2.0 * h * h, x.exp() * y.sin())
+}
+
+/// G = sum_k e^{A t_k} B (e^{A t_k} B)^T (r, r) in closed form when t_k = k dt, k < N (None
+/// otherwise). Row a of e^{A t} B is Re(e^{s_a t} g_a): a real pole's row e^{s t} b (g = b); a
+/// pair's rows e^{sigma t} (cos wt b0 + sin wt b1) and e^{sigma t} (-sin wt b0 + cos wt b1)
+/// (s = sigma + i w, g = b0 - i b1 and i (b0 - i b1)). With Re x . Re y = Re(x . y + x . y*) / 2
+/// and the geometric series S(s) = sum_k e^{s k dt} = (1 - e^{s N dt}) / (1 - e^{s dt})
+/// (every pole stable, Re s < 0, so the ratio is not 1):
+///
+///   G_ab = Re( S(s_a + s_b) g_a . g_b + S(s_a + s_b*) g_a . g_b* ) / 2,
+///
+/// O(r^2 na) instead of O(r^2 N na) for the sum, and without its N roundings per entry.
+fn gram_uniform(real: &Realisation, th: &[f64]) -> Option<DMatrix<f64>> {
+    let n = th.len();
+    if n < 2 || th[0] != 0.0 {
+        return None;
+    }
+    let dt = th[1];
+    if dt.is_nan() || dt <= 0.0 || th.iter().enumerate().any(|(k, &t)| (t - k as f64 * dt).abs() > 1e-9 * dt * n as f64)
+    {
+        return None;
+    }
+    let (r, na) = real.b.dim();
+    // per state: (s, g)
+    let mut rows: Vec<(Complex64, Vec<Complex64>)> = Vec::with_capacity(r);
+    let mut k = 0;
+    for p in &real.poles {
+        match *p {
+            Pole::Real(s) => {
+                rows.push((Complex64::new(s, 0.0), (0..na).map(|j| Complex64::new(real.b[[k, j]], 0.0)).collect()));
+                k += 1;
+            }
+            Pole::Pair { sigma, w } => {
+                let g: Vec<Complex64> = (0..na).map(|j| Complex64::new(real.b[[k, j]], -real.b[[k + 1, j]])).collect();
+                let ig: Vec<Complex64> = g.iter().map(|z| Complex64::i() * z).collect();
+                rows.push((Complex64::new(sigma, w), g));
+                rows.push((Complex64::new(sigma, w), ig));
+                k += 2;
+            }
+        }
+    }
+    if rows.len() != r {
+        return None;
+    }
+    let series = |s: Complex64| -> Complex64 { expm1_c(s * (n as f64 * dt)) / expm1_c(s * dt) };
+    let mut g = DMatrix::<f64>::zeros(r, r);
+    for a in 0..r {
+        let (sa, ga) = &rows[a];
+        for b in a..r {
+            let (sb, gb) = &rows[b];
+            let (mut dot, mut dotc) = (Complex64::new(0.0, 0.0), Complex64::new(0.0, 0.0));
+            for j in 0..na {
+                dot += ga[j] * gb[j];
+                dotc += ga[j] * gb[j].conj();
+            }
+            let v = 0.5 * (series(sa + sb) * dot + series(sa + sb.conj()) * dotc).re;
+            g[(a, b)] = v;
+            g[(b, a)] = v;
+        }
+    }
+    g.iter().all(|x| x.is_finite()).then_some(g)
 }
 
 /// The smallest eigenvalue of the Hermitian part of a complex matrix (via its real symmetric
@@ -1363,6 +1437,34 @@ mod tests {
         // symmetric kernel: C = B^T (D-scaled) gives K = B^T e^{At} B, all pairs non-zero
         let c = b.t().to_owned() * 2.0;
         Realisation { poles, b, c }
+    }
+
+    /// The closed-form Gram matrix equals the sum of e^{A t_k} B (e^{A t_k} B)^T over the
+    /// uniform samples, a slow pole (geometric ratio 1 - 1e-4) included; non-uniform samples
+    /// take the sum.
+    #[test]
+    fn closed_form_gram_equals_the_sum_over_uniform_samples() {
+        let mut sys = known();
+        sys.poles.push(Pole::Real(-1e-3));
+        sys.b.push_row(ndarray::array![0.2, -0.1, 0.7].view()).unwrap();
+        let (r, na) = sys.b.dim();
+        let th: Vec<f64> = (0..700).map(|k| k as f64 * 0.1).collect();
+        let mut sum = DMatrix::<f64>::zeros(r, r);
+        let mut e = Array2::zeros((r, na));
+        for &t in &th {
+            sys.state_impulse(t, &mut e);
+            for a in 0..r {
+                for b in 0..r {
+                    sum[(a, b)] += (0..na).map(|j| e[[a, j]] * e[[b, j]]).sum::<f64>();
+                }
+            }
+        }
+        let g = gram_uniform(&sys, &th).expect("uniform samples");
+        let rel = (&g - &sum).amax() / sum.amax();
+        assert!(rel < 1e-13, "{rel:e}");
+        let mut uneven = th.clone();
+        uneven[3] += 0.01;
+        assert!(gram_uniform(&sys, &uneven).is_none());
     }
 
     #[test]
