@@ -147,13 +147,20 @@ impl Realisation {
     /// K(t) = C e^{A t} B at the times `t`, (n_t, n, n).
     pub fn impulse(&self, t: &[f64]) -> Array3<f64> {
         let (r, n) = self.b.dim();
-        let mut out = Array3::zeros((t.len(), n, n));
+        // E = [e^{A t_0} B, e^{A t_1} B, ...] (r, N n), then one product C E (n, N n)
+        let mut e_all = faer::Mat::<f64>::zeros(r, t.len() * n);
         let mut e = Array2::zeros((r, n));
         for (row, &tt) in t.iter().enumerate() {
             self.state_impulse(tt, &mut e);
-            out.index_axis_mut(ndarray::Axis(0), row).assign(&self.c.dot(&e));
+            for j in 0..n {
+                for a in 0..r {
+                    e_all[(a, row * n + j)] = e[[a, j]];
+                }
+            }
         }
-        out
+        let c = faer::Mat::<f64>::from_fn(n, r, |i, a| self.c[[i, a]]);
+        let k = c * e_all;
+        Array3::from_shape_fn((t.len(), n, n), |(row, i, j)| k[(i, row * n + j)])
     }
 
     /// K^(w) = C (i w I - A)^{-1} B at the frequencies `omega`, (n_w, n, n).
