@@ -53,6 +53,7 @@ use crate::error::{FostError, Result};
 use nalgebra::{DMatrix, DVector};
 use ndarray::{Array2, Array3, ArrayView1, ArrayView2, ArrayView3};
 use num_complex::Complex64;
+use rayon::prelude::*;
 
 use super::fit::{FitSettings, FrequencyData};
 
@@ -972,24 +973,38 @@ pub fn fit_shared(
     let mut best: Option<(Realisation, usize, SharedError, f64)> = None;
     let mut first_accurate: Option<(Realisation, usize, SharedError, usize)> = None;
     let mut chosen: Option<(Realisation, usize, SharedError)> = None;
-    for r in 1..=rmax {
-        if first_accurate.as_ref().is_some_and(|f| r > f.3 + 4) {
-            break;
-        }
-        let Some((mut real, refl)) = era_candidate(&w, &sv, r, dtd, min_decay, &prob) else { continue };
-        refit_c(&mut real, &prob.h, &prob.th);
-        let e = prob.evaluate(&real, false, false);
-        if prob.accurate(&e, st) {
-            let e = prob.evaluate(&real, false, true);
-            if e.min_damping >= -1e-3 {
-                chosen = Some((real, refl, e));
-                break;
+    // candidates are independent: made a batch of consecutive orders at a time on the thread
+    // pool, then taken in order of r as one by one (the same choice; at most a batch's worth of
+    // candidates past the one chosen is wasted)
+    let candidate = |r: usize| {
+        era_candidate(&w, &sv, r, dtd, min_decay, &prob).map(|(mut real, refl)| {
+            refit_c(&mut real, &prob.h, &prob.th);
+            let e = prob.evaluate(&real, false, false);
+            (real, refl, e)
+        })
+    };
+    let batch = rayon::current_num_threads().max(1);
+    let mut r0 = 1;
+    'scan: while r0 <= rmax {
+        let made: Vec<_> = (r0..=(r0 + batch - 1).min(rmax)).into_par_iter().map(|r| (r, candidate(r))).collect();
+        r0 += batch;
+        for (r, made) in made {
+            if first_accurate.as_ref().is_some_and(|f| r > f.3 + 4) {
+                break 'scan;
             }
-            if first_accurate.is_none() {
-                first_accurate = Some((real, refl, e, r));
+            let Some((real, refl, e)) = made else { continue };
+            if prob.accurate(&e, st) {
+                let e = prob.evaluate(&real, false, true);
+                if e.min_damping >= -1e-3 {
+                    chosen = Some((real, refl, e));
+                    break 'scan;
+                }
+                if first_accurate.is_none() {
+                    first_accurate = Some((real, refl, e, r));
+                }
+            } else if best.as_ref().is_none_or(|b| Problem::score(&e) < b.3) {
+                best = Some((real, refl, e, Problem::score(&e)));
             }
-        } else if best.as_ref().is_none_or(|b| Problem::score(&e) < b.3) {
-            best = Some((real, refl, e, Problem::score(&e)));
         }
     }
     let mut converged = chosen.is_some() || first_accurate.is_some();
