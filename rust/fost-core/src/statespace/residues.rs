@@ -1,7 +1,7 @@
 //! Mode amplitudes for given poles by linear least squares on the kernel samples:
 //! K(t_k) ~ sum_m amplitude_m phi_m(t_k), phi = e^{s t} (real pole) or e^{sigma t} cos(w t),
-//! e^{sigma t} sin(w t) (complex pair). Solved by the truncated SVD ([`super::lstsq`]), so nearly dependent modes
-//! do not blow up.
+//! e^{sigma t} sin(w t) (complex pair). Solved by the truncated SVD (`statespace/lstsq.rs`), so
+//! nearly dependent modes do not blow up.
 
 use super::modal::Mode;
 use nalgebra::{DMatrix, DVector};
