@@ -148,20 +148,26 @@ impl Realisation {
     /// K(t) = C e^{A t} B at the times `t`, (n_t, n, n).
     pub fn impulse(&self, t: &[f64]) -> Array3<f64> {
         let (r, n) = self.b.dim();
-        // E = [e^{A t_0} B, e^{A t_1} B, ...] (r, N n), then one product C E (n, N n)
+        // one product C E (n, N n)
+        let c = faer::Mat::<f64>::from_fn(n, r, |i, a| self.c[[i, a]]);
+        let k = c * self.state_impulses(t);
+        Array3::from_shape_fn((t.len(), n, n), |(row, i, j)| k[(i, row * n + j)])
+    }
+
+    /// E = [e^{A t_0} B, e^{A t_1} B, ...] (r, N n): column k n + j is column j of e^{A t_k} B.
+    fn state_impulses(&self, t: &[f64]) -> faer::Mat<f64> {
+        let (r, n) = self.b.dim();
         let mut e_all = faer::Mat::<f64>::zeros(r, t.len() * n);
         let mut e = Array2::zeros((r, n));
-        for (row, &tt) in t.iter().enumerate() {
-            self.state_impulse(tt, &mut e);
+        for (k, &tk) in t.iter().enumerate() {
+            self.state_impulse(tk, &mut e);
             for j in 0..n {
                 for a in 0..r {
-                    e_all[(a, row * n + j)] = e[[a, j]];
+                    e_all[(a, k * n + j)] = e[[a, j]];
                 }
             }
         }
-        let c = faer::Mat::<f64>::from_fn(n, r, |i, a| self.c[[i, a]]);
-        let k = c * e_all;
-        Array3::from_shape_fn((t.len(), n, n), |(row, i, j)| k[(i, row * n + j)])
+        e_all
     }
 
     /// K^(w) = C (i w I - A)^{-1} B at the frequencies `omega`, (n_w, n, n).
@@ -527,22 +533,9 @@ fn from_poles(
 /// (the decimated kernel) G is summed in closed form ([`gram_uniform`]), else as E E^T.
 fn refit_c(real: &mut Realisation, h: &Array3<f64>, th: &[f64]) {
     let (r, na) = real.b.dim();
-    let cols = th.len() * na;
-    let mut e_all = faer::Mat::<f64>::zeros(r, cols);
-    let mut h_all = faer::Mat::<f64>::zeros(na, cols);
-    let mut e = Array2::zeros((r, na));
-    for (k, &t) in th.iter().enumerate() {
-        real.state_impulse(t, &mut e);
-        for j in 0..na {
-            let col = k * na + j;
-            for a in 0..r {
-                e_all[(a, col)] = e[[a, j]];
-            }
-            for i in 0..na {
-                h_all[(i, col)] = h[[k, i, j]];
-            }
-        }
-    }
+    let e_all = real.state_impulses(th);
+    // H: column k na + j is column j of h_k, as in E
+    let h_all = faer::Mat::<f64>::from_fn(na, th.len() * na, |i, col| h[[col / na, i, col % na]]);
     let g = match gram_uniform(real, th) {
         Some(g) => g,
         None => {
