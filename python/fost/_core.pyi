@@ -40,6 +40,7 @@ __all__ = [
     "RayleighEstimate",
     "SharedFit",
     "SUMMARY_STATS",
+    "matrix_force",
     "mooring_stiffness",
     "mooring_lines_force",
     "LineForces",
@@ -501,6 +502,9 @@ def forced_memory_force(
     length: float | None = None,
 ) -> NDArray[np.float64]:
     """Return the radiation memory force mu (n_t, n) of a prescribed velocity history."""
+
+def matrix_force(x: NDArray[np.float64], m: NDArray[np.float64], width: int) -> NDArray[np.float64]:
+    """Return -x[:, :k] m.T of a recorded series, (n_t, width), zeros past m's rows."""
 
 def time_derivative(x: NDArray[np.float64], h: float) -> NDArray[np.float64]:
     """Return the time derivative (n_t, n) of a series sampled every h s."""

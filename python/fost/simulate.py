@@ -389,20 +389,6 @@ def _lines(arr: Any, prep: Any) -> Any:
     return arr[..., order, :] if arr.ndim == 3 else arr[:, order] if order else arr
 
 
-def _times_minus(x: Any, m: Any, out: Any) -> None:
-    """Write ``-x @ m.T`` into ``out`` (rows of time samples times a small matrix).
-
-    In blocks of rows whose product stays below OpenBLAS's threading threshold (m n k <=
-    65536 x GEMM_MULTITHREAD_THRESHOLD, 4 by default, in its interface/gemm.c): one long
-    product would start its thread pool, whose idle threads then spin after the call and add a
-    quarter of a fast run's process CPU. The numbers are those of one product.
-    """
-    mt = -np.asarray(m, dtype=float).T
-    step = max(1, 131072 // max(1, mt.shape[0] * mt.shape[1]))
-    for i in range(0, x.shape[0], step):
-        np.matmul(x[i : i + step], mt, out=out[i : i + step])
-
-
 def _result(
     out: dict[str, Any], prep: Any, dt: float, attrs: dict[str, Any], body: Body | None = None
 ) -> Result:
@@ -416,19 +402,16 @@ def _result(
     wdd = getattr(prep, "drift_damping", None)
     if wdd is not None and "linear_damping" in forces:
         # The wave-drift damping sits in the run's linear damping: report it apart.
-        # np.zeros maps fresh zero pages (calloc); np.zeros_like would write every element
-        # before the product writes them again
-        f = np.zeros(forces["linear_damping"].shape)
-        _times_minus(vel[:, :n], wdd, f[:, :n])
+        f = _core.matrix_force(vel, np.asarray(wdd, dtype=float), vel.shape[1])
         forces["wave_drift_damping"] = f
         forces["linear_damping"] = forces["linear_damping"] - f
     ainf = getattr(prep, "added_mass_inf", None)
     if ainf is not None and "radiation" in forces:
         # The A_inf part of the radiation force, -A_inf x'' (it sits in the mass matrix while
         # integrating): "radiation" + "radiation_added_mass" is HydroDyn's radiation force.
-        f = np.zeros(forces["radiation"].shape)
-        _times_minus(acc[:, :n], ainf, f[:, :n])
-        forces["radiation_added_mass"] = f
+        forces["radiation_added_mass"] = _core.matrix_force(
+            acc, np.asarray(ainf, dtype=float), acc.shape[1]
+        )
     if "ramp" in attrs:
         attrs = {
             **attrs,

@@ -54,6 +54,53 @@ pub fn zeros2(what: &str, rows: usize, cols: usize) -> Result<Array2<f64>> {
     Array2::from_shape_vec((rows, cols), v).map_err(|e| FostError::input(what, e.to_string()))
 }
 
+/// A zeroed (rows, cols) array whose buffer the kernel is asked to back with transparent huge
+/// pages (Linux `madvise(MADV_HUGEPAGE)`, advisory): a run's output of several MB is written
+/// once, in order, and with 4 KiB pages each page costs a fault of a microsecond or more on
+/// first write, a sizeable part of a fast run's time. Only whole 2 MiB pages on 2 MiB
+/// boundaries can be huge, so a buffer of at least half a huge page is placed at such a
+/// boundary inside a larger zeroed allocation (the array's data starts there; the slack on
+/// either side is never written, so never backed) and its last page is rounded up to a whole
+/// huge page. Without this a 3.5 MB series held one huge page at best.
+pub fn zeros2_huge(what: &str, rows: usize, cols: usize) -> Result<Array2<f64>> {
+    #[cfg(target_os = "linux")]
+    {
+        const PER: usize = HUGE / std::mem::size_of::<f64>();
+        let count = rows.checked_mul(cols).ok_or_else(|| FostError::memory(what, f64::INFINITY))?;
+        if count >= PER / 2 {
+            let pages = count.div_ceil(PER) * PER;
+            let v = zeroed(what, pages + PER)?;
+            // f64s are 8-aligned, so the distance to the next boundary is whole elements.
+            let off = (HUGE - v.as_ptr() as usize % HUGE) % HUGE / std::mem::size_of::<f64>();
+            advise_huge_pages(&v[off..off + pages]);
+            return ndarray::Array1::from_vec(v)
+                .slice_move(ndarray::s![off..off + count])
+                .into_shape_with_order((rows, cols))
+                .map_err(|e| FostError::input(what, e.to_string()));
+        }
+    }
+    zeros2(what, rows, cols)
+}
+
+/// Bytes of a transparent huge page (x86-64, aarch64 with 4 KiB base pages).
+#[cfg(target_os = "linux")]
+const HUGE: usize = 2 << 20;
+
+#[cfg(target_os = "linux")]
+fn advise_huge_pages(v: &[f64]) {
+    let start = v.as_ptr() as usize;
+    let end = start + std::mem::size_of_val(v);
+    let (a, b) = (start.next_multiple_of(HUGE), end / HUGE * HUGE);
+    if b > a {
+        // SAFETY: [a, b) lies inside the live allocation of `v`; MADV_HUGEPAGE only changes
+        // how the kernel backs it, never its contents. The call is advisory: an error (no THP
+        // support) leaves ordinary pages, so its result is ignored.
+        unsafe {
+            libc::madvise(a as *mut libc::c_void, b - a, libc::MADV_HUGEPAGE);
+        }
+    }
+}
+
 /// A zeroed (a, b, c) array, its memory reserved first.
 pub fn zeros3(what: &str, a: usize, b: usize, c: usize) -> Result<Array3<f64>> {
     let count = bytes(what, &[a, b, c], 1)?;
@@ -76,5 +123,24 @@ mod tests {
         let ok = zeros2("small", 3, 4).unwrap();
         assert_eq!(ok.shape(), &[3, 4]);
         assert!(ok.iter().all(|&x| x == 0.0));
+    }
+
+    /// A large buffer starts on a huge-page boundary (Linux), a small one is a plain one;
+    /// both are zeroed arrays of standard layout that can be written whole, and an impossible
+    /// size is an error.
+    #[test]
+    fn huge_page_buffers_are_aligned_zeroed_arrays() {
+        for (rows, cols) in [(72_001, 6), (100, 6), (0, 6), (1 << 17, 2)] {
+            let mut a = zeros2_huge("series", rows, cols).unwrap();
+            assert_eq!(a.dim(), (rows, cols));
+            assert!(a.is_standard_layout() && a.iter().all(|&x| x == 0.0));
+            #[cfg(target_os = "linux")]
+            if rows * cols * 8 >= HUGE / 2 {
+                assert_eq!(a.as_ptr() as usize % HUGE, 0, "{rows} x {cols}");
+            }
+            a.fill(1.5);
+            assert_eq!(a.sum(), 1.5 * (rows * cols) as f64);
+        }
+        assert!(zeros2_huge("overflow", usize::MAX, 2).is_err());
     }
 }

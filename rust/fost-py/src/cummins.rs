@@ -325,8 +325,22 @@ fn time_derivative<'py>(py: Python<'py>, x: PyReadonlyArray2<'py, f64>, h: f64) 
     Ok(out.into_pyarray(py))
 }
 
+/// The force -x[:, :k] m^T (rows of x, `width` columns, zeros past m's rows) of a recorded series.
+#[pyfunction]
+fn matrix_force<'py>(
+    py: Python<'py>,
+    x: PyReadonlyArray2<'py, f64>,
+    m: PyReadonlyArray2<'py, f64>,
+    width: usize,
+) -> PyResult<Bound<'py, PyArray2<f64>>> {
+    let (x, m) = (x.as_array(), m.as_array());
+    let out = detached(py, |_| fost_core::cummins::matrix_force(x, m, width))?;
+    Ok(out.into_pyarray(py))
+}
+
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<CumminsSystem>()?;
+    m.add_function(wrap_pyfunction!(matrix_force, m)?)?;
     m.add_function(wrap_pyfunction!(forced_memory_force, m)?)?;
     m.add_function(wrap_pyfunction!(time_derivative, m)?)?;
     m.add_function(wrap_pyfunction!(connector_linearisation, m)?)?;

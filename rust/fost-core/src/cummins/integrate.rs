@@ -3,12 +3,12 @@
 use super::geometry::{body_rotations, M3};
 use super::load::{Accepted, LoadContext, LoadRun, Stage};
 use super::memory::MemoryRun;
-use super::modal::{ModalStep, PARTS};
+use super::modal::{ModalStep, Recorded};
 use super::mooring::{apply_lines, LineOutputs};
 use super::output::Output;
 use super::probe::{Counted, Probe};
 use super::propagator::LinearStep;
-use super::record::{Recorder, Sample, SeriesRecorder};
+use super::record::{Block, Recorder, Sample, SeriesRecorder};
 use super::source::{ForcingSource, Rows};
 use super::system::{Radiation, System};
 use crate::error::{FostError, Result};
@@ -571,7 +571,8 @@ fn run_linear(
         if k % spec.output_every == 0 {
             let g0 = &gbuf[2 * kb * n..(2 * kb + 1) * n];
             lin.observe().apply(&x, g0, &mut xr, &mut obs);
-            external_components(ev, rows, drift, constant, k, w);
+            let [e, d, c, ..] = &mut w.comp[..] else { unreachable!("COMPONENTS has more than three") };
+            external_components(ev, rows, drift, constant, k, [e, d, c]);
             for (c, part) in [(3, 1), (4, 2), (6, 3)] {
                 w.comp[c].copy_from_slice(lin.observe().part(&obs, part));
             }
@@ -637,20 +638,22 @@ fn fill_forces(
 
 /// The components of `Ctx::eval`'s recording that the closed forms take from the forcing at
 /// step k (excitation, mean and drift, constant; the others are theirs or zero).
-fn external_components(ev: &Ctx, rows: &Rows, drift: &Rows, constant: &[f64], k: usize, w: &mut Scratch) {
+/// Into the first n entries of `out`'s three slices.
+fn external_components(ev: &Ctx, rows: &Rows, drift: &Rows, constant: &[f64], k: usize, out: [&mut [f64]; 3]) {
     let (n, h) = (ev.sys.spec.n, ev.sys.spec.dt);
     let r = ramp(k as f64 * h, ev.ramp);
     let (exc, fd) = (rows.exc(2 * k), drift.exc(2 * k));
+    let [e, d, c] = out;
     for i in 0..n {
-        w.comp[0][i] = r * exc[i];
-        w.comp[1][i] = r * (ev.mean[i] + fd[i]);
-        w.comp[2][i] = r * constant[i];
+        e[i] = r * exc[i];
+        d[i] = r * (ev.mean[i] + fd[i]);
+        c[i] = r * constant[i];
     }
 }
 
 /// The time loop of a linear system in the eigenbasis of its step (`super::modal`): per block
 /// of steps, the inputs of all its steps in one product, the chain of modal coordinates, and
-/// the recorded rows of its output steps in one product.
+/// what its output steps record in a few products, handed to the recorder as one [`Block`].
 #[allow(clippy::too_many_arguments)]
 #[inline(always)]
 fn run_modal(
@@ -667,15 +670,18 @@ fn run_modal(
     constant: &[f64],
 ) -> Result<()> {
     let (n, nn, h, ns) = (ev.sys.spec.n, ev.sys.size(), ev.sys.spec.dt, spec.n_steps);
-    let (nx, every, r) = (lin.state_len(), spec.output_every, modal.rows());
+    let (nx, every) = (lin.state_len(), spec.output_every);
     let block = LINEAR_BLOCK;
     let mut gbuf = vec![0.0; (2 * block + 1) * n];
     // Modal coordinates; per block: the inputs, the coordinates before each step (and the
-    // last one), the recorded rows of its output steps.
+    // last one), what its output steps record, their times, external forces and elevations.
     let mut inputs = vec![0.0; block * nx];
     let mut states = vec![0.0; (block + 1) * nx];
-    let mut out = vec![0.0; (block / every + 2) * r];
-    let mut full = vec![0.0; PARTS * nn];
+    let most = block / every + 2;
+    let mut out = Recorded::new(most, nn);
+    let mut external = [vec![0.0; most * nn], vec![0.0; most * nn], vec![0.0; most * nn]];
+    let (mut times, mut eta) = (Vec::with_capacity(most), Vec::with_capacity(most));
+    let (damped, restored, radiated) = modal.has();
     let (mut k, mut polled) = (0, 0);
     loop {
         if k >= polled + 2048 {
@@ -714,17 +720,58 @@ fn run_modal(
         let count = if first < end { (end - first).div_ceil(every) } else { 0 };
         if count > 0 {
             let (sx, sg) = (&states[first * nx..], &gbuf[2 * first * n..]);
-            modal.observe(sx, every, sg, 2 * n * every, count, &mut out);
-        }
-        for (q, row) in out.chunks_exact(r).take(count).enumerate() {
-            let kk = k + first + q * every;
-            modal.expand(row, &mut full);
-            external_components(ev, rows, drift, constant, kk, w);
-            for (comp, part) in [(3, 3), (4, 4), (6, 5)] {
-                w.comp[comp].copy_from_slice(modal.part(&full, part));
+            modal.record(sx, every, sg, 2 * n * every, count, &mut out);
+            times.clear();
+            eta.clear();
+            for q in 0..count {
+                let kk = k + first + q * every;
+                let [e, d, c] = &mut external;
+                let at = q * nn..(q + 1) * nn;
+                external_components(
+                    ev,
+                    rows,
+                    drift,
+                    constant,
+                    kk,
+                    [&mut e[at.clone()], &mut d[at.clone()], &mut c[at]],
+                );
+                times.push(kk as f64 * h);
+                eta.extend(rows.eta(2 * kk));
             }
-            let (y, v, a) = (modal.part(&full, 0), modal.part(&full, 1), modal.part(&full, 2));
-            rec.record(&sample(kk / every, kk as f64 * h, y, v, a, w, rows.eta(2 * kk)));
+            let c = count * nn;
+            let forces: Vec<Option<&[f64]>> = (0..w.comp.len())
+                .map(|comp| match comp {
+                    0..=2 => Some(&external[comp][..c]),
+                    3 => radiated.then_some(&out.mu[..c]),
+                    4 => damped.then_some(&out.dv[..c]),
+                    6 => restored.then_some(&out.cy[..c]),
+                    _ => None,
+                })
+                .collect();
+            let elevation = (eta.len() == count).then_some(&eta[..]);
+            let b = Block {
+                index: (k + first) / every,
+                time: &times,
+                y: &out.y[..c],
+                v: &out.v[..c],
+                a: &out.a[..c],
+                forces: &forces,
+                elevation,
+            };
+            if !rec.record_block(&b) {
+                // One sample per row, its forces through the scratch space (the others zero).
+                for (q, &t) in times.iter().enumerate() {
+                    for (comp, f) in w.comp.iter_mut().zip(&forces) {
+                        if let Some(f) = f {
+                            comp.copy_from_slice(&f[q * nn..(q + 1) * nn]);
+                        }
+                    }
+                    let r = q * nn..(q + 1) * nn;
+                    let (y, v, a) = (&b.y[r.clone()], &b.v[r.clone()], &b.a[r]);
+                    let s = Sample { elevation: elevation.map(|e| e[q]), ..sample(b.index + q, t, y, v, a, w, None) };
+                    rec.record(&s);
+                }
+            }
         }
         if last {
             return Ok(());

@@ -13,10 +13,15 @@
 //! whose chain from step to step costs 2 multiply-adds per state (a 1 x 1 or 2 x 2 block)
 //! instead of the nx^2 of P X~. What does not depend on the previous step comes out of the
 //! chain as matrix-matrix products over a block of steps: the inputs Ĝ u_k of all its steps
-//! (the half-step table read as a (steps x 2n) matrix), and the recorded quantities
-//! Y = O X~ + F g0 of [`super::propagator::Observation`] (y, v, a, -mu, -D v, -C y) at its
-//! output steps, Y = Ô c + F g0 with Ô = O V. So recording every step costs one more row of
-//! that product per step, not a matrix-vector product on the chain.
+//! (the half-step table read as a (steps x 2n) matrix), and what its output steps record
+//! ([`ModalStep::record`]): the coordinates, the velocities and the radiation force,
+//! Y = O X~ + F g0 of [`super::propagator::Observation`] (the shift v = v~ + Q2_v g0 in F),
+//! Y = Ô c + F g0 with Ô = O V, then from them, over the same block of output steps, the
+//! linear damping -D v, the restoring force -C y and the acceleration
+//! a = M^-1 (g0 - mu - D v - C y) (the equation of motion, as the stages' rate v'), each a
+//! product with an nn x nn matrix instead of nx + n more columns of Ô per recorded value.
+//! So recording every step costs a few rows of matrix-matrix products per step, not a
+//! matrix-vector product on the chain.
 //!
 //! The basis. The eigenvectors are those of the balanced matrix Pb = D^-1 P D (D diagonal,
 //! powers of two, so exact: Parlett & Reinsch 1969, "Balancing a matrix for calculation of
@@ -29,6 +34,8 @@
 //! the dense product.
 
 use super::propagator::Observation;
+use super::system::System;
+use faer::{Accum, MatMut, MatRef, Par};
 use nalgebra::DMatrix;
 
 /// Largest accepted condition number κ1 of the (balanced) eigenvector basis.
@@ -41,9 +48,6 @@ const RESIDUAL_MAX: f64 = 1e-12;
 /// of this machine's time, 2e9 multiply-adds; the coupled hull's five repeated pairs at
 /// nx = 28 cost 1.1e5).
 const MAX_SVD_FLOPS: f64 = 2e9;
-
-/// Recorded rows per coordinate block: y, v, a, -mu, -D v, -C y (nn each).
-pub(crate) const PARTS: usize = 6;
 
 /// The step in modal coordinates (module docs).
 #[derive(Debug)]
@@ -58,17 +62,51 @@ pub(crate) struct ModalStep {
     gt: Vec<f64>,
     /// V^-1 (nx x nx, row-major), for the initial state.
     vinv: Vec<f64>,
-    /// Ô^T (nx x r) and F^T (n x r), row-major, over the r recorded rows (of PARTS nn) that are
-    /// not identically zero, `kept`.
-    ot: Vec<f64>,
-    ft: Vec<f64>,
-    kept: Vec<usize>,
+    /// Per formed series, y, v and -mu: Ô^T (nx x nn) and F^T (n x nn, None when zero), both
+    /// row-major; None for a series that is identically zero (-mu without radiation).
+    seen: [Option<Seen>; 3],
+    /// (-D)^T and (-C)^T (None when zero) and M^-T, nn x nn row-major.
+    neg_dt: Option<Vec<f64>>,
+    neg_ct: Option<Vec<f64>>,
+    minvt: Vec<f64>,
+}
+
+/// Ô^T (nx x nn) and F^T (n x nn, None when zero) of one formed series, row-major.
+type Seen = (Vec<f64>, Option<Vec<f64>>);
+
+/// What a block of output steps records (`count` rows of nn each, row-major): y, v, a, -mu,
+/// -D v, -C y; a series the system lacks stays zero.
+#[derive(Debug)]
+pub(crate) struct Recorded {
+    pub(crate) y: Vec<f64>,
+    pub(crate) v: Vec<f64>,
+    pub(crate) a: Vec<f64>,
+    pub(crate) mu: Vec<f64>,
+    pub(crate) dv: Vec<f64>,
+    pub(crate) cy: Vec<f64>,
+    /// The force sum g0 - mu - D v - C y.
+    f: Vec<f64>,
+}
+
+impl Recorded {
+    /// Room for `rows` output steps of `nn` coordinates.
+    pub(crate) fn new(rows: usize, nn: usize) -> Self {
+        let z = || vec![0.0; rows * nn];
+        Recorded { y: z(), v: z(), a: z(), mu: z(), dv: z(), cy: z(), f: z() }
+    }
+}
+
+/// dst (rows x c) := or += lhs (rows x k) rhs (k x c, row-major), on one thread.
+fn product(dst: &mut [f64], lhs: MatRef<'_, f64>, rhs: &[f64], c: usize, accum: Accum) {
+    let (rows, k) = (lhs.nrows(), lhs.ncols());
+    let dst = MatMut::from_row_major_slice_mut(&mut dst[..rows * c], rows, c);
+    faer::linalg::matmul::matmul(dst, accum, lhs, MatRef::from_row_major_slice(rhs, k, c), 1.0, Par::Seq);
 }
 
 impl ModalStep {
     /// From the one-step matrix P (nx x nx), G (nx x 2n), both row-major, and the observation;
     /// None when P has no well-conditioned eigenbasis (module docs).
-    pub(crate) fn new(p: &[f64], g: &[f64], nx: usize, n: usize, obs: &Observation) -> Option<Self> {
+    pub(crate) fn new(p: &[f64], g: &[f64], nx: usize, n: usize, obs: &Observation, sys: &System) -> Option<Self> {
         let nn = obs.coordinates();
         let (pb, d) = balance(p, nx);
         let eig = faer::Mat::<f64>::from_fn(nx, nx, |i, j| pb[i * nx + j]).eigen().ok()?;
@@ -166,8 +204,9 @@ impl ModalStep {
         let n2 = 2 * n;
         let ghat = super::propagator::matmul(&vinv, g, nx, n2);
         let gt: Vec<f64> = (0..n2 * nx).map(|k| ghat[(k % nx) * n2 + k / nx]).collect();
-        // The dense observation: its columns are the outputs of unit states and forces.
-        let r = PARTS * nn;
+        // The observation of y, v and -mu: its columns are the outputs of unit states and
+        // forces (row-major, 3 nn rows).
+        let r = 3 * nn;
         let (mut o, mut f) = (vec![0.0; r * nx], vec![0.0; r * n]);
         let column = |xs: &[f64], g0: &[f64], into: &mut [f64], j: usize, w: usize| {
             let (mut x, mut buf) = (vec![0.0; nx], vec![0.0; obs.buffer_len()]);
@@ -175,9 +214,7 @@ impl ModalStep {
             for i in 0..nn {
                 into[i * w + j] = x[i];
                 into[(nn + i) * w + j] = x[nn + i];
-                for part in 0..4 {
-                    into[((2 + part) * nn + i) * w + j] = obs.part(&buf, part)[i];
-                }
+                into[(2 * nn + i) * w + j] = obs.part(&buf, 1)[i];
             }
         };
         for j in 0..nx {
@@ -191,33 +228,38 @@ impl ModalStep {
             column(&vec![0.0; nx], &g0, &mut f, j, n);
         }
         let ohat = super::propagator::matmul(&o, &v, nx, nx);
-        // Only the rows that are not identically zero (no D, no C, the extra coordinates'
-        // radiation force) are formed; [`ModalStep::expand`] puts them back in place.
-        let zero = |m: &[f64], w: usize, i: usize| m[i * w..(i + 1) * w].iter().all(|&x| x == 0.0);
-        let kept: Vec<usize> = (0..r).filter(|&i| !(zero(&ohat, nx, i) && zero(&f, n, i))).collect();
-        let rk = kept.len();
-        let ot: Vec<f64> = (0..nx * rk).map(|k| ohat[kept[k % rk] * nx + k / rk]).collect();
-        let ft: Vec<f64> = (0..n * rk).map(|k| f[kept[k % rk] * n + k / rk]).collect();
-        Some(ModalStep { nx, n, nn, reals, pairs, gt, vinv, ot, ft, kept })
+        // Series k's rows of a (rows x w) row-major matrix, transposed (w x nn); None when zero.
+        let transposed = |m: &[f64], w: usize, k: usize| {
+            let t: Vec<f64> = (0..w * nn).map(|q| m[(k * nn + q % nn) * w + q / nn]).collect();
+            Some(t).filter(|t| t.iter().any(|&x| x != 0.0))
+        };
+        let seen = std::array::from_fn(|k| match (transposed(&ohat, nx, k), transposed(&f, n, k)) {
+            (None, None) => None,
+            (ot, ft) => Some((ot.unwrap_or_else(|| vec![0.0; nx * nn]), ft)),
+        });
+        let neg_t = |m: &[f64]| {
+            let t: Vec<f64> = (0..nn * nn).map(|q| -m[(q % nn) * nn + q / nn]).collect();
+            Some(t).filter(|t| t.iter().any(|&x| x != 0.0))
+        };
+        // `System::cols` holds M^-1 column-major: its first nn columns are M^-T row-major.
+        let minvt = sys.cols[..nn * nn].to_vec();
+        let (neg_dt, neg_ct) = (neg_t(&sys.dense_d), neg_t(&sys.dense_c));
+        Some(ModalStep { nx, n, nn, reals, pairs, gt, vinv, seen, neg_dt, neg_ct, minvt })
     }
 
-    /// Recorded values formed per output step (the rows not identically zero).
-    pub(crate) fn rows(&self) -> usize {
-        self.kept.len()
-    }
-
-    /// One output step's whole record (PARTS nn, [`ModalStep::part`]) from its formed rows;
-    /// the rows left out stay as they are in `full` (zero, once zeroed).
-    pub(crate) fn expand(&self, row: &[f64], full: &mut [f64]) {
-        for (&k, &x) in self.kept.iter().zip(row) {
-            full[k] = x;
-        }
+    /// Whether the system has linear damping, a restoring force and a radiation force (the
+    /// series of [`Recorded`] that are not identically zero).
+    pub(crate) fn has(&self) -> (bool, bool, bool) {
+        (self.neg_dt.is_some(), self.neg_ct.is_some(), self.seen[2].is_some())
     }
 
     /// Multiply-adds per step for output every `every` steps: the chain, the inputs and the
     /// recorded rows.
     pub(crate) fn madds(&self, every: usize) -> usize {
-        2 * self.nx + 2 * self.n * self.nx + self.rows() * (self.nx + self.n) / every
+        let (nx, n, nn) = (self.nx, self.n, self.nn);
+        let seen: usize = self.seen.iter().flatten().map(|(_, f)| nn * nx + f.as_ref().map_or(0, |_| nn * n)).sum();
+        let squares = nn * nn * (1 + usize::from(self.neg_dt.is_some()) + usize::from(self.neg_ct.is_some()));
+        2 * nx + 2 * n * nx + (seen + squares + 3 * nn) / every
     }
 
     /// c = V^-1 xs (the initial modal coordinates of the shifted state xs).
@@ -256,34 +298,55 @@ impl ModalStep {
         }
     }
 
-    /// The recorded rows Y = Ô c + F g0 of `count` output steps into `out` (`count` rows of
-    /// [`ModalStep::rows`]): their coordinates are rows of `states` `stride` rows apart (nx
-    /// each), their forces g0 rows of `g0` `g_stride` entries apart (n each).
-    pub(crate) fn observe(
+    /// What `count` output steps record (module docs) into `out`: their coordinates are rows
+    /// of `states` `stride` rows apart (nx each), their forces g0 rows of `g0` `g_stride`
+    /// entries apart (n each).
+    pub(crate) fn record(
         &self,
         states: &[f64],
         stride: usize,
         g0: &[f64],
         g_stride: usize,
         count: usize,
-        out: &mut [f64],
+        out: &mut Recorded,
     ) {
         if count == 0 {
             return;
         }
-        let (nx, n, r) = (self.nx, self.n, self.rows());
-        let sx = faer::MatRef::from_row_major_slice_with_stride(states, count, nx, stride * nx);
-        let sg = faer::MatRef::from_row_major_slice_with_stride(g0, count, n, g_stride);
-        let mut dst = faer::MatMut::from_row_major_slice_mut(&mut out[..count * r], count, r);
-        let (ot, ft) =
-            (faer::MatRef::from_row_major_slice(&self.ot, nx, r), faer::MatRef::from_row_major_slice(&self.ft, n, r));
-        faer::linalg::matmul::matmul(dst.as_mut(), faer::Accum::Replace, sx, ot, 1.0, faer::Par::Seq);
-        faer::linalg::matmul::matmul(dst, faer::Accum::Add, sg, ft, 1.0, faer::Par::Seq);
-    }
-
-    /// Part k (nn entries) of one expanded record: 0 y, 1 v, 2 a, 3 -mu, 4 -D v, 5 -C y.
-    pub(crate) fn part<'a>(&self, row: &'a [f64], k: usize) -> &'a [f64] {
-        &row[k * self.nn..(k + 1) * self.nn]
+        let (nx, n, nn) = (self.nx, self.n, self.nn);
+        let sx = MatRef::from_row_major_slice_with_stride(states, count, nx, stride * nx);
+        let sg = MatRef::from_row_major_slice_with_stride(g0, count, n, g_stride);
+        // y, v, -mu = Ô c + F g0.
+        for (seen, dst) in self.seen.iter().zip([&mut out.y, &mut out.v, &mut out.mu]) {
+            if let Some((ot, ft)) = seen {
+                product(dst, sx, ot, nn, Accum::Replace);
+                if let Some(ft) = ft {
+                    product(dst, sg, ft, nn, Accum::Add);
+                }
+            }
+        }
+        // -D v, -C y, then a = M^-1 (g0 - mu - D v - C y) (g0 on the hull rows).
+        fn rows(x: &[f64], count: usize, nn: usize) -> MatRef<'_, f64> {
+            MatRef::from_row_major_slice(&x[..count * nn], count, nn)
+        }
+        if let Some(t) = &self.neg_dt {
+            product(&mut out.dv, rows(&out.v, count, nn), t, nn, Accum::Replace);
+        }
+        if let Some(t) = &self.neg_ct {
+            product(&mut out.cy, rows(&out.y, count, nn), t, nn, Accum::Replace);
+        }
+        let (dv, cy, mu) = (self.neg_dt.is_some(), self.neg_ct.is_some(), self.seen[2].is_some());
+        for q in 0..count {
+            let f = &mut out.f[q * nn..(q + 1) * nn];
+            f.fill(0.0);
+            f[..n].copy_from_slice(&g0[q * g_stride..q * g_stride + n]);
+            for (on, x) in [(mu, &out.mu), (dv, &out.dv), (cy, &out.cy)] {
+                if on {
+                    f.iter_mut().zip(&x[q * nn..(q + 1) * nn]).for_each(|(fi, xi)| *fi += xi);
+                }
+            }
+        }
+        product(&mut out.a, rows(&out.f, count, nn), &self.minvt, nn, Accum::Replace);
     }
 }
 

@@ -1,7 +1,7 @@
 //! What the caller of a run provides while it integrates: a cancellation poll and a progress
 //! report ([`Probe`]).
 
-use super::record::{Recorder, Sample};
+use super::record::{Block, Recorder, Sample};
 
 /// The caller's side of a run: polled for cancellation, told the progress.
 ///
@@ -57,5 +57,14 @@ impl Recorder for Counted<'_> {
     fn record(&mut self, s: &Sample) {
         self.inner.record(s);
         self.probe.progress(s.index * self.every, self.total);
+    }
+
+    fn record_block(&mut self, b: &Block) -> bool {
+        let taken = self.inner.record_block(b);
+        if taken {
+            // The probe's contract: a report at every output sample.
+            (b.index..b.index + b.time.len()).for_each(|i| self.probe.progress(i * self.every, self.total));
+        }
+        taken
     }
 }

@@ -253,7 +253,7 @@ impl LinearStep {
         let rates = sys.radiation_step.as_ref().map_or(0, |st| st.madds());
         let stage_madds = rates + 4 * (nn * sys.active_force.len() + sys.state_terms.len() + n + 4 * nn);
         let composed = Mutex::new(Vec::new());
-        let modal = ModalStep::new(&p, &g, nx, n, &observe);
+        let modal = ModalStep::new(&p, &g, nx, n, &observe, sys);
         Some(LinearStep { nx, n, single, observe, p, g, composed, stage_madds, always: false, modal })
     }
 
@@ -1003,11 +1003,10 @@ mod tests {
                 if !b.radiation && !b.damping {
                     assert!(lin.modal.is_none(), "m {m}");
                 }
-                // Modal, with the extra coordinates' radiation rows and the free surge's restoring
-                // row left out of its recorded rows (put back as zeros).
+                // Modal, forming each of the damping, restoring and radiation forces.
                 if m == 2 && b.damping {
                     let modal = lin.modal.as_ref().expect("a well-conditioned eigenbasis");
-                    assert_eq!(modal.rows(), super::super::modal::PARTS * (6 + m) - m - 1);
+                    assert_eq!(modal.has(), (true, true, b.radiation));
                 }
                 let nn = 6 + m;
                 let y0: Vec<f64> = (0..nn).map(|i| 0.01 * (i as f64 - 2.0)).collect();
@@ -1032,6 +1031,55 @@ mod tests {
                     close(p, q, name);
                 }
                 assert!(largest(fast.y.iter()) > 1e-2, "the run moved");
+            }
+        }
+    }
+
+    /// A recorder that takes samples one by one (as the ensemble's statistics do) gets from a
+    /// modal run exactly what the whole-block recording stores: the block's rows, forces and
+    /// elevations, at the same times.
+    #[test]
+    fn modal_samples_one_by_one_equal_the_recorded_blocks() {
+        use super::super::record::{Recorder, Sample};
+        #[derive(Default)]
+        struct Samples {
+            rows: Vec<(usize, f64, Vec<f64>, Option<f64>)>,
+        }
+        impl Recorder for Samples {
+            fn record(&mut self, s: &Sample) {
+                let mut row = [s.y, s.v, s.a].concat();
+                s.forces.iter().for_each(|f| row.extend_from_slice(f));
+                self.rows.push((s.index, s.t, row, s.elevation));
+            }
+        }
+        let (n, dt, steps) = (6, 0.05, 700);
+        let exc =
+            Array2::from_shape_fn((2 * steps + 1, n), |(j, i)| (0.37 * j as f64 * dt * (1.0 + 0.2 * i as f64)).sin());
+        let eta: Vec<f64> = (0..2 * steps + 1).map(|j| (0.2 * j as f64).cos()).collect();
+        let mean = [1.0, 2.0, 3.0, 4.0, 5.0, 6.0];
+        let forcing = Forcing::table(exc.view(), ndarray::ArrayView1::from(&eta), &mean);
+        let mut sys = system(2, ALL, dt);
+        sys.linear.as_mut().unwrap().always = true;
+        assert!(sys.linear.as_ref().unwrap().modal.is_some(), "a modal system");
+        for every in [1, 3] {
+            let rs = RunSpec {
+                n_steps: steps,
+                output_every: every,
+                y0: vec![0.01; 8],
+                v0: vec![0.0; 8],
+                ramp: 5.0,
+                history: None,
+            };
+            let whole = run(&sys, &forcing, &rs, &|| false).unwrap();
+            let mut one = Samples::default();
+            super::super::run_into(&sys, &forcing, &rs, &|| false, &mut one).unwrap();
+            assert_eq!(one.rows.len(), whole.time.len());
+            for (k, (index, t, row, e)) in one.rows.iter().enumerate() {
+                assert_eq!((*index, *t, *e), (k, whole.time[k], Some(whole.elevation[k])));
+                let mut want =
+                    [whole.y.row(k), whole.v.row(k), whole.a.row(k)].iter().flatten().copied().collect::<Vec<f64>>();
+                whole.forces.iter().for_each(|(_, f)| want.extend(f.row(k).iter()));
+                assert_eq!(row, &want, "every {every}, sample {k}");
             }
         }
     }

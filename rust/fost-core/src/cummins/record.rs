@@ -30,9 +30,32 @@ pub struct Sample<'a> {
     pub elevation: Option<f64>,
 }
 
+/// Consecutive output samples of a linear run (a system without mooring lines or
+/// connectors), each series `time.len()` rows of n + m, row-major: what the modal loop forms
+/// per block of steps ([`Recorder::record_block`]).
+#[derive(Debug, Clone, Copy)]
+pub struct Block<'a> {
+    /// Output index of the first row, and the rows' times (s).
+    pub index: usize,
+    pub time: &'a [f64],
+    pub y: &'a [f64],
+    pub v: &'a [f64],
+    pub a: &'a [f64],
+    /// Force components in the order of [`Output::forces`]; None: identically zero.
+    pub forces: &'a [Option<&'a [f64]>],
+    /// Wave elevation at the origin (m) per row, when the forcing has one.
+    pub elevation: Option<&'a [f64]>,
+}
+
 /// The consumer of a run's output samples.
 pub trait Recorder {
     fn record(&mut self, s: &Sample);
+
+    /// Records a whole [`Block`] at once and returns true; false (the default) asks the caller
+    /// for its rows one by one through [`Recorder::record`].
+    fn record_block(&mut self, _b: &Block) -> bool {
+        false
+    }
 }
 
 /// Stores every sample: the whole [`Output`].
@@ -42,35 +65,6 @@ pub struct SeriesRecorder {
     /// Per force component: true when it is identically zero for the run's system (no such
     /// force), so that its zeroed buffer is never written (and its pages never touched).
     zero: Vec<bool>,
-}
-
-/// A zeroed (rows, cols) array whose buffer the kernel is asked to back with transparent huge
-/// pages (Linux `madvise(MADV_HUGEPAGE)`, advisory): a run's output of several MB is written
-/// once, in order, and with 4 KiB pages each page costs a fault of a few microseconds on first
-/// write, a sizeable part of a fast run's time.
-fn zeros_huge(what: &str, rows: usize, cols: usize) -> Result<Array2<f64>> {
-    let arr = crate::alloc::zeros2(what, rows, cols)?;
-    #[cfg(target_os = "linux")]
-    if let Some(v) = arr.as_slice() {
-        advise_huge_pages(v);
-    }
-    Ok(arr)
-}
-
-#[cfg(target_os = "linux")]
-fn advise_huge_pages(v: &[f64]) {
-    const HUGE: usize = 2 << 20;
-    let start = v.as_ptr() as usize;
-    let end = start + std::mem::size_of_val(v);
-    let (a, b) = (start.next_multiple_of(HUGE), end / HUGE * HUGE);
-    if b > a {
-        // SAFETY: [a, b) lies inside the live allocation of `v`; MADV_HUGEPAGE only changes
-        // how the kernel backs it, never its contents. The call is advisory: an error (no THP
-        // support) leaves ordinary pages, so its result is ignored.
-        unsafe {
-            libc::madvise(a as *mut libc::c_void, b - a, libc::MADV_HUGEPAGE);
-        }
-    }
 }
 
 impl SeriesRecorder {
@@ -89,15 +83,23 @@ impl SeriesRecorder {
     ) -> Result<Self> {
         let mut forces = Vec::with_capacity(names.len());
         for name in names {
-            let arr = zeros_huge(&format!("run output: force '{name}' ({n_out} samples x {size})"), n_out, size)?;
+            let arr = crate::alloc::zeros2_huge(
+                &format!("run output: force '{name}' ({n_out} samples x {size})"),
+                n_out,
+                size,
+            )?;
             forces.push((name, arr));
         }
         Ok(SeriesRecorder {
             out: Output {
                 time: crate::alloc::with_capacity("run output: time", n_out)?,
-                y: zeros_huge(&format!("run output: coordinates ({n_out} samples x {size})"), n_out, size)?,
-                v: zeros_huge("run output: velocities", n_out, size)?,
-                a: zeros_huge("run output: accelerations", n_out, size)?,
+                y: crate::alloc::zeros2_huge(
+                    &format!("run output: coordinates ({n_out} samples x {size})"),
+                    n_out,
+                    size,
+                )?,
+                v: crate::alloc::zeros2_huge("run output: velocities", n_out, size)?,
+                a: crate::alloc::zeros2_huge("run output: accelerations", n_out, size)?,
                 forces,
                 tensions: crate::alloc::zeros2("run output: line tensions", n_out, lines)?,
                 anchor_tensions: crate::alloc::zeros2("run output: anchor tensions", n_out, lines)?,
@@ -133,7 +135,39 @@ fn put(arr: &mut Array2<f64>, r: usize, src: &[f64]) {
     }
 }
 
+/// Rows r, r + 1, .. of a standard-layout array := the rows of src (row-major, as many rows as
+/// it holds).
+#[inline]
+fn put_rows(arr: &mut Array2<f64>, r: usize, src: &[f64]) {
+    let w = arr.ncols();
+    if w == 0 {
+        return;
+    }
+    match arr.as_slice_mut() {
+        Some(flat) => flat[r * w..r * w + src.len()].copy_from_slice(src),
+        None => src.chunks_exact(w).enumerate().for_each(|(q, row)| put(arr, r + q, row)),
+    }
+}
+
 impl Recorder for SeriesRecorder {
+    /// One copy per series: the lines' and connectors' series have no columns in a linear run.
+    fn record_block(&mut self, b: &Block) -> bool {
+        let (out, r) = (&mut self.out, b.index);
+        out.time.extend_from_slice(b.time);
+        put_rows(&mut out.y, r, b.y);
+        put_rows(&mut out.v, r, b.v);
+        put_rows(&mut out.a, r, b.a);
+        for (c, ((_, arr), comp)) in out.forces.iter_mut().zip(b.forces).enumerate() {
+            if let Some(comp) = comp.filter(|_| !self.zero.get(c).copied().unwrap_or(false)) {
+                put_rows(arr, r, comp);
+            }
+        }
+        if let Some(e) = b.elevation {
+            out.elevation.extend_from_slice(e);
+        }
+        true
+    }
+
     fn record(&mut self, s: &Sample) {
         let (out, r) = (&mut self.out, s.index);
         out.time.push(s.t);
