@@ -169,10 +169,14 @@ def flag_result(res: Any, body: Any) -> dict[str, Any]:
     n = res.motion.shape[1]
     notes = []
     if n % 6 == 0 and res.motion.shape[0]:
-        # |x| max of the rotations only, column by column (one pass over each strided column,
-        # then a contiguous one; no |motion| copy)
+        # |x| max of the rotations only, column by column, as max(max x, -min x): no |x| copy
+        # (a fresh array, whose pages cost more to fault in than the passes do)
         x = res.motion
-        peak = {i: float(np.rad2deg(np.abs(x[:, i]).max())) for i in range(n) if i % 6 in (3, 4)}
+        peak = {
+            i: float(np.rad2deg(max(x[:, i].max(), -x[:, i].min())))
+            for i in range(n)
+            if i % 6 in (3, 4)
+        }
         for i in peak:
             if peak[i] > ROTATION_LIMIT_DEG:
                 notes.append(f"{res.dof_names[i]} reaches {peak[i]:.3g} deg")

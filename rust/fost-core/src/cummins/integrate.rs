@@ -639,6 +639,7 @@ fn fill_forces(
 /// The components of `Ctx::eval`'s recording that the closed forms take from the forcing at
 /// step k (excitation, mean and drift, constant; the others are theirs or zero).
 /// Into the first n entries of `out`'s three slices.
+#[inline(always)]
 fn external_components(ev: &Ctx, rows: &Rows, drift: &Rows, constant: &[f64], k: usize, out: [&mut [f64]; 3]) {
     let (n, h) = (ev.sys.spec.n, ev.sys.spec.dt);
     let r = ramp(k as f64 * h, ev.ramp);

@@ -336,14 +336,15 @@ impl ModalStep {
             product(&mut out.cy, rows(&out.y, count, nn), t, nn, Accum::Replace);
         }
         let (dv, cy, mu) = (self.neg_dt.is_some(), self.neg_ct.is_some(), self.seen[2].is_some());
-        for q in 0..count {
-            let f = &mut out.f[q * nn..(q + 1) * nn];
-            f.fill(0.0);
-            f[..n].copy_from_slice(&g0[q * g_stride..q * g_stride + n]);
-            for (on, x) in [(mu, &out.mu), (dv, &out.dv), (cy, &out.cy)] {
-                if on {
-                    f.iter_mut().zip(&x[q * nn..(q + 1) * nn]).for_each(|(fi, xi)| *fi += xi);
-                }
+        let f = &mut out.f[..count * nn];
+        for (fq, gq) in f.chunks_exact_mut(nn).zip(g0.chunks(g_stride)) {
+            fq[..n].copy_from_slice(&gq[..n]);
+            fq[n..].fill(0.0);
+        }
+        // Whole blocks at once (vectorised): f += -mu, -D v, -C y in that order.
+        for (on, x) in [(mu, &out.mu), (dv, &out.dv), (cy, &out.cy)] {
+            if on {
+                f.iter_mut().zip(&x[..count * nn]).for_each(|(fi, xi)| *fi += xi);
             }
         }
         product(&mut out.a, rows(&out.f, count, nn), &self.minvt, nn, Accum::Replace);
