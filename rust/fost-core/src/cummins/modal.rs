@@ -62,17 +62,17 @@ pub(crate) struct ModalStep {
     gt: Vec<f64>,
     /// V^-1 (nx x nx, row-major), for the initial state.
     vinv: Vec<f64>,
-    /// Per formed series, y, v and -mu: Ô^T (nx x nn) and F^T (n x nn, None when zero), both
-    /// row-major; None for a series that is identically zero (-mu without radiation).
-    seen: [Option<Seen>; 3],
+    /// Ô^T (nx x 3 nn) and F^T (n x 3 nn), row-major, of y, v and -mu side by side (one
+    /// product forms the three: the coordinates are read once); whether -mu is not identically
+    /// zero (a system with radiation).
+    ot: Vec<f64>,
+    ft: Vec<f64>,
+    radiated: bool,
     /// (-D)^T and (-C)^T (None when zero) and M^-T, nn x nn row-major.
     neg_dt: Option<Vec<f64>>,
     neg_ct: Option<Vec<f64>>,
     minvt: Vec<f64>,
 }
-
-/// Ô^T (nx x nn) and F^T (n x nn, None when zero) of one formed series, row-major.
-type Seen = (Vec<f64>, Option<Vec<f64>>);
 
 /// What a block of output steps records (`count` rows of nn each, row-major): y, v, a, -mu,
 /// -D v, -C y; a series the system lacks stays zero.
@@ -84,7 +84,8 @@ pub(crate) struct Recorded {
     pub(crate) mu: Vec<f64>,
     pub(crate) dv: Vec<f64>,
     pub(crate) cy: Vec<f64>,
-    /// The force sum g0 - mu - D v - C y.
+    /// y, v and -mu side by side (3 nn per row), and the force sum g0 - mu - D v - C y.
+    yvm: Vec<f64>,
     f: Vec<f64>,
 }
 
@@ -92,7 +93,7 @@ impl Recorded {
     /// Room for `rows` output steps of `nn` coordinates.
     pub(crate) fn new(rows: usize, nn: usize) -> Self {
         let z = || vec![0.0; rows * nn];
-        Recorded { y: z(), v: z(), a: z(), mu: z(), dv: z(), cy: z(), f: z() }
+        Recorded { y: z(), v: z(), a: z(), mu: z(), dv: z(), cy: z(), yvm: vec![0.0; 3 * rows * nn], f: z() }
     }
 }
 
@@ -228,15 +229,10 @@ impl ModalStep {
             column(&vec![0.0; nx], &g0, &mut f, j, n);
         }
         let ohat = super::propagator::matmul(&o, &v, nx, nx);
-        // Series k's rows of a (rows x w) row-major matrix, transposed (w x nn); None when zero.
-        let transposed = |m: &[f64], w: usize, k: usize| {
-            let t: Vec<f64> = (0..w * nn).map(|q| m[(k * nn + q % nn) * w + q / nn]).collect();
-            Some(t).filter(|t| t.iter().any(|&x| x != 0.0))
-        };
-        let seen = std::array::from_fn(|k| match (transposed(&ohat, nx, k), transposed(&f, n, k)) {
-            (None, None) => None,
-            (ot, ft) => Some((ot.unwrap_or_else(|| vec![0.0; nx * nn]), ft)),
-        });
+        // (r x w) row-major -> its transpose (w x r) row-major.
+        let transposed = |m: &[f64], w: usize| (0..w * r).map(|q| m[(q % r) * w + q / r]).collect::<Vec<f64>>();
+        let (ot, ft) = (transposed(&ohat, nx), transposed(&f, n));
+        let radiated = ohat[2 * nn * nx..].iter().chain(&f[2 * nn * n..]).any(|&x| x != 0.0);
         let neg_t = |m: &[f64]| {
             let t: Vec<f64> = (0..nn * nn).map(|q| -m[(q % nn) * nn + q / nn]).collect();
             Some(t).filter(|t| t.iter().any(|&x| x != 0.0))
@@ -244,20 +240,20 @@ impl ModalStep {
         // `System::cols` holds M^-1 column-major: its first nn columns are M^-T row-major.
         let minvt = sys.cols[..nn * nn].to_vec();
         let (neg_dt, neg_ct) = (neg_t(&sys.dense_d), neg_t(&sys.dense_c));
-        Some(ModalStep { nx, n, nn, reals, pairs, gt, vinv, seen, neg_dt, neg_ct, minvt })
+        Some(ModalStep { nx, n, nn, reals, pairs, gt, vinv, ot, ft, radiated, neg_dt, neg_ct, minvt })
     }
 
     /// Whether the system has linear damping, a restoring force and a radiation force (the
     /// series of [`Recorded`] that are not identically zero).
     pub(crate) fn has(&self) -> (bool, bool, bool) {
-        (self.neg_dt.is_some(), self.neg_ct.is_some(), self.seen[2].is_some())
+        (self.neg_dt.is_some(), self.neg_ct.is_some(), self.radiated)
     }
 
     /// Multiply-adds per step for output every `every` steps: the chain, the inputs and the
     /// recorded rows.
     pub(crate) fn madds(&self, every: usize) -> usize {
         let (nx, n, nn) = (self.nx, self.n, self.nn);
-        let seen: usize = self.seen.iter().flatten().map(|(_, f)| nn * nx + f.as_ref().map_or(0, |_| nn * n)).sum();
+        let seen = 3 * nn * (nx + n);
         let squares = nn * nn * (1 + usize::from(self.neg_dt.is_some()) + usize::from(self.neg_ct.is_some()));
         2 * nx + 2 * n * nx + (seen + squares + 3 * nn) / every
     }
@@ -316,14 +312,14 @@ impl ModalStep {
         let (nx, n, nn) = (self.nx, self.n, self.nn);
         let sx = MatRef::from_row_major_slice_with_stride(states, count, nx, stride * nx);
         let sg = MatRef::from_row_major_slice_with_stride(g0, count, n, g_stride);
-        // y, v, -mu = Ô c + F g0.
-        for (seen, dst) in self.seen.iter().zip([&mut out.y, &mut out.v, &mut out.mu]) {
-            if let Some((ot, ft)) = seen {
-                product(dst, sx, ot, nn, Accum::Replace);
-                if let Some(ft) = ft {
-                    product(dst, sg, ft, nn, Accum::Add);
-                }
-            }
+        // [y, v, -mu] = Ô c + F g0, then each its own series.
+        product(&mut out.yvm, sx, &self.ot, 3 * nn, Accum::Replace);
+        product(&mut out.yvm, sg, &self.ft, 3 * nn, Accum::Add);
+        for (q, row) in out.yvm[..count * 3 * nn].chunks_exact(3 * nn).enumerate() {
+            let at = q * nn..(q + 1) * nn;
+            out.y[at.clone()].copy_from_slice(&row[..nn]);
+            out.v[at.clone()].copy_from_slice(&row[nn..2 * nn]);
+            out.mu[at].copy_from_slice(&row[2 * nn..]);
         }
         // -D v, -C y, then a = M^-1 (g0 - mu - D v - C y) (g0 on the hull rows).
         fn rows(x: &[f64], count: usize, nn: usize) -> MatRef<'_, f64> {
@@ -335,7 +331,7 @@ impl ModalStep {
         if let Some(t) = &self.neg_ct {
             product(&mut out.cy, rows(&out.y, count, nn), t, nn, Accum::Replace);
         }
-        let (dv, cy, mu) = (self.neg_dt.is_some(), self.neg_ct.is_some(), self.seen[2].is_some());
+        let (dv, cy, mu) = (self.neg_dt.is_some(), self.neg_ct.is_some(), self.radiated);
         let f = &mut out.f[..count * nn];
         for (fq, gq) in f.chunks_exact_mut(nn).zip(g0.chunks(g_stride)) {
             fq[..n].copy_from_slice(&gq[..n]);
