@@ -122,7 +122,8 @@ impl SeriesRecorder {
     }
 }
 
-/// Row r of a standard-layout array := src (a plain slice copy: this runs at every output step).
+/// Rows r, r + 1, .. of a standard-layout array := the rows of src (row-major, as many rows as
+/// it holds): one slice copy (this runs at every output step, or once per block).
 #[inline]
 fn put(arr: &mut Array2<f64>, r: usize, src: &[f64]) {
     let w = arr.ncols();
@@ -130,22 +131,8 @@ fn put(arr: &mut Array2<f64>, r: usize, src: &[f64]) {
         return;
     }
     match arr.as_slice_mut() {
-        Some(flat) => flat[r * w..(r + 1) * w].copy_from_slice(src),
-        None => arr.row_mut(r).assign(&ArrayView1::from(src)),
-    }
-}
-
-/// Rows r, r + 1, .. of a standard-layout array := the rows of src (row-major, as many rows as
-/// it holds).
-#[inline]
-fn put_rows(arr: &mut Array2<f64>, r: usize, src: &[f64]) {
-    let w = arr.ncols();
-    if w == 0 {
-        return;
-    }
-    match arr.as_slice_mut() {
         Some(flat) => flat[r * w..r * w + src.len()].copy_from_slice(src),
-        None => src.chunks_exact(w).enumerate().for_each(|(q, row)| put(arr, r + q, row)),
+        None => src.chunks_exact(w).enumerate().for_each(|(q, row)| arr.row_mut(r + q).assign(&ArrayView1::from(row))),
     }
 }
 
@@ -154,12 +141,12 @@ impl Recorder for SeriesRecorder {
     fn record_block(&mut self, b: &Block) -> bool {
         let (out, r) = (&mut self.out, b.index);
         out.time.extend_from_slice(b.time);
-        put_rows(&mut out.y, r, b.y);
-        put_rows(&mut out.v, r, b.v);
-        put_rows(&mut out.a, r, b.a);
+        put(&mut out.y, r, b.y);
+        put(&mut out.v, r, b.v);
+        put(&mut out.a, r, b.a);
         for (c, ((_, arr), comp)) in out.forces.iter_mut().zip(b.forces).enumerate() {
             if let Some(comp) = comp.filter(|_| !self.zero.get(c).copied().unwrap_or(false)) {
-                put_rows(arr, r, comp);
+                put(arr, r, comp);
             }
         }
         if let Some(e) = b.elevation {
