@@ -769,8 +769,7 @@ fn run_modal(
                     }
                     let r = q * nn..(q + 1) * nn;
                     let (y, v, a) = (&b.y[r.clone()], &b.v[r.clone()], &b.a[r]);
-                    let s = Sample { elevation: elevation.map(|e| e[q]), ..sample(b.index + q, t, y, v, a, w, None) };
-                    rec.record(&s);
+                    rec.record(&sample(b.index + q, t, y, v, a, w, elevation.map(|e| e[q])));
                 }
             }
         }
